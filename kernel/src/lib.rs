@@ -1,1 +1,39 @@
+//! A minimal 2D discrete element kernel: disks, rigid half-plane walls, the Cundall–Strack
+//! contact model of thesis section 3.5, global damping and the central-difference cycle of
+//! section 3.7.
+//!
+//! One time step is the Cundall cycle, visible in [`Simulation::step`]:
+//! 1. detect contacts ([`detect`]: none, all pairs, or a cell search),
+//! 2. contact forces ([`contact`]: geometry, then the force law, then the history update),
+//! 3. sum them with body, external and damping forces,
+//! 4. integrate ([`integrate`]: the closed-form global-damping update of section 3.7).
+//!
+//! What a scene uses is composed at compile time through the type parameters of
+//! [`Simulation`]: the pair detector, the tangential law, the external forces and the energy
+//! ledger. A frictionless disk on a wall uses [`NoPairs`], [`Frictionless`], [`NoExternal`]
+//! and [`NoLedger`], and its step does no pair, tangential, external or bookkeeping work.
 
+pub mod contact;
+pub mod detect;
+pub mod external;
+pub mod guard;
+pub mod integrate;
+pub mod ledger;
+pub mod material;
+pub mod math;
+pub mod particles;
+pub mod scheme;
+pub mod simulation;
+pub mod wall;
+
+pub use contact::tangential::{Coulomb, Frictionless, TangentialLaw};
+pub use detect::{AllPairs, NoPairs, PairDetector};
+pub use external::{ExternalForces, NoExternal};
+pub use guard::Failure;
+pub use ledger::{EnergyLedger, Ledger, LedgerTotals, NoLedger};
+pub use material::{ContactPhysics, MassModel, Material};
+pub use math::Vec2;
+pub use particles::Particles;
+pub use scheme::{HistoryUpdate, SchemeOptions, StartVelocity};
+pub use simulation::{Setup, Simulation};
+pub use wall::Wall;

@@ -1,0 +1,207 @@
+//! The Cundall–Strack contact law of thesis section 3.5, as a pure function of geometry,
+//! physics and history.
+//!
+//! Sign convention of the thesis: forces are those on body i, `F = F_n n + F_t t`; a compressed
+//! contact has `F_n < 0`. With relative velocities of j with respect to i,
+//!
+//! - `dV_n = (V(j) - V(i)) . n`, `dV_t = (V(j) - V(i)) . t + omega(i) r(i) + omega(j) r(j)`,
+//! - springs, incremental: `F_n = F^T . n + K_n dV_n dT`, `F_t = F^T . t + K_t dV_t dT`,
+//! - dashpots: `D_n = beta K_n dV_n`, `D_t = beta K_t dV_t`,
+//! - no tension: the total normal force `F_n + D_n` is clamped so it never pulls (never > 0);
+//!   the contact and its spring history stay (DESIGN.md, Contacts),
+//! - Coulomb: `|F_t + D_t| <= |F_n + D_n| tan(phi) + c` (see [`TangentialLaw`]),
+//! - torque on i: `-(F_t + D_t) r(i)`; on j: `-(F_t + D_t) r(j)`.
+//!
+//! The velocities are the latest half-step values `V^{T - dT/2}`, so the dashpot reads the
+//! velocity lagged by half a step (the thesis reading of section 3.7).
+
+use super::store::SpringHistory;
+use super::tangential::TangentialLaw;
+use super::ContactGeometry;
+use crate::material::ContactPhysics;
+use crate::scheme::HistoryUpdate;
+
+/// Relative velocity of body j with respect to body i at the contact point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RelativeVelocity {
+    /// Normal component `dV_n`.
+    pub normal: f64,
+    /// Tangential component `dV_t` (zero when the tangential law is inactive).
+    pub tangential: f64,
+}
+
+/// The applied contact force on body i, split into its spring and dashpot parts.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ContactForces {
+    /// Applied normal spring force on i along n.
+    pub spring_n: f64,
+    /// Applied tangential spring force on i along t.
+    pub spring_t: f64,
+    /// Applied normal dashpot force on i along n.
+    pub dashpot_n: f64,
+    /// Applied tangential dashpot force on i along t.
+    pub dashpot_t: f64,
+    /// Elastic energy the tangential spring lost by sliding this step, J.
+    pub slip_loss: f64,
+}
+
+impl ContactForces {
+    /// Total normal force on i along n.
+    #[inline(always)]
+    pub fn normal(&self) -> f64 {
+        self.spring_n + self.dashpot_n
+    }
+
+    /// Total tangential force on i along t.
+    #[inline(always)]
+    pub fn tangential(&self) -> f64 {
+        self.spring_t + self.dashpot_t
+    }
+}
+
+/// Forces of one contact and its new spring history.
+///
+/// `previous` is the history of the last step (`None` for a contact that starts now, whose
+/// springs start at zero); `increment_dt` is the time over which `dv` moved the bodies since the
+/// history was written (dT, or 0 on the very first step, where the history of contacts present
+/// at t = 0 already describes the initial positions).
+#[inline(always)]
+pub fn resolve<T: TangentialLaw>(
+    phys: &ContactPhysics,
+    geo: &ContactGeometry,
+    dv: RelativeVelocity,
+    previous: Option<SpringHistory>,
+    increment_dt: f64,
+    update: HistoryUpdate,
+) -> (ContactForces, SpringHistory) {
+    let (old_n, old_t) = match previous {
+        None => (0.0, 0.0),
+        Some(h) => carried_components::<T>(&h, geo, update),
+    };
+    let f_n = old_n + phys.kn * dv.normal * increment_dt;
+    let d_n = phys.cn * dv.normal;
+    // No tension: the total normal force on i never points from i to j.
+    let pulls = f_n + d_n > 0.0;
+    let (spring_n, dashpot_n) = if pulls { (0.0, 0.0) } else { (f_n, d_n) };
+
+    let (f_t, spring_t, dashpot_t, slip_loss) = if T::ACTIVE {
+        let f_t = old_t + phys.kt * dv.tangential * increment_dt;
+        let d_t = phys.ct * dv.tangential;
+        let (s, d, loss) = T::limit(phys, f_t, d_t, spring_n + dashpot_n);
+        (s, s, d, loss)
+    } else {
+        (0.0, 0.0, 0.0, 0.0)
+    };
+    let forces = ContactForces {
+        spring_n,
+        spring_t,
+        dashpot_n,
+        dashpot_t,
+        slip_loss,
+    };
+    (forces, SpringHistory { f_n, f_t, n: geo.n })
+}
+
+/// The previous spring force re-expressed on the current normal and tangent.
+#[inline(always)]
+fn carried_components<T: TangentialLaw>(
+    h: &SpringHistory,
+    geo: &ContactGeometry,
+    update: HistoryUpdate,
+) -> (f64, f64) {
+    match update {
+        HistoryUpdate::Rotate => (h.f_n, h.f_t),
+        HistoryUpdate::Project => {
+            let old = h.n * h.f_n + crate::math::tangent_of(h.n) * h.f_t;
+            let t_part = if T::ACTIVE { old.dot(&geo.t) } else { 0.0 };
+            (old.dot(&geo.n), t_part)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::tangential::{Coulomb, Frictionless};
+    use crate::material::Material;
+    use crate::math::Vec2;
+
+    fn geo() -> ContactGeometry {
+        ContactGeometry::disks(Vec2::zeros(), 0.01, Vec2::new(0.019, 0.0), 0.01).unwrap()
+    }
+
+    #[test]
+    fn new_contact_spring_starts_from_the_step_increment() {
+        let phys = Material::table_4_1().contact_physics();
+        let dv = RelativeVelocity {
+            normal: -0.01,
+            tangential: 0.0,
+        };
+        let (f, h) = resolve::<Frictionless>(&phys, &geo(), dv, None, 1e-4, HistoryUpdate::Project);
+        assert_eq!(h.f_n, phys.kn * -0.01 * 1e-4);
+        assert_eq!(f.dashpot_n, phys.cn * -0.01);
+        assert_eq!(f.normal(), h.f_n + phys.cn * -0.01);
+    }
+
+    #[test]
+    fn total_normal_force_never_pulls_and_history_is_kept() {
+        let phys = Material::table_4_1().contact_physics();
+        let prev = SpringHistory {
+            f_n: -1e-3,
+            f_t: 0.0,
+            n: geo().n,
+        };
+        // Separating fast: the dashpot pulls more than the spring pushes.
+        let dv = RelativeVelocity {
+            normal: 0.1,
+            tangential: 0.0,
+        };
+        let (f, h) =
+            resolve::<Frictionless>(&phys, &geo(), dv, Some(prev), 1e-6, HistoryUpdate::Project);
+        assert_eq!(f.normal(), 0.0);
+        assert!(h.f_n < 0.0 && (h.f_n - (-1e-3 + phys.kn * 0.1 * 1e-6)).abs() < 1e-18);
+    }
+
+    #[test]
+    fn coulomb_cap_binds_on_the_total_and_reports_the_spring_energy_lost() {
+        let mut m = Material::table_4_1();
+        m.beta = 0.0;
+        let phys = m.contact_physics();
+        let prev = SpringHistory {
+            f_n: -0.1,
+            f_t: 0.2,
+            n: geo().n,
+        };
+        let dv = RelativeVelocity {
+            normal: 0.0,
+            tangential: 1.0,
+        };
+        let (f, h) =
+            resolve::<Coulomb>(&phys, &geo(), dv, Some(prev), 1e-3, HistoryUpdate::Project);
+        let cap = 0.1 * phys.tan_phi;
+        assert!((f.tangential() - cap).abs() < 1e-15);
+        assert_eq!(h.f_t, f.spring_t);
+        let trial = 0.2 + phys.kt * 1e-3;
+        assert!((f.slip_loss - 0.5 * (trial * trial - cap * cap) / phys.kt).abs() < 1e-15);
+    }
+
+    #[test]
+    fn projection_shrinks_a_turned_normal_force_by_the_cosine_rotation_keeps_it() {
+        let phys = Material::table_4_1().contact_physics();
+        let angle: f64 = 0.1;
+        let prev = SpringHistory {
+            f_n: -1.0,
+            f_t: 0.0,
+            n: Vec2::new(angle.cos(), -angle.sin()),
+        };
+        let dv = RelativeVelocity {
+            normal: 0.0,
+            tangential: 0.0,
+        };
+        let (_, p) =
+            resolve::<Coulomb>(&phys, &geo(), dv, Some(prev), 1e-6, HistoryUpdate::Project);
+        let (_, r) = resolve::<Coulomb>(&phys, &geo(), dv, Some(prev), 1e-6, HistoryUpdate::Rotate);
+        assert!((p.f_n + angle.cos()).abs() < 1e-15 && (p.f_t.abs() - angle.sin()).abs() < 1e-15);
+        assert_eq!((r.f_n, r.f_t), (-1.0, 0.0));
+    }
+}

@@ -1,0 +1,11 @@
+//! Contacts, split as in YADE: geometry (overlap, normal, tangent), the force law
+//! (forces from geometry, physics and history) and the history store.
+
+pub mod geometry;
+pub mod law;
+pub mod store;
+pub mod tangential;
+
+pub use geometry::ContactGeometry;
+pub use law::{resolve, ContactForces, RelativeVelocity};
+pub use store::{ContactStore, SpringHistory};

@@ -1,0 +1,59 @@
+//! Tangential contact laws, chosen at compile time.
+
+use crate::material::ContactPhysics;
+
+/// A tangential law: how the tangential spring, dashpot and Coulomb limit act.
+pub trait TangentialLaw: Copy + Default + Send + Sync + 'static {
+    /// Whether the law produces tangential forces at all. When `false` the kernel skips the
+    /// tangential relative velocity, the tangential history and the torques.
+    const ACTIVE: bool;
+
+    /// Given the trial spring force `f_t` (history plus increment) and dashpot `d_t`, and the
+    /// magnitude of the applied normal force, returns the applied (spring, dashpot) tangential
+    /// forces and the elastic energy removed from the tangential spring by sliding.
+    fn limit(phys: &ContactPhysics, f_t: f64, d_t: f64, normal: f64) -> (f64, f64, f64);
+}
+
+/// No tangential force: frictionless contacts, no tangential history, no torque.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Frictionless;
+
+impl TangentialLaw for Frictionless {
+    const ACTIVE: bool = false;
+
+    #[inline(always)]
+    fn limit(_: &ContactPhysics, _: f64, _: f64, _: f64) -> (f64, f64, f64) {
+        (0.0, 0.0, 0.0)
+    }
+}
+
+/// Linear tangential spring-dashpot with the Coulomb limit of thesis section 3.5,
+/// `|F_t + D_t| <= |F_n + D_n| tan(phi) + c`.
+///
+/// Where the thesis is silent (what F_t and D_t become when the limit binds) we choose the
+/// sliding contact of Cundall and Strack: the total is set to the limit with the sign of the
+/// trial total, carried entirely by the spring (`F_t = +-limit`, which is also the new history),
+/// and the tangential dashpot acts only while the contact sticks. The elastic energy the spring
+/// loses, `(F_t,trial^2 - F_t^2) / (2 K_t)`, is the friction loss of the step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Coulomb;
+
+impl TangentialLaw for Coulomb {
+    const ACTIVE: bool = true;
+
+    #[inline(always)]
+    fn limit(phys: &ContactPhysics, f_t: f64, d_t: f64, normal: f64) -> (f64, f64, f64) {
+        let cap = normal.abs() * phys.tan_phi + phys.cohesion;
+        let total = f_t + d_t;
+        if total.abs() <= cap {
+            return (f_t, d_t, 0.0);
+        }
+        let sliding = cap.copysign(total);
+        let loss = if phys.kt > 0.0 {
+            0.5 * (f_t * f_t - sliding * sliding) / phys.kt
+        } else {
+            0.0
+        };
+        (sliding, 0.0, loss)
+    }
+}

@@ -1,0 +1,49 @@
+//! Contact detection: which disk pairs the contact loop examines.
+//!
+//! A detector delivers candidate pairs `(i, j)`, `i < j`, in increasing `(i, j)` order (the
+//! history store merges on that order); the contact loop keeps those that overlap. The
+//! cell-based Munjiza-NBS search (thesis 4.2) implements this same trait.
+
+use crate::math::Vec2;
+
+/// A broad phase for disk-disk contacts.
+pub trait PairDetector: Send {
+    /// Whether the scene has disk-disk contacts at all. When `false` the kernel skips the pair
+    /// loop entirely (a disk on a wall pays nothing for pairs).
+    const ACTIVE: bool;
+
+    /// Fills `out` with candidate pairs in increasing `(i, j)` order, `i < j`. Every pair that
+    /// overlaps (`d < r_i + r_j`) must be among them.
+    fn candidates(&mut self, pos: &[Vec2], radius: &[f64], out: &mut Vec<(u32, u32)>);
+}
+
+/// No disk-disk contacts: for scenes of one disk and walls.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoPairs;
+
+impl PairDetector for NoPairs {
+    const ACTIVE: bool = false;
+
+    fn candidates(&mut self, _: &[Vec2], _: &[f64], out: &mut Vec<(u32, u32)>) {
+        out.clear();
+    }
+}
+
+/// Every pair is a candidate: O(n^2), for tiny scenes and as the reference the cell search is
+/// checked against.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct AllPairs;
+
+impl PairDetector for AllPairs {
+    const ACTIVE: bool = true;
+
+    fn candidates(&mut self, pos: &[Vec2], _: &[f64], out: &mut Vec<(u32, u32)>) {
+        out.clear();
+        let n = pos.len() as u32;
+        for i in 0..n {
+            for j in i + 1..n {
+                out.push((i, j));
+            }
+        }
+    }
+}

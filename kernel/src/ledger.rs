@@ -1,0 +1,232 @@
+//! The energy ledger: where the energy of a run goes, step by step.
+//!
+//! For the leapfrog update `m (V+ - V-) = h (F - alpha m Vbar)` with `Vbar = (V- + V+)/2`
+//! (thesis 3.7), multiplying by `Vbar` gives the exact identity
+//!
+//! `1/2 m V+^2 - 1/2 m V-^2 = h F . Vbar - h alpha m Vbar^2`,
+//!
+//! so the half-step kinetic energy changes by exactly the work `h F . Vbar` of each force plus the
+//! global-damping loss `h alpha m Vbar^2` (and likewise for rotation). The ledger accumulates each
+//! force's share: body force, external forces, the contact springs, the contact dashpots (their
+//! negated work is the dashpot loss) and global damping. The books close to round-off:
+//!
+//! `K - K_0 = W_body + W_external + W_spring - D_dashpot - D_global`.
+//!
+//! The elastic energy stored in the springs, `F_n^2/(2 K_n) + F_t^2/(2 K_t)` over the contacts
+//! ([`crate::Simulation::stored_spring_energy`]), matches `-W_spring - D_friction` only to the
+//! scheme's accuracy: the incremental spring and the staggered work differ by boundary terms of
+//! the telescoping sum (`F dV dT / 2` at the first and last step of each contact).
+//!
+//! A scene that does not switch the ledger on uses [`NoLedger`], whose methods are empty.
+
+use crate::contact::{ContactForces, ContactGeometry};
+use crate::math::Vec2;
+use crate::particles::Particles;
+
+/// Running totals of the ledger, J. Losses are positive numbers.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LedgerTotals {
+    /// Half-step kinetic energy (translation and rotation) after the last step.
+    pub kinetic: f64,
+    /// Kinetic energy before the first step.
+    pub kinetic_initial: f64,
+    /// Work of body forces (gravity).
+    pub work_body: f64,
+    /// Work of external forces.
+    pub work_external: f64,
+    /// Work of the contact springs on the particles.
+    pub work_spring: f64,
+    /// Energy dissipated by the contact dashpots.
+    pub dissipated_dashpot: f64,
+    /// Energy dissipated by global damping.
+    pub dissipated_global: f64,
+    /// Elastic energy removed from tangential springs by Coulomb sliding.
+    pub dissipated_friction: f64,
+}
+
+impl LedgerTotals {
+    /// `K - K_0 - (W_body + W_external + W_spring - D_dashpot - D_global)`: zero up to round-off.
+    pub fn kinetic_residual(&self) -> f64 {
+        self.kinetic
+            - self.kinetic_initial
+            - (self.work_body + self.work_external + self.work_spring
+                - self.dissipated_dashpot
+                - self.dissipated_global)
+    }
+}
+
+/// Energy bookkeeping hooks called by the time step.
+pub trait EnergyLedger: Send {
+    /// Whether the ledger records anything.
+    const ACTIVE: bool;
+    /// Called before the step's forces, with the state at the start of the step.
+    fn begin_step(&mut self, particles: &Particles);
+    /// The applied forces of a disk-disk contact (forces on i; j receives the opposite).
+    fn pair(
+        &mut self,
+        i: usize,
+        j: usize,
+        geo: &ContactGeometry,
+        f: &ContactForces,
+        ri: f64,
+        rj: f64,
+    );
+    /// The applied forces of a disk-wall contact on disk i.
+    fn wall(&mut self, i: usize, geo: &ContactGeometry, f: &ContactForces, ri: f64);
+    /// Called after the velocity update over `h` with the new half-step velocities.
+    fn end_step(
+        &mut self,
+        particles: &Particles,
+        external: &[Vec2],
+        gravity: Vec2,
+        alpha: f64,
+        h: f64,
+    );
+    /// The totals so far.
+    fn totals(&self) -> LedgerTotals;
+}
+
+/// The ledger that records nothing and costs nothing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoLedger;
+
+impl EnergyLedger for NoLedger {
+    const ACTIVE: bool = false;
+    #[inline(always)]
+    fn begin_step(&mut self, _: &Particles) {}
+    #[inline(always)]
+    fn pair(&mut self, _: usize, _: usize, _: &ContactGeometry, _: &ContactForces, _: f64, _: f64) {
+    }
+    #[inline(always)]
+    fn wall(&mut self, _: usize, _: &ContactGeometry, _: &ContactForces, _: f64) {}
+    #[inline(always)]
+    fn end_step(&mut self, _: &Particles, _: &[Vec2], _: Vec2, _: f64, _: f64) {}
+    fn totals(&self) -> LedgerTotals {
+        LedgerTotals::default()
+    }
+}
+
+/// Per-particle spring and dashpot force/torque accumulators for one step.
+#[derive(Clone, Debug, Default)]
+struct SplitForces {
+    force: Vec<Vec2>,
+    torque: Vec<f64>,
+}
+
+impl SplitForces {
+    fn reset(&mut self, n: usize) {
+        self.force.clear();
+        self.force.resize(n, Vec2::zeros());
+        self.torque.clear();
+        self.torque.resize(n, 0.0);
+    }
+
+    /// Work `h (F . Vbar + tau omegabar)` summed over particles.
+    fn work(&self, vbar: &[Vec2], wbar: &[f64], h: f64) -> f64 {
+        let mut w = 0.0;
+        for i in 0..vbar.len() {
+            w += self.force[i].dot(&vbar[i]) + self.torque[i] * wbar[i];
+        }
+        h * w
+    }
+}
+
+/// The ledger that records every term.
+#[derive(Clone, Debug, Default)]
+pub struct Ledger {
+    totals: LedgerTotals,
+    started: bool,
+    old_vel: Vec<Vec2>,
+    old_omega: Vec<f64>,
+    spring: SplitForces,
+    dashpot: SplitForces,
+    vbar: Vec<Vec2>,
+    wbar: Vec<f64>,
+}
+
+fn kinetic(p: &Particles) -> f64 {
+    let mut k = 0.0;
+    for i in 0..p.len() {
+        k += 0.5 * (p.mass[i] * p.vel[i].norm_squared() + p.inertia[i] * p.omega[i] * p.omega[i]);
+    }
+    k
+}
+
+impl EnergyLedger for Ledger {
+    const ACTIVE: bool = true;
+
+    fn begin_step(&mut self, p: &Particles) {
+        if !self.started {
+            self.totals.kinetic_initial = kinetic(p);
+            self.started = true;
+        }
+        self.old_vel.clone_from(&p.vel);
+        self.old_omega.clone_from(&p.omega);
+        self.spring.reset(p.len());
+        self.dashpot.reset(p.len());
+    }
+
+    fn pair(
+        &mut self,
+        i: usize,
+        j: usize,
+        geo: &ContactGeometry,
+        f: &ContactForces,
+        ri: f64,
+        rj: f64,
+    ) {
+        for (acc, fn_, ft) in [
+            (&mut self.spring, f.spring_n, f.spring_t),
+            (&mut self.dashpot, f.dashpot_n, f.dashpot_t),
+        ] {
+            let v = geo.n * fn_ + geo.t * ft;
+            acc.force[i] += v;
+            acc.force[j] -= v;
+            acc.torque[i] -= ft * ri;
+            acc.torque[j] -= ft * rj;
+        }
+        self.totals.dissipated_friction += f.slip_loss;
+    }
+
+    fn wall(&mut self, i: usize, geo: &ContactGeometry, f: &ContactForces, ri: f64) {
+        for (acc, fn_, ft) in [
+            (&mut self.spring, f.spring_n, f.spring_t),
+            (&mut self.dashpot, f.dashpot_n, f.dashpot_t),
+        ] {
+            acc.force[i] += geo.n * fn_ + geo.t * ft;
+            acc.torque[i] -= ft * ri;
+        }
+        self.totals.dissipated_friction += f.slip_loss;
+    }
+
+    fn end_step(&mut self, p: &Particles, external: &[Vec2], gravity: Vec2, alpha: f64, h: f64) {
+        let n = p.len();
+        self.vbar.clear();
+        self.wbar.clear();
+        for i in 0..n {
+            self.vbar.push((self.old_vel[i] + p.vel[i]) * 0.5);
+            self.wbar.push(0.5 * (self.old_omega[i] + p.omega[i]));
+        }
+        let t = &mut self.totals;
+        t.work_spring += self.spring.work(&self.vbar, &self.wbar, h);
+        t.dissipated_dashpot -= self.dashpot.work(&self.vbar, &self.wbar, h);
+        let (mut body, mut ext, mut global) = (0.0, 0.0, 0.0);
+        for i in 0..n {
+            let vb = self.vbar[i];
+            body += p.mass[i] * gravity.dot(&vb);
+            if let Some(fe) = external.get(i) {
+                ext += fe.dot(&vb);
+            }
+            global += alpha
+                * (p.mass[i] * vb.norm_squared() + p.inertia[i] * self.wbar[i] * self.wbar[i]);
+        }
+        t.work_body += h * body;
+        t.work_external += h * ext;
+        t.dissipated_global += h * global;
+        t.kinetic = kinetic(p);
+    }
+
+    fn totals(&self) -> LedgerTotals {
+        self.totals
+    }
+}
