@@ -1,0 +1,75 @@
+//! Two-disk head-on collision (thesis 5.1.2): disk 1 at v0 = 1 cm/s hits disk 2 at rest; both
+//! 7.5 mm, frictionless, no gravity, no global damping.
+
+use super::{CaseOptions, OverlapSeries};
+use dem_kernel::{AllPairs, Frictionless, Material, NoExternal, NoLedger, Particles, Setup, Simulation, Vec2};
+
+/// Radius of both disks, m.
+pub const RADIUS: f64 = 0.0075;
+/// Initial speed of disk 1, m/s (thesis: 1 cm/s).
+pub const V0: f64 = 0.01;
+
+/// The collision scene: the disks just touch at t = 0.
+pub fn setup(opt: &CaseOptions) -> Setup {
+    let mut material = Material::table_4_1();
+    material.beta = opt.beta;
+    material.alpha = opt.alpha;
+    material.friction_angle_deg = 0.0;
+    material.mass_model = opt.mass_model;
+    let mut particles = Particles::new();
+    let rho = material.density;
+    particles.push(Vec2::zeros(), Vec2::new(V0, 0.0), 0.0, RADIUS, rho, opt.mass_model);
+    particles.push(Vec2::new(2.0 * RADIUS, 0.0), Vec2::zeros(), 0.0, RADIUS, rho, opt.mass_model);
+    Setup {
+        particles,
+        walls: Vec::new(),
+        material,
+        gravity: Vec2::zeros(),
+        dt: opt.dt,
+        options: opt.scheme,
+    }
+}
+
+/// Mass of each disk.
+pub fn mass(opt: &CaseOptions) -> f64 {
+    opt.mass_model.mass(RADIUS, Material::table_4_1().density)
+}
+
+/// The recorded collision: the overlap series plus both disks' velocities.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CollisionSeries {
+    /// Overlap `2r - (x2 - x1)` and its rate `v1 - v2`.
+    pub overlap: OverlapSeries,
+    /// Synchronous velocity of disk 1 at each t_n, m/s.
+    pub v1: Vec<f64>,
+    /// Synchronous velocity of disk 2 at each t_n, m/s.
+    pub v2: Vec<f64>,
+    /// Half-step velocity of disk 1 before step n.
+    pub v1_half: Vec<f64>,
+    /// Half-step velocity of disk 2 before step n.
+    pub v2_half: Vec<f64>,
+}
+
+/// Runs `steps` steps.
+pub fn run(opt: &CaseOptions, steps: usize) -> CollisionSeries {
+    let mut sim = Simulation::new(setup(opt), AllPairs, Frictionless, NoExternal, NoLedger);
+    let mut s = CollisionSeries {
+        overlap: OverlapSeries { dt: opt.dt, ..Default::default() },
+        ..Default::default()
+    };
+    for n in 0..=steps {
+        let p = sim.particles();
+        let (x1, x2, u1, u2) = (p.pos[0].x, p.pos[1].x, p.vel[0].x, p.vel[1].x);
+        sim.step().expect("the collision scene stays finite");
+        let q = sim.particles();
+        let (w1, w2) = if n == 0 { (u1, u2) } else { (0.5 * (u1 + q.vel[0].x), 0.5 * (u2 + q.vel[1].x)) };
+        s.overlap.overlap.push(2.0 * RADIUS - (x2 - x1));
+        s.overlap.rate_half.push(u1 - u2);
+        s.overlap.rate.push(w1 - w2);
+        s.v1.push(w1);
+        s.v2.push(w2);
+        s.v1_half.push(u1);
+        s.v2_half.push(u2);
+    }
+    s
+}

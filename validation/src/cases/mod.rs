@@ -1,0 +1,73 @@
+//! The validation scenes of thesis section 5.1, built on the kernel and recorded step by step
+//! so that they can be held against the oracles.
+
+pub mod collision;
+pub mod wall;
+
+use dem_kernel::{MassModel, SchemeOptions};
+
+/// The quantities of a one-dimensional validation scene after each step, indexed by step
+/// number n = 0..=steps: the overlap at `t_n = n dT` and the overlap rate as the half-step value
+/// before step n (`u_n = v_{n-1/2}`, the leapfrog state) and as the synchronous value
+/// `(v_{n-1/2} + v_{n+1/2})/2`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct OverlapSeries {
+    /// Time step, s.
+    pub dt: f64,
+    /// Overlap delta_n, m.
+    pub overlap: Vec<f64>,
+    /// Half-step overlap rate `u_n`, m/s (u_0 is the scene's initial rate).
+    pub rate_half: Vec<f64>,
+    /// Synchronous overlap rate at t_n, m/s (the initial rate at n = 0).
+    pub rate: Vec<f64>,
+}
+
+impl OverlapSeries {
+    /// Time of step n.
+    pub fn time(&self, n: usize) -> f64 {
+        n as f64 * self.dt
+    }
+
+    /// Number of recorded steps (entries).
+    pub fn len(&self) -> usize {
+        self.overlap.len()
+    }
+
+    /// Whether nothing was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.overlap.is_empty()
+    }
+}
+
+/// Options shared by the validation scenes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CaseOptions {
+    /// Time step, s.
+    pub dt: f64,
+    /// Contact damping beta, s.
+    pub beta: f64,
+    /// Global damping alpha, 1/s.
+    pub alpha: f64,
+    /// Mass model.
+    pub mass_model: MassModel,
+    /// Scheme options.
+    pub scheme: SchemeOptions,
+}
+
+impl CaseOptions {
+    /// The thesis reading of the scheme with sphere mass.
+    pub fn thesis(dt: f64, beta: f64, alpha: f64) -> Self {
+        CaseOptions {
+            dt,
+            beta,
+            alpha,
+            mass_model: MassModel::Sphere,
+            scheme: SchemeOptions::default(),
+        }
+    }
+
+    /// The same options with another mass model.
+    pub fn with_mass_model(self, mass_model: MassModel) -> Self {
+        CaseOptions { mass_model, ..self }
+    }
+}

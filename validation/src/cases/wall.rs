@@ -1,0 +1,50 @@
+//! Particle settling on a rigid wall (thesis 5.1.1): a 7.5 mm disk starts at rest, just
+//! touching a floor, and settles under gravity on a frictionless normal contact.
+
+use super::{CaseOptions, OverlapSeries};
+use dem_kernel::{Frictionless, Material, NoExternal, NoLedger, NoPairs, Particles, Setup, Simulation, Vec2, Wall};
+
+/// Radius of the thesis's validation particle (section 5.1.1), m.
+pub const RADIUS: f64 = 0.0075;
+/// Gravitational acceleration used throughout, m/s^2.
+pub const GRAVITY: f64 = 9.81;
+
+/// The wall-settling scene for the given options (Table 4-1 density and K_n).
+pub fn setup(opt: &CaseOptions) -> Setup {
+    let mut material = Material::table_4_1();
+    material.beta = opt.beta;
+    material.alpha = opt.alpha;
+    material.friction_angle_deg = 0.0;
+    material.mass_model = opt.mass_model;
+    let mut particles = Particles::new();
+    particles.push(Vec2::new(0.0, RADIUS), Vec2::zeros(), 0.0, RADIUS, material.density, opt.mass_model);
+    Setup {
+        particles,
+        walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).expect("unit normal")],
+        material,
+        gravity: Vec2::new(0.0, -GRAVITY),
+        dt: opt.dt,
+        options: opt.scheme,
+    }
+}
+
+/// Mass of the scene's particle.
+pub fn mass(opt: &CaseOptions) -> f64 {
+    opt.mass_model.mass(RADIUS, Material::table_4_1().density)
+}
+
+/// Runs `steps` steps and records the overlap `r - y` and its rate `-v_y`.
+pub fn run(opt: &CaseOptions, steps: usize) -> OverlapSeries {
+    let mut sim = Simulation::new(setup(opt), NoPairs, Frictionless, NoExternal, NoLedger);
+    let mut s = OverlapSeries { dt: opt.dt, ..Default::default() };
+    for n in 0..=steps {
+        let p = sim.particles();
+        let (y, u) = (p.pos[0].y, -p.vel[0].y);
+        sim.step().expect("the wall scene stays finite");
+        let next = -sim.particles().vel[0].y;
+        s.overlap.push(RADIUS - y);
+        s.rate_half.push(u);
+        s.rate.push(if n == 0 { u } else { 0.5 * (u + next) });
+    }
+    s
+}
