@@ -4,14 +4,16 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use dem_kernel::external::ConstantForces;
-use dem_kernel::{
-    AllPairs, Coulomb, EnergyLedger, ExternalForces, Frictionless, Ledger, NoExternal, NoLedger, NoPairs,
-    PairDetector, Simulation, TangentialLaw,
-};
 use dem_kernel::Vec2;
+use dem_kernel::{
+    AllPairs, Coulomb, EnergyLedger, ExternalForces, Frictionless, Ledger, NoExternal, NoLedger,
+    NoPairs, PairDetector, Simulation, TangentialLaw,
+};
 use dem_validation::cases::{wall, CaseOptions};
 
-fn settle<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(sim: &mut Simulation<D, T, E, L>) {
+fn settle<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
+    sim: &mut Simulation<D, T, E, L>,
+) {
     for _ in 0..1000 {
         sim.step().unwrap();
     }
@@ -21,9 +23,17 @@ fn bench(c: &mut Criterion) {
     let opt = CaseOptions::thesis(1e-5, 0.01, 0.0);
     let mut g = c.benchmark_group("one step");
 
-    let mut minimal = Simulation::new(wall::setup(&opt), NoPairs, Frictionless, NoExternal, NoLedger);
+    let mut minimal = Simulation::new(
+        wall::setup(&opt),
+        NoPairs,
+        Frictionless,
+        NoExternal,
+        NoLedger,
+    );
     settle(&mut minimal);
-    g.bench_function("disk on wall, minimal composition", |b| b.iter(|| black_box(minimal.step()).unwrap()));
+    g.bench_function("disk on wall, minimal composition", |b| {
+        b.iter(|| black_box(minimal.step()).unwrap())
+    });
 
     let mut full = Simulation::new(
         wall::setup(&opt),
@@ -33,15 +43,21 @@ fn bench(c: &mut Criterion) {
         Ledger::default(),
     );
     settle(&mut full);
-    g.bench_function("disk on wall, everything on", |b| b.iter(|| black_box(full.step()).unwrap()));
+    g.bench_function("disk on wall, everything on", |b| {
+        b.iter(|| black_box(full.step()).unwrap())
+    });
 
     // Two disks in lasting contact: the wall scene with a second disk resting on the first.
     let mut stack = wall::setup(&opt);
     let (r, rho, model) = (wall::RADIUS, stack.material.density, opt.mass_model);
-    stack.particles.push(Vec2::new(0.0, 3.0 * r), Vec2::zeros(), 0.0, r, rho, model);
+    stack
+        .particles
+        .push(Vec2::new(0.0, 3.0 * r), Vec2::zeros(), 0.0, r, rho, model);
     let mut pair = Simulation::new(stack, AllPairs, Frictionless, NoExternal, NoLedger);
     settle(&mut pair);
-    g.bench_function("two disks in contact (stacked on a wall)", |b| b.iter(|| black_box(pair.step()).unwrap()));
+    g.bench_function("two disks in contact (stacked on a wall)", |b| {
+        b.iter(|| black_box(pair.step()).unwrap())
+    });
     g.finish();
 }
 

@@ -1,0 +1,4 @@
+//! Kernel runs held against the oracles: error norms and observed orders.
+
+pub mod discrete;
+pub mod wall;
