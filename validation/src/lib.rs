@@ -1,3 +1,9 @@
 //! Scenes, sweeps, error norms, plots and report writing for the DEM kernel.
 
 pub mod cases;
+pub mod compare;
+pub mod fit;
+pub mod markdown;
+pub mod plot;
+pub mod run;
+pub mod scene;

@@ -2,7 +2,9 @@
 //! 7.5 mm, frictionless, no gravity, no global damping.
 
 use super::{CaseOptions, OverlapSeries};
-use dem_kernel::{AllPairs, Frictionless, Material, NoExternal, NoLedger, Particles, Setup, Simulation, Vec2};
+use dem_kernel::{
+    AllPairs, Frictionless, Material, NoExternal, NoLedger, Particles, Setup, Simulation, Vec2,
+};
 
 /// Radius of both disks, m.
 pub const RADIUS: f64 = 0.0075;
@@ -18,8 +20,22 @@ pub fn setup(opt: &CaseOptions) -> Setup {
     material.mass_model = opt.mass_model;
     let mut particles = Particles::new();
     let rho = material.density;
-    particles.push(Vec2::zeros(), Vec2::new(V0, 0.0), 0.0, RADIUS, rho, opt.mass_model);
-    particles.push(Vec2::new(2.0 * RADIUS, 0.0), Vec2::zeros(), 0.0, RADIUS, rho, opt.mass_model);
+    particles.push(
+        Vec2::zeros(),
+        Vec2::new(V0, 0.0),
+        0.0,
+        RADIUS,
+        rho,
+        opt.mass_model,
+    );
+    particles.push(
+        Vec2::new(2.0 * RADIUS, 0.0),
+        Vec2::zeros(),
+        0.0,
+        RADIUS,
+        rho,
+        opt.mass_model,
+    );
     Setup {
         particles,
         walls: Vec::new(),
@@ -54,7 +70,10 @@ pub struct CollisionSeries {
 pub fn run(opt: &CaseOptions, steps: usize) -> CollisionSeries {
     let mut sim = Simulation::new(setup(opt), AllPairs, Frictionless, NoExternal, NoLedger);
     let mut s = CollisionSeries {
-        overlap: OverlapSeries { dt: opt.dt, ..Default::default() },
+        overlap: OverlapSeries {
+            dt: opt.dt,
+            ..Default::default()
+        },
         ..Default::default()
     };
     for n in 0..=steps {
@@ -62,7 +81,11 @@ pub fn run(opt: &CaseOptions, steps: usize) -> CollisionSeries {
         let (x1, x2, u1, u2) = (p.pos[0].x, p.pos[1].x, p.vel[0].x, p.vel[1].x);
         sim.step().expect("the collision scene stays finite");
         let q = sim.particles();
-        let (w1, w2) = if n == 0 { (u1, u2) } else { (0.5 * (u1 + q.vel[0].x), 0.5 * (u2 + q.vel[1].x)) };
+        let (w1, w2) = if n == 0 {
+            (u1, u2)
+        } else {
+            (0.5 * (u1 + q.vel[0].x), 0.5 * (u2 + q.vel[1].x))
+        };
         s.overlap.overlap.push(2.0 * RADIUS - (x2 - x1));
         s.overlap.rate_half.push(u1 - u2);
         s.overlap.rate.push(w1 - w2);

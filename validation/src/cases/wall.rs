@@ -2,7 +2,9 @@
 //! touching a floor, and settles under gravity on a frictionless normal contact.
 
 use super::{CaseOptions, OverlapSeries};
-use dem_kernel::{Frictionless, Material, NoExternal, NoLedger, NoPairs, Particles, Setup, Simulation, Vec2, Wall};
+use dem_kernel::{
+    Frictionless, Material, NoExternal, NoLedger, NoPairs, Particles, Setup, Simulation, Vec2, Wall,
+};
 
 /// Radius of the thesis's validation particle (section 5.1.1), m.
 pub const RADIUS: f64 = 0.0075;
@@ -17,7 +19,14 @@ pub fn setup(opt: &CaseOptions) -> Setup {
     material.friction_angle_deg = 0.0;
     material.mass_model = opt.mass_model;
     let mut particles = Particles::new();
-    particles.push(Vec2::new(0.0, RADIUS), Vec2::zeros(), 0.0, RADIUS, material.density, opt.mass_model);
+    particles.push(
+        Vec2::new(0.0, RADIUS),
+        Vec2::zeros(),
+        0.0,
+        RADIUS,
+        material.density,
+        opt.mass_model,
+    );
     Setup {
         particles,
         walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).expect("unit normal")],
@@ -36,7 +45,10 @@ pub fn mass(opt: &CaseOptions) -> f64 {
 /// Runs `steps` steps and records the overlap `r - y` and its rate `-v_y`.
 pub fn run(opt: &CaseOptions, steps: usize) -> OverlapSeries {
     let mut sim = Simulation::new(setup(opt), NoPairs, Frictionless, NoExternal, NoLedger);
-    let mut s = OverlapSeries { dt: opt.dt, ..Default::default() };
+    let mut s = OverlapSeries {
+        dt: opt.dt,
+        ..Default::default()
+    };
     for n in 0..=steps {
         let p = sim.particles();
         let (y, u) = (p.pos[0].y, -p.vel[0].y);

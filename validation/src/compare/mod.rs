@@ -2,3 +2,4 @@
 
 pub mod discrete;
 pub mod wall;
+pub mod collision;

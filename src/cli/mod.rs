@@ -1,0 +1,7 @@
+//! The subcommands of `dem`, one file each, and what they share: exit statuses, loading a scene
+//! file, and writing an output directory atomically.
+
+pub mod error;
+pub mod run;
+pub mod scene_file;
+pub mod staged_dir;

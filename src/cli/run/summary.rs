@@ -1,0 +1,105 @@
+//! `summary.json` (DESIGN.md, "summary.json"). Everything but `wall_clock_s` (the last field)
+//! is the same from run to run and for any `--threads`.
+
+use dem_kernel::{Failure, MassModel};
+use dem_validation::run::Outcome;
+use dem_validation::scene::{Scene, Scheme, Start, TangentialHistory};
+use serde::Serialize;
+
+/// What contacts present at t = 0 start with (DESIGN.md, "Contacts").
+const INITIAL_CONTACTS_NOTE: &str =
+    "contacts present at t = 0 start at F_n = k_n * overlap (compression) and F_t = 0";
+
+/// The summary of one run.
+#[derive(Serialize)]
+pub struct Summary<'a> {
+    scheme: Scheme,
+    start: Start,
+    tangential_history: TangentialHistory,
+    dt: f64,
+    steps: u64,
+    t_end: f64,
+    output_every: f64,
+    mass_model: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    thickness: Option<f64>,
+    particles: usize,
+    walls: usize,
+    pair_detection: &'static str,
+    tangential_law: &'static str,
+    stable: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    failure: Option<FailureSummary>,
+    initial_contacts: usize,
+    initial_contacts_note: &'static str,
+    steps_taken: u64,
+    output_times: u64,
+    warnings: &'a [String],
+    wall_clock_s: f64,
+}
+
+/// Where and why a run stopped, with a time step to retry with.
+#[derive(Serialize)]
+struct FailureSummary {
+    reason: &'static str,
+    particle: usize,
+    t: f64,
+    quantity: &'static str,
+    suggested_dt: f64,
+}
+
+impl<'a> Summary<'a> {
+    /// The summary of `scene` run to `outcome`.
+    pub fn new(scene: &'a Scene, outcome: &Outcome) -> Self {
+        let setup = scene.setup();
+        let model = setup.material.mass_model;
+        let composition = scene.composition();
+        Summary {
+            scheme: scene.scheme(),
+            start: scene.start(),
+            tangential_history: scene.tangential_history(),
+            dt: scene.dt(),
+            steps: scene.steps(),
+            t_end: scene.steps() as f64 * scene.dt(),
+            output_every: scene.output_steps() as f64 * scene.dt(),
+            mass_model: model.name(),
+            thickness: match model {
+                MassModel::Disk { thickness } => Some(thickness),
+                MassModel::Sphere => None,
+            },
+            particles: setup.particles.len(),
+            walls: setup.walls.len(),
+            pair_detection: if composition.pairs {
+                "all_pairs"
+            } else {
+                "none"
+            },
+            tangential_law: if composition.friction {
+                "coulomb"
+            } else {
+                "frictionless"
+            },
+            stable: outcome.stable(),
+            failure: outcome.failure.as_ref().map(|f: &Failure| FailureSummary {
+                reason: f.reason,
+                particle: f.particle,
+                t: f.t,
+                quantity: f.quantity,
+                suggested_dt: scene.suggested_dt(),
+            }),
+            initial_contacts: outcome.initial_contacts,
+            initial_contacts_note: INITIAL_CONTACTS_NOTE,
+            steps_taken: outcome.steps_taken,
+            output_times: outcome.frames,
+            warnings: scene.warnings(),
+            wall_clock_s: outcome.wall_clock_s,
+        }
+    }
+
+    /// The summary as pretty-printed JSON with a final newline.
+    pub fn to_json(&self) -> String {
+        let mut text = serde_json::to_string_pretty(self).expect("a summary always serialises");
+        text.push('\n');
+        text
+    }
+}

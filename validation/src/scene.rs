@@ -1,0 +1,138 @@
+//! Scene files (DESIGN.md, "Scene file (TOML)"): parsing, the defaults of Table 4-1,
+//! validation with messages that name the offending key or particle, and what a valid scene
+//! needs from the kernel (its [`Setup`] and its compile-time [`Composition`]).
+
+mod bodies;
+mod error;
+mod file;
+mod material;
+mod overlap;
+mod stability;
+#[cfg(test)]
+mod tests;
+mod time;
+
+use dem_kernel::{SchemeOptions, Setup};
+
+pub use error::SceneError;
+pub use file::{Scheme, Start, TangentialHistory};
+
+/// A validated scene: everything a run needs, in SI units.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    setup: Setup,
+    steps: u64,
+    output_steps: u64,
+    scheme: Scheme,
+    start: Start,
+    history: TangentialHistory,
+    warnings: Vec<String>,
+}
+
+/// Which compile-time composition of the kernel a scene needs; the run dispatches on it once.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Composition {
+    /// Disk-disk contact detection: needed iff there is more than one particle.
+    pub pairs: bool,
+    /// The Coulomb tangential law: needed iff `kt > 0` and (`tan(phi) > 0` or `cohesion > 0`).
+    /// Otherwise the tangential force is identically zero and the frictionless law is exact.
+    pub friction: bool,
+}
+
+impl Scene {
+    /// Parses and validates the text of a scene file.
+    pub fn from_toml_str(text: &str) -> Result<Self, SceneError> {
+        let file: file::SceneFile =
+            toml::from_str(text).map_err(|e| SceneError::Syntax(e.to_string().trim().into()))?;
+        let mut warnings = Vec::new();
+        let material = material::material(&file.material, &mut warnings)?;
+        let timing = time::timing(&file.time)?;
+        let gravity = error::Key::top("gravity").vector(file.gravity.unwrap_or([0.0, -9.81]))?;
+        let walls = bodies::walls(&file.walls)?;
+        let particles = bodies::particles(&file.particles, &material, &walls)?;
+        Ok(Scene {
+            setup: Setup {
+                particles,
+                walls,
+                material,
+                gravity,
+                dt: timing.dt,
+                options: SchemeOptions {
+                    start: timing.start.into(),
+                    history: timing.history.into(),
+                },
+            },
+            steps: timing.steps,
+            output_steps: timing.output_steps,
+            scheme: timing.scheme,
+            start: timing.start,
+            history: timing.history,
+            warnings,
+        })
+    }
+
+    /// The kernel's starting point: particles with `v(0)`, walls, material, gravity, dt and the
+    /// scheme options.
+    pub fn setup(&self) -> &Setup {
+        &self.setup
+    }
+
+    /// The time step dT, s.
+    pub fn dt(&self) -> f64 {
+        self.setup.dt
+    }
+
+    /// The number of steps of the run, `t_end / dt`.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The output interval in steps, `output_every / dt`.
+    pub fn output_steps(&self) -> u64 {
+        self.output_steps
+    }
+
+    /// The time-integration scheme.
+    pub fn scheme(&self) -> Scheme {
+        self.scheme
+    }
+
+    /// How the first half-step velocity is set.
+    pub fn start(&self) -> Start {
+        self.start
+    }
+
+    /// How the stored spring force follows a turning contact.
+    pub fn tangential_history(&self) -> TangentialHistory {
+        self.history
+    }
+
+    /// Notes about keys that were accepted but have no effect.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The kernel composition the scene needs (see [`Composition`]).
+    pub fn composition(&self) -> Composition {
+        let m = &self.setup.material;
+        Composition {
+            pairs: self.setup.particles.len() > 1,
+            friction: m.kt > 0.0 && (m.friction_angle_deg > 0.0 || m.cohesion > 0.0),
+        }
+    }
+
+    /// A rule-of-thumb stable time step for the lightest particle, s: the undamped spring limit
+    /// `2 sqrt(m_min / k_n)` reduced for the contact dashpot and halved for contacts on several
+    /// sides (see the `stability` module). Reported with a run that went unstable.
+    pub fn suggested_dt(&self) -> f64 {
+        let m = &self.setup.material;
+        let m_min = self
+            .setup
+            .particles
+            .mass
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        stability::suggested_dt(m_min, m.kn, m.beta)
+    }
+}

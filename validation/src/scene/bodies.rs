@@ -1,0 +1,67 @@
+//! `[[walls]]` and `[[particles]]`: finite values, positive radii and masses, a non-zero wall
+//! normal, and no particle starting with its centre inside another disk or behind a wall.
+
+use dem_kernel::{Material, Particles, Vec2, Wall};
+
+use super::error::{Key, SceneError};
+use super::file::{ParticleFile, WallFile};
+use super::overlap::check_centres;
+
+/// The validated walls, normals normalised.
+pub(super) fn walls(files: &[WallFile]) -> Result<Vec<Wall>, SceneError> {
+    files
+        .iter()
+        .enumerate()
+        .map(|(w, file)| {
+            let point = Key::entry("walls", w, "point").vector(file.point)?;
+            let key = Key::entry("walls", w, "normal");
+            let normal = key.vector(file.normal)?;
+            Wall::new(point, normal).ok_or_else(|| {
+                key.error(format!(
+                    "must be a non-zero vector of finite length, got [{}, {}]",
+                    normal.x, normal.y
+                ))
+            })
+        })
+        .collect()
+}
+
+/// The validated particles with masses from `material`, checked against each other and against
+/// `walls`.
+pub(super) fn particles(
+    files: &[ParticleFile],
+    material: &Material,
+    walls: &[Wall],
+) -> Result<Particles, SceneError> {
+    if files.is_empty() {
+        return Err(Key::top("particles").error("at least one particle is required"));
+    }
+    let mut particles = Particles::new();
+    for (i, file) in files.iter().enumerate() {
+        let key = |name| Key::entry("particles", i, name);
+        let pos = Vec2::new(key("x").finite(file.x)?, key("y").finite(file.y)?);
+        let vel = Vec2::new(key("vx").finite(file.vx)?, key("vy").finite(file.vy)?);
+        let omega = key("omega").finite(file.omega)?;
+        let r = key("r").positive(file.r)?;
+        for (w, wall) in walls.iter().enumerate() {
+            let distance = wall.distance(pos);
+            if distance.is_nan() || distance <= 0.0 {
+                return Err(key("").error(format!(
+                    "centre ({}, {}) is on or behind walls[{w}] (signed distance {distance} m); \
+                     it must start on the free side",
+                    pos.x, pos.y
+                )));
+            }
+        }
+        particles.push(pos, vel, omega, r, material.density, material.mass_model);
+        let (mass, inertia) = (particles.mass[i], particles.inertia[i]);
+        if !(mass > 0.0 && mass.is_finite() && inertia > 0.0 && inertia.is_finite()) {
+            return Err(key("r").error(format!(
+                "r = {r} m gives mass {mass} kg and moment of inertia {inertia} kg m^2; both \
+                 must be positive and finite"
+            )));
+        }
+    }
+    check_centres(&particles.pos, &particles.radius)?;
+    Ok(particles)
+}

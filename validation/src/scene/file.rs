@@ -1,0 +1,134 @@
+//! The scene file as written: serde structures mirroring the TOML tables of DESIGN.md
+//! ("Scene file (TOML)"). Every table rejects unknown keys; optional keys are `Option`s so the
+//! validator can tell "given" from "defaulted" (and warn about keys that have no effect).
+
+use dem_kernel::{HistoryUpdate, StartVelocity};
+use serde::{Deserialize, Serialize};
+
+/// The whole file. Only `particles` is required.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct SceneFile {
+    pub gravity: Option<[f64; 2]>,
+    #[serde(default)]
+    pub material: MaterialFile,
+    #[serde(default)]
+    pub time: TimeFile,
+    #[serde(default)]
+    pub walls: Vec<WallFile>,
+    pub particles: Vec<ParticleFile>,
+}
+
+/// `[material]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct MaterialFile {
+    pub density: Option<f64>,
+    pub kn: Option<f64>,
+    pub kt: Option<f64>,
+    pub friction_angle_deg: Option<f64>,
+    pub cohesion: Option<f64>,
+    pub beta: Option<f64>,
+    pub damping_ratio: Option<f64>,
+    pub damping_ratio_radius: Option<f64>,
+    pub alpha: Option<f64>,
+    pub mass_model: Option<MassModelName>,
+    pub thickness: Option<f64>,
+}
+
+/// `[time]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct TimeFile {
+    pub dt: Option<f64>,
+    pub t_end: Option<f64>,
+    pub output_every: Option<f64>,
+    pub scheme: Option<Scheme>,
+    pub start: Option<Start>,
+    pub tangential_history: Option<TangentialHistory>,
+}
+
+/// One `[[walls]]` entry.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct WallFile {
+    pub point: [f64; 2],
+    pub normal: [f64; 2],
+}
+
+/// One `[[particles]]` entry.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ParticleFile {
+    pub x: f64,
+    pub y: f64,
+    pub r: f64,
+    #[serde(default)]
+    pub vx: f64,
+    #[serde(default)]
+    pub vy: f64,
+    #[serde(default)]
+    pub omega: f64,
+}
+
+/// `material.mass_model`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum MassModelName {
+    /// m = 4/3 pi r^3 rho.
+    #[default]
+    Sphere,
+    /// m = pi r^2 rho t.
+    Disk,
+}
+
+/// `time.scheme`: the time-integration scheme.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Scheme {
+    /// The central-difference cycle of thesis section 3.7 (the only one so far).
+    #[default]
+    Thesis,
+}
+
+/// `time.start`: how the first half-step velocity follows from `v(0)` (kernel
+/// [`StartVelocity`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Start {
+    /// `v(0)` is taken as `V^{-dT/2}` (the thesis reading).
+    #[default]
+    Thesis,
+    /// `V^{dT/2} = v(0) + a(0) dT/2`.
+    HalfStep,
+}
+
+impl From<Start> for StartVelocity {
+    fn from(s: Start) -> Self {
+        match s {
+            Start::Thesis => StartVelocity::Thesis,
+            Start::HalfStep => StartVelocity::HalfStep,
+        }
+    }
+}
+
+/// `time.tangential_history`: how the stored spring force follows a turning contact (kernel
+/// [`HistoryUpdate`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TangentialHistory {
+    /// Projected onto the new normal and tangent (thesis 3.5 as written).
+    #[default]
+    Project,
+    /// Magnitudes kept and re-attached to the new normal and tangent.
+    Rotate,
+}
+
+impl From<TangentialHistory> for HistoryUpdate {
+    fn from(h: TangentialHistory) -> Self {
+        match h {
+            TangentialHistory::Project => HistoryUpdate::Project,
+            TangentialHistory::Rotate => HistoryUpdate::Rotate,
+        }
+    }
+}
