@@ -21,11 +21,14 @@ struct Cli {
 enum Command {
     /// Runs one scene and writes DIR/trajectory.csv and DIR/summary.json.
     Run(cli::run::Args),
+    /// Regenerates the validation pages of reports/ (the main job).
+    Report(cli::report::Args),
 }
 
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
         Command::Run(args) => cli::run::main(args),
+        Command::Report(args) => cli::report::main(args),
     };
     cli::error::exit(result)
 }

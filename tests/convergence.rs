@@ -11,6 +11,7 @@
 //!   dashpot force, order 1 whenever beta > 0.
 //! - collision: both disks start touching and at rest relative to the scheme's start, so the
 //!   start convention does not enter (no force at n = 0); beta = 0 is order 2, beta > 0 order 1.
+//!
 //! Tolerance: the measured slope within +-0.15 of the derived order, fitted by least squares
 //! over dt = 1e-4 / 2^k, k = 0..7 (1e-4 ... 7.8e-7 s), with sphere mass.
 

@@ -2,6 +2,7 @@
 //! file, and writing an output directory atomically.
 
 pub mod error;
+pub mod report;
 pub mod run;
 pub mod scene_file;
 pub mod staged_dir;

@@ -5,5 +5,6 @@ pub mod compare;
 pub mod fit;
 pub mod markdown;
 pub mod plot;
+pub mod report;
 pub mod run;
 pub mod scene;
