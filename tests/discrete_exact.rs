@@ -1,28 +1,19 @@
 //! The kernel computes the scheme it claims: over at least 10^4 steps it matches the exact
 //! solution of the thesis's discrete cycle (matrix power of the one-step map) to round-off.
 //!
-//! Tolerance, derived: round-off in a stable linear recurrence grows at most linearly with the
-//! step count. Each step rounds the state with a relative error of a few eps (c = 4 operations
-//! per quantity), so after N steps the relative difference is about `c N eps`. The kernel does
-//! not hold the overlap itself but the disk positions, whose magnitude P (here r or 2r) exceeds
-//! the largest overlap S: the overlap, a difference of positions, carries the positions'
-//! round-off, amplified by P/S. Bounds: overlap `c N eps (1 + P/S)`, rate `c N eps`. For the
-//! issue's reference figure: N = 10^4 without amplification gives 4.4e-12, inside its 1e-11.
+//! Tolerance, derived in [`roundoff_bounds`]: overlap `4 N eps (1 + P/S)`, rate `4 N eps`, with
+//! P the size of the positions (r or 2r) and S the largest overlap. Without the P/S
+//! amplification, N = 10^4 gives 4.4e-12, inside the reference figure of 1e-11.
 
 use dem_kernel::StartVelocity;
 use dem_validation::cases::{collision, wall, CaseOptions};
-use dem_validation::compare::discrete::{collision_agreement, wall_agreement, DiscreteAgreement};
-
-/// `(overlap bound, rate bound)` for `steps` steps with positions of size `position` and the
-/// largest overlap `signal`.
-fn bounds(steps: usize, position: f64, signal: f64) -> (f64, f64) {
-    let base = 4.0 * steps as f64 * f64::EPSILON;
-    (base * (1.0 + position / signal), base)
-}
+use dem_validation::compare::discrete::{
+    collision_agreement, roundoff_bounds, wall_agreement, DiscreteAgreement,
+};
 
 fn check(label: &str, a: DiscreteAgreement, min_steps: usize, position: f64) {
     assert!(a.steps >= min_steps, "{label}: compared {} steps", a.steps);
-    let (tol_x, tol_u) = bounds(a.steps, position, a.max_overlap);
+    let (tol_x, tol_u) = roundoff_bounds(a.steps, position, a.max_overlap);
     assert!(
         a.overlap <= tol_x && a.rate <= tol_u,
         "{label}: {a:?}, bounds {tol_x:.2e} {tol_u:.2e}"

@@ -58,7 +58,9 @@ pub fn evaluate(opt: &CaseOptions, s: &CollisionSeries) -> CollisionResult {
     let k_end = 0.5 * m * (u1 * u1 + u2 * u2);
     let pushing = s.overlap.overlap.iter().zip(&s.overlap.rate_half).skip(1);
     let kn = dem_kernel::Material::table_4_1().kn;
-    let duration_steps = pushing.take_while(|(x, u)| **x > 0.0 && kn * **x + opt.beta * kn * **u >= 0.0).count();
+    let duration_steps = pushing
+        .take_while(|(x, u)| **x > 0.0 && kn * **x + opt.beta * kn * **u >= 0.0)
+        .count();
     CollisionResult {
         velocity_error: max_abs_diff(&s.v1, &exact_v1) / collision::V0,
         restitution: -(u1 - u2) / collision::V0,
@@ -66,6 +68,8 @@ pub fn evaluate(opt: &CaseOptions, s: &CollisionSeries) -> CollisionResult {
         momentum_change: (m * (u1 + u2) - p0).abs() / p0,
         kinetic_change: (k_end - k0) / k0,
         duration: duration_steps as f64 * opt.dt,
-        duration_oracle: o.contact_duration().expect("the no-tension contact always ends"),
+        duration_oracle: o
+            .contact_duration()
+            .expect("the no-tension contact always ends"),
     }
 }

@@ -47,6 +47,18 @@ pub fn exact_trajectory(
     (out, end)
 }
 
+/// Derived round-off bounds `(overlap, rate)` on the relative differences after `steps` steps.
+///
+/// Round-off in a stable linear recurrence grows at most linearly with the step count: each
+/// step rounds the state with a relative error of a few eps (c = 4 operations per quantity), so
+/// after N steps the relative difference is about `c N eps`. The kernel holds disk positions of
+/// magnitude `position` rather than the overlap itself, whose largest value is `max_overlap`: the
+/// overlap, a difference of positions, carries their round-off amplified by position/overlap.
+pub fn roundoff_bounds(steps: usize, position: f64, max_overlap: f64) -> (f64, f64) {
+    let base = 4.0 * steps as f64 * f64::EPSILON;
+    (base * (1.0 + position / max_overlap), base)
+}
+
 /// Agreement of a kernel run with the discrete-exact trajectory: `max |kernel - exact| /
 /// max |exact|` for the overlap and for the half-step rate, over the window compared.
 #[derive(Clone, Copy, Debug, PartialEq)]

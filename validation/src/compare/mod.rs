@@ -1,5 +1,5 @@
 //! Kernel runs held against the oracles: error norms and observed orders.
 
+pub mod collision;
 pub mod discrete;
 pub mod wall;
-pub mod collision;
