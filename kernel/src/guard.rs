@@ -2,6 +2,17 @@
 
 use std::fmt;
 
+/// A contact whose overlap reaches this fraction of the smaller radius (a disk centre inside the
+/// other disk, or behind a wall) stops the run. Settled Table 4-1 packings reach 0.6-0.9 r in
+/// their bottom layers, so the threshold sits above that, at r itself: beyond it the normal has
+/// lost its meaning and no physical run gets there.
+pub const MAX_OVERLAP_FRACTION: f64 = 1.0;
+
+/// A particle that moves more than this fraction of its radius in one step stops the run:
+/// contacts could be skipped (a disk passing through a neighbour or a wall between two
+/// detections). A quarter radius leaves a margin of four steps before a head-on pass.
+pub const MAX_STEP_FRACTION: f64 = 0.25;
+
 /// Why and where a run stopped.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Failure {

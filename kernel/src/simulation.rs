@@ -11,7 +11,7 @@ use crate::contact::{
 };
 use crate::detect::PairDetector;
 use crate::external::ExternalForces;
-use crate::guard::Failure;
+use crate::guard::{Failure, MAX_OVERLAP_FRACTION, MAX_STEP_FRACTION};
 use crate::integrate::DampedUpdate;
 use crate::ledger::{EnergyLedger, LedgerTotals};
 use crate::material::{ContactPhysics, Material};
@@ -148,11 +148,15 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             self.torque.fill(0.0);
         }
         // 1. + 2. Contact detection and contact forces.
+        let mut too_deep = None;
         if D::ACTIVE {
-            self.pair_forces(increment_dt);
+            too_deep = self.pair_forces(increment_dt);
         }
         if !self.walls.is_empty() {
-            self.wall_forces(increment_dt);
+            too_deep = too_deep.or(self.wall_forces(increment_dt));
+        }
+        if let Some(particle) = too_deep {
+            return Err(self.failure("overlap", particle, "overlap"));
         }
         // 3. External forces (body force and damping enter the update below).
         if E::ACTIVE {
@@ -174,8 +178,11 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         Ok(())
     }
 
-    fn pair_forces(&mut self, increment_dt: f64) {
+    /// Pair contact forces; returns the first particle (in key order) of a contact deeper than
+    /// [`MAX_OVERLAP_FRACTION`] of the smaller radius.
+    fn pair_forces(&mut self, increment_dt: f64) -> Option<usize> {
         let p = &self.particles;
+        let mut too_deep = None;
         self.detector
             .candidates(&p.pos, &p.radius, &mut self.candidates);
         self.pairs.begin();
@@ -185,6 +192,9 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             let Some(geo) = ContactGeometry::disks(p.pos[i], ri, p.pos[j], rj) else {
                 continue;
             };
+            if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * ri.min(rj) {
+                too_deep = Some(if ri <= rj { i } else { j });
+            }
             let dv_lin = p.vel[j] - p.vel[i];
             let dv = RelativeVelocity {
                 normal: dv_lin.dot(&geo.n),
@@ -215,10 +225,13 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             self.ledger.pair(i, j, &geo, &f, ri, rj);
         }
         self.pairs.finish();
+        too_deep
     }
 
-    fn wall_forces(&mut self, increment_dt: f64) {
+    /// Wall contact forces; returns the first particle whose centre reached a wall.
+    fn wall_forces(&mut self, increment_dt: f64) -> Option<usize> {
         let p = &self.particles;
+        let mut too_deep = None;
         self.wall_contacts.begin();
         for (w, wall) in self.walls.iter().enumerate() {
             for i in 0..p.len() {
@@ -226,6 +239,9 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 let Some(geo) = ContactGeometry::wall(p.pos[i], r, wall) else {
                     continue;
                 };
+                if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * r {
+                    too_deep = Some(i);
+                }
                 // The wall is body j, at rest.
                 let dv = RelativeVelocity {
                     normal: -p.vel[i].dot(&geo.n),
@@ -254,13 +270,25 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             }
         }
         self.wall_contacts.finish();
+        too_deep
+    }
+
+    fn failure(&self, reason: &'static str, particle: usize, quantity: &'static str) -> Failure {
+        Failure {
+            reason,
+            particle,
+            t: self.time(),
+            quantity,
+        }
     }
 
     fn integrate(&mut self, h: f64) -> Result<(), Failure> {
         let update = DampedUpdate::new(self.material.alpha, h);
         let dt = self.dt;
         let p = &mut self.particles;
-        let mut bad = None;
+        // Checked per particle with two compares; the first offender (lowest index) is reported.
+        let mut non_finite = None;
+        let mut too_fast = None;
         for i in 0..p.len() {
             let mut f = self.force[i];
             if E::ACTIVE {
@@ -273,23 +301,25 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             let w = update.spin(p.omega[i], torque / p.inertia[i]);
             p.omega[i] = w;
             p.theta[i] += w * dt;
-            if bad.is_none() && !(p.pos[i].x + p.pos[i].y + v.x + v.y + w + p.theta[i]).is_finite()
-            {
-                bad = Some(i);
+            let reach = MAX_STEP_FRACTION * p.radius[i];
+            if !(p.pos[i].x + p.pos[i].y + v.x + v.y + w + p.theta[i]).is_finite() {
+                non_finite = non_finite.or(Some(i));
+            } else if v.norm_squared() * (dt * dt) > reach * reach {
+                too_fast = too_fast.or(Some(i));
             }
         }
-        match bad {
+        if let Some(i) = non_finite {
+            let p = &self.particles;
+            let quantity = if (p.vel[i].x + p.vel[i].y + p.omega[i]).is_finite() {
+                "position"
+            } else {
+                "velocity"
+            };
+            return Err(self.failure("non_finite", i, quantity));
+        }
+        match too_fast {
+            Some(i) => Err(self.failure("too_fast", i, "displacement per step")),
             None => Ok(()),
-            Some(i) => Err(Failure {
-                reason: "non_finite",
-                particle: i,
-                t: self.steps_done as f64 * dt,
-                quantity: if !(p.vel[i].x + p.vel[i].y + p.omega[i]).is_finite() {
-                    "velocity"
-                } else {
-                    "position"
-                },
-            }),
         }
     }
 
