@@ -323,6 +323,30 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         }
     }
 
+    /// Replaces the contact history with a saved one (a packing file's contacts), so a reloaded
+    /// packing resumes exactly; `steps_done` is the step count the history was saved at (the
+    /// first step after a load adds its spring increment when `steps_done > 0`). Entries are
+    /// `(i, j, history)` with `i < j` for pairs and `(wall, particle, history)` for walls, each
+    /// list sorted and without duplicates.
+    pub fn load_history(
+        &mut self,
+        steps_done: u64,
+        pairs: impl IntoIterator<Item = (usize, usize, SpringHistory)>,
+        walls: impl IntoIterator<Item = (usize, usize, SpringHistory)>,
+    ) {
+        self.steps_done = steps_done;
+        self.pairs
+            .load(pairs.into_iter().map(|(i, j, h)| (pair_key(i, j), h)));
+        self.wall_contacts
+            .load(walls.into_iter().map(|(w, i, h)| (wall_key(w, i), h)));
+    }
+
+    /// The contact force (springs and dashpots) on each particle in the last step, N; zero
+    /// before the first step. External forces and gravity are not included.
+    pub fn contact_forces(&self) -> &[Vec2] {
+        &self.force
+    }
+
     /// Time of the current positions, `steps * dT`.
     pub fn time(&self) -> f64 {
         self.steps_done as f64 * self.dt
