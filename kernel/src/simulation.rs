@@ -48,6 +48,7 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
     dt: f64,
     options: SchemeOptions,
     steps_done: u64,
+    history_describes_positions: bool,
     initial_contacts: usize,
     detector: D,
     external: E,
@@ -77,6 +78,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             dt: setup.dt,
             options: setup.options,
             steps_done: 0,
+            history_describes_positions: true,
             initial_contacts: 0,
             detector,
             external,
@@ -133,11 +135,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
 
     /// Advances one step from `T` to `T + dT`: the Cundall cycle.
     pub fn step(&mut self) -> Result<(), Failure> {
-        let first = self.steps_done == 0;
-        // The history of contacts present at t = 0 already describes the initial positions, so
-        // the first step adds no spring increment.
-        let increment_dt = if first { 0.0 } else { self.dt };
-        let h = if first && self.options.start == StartVelocity::HalfStep {
+        // On the first step of a fresh run the history of contacts present at t = 0 already
+        // describes the initial positions, so no spring increment is added, and the velocities
+        // are the scene's v(0), so the half-step start applies (not after a history load).
+        let fresh = std::mem::replace(&mut self.history_describes_positions, false);
+        let increment_dt = if fresh { 0.0 } else { self.dt };
+        let h = if fresh && self.options.start == StartVelocity::HalfStep {
             0.5 * self.dt
         } else {
             self.dt
@@ -323,11 +326,14 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         }
     }
 
-    /// Replaces the contact history with a saved one (a packing file's contacts), so a reloaded
-    /// packing resumes exactly; `steps_done` is the step count the history was saved at (the
-    /// first step after a load adds its spring increment when `steps_done > 0`). Entries are
-    /// `(i, j, history)` with `i < j` for pairs and `(wall, particle, history)` for walls, each
-    /// list sorted and without duplicates.
+    /// Replaces the contact history with one saved from a running simulation (a packing file's
+    /// or a checkpoint's contacts), so the run resumes exactly. The saved history is the one of
+    /// the last step taken, i.e. it lags the saved positions by one step, so the next step adds
+    /// its spring increment (unlike the first step after [`Self::new`], whose history describes
+    /// the initial positions). The particles must carry the saved half-step velocities. Entries
+    /// are `(i, j, history)` with `i < j` for pairs and `(wall, particle, history)` for walls,
+    /// each list sorted and without duplicates. `steps_done` sets the step counter (0 to restart
+    /// the clock at t = 0).
     pub fn load_history(
         &mut self,
         steps_done: u64,
@@ -335,6 +341,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         walls: impl IntoIterator<Item = (usize, usize, SpringHistory)>,
     ) {
         self.steps_done = steps_done;
+        self.history_describes_positions = false;
         self.pairs
             .load(pairs.into_iter().map(|(i, j, h)| (pair_key(i, j), h)));
         self.wall_contacts
