@@ -267,7 +267,10 @@ fn an_unstable_run_exits_3_with_a_failure_summary() {
         serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["stable"], false);
     let failure = &summary["failure"];
-    assert_eq!(failure["reason"], "non_finite");
+    // The guard rails catch the growing oscillation (a step longer than a quarter radius, or a
+    // contact past the radius) before it overflows.
+    let reason = failure["reason"].as_str().unwrap();
+    assert!(["too_fast", "overlap"].contains(&reason), "{reason}");
     assert_eq!(failure["particle"], 0);
     assert!(failure["t"].as_f64().unwrap() > 0.0);
     assert!(failure["quantity"].is_string());
