@@ -23,7 +23,7 @@ fn non_finite_velocity_is_reported() {
         (f.reason, f.particle, f.quantity),
         ("non_finite", 0, "velocity")
     );
-    assert_eq!(f.t, 0.0);
+    assert_eq!(f.t, 1e-4, "the state after the first step is the bad one");
 }
 
 #[test]

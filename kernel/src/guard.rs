@@ -20,7 +20,8 @@ pub struct Failure {
     pub reason: &'static str,
     /// The particle concerned.
     pub particle: usize,
-    /// Simulated time of the step that failed, s.
+    /// Simulated time of the state that failed the check, s (the step's start for contacts,
+    /// its end for the updated velocities and positions).
     pub t: f64,
     /// The quantity that failed the check, e.g. `"velocity"`.
     pub quantity: &'static str,

@@ -159,7 +159,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             too_deep = too_deep.or(self.wall_forces(increment_dt));
         }
         if let Some(particle) = too_deep {
-            return Err(self.failure("overlap", particle, "overlap"));
+            return Err(self.failure("overlap", particle, "overlap", self.steps_done));
         }
         // 3. External forces (body force and damping enter the update below).
         if E::ACTIVE {
@@ -276,11 +276,18 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         too_deep
     }
 
-    fn failure(&self, reason: &'static str, particle: usize, quantity: &'static str) -> Failure {
+    /// A failure of the state at `steps` steps.
+    fn failure(
+        &self,
+        reason: &'static str,
+        particle: usize,
+        quantity: &'static str,
+        steps: u64,
+    ) -> Failure {
         Failure {
             reason,
             particle,
-            t: self.time(),
+            t: steps as f64 * self.dt,
             quantity,
         }
     }
@@ -318,10 +325,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             } else {
                 "velocity"
             };
-            return Err(self.failure("non_finite", i, quantity));
+            return Err(self.failure("non_finite", i, quantity, self.steps_done + 1));
         }
         match too_fast {
-            Some(i) => Err(self.failure("too_fast", i, "displacement per step")),
+            Some(i) => {
+                Err(self.failure("too_fast", i, "displacement per step", self.steps_done + 1))
+            }
             None => Ok(()),
         }
     }
