@@ -192,7 +192,12 @@ proptest! {
 /// About 50 frictional disks (U(5, 10) mm) packed with overlaps above a floor between two side
 /// walls, settling under gravity.
 fn settling_setup() -> Setup {
-    let material = Material::table_4_1();
+    // Table 4-1's beta = 0.15 s makes the dashpot bind the explicit step near 1e-5 s; with
+    // dt = 1e-4 s the scene needs a smaller beta to stay stable (the guard rails stop it else).
+    let material = Material {
+        beta: 0.01,
+        ..Material::table_4_1()
+    };
     let mut rng = Rng(42);
     let mut particles = Particles::new();
     for k in 0..50 {

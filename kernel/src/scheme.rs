@@ -24,6 +24,30 @@ pub enum HistoryUpdate {
     Rotate,
 }
 
+/// How a contact that starts during a step gets its first spring force.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Onset {
+    /// Thesis 3.5 as written: the spring starts at zero and its first increment `K dV dT`
+    /// includes the gap closed during the step before contact (a first-order error).
+    #[default]
+    Increment,
+    /// The normal spring starts at `-K_n overlap`, the force the overlap implies.
+    Overlap,
+}
+
+/// Where the contact dashpots read the velocity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Damping {
+    /// Thesis reading: the dashpots use the latest half-step velocity `V^{T - dT/2}`, lagged by
+    /// half a step. Explicit; first order; the dashpot bounds the stable step.
+    #[default]
+    Lagged,
+    /// The dashpots (and global damping, as in the thesis) act at the mean
+    /// `(V^{T-dT/2} + V^{T+dT/2})/2`, solved implicitly over the contact graph each step
+    /// (`(M (1 + alpha dT/2) + dT/2 C) V+ = ...`). Second order; stable for any beta.
+    Implicit,
+}
+
 /// Options of the central-difference scheme.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct SchemeOptions {
@@ -31,4 +55,26 @@ pub struct SchemeOptions {
     pub start: StartVelocity,
     /// Spring history update when the normal turns.
     pub history: HistoryUpdate,
+    /// First spring force of a new contact.
+    pub onset: Onset,
+    /// Where the dashpots read the velocity.
+    pub damping: Damping,
+}
+
+impl SchemeOptions {
+    /// The thesis reading (all defaults).
+    pub fn thesis() -> Self {
+        Self::default()
+    }
+
+    /// Every first-order ingredient removed: half-step start, onset at the overlap force,
+    /// implicit centred damping.
+    pub fn second_order() -> Self {
+        SchemeOptions {
+            start: StartVelocity::HalfStep,
+            history: HistoryUpdate::Project,
+            onset: Onset::Overlap,
+            damping: Damping::Implicit,
+        }
+    }
 }

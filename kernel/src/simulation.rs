@@ -4,20 +4,22 @@
 
 use std::marker::PhantomData;
 
+use crate::contact::law::{limits, trial_springs};
 use crate::contact::store::{pair_key, unpack_key};
 use crate::contact::tangential::TangentialLaw;
-use crate::contact::{
-    resolve, ContactForces, ContactGeometry, ContactStore, RelativeVelocity, SpringHistory,
-};
+use crate::contact::{ContactGeometry, ContactStore, RelativeVelocity, SpringHistory};
 use crate::detect::PairDetector;
 use crate::external::ExternalForces;
 use crate::guard::{Failure, MAX_OVERLAP_FRACTION, MAX_STEP_FRACTION};
+use crate::implicit::{
+    onset_weight, DampedContact, ImplicitDamping, Solve, MAX_STATUS_ROUNDS, WALL,
+};
 use crate::integrate::DampedUpdate;
 use crate::ledger::{EnergyLedger, LedgerTotals};
 use crate::material::{ContactPhysics, Material};
 use crate::math::Vec2;
 use crate::particles::Particles;
-use crate::scheme::{SchemeOptions, StartVelocity};
+use crate::scheme::{Damping, Onset, SchemeOptions, StartVelocity};
 use crate::wall::Wall;
 
 /// Everything a run starts from: state, boundaries, material and the time step.
@@ -59,6 +61,9 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
     force: Vec<Vec2>,
     torque: Vec<f64>,
     external_force: Vec<Vec2>,
+    implicit: ImplicitDamping,
+    next_vel: Vec<Vec2>,
+    next_omega: Vec<f64>,
     _law: PhantomData<T>,
 }
 
@@ -93,6 +98,9 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             } else {
                 Vec::new()
             },
+            implicit: ImplicitDamping::default(),
+            next_vel: Vec::new(),
+            next_omega: Vec::new(),
             _law: PhantomData,
         };
         sim.start_initial_contacts();
@@ -150,14 +158,15 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         if T::ACTIVE {
             self.torque.fill(0.0);
         }
-        // 1. + 2. Contact detection and contact forces.
-        let mut too_deep = None;
-        if D::ACTIVE {
-            too_deep = self.pair_forces(increment_dt);
-        }
-        if !self.walls.is_empty() {
-            too_deep = too_deep.or(self.wall_forces(increment_dt));
-        }
+        let implicit = self.options.damping == Damping::Implicit;
+        // 1. + 2. Contact detection and contact forces (with implicit damping: the springs and
+        // the predicted statuses; the dashpots are solved in 4.).
+        let too_deep = if implicit {
+            self.implicit.contacts.clear();
+            self.contact_passes::<true>(increment_dt)
+        } else {
+            self.contact_passes::<false>(increment_dt)
+        };
         if let Some(particle) = too_deep {
             return Err(self.failure("overlap", particle, "overlap", self.steps_done));
         }
@@ -169,7 +178,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 .accumulate(t, &self.particles, &mut self.external_force);
         }
         // 4. Newton's law, central difference with global damping.
-        self.integrate(h)?;
+        if implicit {
+            self.implicit_velocities(h);
+        } else {
+            self.explicit_velocities(h);
+        }
+        self.advance_positions()?;
         self.ledger.end_step(
             &self.particles,
             &self.external_force,
@@ -181,16 +195,110 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         Ok(())
     }
 
+    /// Both contact passes; returns the first particle of a contact deeper than allowed.
+    fn contact_passes<const DEFERRED: bool>(&mut self, increment_dt: f64) -> Option<usize> {
+        let mut too_deep = None;
+        if D::ACTIVE {
+            too_deep = self.pair_forces::<DEFERRED>(increment_dt);
+        }
+        if !self.walls.is_empty() {
+            too_deep = too_deep.or(self.wall_forces::<DEFERRED>(increment_dt));
+        }
+        too_deep
+    }
+
+    /// Applies one contact's forces (explicit scheme) or records it for the implicit solve.
+    /// `j = None` is a wall.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn apply_contact<const DEFERRED: bool>(
+        &mut self,
+        i: usize,
+        j: Option<usize>,
+        geo: &ContactGeometry,
+        dv: RelativeVelocity,
+        previous: Option<SpringHistory>,
+        increment_dt: f64,
+        key: u64,
+    ) {
+        let (ri, rj) = (
+            self.particles.radius[i],
+            j.map_or(0.0, |j| self.particles.radius[j]),
+        );
+        let o = self.options;
+        let (f_n, f_t) = trial_springs::<T>(
+            &self.physics,
+            geo,
+            dv,
+            previous,
+            increment_dt,
+            o.history,
+            o.onset,
+        );
+        let f = limits::<T>(&self.physics, f_n, f_t, dv);
+        let hist = SpringHistory {
+            f_n,
+            f_t: f.spring_t,
+            n: geo.n,
+        };
+        let store = if j.is_some() {
+            &mut self.pairs
+        } else {
+            &mut self.wall_contacts
+        };
+        if DEFERRED {
+            self.implicit.contacts.push(DampedContact {
+                i: i as u32,
+                j: j.map_or(WALL, |j| j as u32),
+                n: geo.n,
+                t: geo.t,
+                overlap: geo.overlap,
+                ri,
+                rj,
+                f_n,
+                f_t,
+                slot: store.kept(),
+                weight: match previous {
+                    None if o.onset == Onset::Overlap => {
+                        onset_weight(geo.overlap, dv.normal, increment_dt)
+                    }
+                    _ => 1.0,
+                },
+                forces: f,
+            });
+            store.keep(key, hist);
+            return;
+        }
+        store.keep(key, hist);
+        let on_i = geo.n * f.normal() + geo.t * f.tangential();
+        self.force[i] += on_i;
+        if T::ACTIVE {
+            self.torque[i] -= f.tangential() * ri;
+        }
+        match j {
+            Some(j) => {
+                self.force[j] -= on_i;
+                if T::ACTIVE {
+                    self.torque[j] -= f.tangential() * rj;
+                }
+                self.ledger.pair(i, j, geo, &f, ri, rj);
+            }
+            None => self.ledger.wall(i, geo, &f, ri),
+        }
+    }
+
     /// Pair contact forces; returns the first particle (in key order) of a contact deeper than
     /// [`MAX_OVERLAP_FRACTION`] of the smaller radius.
-    fn pair_forces(&mut self, increment_dt: f64) -> Option<usize> {
-        let p = &self.particles;
+    fn pair_forces<const DEFERRED: bool>(&mut self, increment_dt: f64) -> Option<usize> {
         let mut too_deep = None;
+        let p = &self.particles;
         self.detector
             .candidates(&p.pos, &p.radius, &mut self.candidates);
         self.pairs.begin();
-        for &(i, j) in &self.candidates {
+        let candidates = std::mem::take(&mut self.candidates);
+        for &(i, j) in &candidates {
             let (i, j) = (i as usize, j as usize);
+            let p = &self.particles;
             let (ri, rj) = (p.radius[i], p.radius[j]);
             let Some(geo) = ContactGeometry::disks(p.pos[i], ri, p.pos[j], rj) else {
                 continue;
@@ -209,37 +317,23 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             };
             let key = pair_key(i, j);
             let previous = self.pairs.previous(key);
-            let (f, hist) = resolve::<T>(
-                &self.physics,
-                &geo,
-                dv,
-                previous,
-                increment_dt,
-                self.options.history,
-            );
-            self.pairs.keep(key, hist);
-            let on_i = geo.n * f.normal() + geo.t * f.tangential();
-            self.force[i] += on_i;
-            self.force[j] -= on_i;
-            if T::ACTIVE {
-                self.torque[i] -= f.tangential() * ri;
-                self.torque[j] -= f.tangential() * rj;
-            }
-            self.ledger.pair(i, j, &geo, &f, ri, rj);
+            self.apply_contact::<DEFERRED>(i, Some(j), &geo, dv, previous, increment_dt, key);
         }
+        self.candidates = candidates;
         self.pairs.finish();
         too_deep
     }
 
     /// Wall contact forces; returns the first particle whose centre reached a wall.
-    fn wall_forces(&mut self, increment_dt: f64) -> Option<usize> {
-        let p = &self.particles;
+    fn wall_forces<const DEFERRED: bool>(&mut self, increment_dt: f64) -> Option<usize> {
         let mut too_deep = None;
         self.wall_contacts.begin();
-        for (w, wall) in self.walls.iter().enumerate() {
-            for i in 0..p.len() {
+        for w in 0..self.walls.len() {
+            let wall = self.walls[w];
+            for i in 0..self.particles.len() {
+                let p = &self.particles;
                 let r = p.radius[i];
-                let Some(geo) = ContactGeometry::wall(p.pos[i], r, wall) else {
+                let Some(geo) = ContactGeometry::wall(p.pos[i], r, &wall) else {
                     continue;
                 };
                 if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * r {
@@ -256,20 +350,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 };
                 let key = wall_key(w, i);
                 let previous = self.wall_contacts.previous(key);
-                let (f, hist): (ContactForces, _) = resolve::<T>(
-                    &self.physics,
-                    &geo,
-                    dv,
-                    previous,
-                    increment_dt,
-                    self.options.history,
-                );
-                self.wall_contacts.keep(key, hist);
-                self.force[i] += geo.n * f.normal() + geo.t * f.tangential();
-                if T::ACTIVE {
-                    self.torque[i] -= f.tangential() * r;
-                }
-                self.ledger.wall(i, &geo, &f, r);
+                self.apply_contact::<DEFERRED>(i, None, &geo, dv, previous, increment_dt, key);
             }
         }
         self.wall_contacts.finish();
@@ -292,24 +373,135 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         }
     }
 
-    fn integrate(&mut self, h: f64) -> Result<(), Failure> {
+    /// The explicit update of section 3.7 over a velocity step `h`.
+    fn explicit_velocities(&mut self, h: f64) {
         let update = DampedUpdate::new(self.material.alpha, h);
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            let mut f = self.force[i];
+            if E::ACTIVE {
+                f += self.external_force[i];
+            }
+            p.vel[i] = update.velocity(p.vel[i], f / p.mass[i] + self.gravity);
+            let torque = if T::ACTIVE { self.torque[i] } else { 0.0 };
+            p.omega[i] = update.spin(p.omega[i], torque / p.inertia[i]);
+        }
+    }
+
+    /// The centred update with implicit dashpots (see [`crate::implicit`]).
+    fn implicit_velocities(&mut self, h: f64) {
+        let n = self.particles.len();
+        self.next_vel.resize(n, Vec2::zeros());
+        self.next_omega.resize(n, 0.0);
+        self.torque.resize(n, 0.0);
+        for round in 0..MAX_STATUS_ROUNDS {
+            // Non-dashpot forces with the current statuses' springs.
+            let p = &self.particles;
+            for i in 0..n {
+                self.force[i] = p.mass[i] * self.gravity
+                    + if E::ACTIVE {
+                        self.external_force[i]
+                    } else {
+                        Vec2::zeros()
+                    };
+                self.torque[i] = 0.0;
+            }
+            for c in &self.implicit.contacts {
+                let on_i = c.n * c.forces.spring_n + c.t * c.forces.spring_t;
+                let i = c.i as usize;
+                self.force[i] += on_i;
+                self.torque[i] -= c.forces.spring_t * c.ri;
+                if c.j != WALL {
+                    let j = c.j as usize;
+                    self.force[j] -= on_i;
+                    self.torque[j] -= c.forces.spring_t * c.rj;
+                }
+            }
+            let solve = Solve {
+                mass: &p.mass,
+                inertia: &p.inertia,
+                vel: &p.vel,
+                omega: &p.omega,
+                force: &self.force,
+                torque: &self.torque,
+                alpha: self.material.alpha,
+                h,
+                cn: self.physics.cn,
+                ct: if T::ACTIVE { self.physics.ct } else { 0.0 },
+            };
+            self.implicit
+                .solve(&solve, &mut self.next_vel, &mut self.next_omega);
+            // Correct the statuses from the dashpots at the mean velocity.
+            let mean_v: Vec<Vec2> = (0..n)
+                .map(|k| (p.vel[k] + self.next_vel[k]) * 0.5)
+                .collect();
+            let mean_w: Vec<f64> = (0..n)
+                .map(|k| 0.5 * (p.omega[k] + self.next_omega[k]))
+                .collect();
+            let last = round + 1 == MAX_STATUS_ROUNDS;
+            let mut changed = false;
+            for c in &mut self.implicit.contacts {
+                let (normal, tangential) = c.relative(&mean_v, &mean_w);
+                let dv = RelativeVelocity { normal, tangential };
+                let mut f = limits::<T>(&self.physics, c.f_n, c.f_t, dv);
+                if last || (f.clamped == c.forces.clamped && f.sliding == c.forces.sliding) {
+                    // Final: the forces the solve used (statuses and springs of this round).
+                    f.clamped = c.forces.clamped;
+                    f.sliding = c.forces.sliding;
+                    f.spring_n = c.forces.spring_n;
+                    f.spring_t = c.forces.spring_t;
+                    f.dashpot_n = if f.clamped {
+                        0.0
+                    } else {
+                        c.weight * self.physics.cn * normal
+                    };
+                    f.dashpot_t = if f.sliding || !T::ACTIVE {
+                        0.0
+                    } else {
+                        c.weight * self.physics.ct * tangential
+                    };
+                } else {
+                    changed = true;
+                }
+                c.forces = f;
+            }
+            if !changed {
+                break;
+            }
+        }
+        for c in &self.implicit.contacts {
+            let store = if c.j == WALL {
+                &mut self.wall_contacts
+            } else {
+                &mut self.pairs
+            };
+            store.active_mut(c.slot).f_t = c.forces.spring_t;
+            let geo = ContactGeometry {
+                n: c.n,
+                t: c.t,
+                overlap: c.overlap,
+            };
+            if c.j == WALL {
+                self.ledger.wall(c.i as usize, &geo, &c.forces, c.ri);
+            } else {
+                self.ledger
+                    .pair(c.i as usize, c.j as usize, &geo, &c.forces, c.ri, c.rj);
+            }
+        }
+        self.particles.vel.copy_from_slice(&self.next_vel);
+        self.particles.omega.copy_from_slice(&self.next_omega);
+    }
+
+    /// `P += V dT`, `theta += omega dT`, and the guard rails on the new state.
+    fn advance_positions(&mut self) -> Result<(), Failure> {
         let dt = self.dt;
         let p = &mut self.particles;
         // Checked per particle with two compares; the first offender (lowest index) is reported.
         let mut non_finite = None;
         let mut too_fast = None;
         for i in 0..p.len() {
-            let mut f = self.force[i];
-            if E::ACTIVE {
-                f += self.external_force[i];
-            }
-            let v = update.velocity(p.vel[i], f / p.mass[i] + self.gravity);
-            p.vel[i] = v;
+            let (v, w) = (p.vel[i], p.omega[i]);
             p.pos[i] += v * dt;
-            let torque = if T::ACTIVE { self.torque[i] } else { 0.0 };
-            let w = update.spin(p.omega[i], torque / p.inertia[i]);
-            p.omega[i] = w;
             p.theta[i] += w * dt;
             let reach = MAX_STEP_FRACTION * p.radius[i];
             if !(p.pos[i].x + p.pos[i].y + v.x + v.y + w + p.theta[i]).is_finite() {

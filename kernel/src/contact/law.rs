@@ -19,7 +19,7 @@ use super::store::SpringHistory;
 use super::tangential::TangentialLaw;
 use super::ContactGeometry;
 use crate::material::ContactPhysics;
-use crate::scheme::HistoryUpdate;
+use crate::scheme::{HistoryUpdate, Onset};
 
 /// Relative velocity of body j with respect to body i at the contact point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,6 +43,10 @@ pub struct ContactForces {
     pub dashpot_t: f64,
     /// Elastic energy the tangential spring lost by sliding this step, J.
     pub slip_loss: f64,
+    /// Whether the no-tension clamp acted (the total normal force would have pulled).
+    pub clamped: bool,
+    /// Whether the contact slides (the Coulomb limit binds; the tangential dashpot is off).
+    pub sliding: bool,
 }
 
 impl ContactForces {
@@ -59,12 +63,82 @@ impl ContactForces {
     }
 }
 
-/// Forces of one contact and its new spring history.
+/// The trial springs of a contact before the no-tension and Coulomb limits: the previous
+/// history carried onto the current normal and tangent plus the increment `K dV dT`.
 ///
-/// `previous` is the history of the last step (`None` for a contact that starts now, whose
-/// springs start at zero); `increment_dt` is the time over which `dv` moved the bodies since the
-/// history was written (dT, or 0 on the very first step, where the history of contacts present
-/// at t = 0 already describes the initial positions).
+/// `previous` is the history of the last step (`None` for a contact that starts now);
+/// `increment_dt` is the time over which `dv` moved the bodies since the history was written
+/// (dT, or 0 on the very first step, where the history of contacts present at t = 0 already
+/// describes the initial positions). A contact that starts now starts from zero, so its first
+/// increment includes the gap closed during the step (the thesis's onset), unless `onset` is
+/// [`Onset::Overlap`], which starts the normal spring at `-K_n overlap` instead.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn trial_springs<T: TangentialLaw>(
+    phys: &ContactPhysics,
+    geo: &ContactGeometry,
+    dv: RelativeVelocity,
+    previous: Option<SpringHistory>,
+    increment_dt: f64,
+    update: HistoryUpdate,
+    onset: Onset,
+) -> (f64, f64) {
+    match previous {
+        None if onset == Onset::Overlap => {
+            let f_t = if T::ACTIVE {
+                phys.kt * dv.tangential * increment_dt
+            } else {
+                0.0
+            };
+            (-phys.kn * geo.overlap, f_t)
+        }
+        None => (
+            phys.kn * dv.normal * increment_dt,
+            if T::ACTIVE {
+                phys.kt * dv.tangential * increment_dt
+            } else {
+                0.0
+            },
+        ),
+        Some(h) => {
+            let (old_n, old_t) = carried_components::<T>(&h, geo, update);
+            let f_t = if T::ACTIVE {
+                old_t + phys.kt * dv.tangential * increment_dt
+            } else {
+                0.0
+            };
+            (old_n + phys.kn * dv.normal * increment_dt, f_t)
+        }
+    }
+}
+
+/// The applied forces from the trial springs and the dashpots at relative velocity `dv`, with
+/// the no-tension clamp on the total normal force and the Coulomb limit (module doc).
+#[inline(always)]
+pub fn limits<T: TangentialLaw>(
+    phys: &ContactPhysics,
+    f_n: f64,
+    f_t: f64,
+    dv: RelativeVelocity,
+) -> ContactForces {
+    let d_n = phys.cn * dv.normal;
+    // No tension: the total normal force on i never points from i to j.
+    let clamped = f_n + d_n > 0.0;
+    let (spring_n, dashpot_n) = if clamped { (0.0, 0.0) } else { (f_n, d_n) };
+    let tangential = T::limit(phys, f_t, phys.ct * dv.tangential, spring_n + dashpot_n);
+    ContactForces {
+        spring_n,
+        spring_t: tangential.spring,
+        dashpot_n,
+        dashpot_t: tangential.dashpot,
+        slip_loss: tangential.slip_loss,
+        clamped,
+        sliding: tangential.sliding,
+    }
+}
+
+/// Forces of one contact and its new spring history (the explicit thesis scheme: the dashpots
+/// read the same lagged velocity as the spring increment). See [`trial_springs`].
 #[inline(always)]
 pub fn resolve<T: TangentialLaw>(
     phys: &ContactPhysics,
@@ -73,33 +147,18 @@ pub fn resolve<T: TangentialLaw>(
     previous: Option<SpringHistory>,
     increment_dt: f64,
     update: HistoryUpdate,
+    onset: Onset,
 ) -> (ContactForces, SpringHistory) {
-    let (old_n, old_t) = match previous {
-        None => (0.0, 0.0),
-        Some(h) => carried_components::<T>(&h, geo, update),
-    };
-    let f_n = old_n + phys.kn * dv.normal * increment_dt;
-    let d_n = phys.cn * dv.normal;
-    // No tension: the total normal force on i never points from i to j.
-    let pulls = f_n + d_n > 0.0;
-    let (spring_n, dashpot_n) = if pulls { (0.0, 0.0) } else { (f_n, d_n) };
-
-    let (f_t, spring_t, dashpot_t, slip_loss) = if T::ACTIVE {
-        let f_t = old_t + phys.kt * dv.tangential * increment_dt;
-        let d_t = phys.ct * dv.tangential;
-        let (s, d, loss) = T::limit(phys, f_t, d_t, spring_n + dashpot_n);
-        (s, s, d, loss)
-    } else {
-        (0.0, 0.0, 0.0, 0.0)
-    };
-    let forces = ContactForces {
-        spring_n,
-        spring_t,
-        dashpot_n,
-        dashpot_t,
-        slip_loss,
-    };
-    (forces, SpringHistory { f_n, f_t, n: geo.n })
+    let (f_n, f_t) = trial_springs::<T>(phys, geo, dv, previous, increment_dt, update, onset);
+    let forces = limits::<T>(phys, f_n, f_t, dv);
+    (
+        forces,
+        SpringHistory {
+            f_n,
+            f_t: forces.spring_t,
+            n: geo.n,
+        },
+    )
 }
 
 /// The previous spring force re-expressed on the current normal and tangent.
@@ -137,7 +196,15 @@ mod tests {
             normal: -0.01,
             tangential: 0.0,
         };
-        let (f, h) = resolve::<Frictionless>(&phys, &geo(), dv, None, 1e-4, HistoryUpdate::Project);
+        let (f, h) = resolve::<Frictionless>(
+            &phys,
+            &geo(),
+            dv,
+            None,
+            1e-4,
+            HistoryUpdate::Project,
+            Onset::Increment,
+        );
         assert_eq!(h.f_n, phys.kn * -0.01 * 1e-4);
         assert_eq!(f.dashpot_n, phys.cn * -0.01);
         assert_eq!(f.normal(), h.f_n + phys.cn * -0.01);
@@ -156,8 +223,15 @@ mod tests {
             normal: 0.1,
             tangential: 0.0,
         };
-        let (f, h) =
-            resolve::<Frictionless>(&phys, &geo(), dv, Some(prev), 1e-6, HistoryUpdate::Project);
+        let (f, h) = resolve::<Frictionless>(
+            &phys,
+            &geo(),
+            dv,
+            Some(prev),
+            1e-6,
+            HistoryUpdate::Project,
+            Onset::Increment,
+        );
         assert_eq!(f.normal(), 0.0);
         assert!(h.f_n < 0.0 && (h.f_n - (-1e-3 + phys.kn * 0.1 * 1e-6)).abs() < 1e-18);
     }
@@ -176,8 +250,15 @@ mod tests {
             normal: 0.0,
             tangential: 1.0,
         };
-        let (f, h) =
-            resolve::<Coulomb>(&phys, &geo(), dv, Some(prev), 1e-3, HistoryUpdate::Project);
+        let (f, h) = resolve::<Coulomb>(
+            &phys,
+            &geo(),
+            dv,
+            Some(prev),
+            1e-3,
+            HistoryUpdate::Project,
+            Onset::Increment,
+        );
         let cap = 0.1 * phys.tan_phi;
         assert!((f.tangential() - cap).abs() < 1e-15);
         assert_eq!(h.f_t, f.spring_t);
@@ -198,9 +279,24 @@ mod tests {
             normal: 0.0,
             tangential: 0.0,
         };
-        let (_, p) =
-            resolve::<Coulomb>(&phys, &geo(), dv, Some(prev), 1e-6, HistoryUpdate::Project);
-        let (_, r) = resolve::<Coulomb>(&phys, &geo(), dv, Some(prev), 1e-6, HistoryUpdate::Rotate);
+        let (_, p) = resolve::<Coulomb>(
+            &phys,
+            &geo(),
+            dv,
+            Some(prev),
+            1e-6,
+            HistoryUpdate::Project,
+            Onset::Increment,
+        );
+        let (_, r) = resolve::<Coulomb>(
+            &phys,
+            &geo(),
+            dv,
+            Some(prev),
+            1e-6,
+            HistoryUpdate::Rotate,
+            Onset::Increment,
+        );
         assert!((p.f_n + angle.cos()).abs() < 1e-15 && (p.f_t.abs() - angle.sin()).abs() < 1e-15);
         assert_eq!((r.f_n, r.f_t), (-1.0, 0.0));
     }

@@ -77,6 +77,18 @@ impl ContactStore {
         self.next_hist.push(hist);
     }
 
+    /// Number of contacts kept so far in this pass (the slot the next [`Self::keep`] fills).
+    #[inline(always)]
+    pub fn kept(&self) -> usize {
+        self.next_keys.len()
+    }
+
+    /// After [`Self::finish`], the active contact that was kept in `slot` (see [`Self::kept`]).
+    #[inline(always)]
+    pub fn active_mut(&mut self, slot: usize) -> &mut SpringHistory {
+        &mut self.hist[slot]
+    }
+
     /// Ends the pass: contacts not kept are dropped.
     #[inline(always)]
     pub fn finish(&mut self) {

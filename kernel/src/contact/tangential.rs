@@ -2,16 +2,28 @@
 
 use crate::material::ContactPhysics;
 
+/// The applied tangential force of a contact, split into spring and dashpot.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TangentialForce {
+    /// Applied spring force on i along t (also the new history), N.
+    pub spring: f64,
+    /// Applied dashpot force on i along t, N.
+    pub dashpot: f64,
+    /// Elastic energy the spring lost by sliding, J.
+    pub slip_loss: f64,
+    /// Whether the Coulomb limit binds.
+    pub sliding: bool,
+}
+
 /// A tangential law: how the tangential spring, dashpot and Coulomb limit act.
 pub trait TangentialLaw: Copy + Default + Send + Sync + 'static {
     /// Whether the law produces tangential forces at all. When `false` the kernel skips the
     /// tangential relative velocity, the tangential history and the torques.
     const ACTIVE: bool;
 
-    /// Given the trial spring force `f_t` (history plus increment) and dashpot `d_t`, and the
-    /// magnitude of the applied normal force, returns the applied (spring, dashpot) tangential
-    /// forces and the elastic energy removed from the tangential spring by sliding.
-    fn limit(phys: &ContactPhysics, f_t: f64, d_t: f64, normal: f64) -> (f64, f64, f64);
+    /// Given the trial spring force `f_t` (history plus increment), the trial dashpot `d_t` and
+    /// the applied normal force, returns the applied tangential force.
+    fn limit(phys: &ContactPhysics, f_t: f64, d_t: f64, normal: f64) -> TangentialForce;
 }
 
 /// No tangential force: frictionless contacts, no tangential history, no torque.
@@ -22,8 +34,8 @@ impl TangentialLaw for Frictionless {
     const ACTIVE: bool = false;
 
     #[inline(always)]
-    fn limit(_: &ContactPhysics, _: f64, _: f64, _: f64) -> (f64, f64, f64) {
-        (0.0, 0.0, 0.0)
+    fn limit(_: &ContactPhysics, _: f64, _: f64, _: f64) -> TangentialForce {
+        TangentialForce::default()
     }
 }
 
@@ -42,11 +54,16 @@ impl TangentialLaw for Coulomb {
     const ACTIVE: bool = true;
 
     #[inline(always)]
-    fn limit(phys: &ContactPhysics, f_t: f64, d_t: f64, normal: f64) -> (f64, f64, f64) {
+    fn limit(phys: &ContactPhysics, f_t: f64, d_t: f64, normal: f64) -> TangentialForce {
         let cap = normal.abs() * phys.tan_phi + phys.cohesion;
         let total = f_t + d_t;
         if total.abs() <= cap {
-            return (f_t, d_t, 0.0);
+            return TangentialForce {
+                spring: f_t,
+                dashpot: d_t,
+                slip_loss: 0.0,
+                sliding: false,
+            };
         }
         let sliding = cap.copysign(total);
         let loss = if phys.kt > 0.0 {
@@ -54,6 +71,11 @@ impl TangentialLaw for Coulomb {
         } else {
             0.0
         };
-        (sliding, 0.0, loss)
+        TangentialForce {
+            spring: sliding,
+            dashpot: 0.0,
+            slip_loss: loss,
+            sliding: true,
+        }
     }
 }

@@ -1,0 +1,129 @@
+//! The second-order scheme (`SchemeOptions::second_order`: half-step start, onset at the overlap
+//! force with the dashpot acting from the estimated touch time, dashpots solved implicitly at
+//! the mean velocity) removes the thesis scheme's first-order errors and the dashpot's bound
+//! on the time step.
+
+use dem_kernel::{Frictionless, Ledger, NoExternal, NoPairs, SchemeOptions, Simulation};
+use dem_validation::cases::{wall, CaseOptions};
+use dem_validation::compare;
+use dem_validation::fit::observed_order;
+
+fn second_order(dt: f64, beta: f64, alpha: f64) -> CaseOptions {
+    CaseOptions {
+        scheme: SchemeOptions::second_order(),
+        ..CaseOptions::thesis(dt, beta, alpha)
+    }
+}
+
+fn dts() -> Vec<f64> {
+    (0..6).map(|k| 1e-4 / 2f64.powi(k)).collect()
+}
+
+/// Wall settling: every ingredient is now centred, so the leapfrog's order 2 holds with contact
+/// and global damping. Tolerance +-0.15 on the fitted slope, as for the thesis scheme; the
+/// strongly damped beta = 0.1 s (zeta = 10.5) is pre-asymptotic at the coarse end, so its fit
+/// uses the finer four steps.
+#[test]
+fn wall_is_second_order_with_damping() {
+    for (beta, alpha) in [(0.01, 0.0), (0.1, 0.0), (0.01, 3.0)] {
+        let errors: Vec<f64> = dts()
+            .iter()
+            .map(|&dt| compare::wall::run_errors(&second_order(dt, beta, alpha), 0.1).overlap)
+            .collect();
+        let skip = if beta >= 0.1 { 2 } else { 0 };
+        let fit = observed_order(&dts()[skip..], &errors[skip..]).unwrap();
+        assert!(
+            (fit.order - 2.0).abs() <= 0.15,
+            "beta {beta} alpha {alpha}: {fit:?} {errors:?}"
+        );
+    }
+}
+
+/// The target: for beta = 0.001 s, sphere mass, the restitution error against the
+/// no-tension oracle is at most 1e-6 relative at dt = 1e-5 s (the thesis scheme: 3.6e-4). At
+/// beta = 0.001 s the error still oscillates with the phase of the end of contact within the
+/// step (measured 8.2e-6, 2.5e-6, 2.3e-7 at dt = 2.5e-5, 1.25e-5, 6.25e-6), so the order is
+/// fitted at beta = 0.01 s, where the decay is clean, with the same +-0.15 as elsewhere.
+#[test]
+fn collision_restitution_meets_the_target_and_is_second_order() {
+    let r = compare::collision::measure(&second_order(1e-5, 0.001, 0.0), 0.03);
+    let rel = ((r.restitution - r.restitution_oracle) / r.restitution_oracle).abs();
+    assert!(rel <= 1e-6, "relative restitution error {rel:e}");
+    let errors: Vec<f64> = dts()
+        .iter()
+        .map(|&dt| {
+            let r = compare::collision::measure(&second_order(dt, 0.01, 0.0), 0.03);
+            ((r.restitution - r.restitution_oracle) / r.restitution_oracle).abs()
+        })
+        .collect();
+    let fit = observed_order(&dts(), &errors).unwrap();
+    assert!((fit.order - 2.0).abs() <= 0.15, "{fit:?} {errors:?}");
+}
+
+/// Stability for beta up to 10 s at a dt chosen for the spring alone: dt = 1/omega, half the
+/// undamped limit 2/omega. The thesis scheme's lagged dashpot needs
+/// dt < (2/omega)(sqrt(1 + zeta^2) - zeta) ~ 1/(omega zeta): at beta >= 0.1 s (zeta >= 10.5)
+/// it blows up at this dt, and the kernel's guard rails say so. The implicit scheme stays
+/// bounded (0 <= overlap < 2 m g / k, the undamped peak) for 2 s; at this dt its accuracy is
+/// poor (the first, free-fall half step alone errs by half the static deflection), which the
+/// order test above quantifies at smaller dt.
+#[test]
+fn implicit_damping_is_stable_where_the_lagged_dashpot_blows_up() {
+    let probe = CaseOptions::thesis(1e-4, 0.0, 0.0);
+    let omega = compare::wall::oracle(&probe).omega();
+    let dt = 1.0 / omega;
+    let steps = (2.0 / dt) as usize;
+    for beta in [0.1, 1.0, 10.0] {
+        let opt = second_order(dt, beta, 0.0);
+        let s = wall::run(&opt, steps);
+        let peak = 2.0 * compare::wall::oracle(&opt).static_deflection();
+        assert!(
+            s.overlap
+                .iter()
+                .all(|x| x.is_finite() && (0.0..peak).contains(x)),
+            "beta {beta}: overlap left [0, {peak})"
+        );
+        let mut explicit = Simulation::new(
+            wall::setup(&CaseOptions::thesis(dt, beta, 0.0)),
+            NoPairs,
+            Frictionless,
+            NoExternal,
+            Ledger::default(),
+        );
+        let failed = (0..steps).any(|_| explicit.step().is_err());
+        assert!(
+            failed,
+            "the lagged dashpot at beta {beta} s and dt = 1/omega must be caught unstable"
+        );
+    }
+}
+
+/// The kinetic identity of the energy ledger holds in the implicit scheme too (the dashpot
+/// force is recorded at the mean velocity the solve used), to the round-off bound of
+/// tests/energy_ledger.rs, and the dashpots only dissipate.
+#[test]
+fn ledger_closes_with_implicit_damping() {
+    let opt = second_order(1e-5, 0.05, 3.0);
+    let mut sim = Simulation::new(
+        wall::setup(&opt),
+        NoPairs,
+        Frictionless,
+        NoExternal,
+        Ledger::default(),
+    );
+    let steps = 20_000;
+    for _ in 0..steps {
+        sim.step().unwrap();
+    }
+    let t = sim.ledger();
+    let m = wall::mass(&opt);
+    let scale = m * wall::GRAVITY * 2.0 * compare::wall::oracle(&opt).static_deflection();
+    // The CG solve stops at a relative residual of 1e-13, which enters the velocities.
+    let bound = 16.0 * f64::EPSILON * steps as f64 * scale + steps as f64 * 1e-13 * scale;
+    assert!(
+        t.kinetic_residual().abs() <= bound,
+        "{} > {bound}",
+        t.kinetic_residual()
+    );
+    assert!(t.dissipated_dashpot > 0.0);
+}
