@@ -60,6 +60,7 @@ impl Scene {
                 options: SchemeOptions {
                     start: timing.start.into(),
                     history: timing.history.into(),
+                    ..SchemeOptions::default()
                 },
             },
             steps: timing.steps,
