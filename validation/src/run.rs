@@ -175,17 +175,18 @@ mod tests {
 
     #[test]
     fn a_failure_stops_the_run_after_the_finite_frames() {
-        // A disk squeezed between two stiff walls, dt far above the limit: the overlap grows by
-        // (w dT)^2 per step until it overflows.
+        // A disk squeezed by 0.1 um between two stiff walls, dt far above the limit: the
+        // displacement grows by about (w dT)^2 per step until a step exceeds a quarter
+        // radius (the kernel's guard rail), a few steps in (k = 1e5 N/m: (w dT)^2 = 22).
         let (frames, outcome) = frames(
-            "gravity = [0.0, 0.0]\n[material]\nkn = 1e12\nbeta = 0.0\nalpha = 0.0\n\
+            "gravity = [0.0, 0.0]\n[material]\nkn = 1e5\nbeta = 0.0\nalpha = 0.0\n\
              [time]\ndt = 1e-3\nt_end = 1.0\noutput_every = 1e-3\n\
              [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\
-             [[walls]]\npoint = [0.0, 0.0149]\nnormal = [0.0, -1.0]\n\
+             [[walls]]\npoint = [0.0, 0.0149999]\nnormal = [0.0, -1.0]\n\
              [[particles]]\nx = 0.0\ny = 0.0075\nr = 0.0075\n",
         );
         let failure = outcome.failure.expect("the run must fail");
-        assert_eq!(failure.reason, "non_finite");
+        assert_eq!(failure.reason, "too_fast");
         assert_eq!(frames.len() as u64, outcome.frames);
         assert!(frames.len() > 1 && frames.len() < 100);
         assert!(frames
