@@ -127,3 +127,62 @@ fn ledger_closes_with_implicit_damping() {
     );
     assert!(t.dissipated_dashpot > 0.0);
 }
+
+/// A disk sliding down a 65-degree incline (above the rolling limit tan(theta) <= 3.5 mu for a
+/// sphere, 52 deg for mu = tan 20 deg) with implicit damping: the energy books balance.
+/// Gravity's work goes into kinetic energy, the springs, the dashpots and Coulomb sliding:
+/// `W_body = dK + dE_springs + D_dashpot + D_global + D_friction + r`. The friction loss is the
+/// limit force times the slip of each step (about 8 % of W_body here, the analytic
+/// `mu m g cos(theta)` times the slip distance); r is the scheme's mismatch between the spring
+/// work (at the mean velocity) and the slip (at the lagged one), first order in dT and measured
+/// at 1.3e-4 W_body. Tolerance 1e-3 W_body: it catches a mis-booked slip loss (booking the drop
+/// of elastic energy of the trial stretch instead overcounts by 7 % of the loss, 6e-3 W_body).
+#[test]
+fn energy_books_balance_for_a_sliding_disk_with_implicit_damping() {
+    use dem_kernel::{Coulomb, Material, Particles, Setup, Vec2, Wall};
+    let theta = 65f64.to_radians();
+    let material = Material {
+        friction_angle_deg: 20.0,
+        beta: 0.01,
+        alpha: 0.0,
+        kt: 200.0,
+        ..Material::table_4_1()
+    };
+    let r = 0.0075;
+    let m = material.mass_model.mass(r, material.density);
+    let normal = Vec2::new(-theta.sin(), theta.cos());
+    let rest = r - m * 9.81 * theta.cos() / material.kn;
+    let mut particles = Particles::new();
+    particles.push(
+        normal * rest,
+        Vec2::zeros(),
+        0.0,
+        r,
+        material.density,
+        material.mass_model,
+    );
+    let setup = Setup {
+        particles,
+        walls: vec![Wall::new(Vec2::zeros(), normal).unwrap()],
+        material,
+        gravity: Vec2::new(0.0, -9.81),
+        dt: 1e-5,
+        options: SchemeOptions::second_order(),
+    };
+    let mut sim = Simulation::new(setup, NoPairs, Coulomb, NoExternal, Ledger::default());
+    for _ in 0..20_000 {
+        sim.step().unwrap();
+    }
+    let t = sim.ledger();
+    let out = t.kinetic - t.kinetic_initial
+        + sim.stored_spring_energy()
+        + t.dissipated_dashpot
+        + t.dissipated_global
+        + t.dissipated_friction;
+    assert!(t.dissipated_friction > 0.05 * t.work_body, "{t:?}");
+    assert!(
+        (out - t.work_body).abs() <= 1e-3 * t.work_body,
+        "books: in {} out {out} ({t:?})",
+        t.work_body
+    );
+}

@@ -263,7 +263,7 @@ mod tests {
         assert!((f.tangential() - cap).abs() < 1e-15);
         assert_eq!(h.f_t, f.spring_t);
         let trial = 0.2 + phys.kt * 1e-3;
-        assert!((f.slip_loss - 0.5 * (trial * trial - cap * cap) / phys.kt).abs() < 1e-15);
+        assert!((f.slip_loss - cap * (trial - cap) / phys.kt).abs() < 1e-15);
     }
 
     #[test]

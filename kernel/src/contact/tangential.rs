@@ -45,8 +45,10 @@ impl TangentialLaw for Frictionless {
 /// Where the thesis is silent (what F_t and D_t become when the limit binds) we choose the
 /// sliding contact of Cundall and Strack: the total is set to the limit with the sign of the
 /// trial total, carried entirely by the spring (`F_t = +-limit`, which is also the new history),
-/// and the tangential dashpot acts only while the contact sticks. The elastic energy the spring
-/// loses, `(F_t,trial^2 - F_t^2) / (2 K_t)`, is the friction loss of the step.
+/// and the tangential dashpot acts only while the contact sticks. The friction loss of the step
+/// is the limit force times the slip the spring could not take, `F_t (F_t,trial - F_t) / K_t`.
+/// (The drop of elastic energy `(F_t,trial^2 - F_t^2) / (2 K_t)` exceeds it by
+/// `(F_t,trial - F_t)^2 / (2 K_t)`, a first-order artefact of the trial stretch.)
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Coulomb;
 
@@ -66,8 +68,10 @@ impl TangentialLaw for Coulomb {
             };
         }
         let sliding = cap.copysign(total);
+        // Friction work of the step: the limit force times the slip the spring could not take,
+        // (f_t - F_t) / K_t.
         let loss = if phys.kt > 0.0 {
-            0.5 * (f_t * f_t - sliding * sliding) / phys.kt
+            sliding * (f_t - sliding) / phys.kt
         } else {
             0.0
         };
