@@ -15,6 +15,18 @@ pub trait PairDetector: Send {
     /// Fills `out` with candidate pairs in increasing `(i, j)` order, `i < j`. Every pair that
     /// overlaps (`d < r_i + r_j`) must be among them.
     fn candidates(&mut self, pos: &[Vec2], radius: &[f64], out: &mut Vec<(u32, u32)>);
+
+    /// As [`Self::candidates`], for a caller that hands the list back unchanged with
+    /// [`Self::give_back`] after use: a detector that keeps its list between calls
+    /// ([`crate::Skin`]) swaps it into `out` instead of copying it. The default fills `out`.
+    fn lend(&mut self, pos: &[Vec2], radius: &[f64], out: &mut Vec<(u32, u32)>) {
+        self.candidates(pos, radius, out);
+    }
+
+    /// Takes back the list of the last [`Self::lend`]. The default does nothing.
+    fn give_back(&mut self, list: &mut Vec<(u32, u32)>) {
+        let _ = list;
+    }
 }
 
 /// No disk-disk contacts: for scenes of one disk and walls.

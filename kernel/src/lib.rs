@@ -26,6 +26,7 @@ pub mod nbs;
 pub mod particles;
 pub mod scheme;
 pub mod simulation;
+pub mod skin;
 pub mod wall;
 
 pub use contact::tangential::{Coulomb, Frictionless, TangentialLaw};
@@ -38,5 +39,6 @@ pub use math::Vec2;
 pub use nbs::Nbs;
 pub use particles::Particles;
 pub use scheme::{Damping, HistoryUpdate, Onset, SchemeOptions, StartVelocity};
-pub use simulation::{Setup, Simulation};
+pub use simulation::{PhaseTimes, Setup, Simulation};
+pub use skin::Skin;
 pub use wall::Wall;

@@ -3,6 +3,8 @@
 //! integrate).
 
 use std::marker::PhantomData;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 use crate::contact::law::{limits, trial_springs};
 use crate::contact::store::{pair_key, unpack_key};
@@ -21,6 +23,7 @@ use crate::math::Vec2;
 use crate::particles::Particles;
 use crate::scheme::{Damping, Onset, SchemeOptions, StartVelocity};
 use crate::wall::Wall;
+use rayon::prelude::*;
 
 /// Everything a run starts from: state, boundaries, material and the time step.
 #[derive(Clone, Debug)]
@@ -37,6 +40,26 @@ pub struct Setup {
     pub dt: f64,
     /// Scheme options where the thesis is silent.
     pub options: SchemeOptions,
+}
+
+/// Wall-clock time spent in each phase of the steps taken with [`Simulation::step_timed`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PhaseTimes {
+    /// Contact detection (the pair detector's call).
+    pub detection: Duration,
+    /// Contact forces: geometry, force law and history of the pair and wall contacts.
+    pub forces: Duration,
+    /// External forces, the velocity update, positions and the guard rails.
+    pub integration: Duration,
+    /// Steps timed.
+    pub steps: u64,
+}
+
+impl PhaseTimes {
+    /// Total time over all phases.
+    pub fn total(&self) -> Duration {
+        self.detection + self.forces + self.integration
+    }
 }
 
 /// A running simulation. The type parameters choose at compile time what a scene pays for:
@@ -64,7 +87,32 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
     implicit: ImplicitDamping,
     next_vel: Vec<Vec2>,
     next_omega: Vec<f64>,
+    threads: usize,
+    pool: Option<Arc<rayon::ThreadPool>>,
+    chunks: Vec<PairChunk>,
     _law: PhantomData<T>,
+}
+
+/// Chunks of the candidate list per thread in the parallel pair pass (load balance against the
+/// cost of starting each chunk's history cursor, a binary search).
+const CHUNKS_PER_THREAD: usize = 8;
+
+/// One contact of the parallel pair pass: its key, new history and the forces it applies, as
+/// the serial pass would apply them.
+#[derive(Clone, Copy, Debug)]
+struct PairOut {
+    key: u64,
+    hist: SpringHistory,
+    on_i: Vec2,
+    torque_i: f64,
+    torque_j: f64,
+}
+
+/// The contacts one worker found in its contiguous range of candidates, in candidate order.
+#[derive(Clone, Debug, Default)]
+struct PairChunk {
+    out: Vec<PairOut>,
+    too_deep: Option<usize>,
 }
 
 impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simulation<D, T, E, L> {
@@ -101,6 +149,9 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             implicit: ImplicitDamping::default(),
             next_vel: Vec::new(),
             next_omega: Vec::new(),
+            threads: 1,
+            pool: None,
+            chunks: Vec::new(),
             _law: PhantomData,
         };
         sim.start_initial_contacts();
@@ -141,8 +192,47 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         self.initial_contacts = self.pairs.len() + self.wall_contacts.len();
     }
 
+    /// Runs the contact force pass on `threads` threads (1, the default, runs everything on the
+    /// calling thread). Results are bitwise the same for any thread count.
+    ///
+    /// The pair contacts are computed in parallel over contiguous chunks of the sorted
+    /// candidate list (geometry, force law, new history: pure functions of the previous state),
+    /// and then applied on the calling thread in candidate order, exactly as the serial pass
+    /// applies them, so every force is summed in the same order. The wall contacts, the implicit
+    /// scheme and runs with an energy ledger stay serial.
+    pub fn with_threads(mut self, threads: usize) -> Self {
+        self.threads = threads.max(1);
+        self.pool = (self.threads > 1)
+            .then(|| {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(self.threads)
+                    .build()
+                    .ok()
+            })
+            .flatten()
+            .map(Arc::new);
+        self
+    }
+
+    /// The thread count of [`Self::with_threads`].
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
     /// Advances one step from `T` to `T + dT`: the Cundall cycle.
     pub fn step(&mut self) -> Result<(), Failure> {
+        self.step_phases::<false>(&mut PhaseTimes::default())
+    }
+
+    /// As [`Self::step`], adding the time spent in each phase to `times` (for benchmarks; the
+    /// clock reads cost some tens of nanoseconds per step).
+    pub fn step_timed(&mut self, times: &mut PhaseTimes) -> Result<(), Failure> {
+        self.step_phases::<true>(times)
+    }
+
+    fn step_phases<const TIMED: bool>(&mut self, times: &mut PhaseTimes) -> Result<(), Failure> {
+        let clock = || TIMED.then(Instant::now);
+        let start = clock();
         // On the first step of a fresh run the history of contacts present at t = 0 already
         // describes the initial positions, so no spring increment is added, and the velocities
         // are the scene's v(0), so the half-step start applies (not after a history load).
@@ -159,14 +249,16 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             self.torque.fill(0.0);
         }
         let implicit = self.options.damping == Damping::Implicit;
+        let mut detection = Duration::ZERO;
         // 1. + 2. Contact detection and contact forces (with implicit damping: the springs and
         // the predicted statuses; the dashpots are solved in 4.).
         let too_deep = if implicit {
             self.implicit.contacts.clear();
-            self.contact_passes::<true>(increment_dt)
+            self.contact_passes::<true, TIMED>(increment_dt, &mut detection)
         } else {
-            self.contact_passes::<false>(increment_dt)
+            self.contact_passes::<false, TIMED>(increment_dt, &mut detection)
         };
+        let forces_done = clock();
         if let Some(particle) = too_deep {
             return Err(self.failure("overlap", particle, "overlap", self.steps_done));
         }
@@ -192,14 +284,24 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             h,
         );
         self.steps_done += 1;
+        if let (Some(start), Some(forces_done)) = (start, forces_done) {
+            times.detection += detection;
+            times.forces += (forces_done - start).saturating_sub(detection);
+            times.integration += forces_done.elapsed();
+            times.steps += 1;
+        }
         Ok(())
     }
 
     /// Both contact passes; returns the first particle of a contact deeper than allowed.
-    fn contact_passes<const DEFERRED: bool>(&mut self, increment_dt: f64) -> Option<usize> {
+    fn contact_passes<const DEFERRED: bool, const TIMED: bool>(
+        &mut self,
+        increment_dt: f64,
+        detection: &mut Duration,
+    ) -> Option<usize> {
         let mut too_deep = None;
         if D::ACTIVE {
-            too_deep = self.pair_forces::<DEFERRED>(increment_dt);
+            too_deep = self.pair_forces::<DEFERRED, TIMED>(increment_dt, detection);
         }
         if !self.walls.is_empty() {
             too_deep = too_deep.or(self.wall_forces::<DEFERRED>(increment_dt));
@@ -289,14 +391,38 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
 
     /// Pair contact forces; returns the first particle (in key order) of a contact deeper than
     /// [`MAX_OVERLAP_FRACTION`] of the smaller radius.
-    fn pair_forces<const DEFERRED: bool>(&mut self, increment_dt: f64) -> Option<usize> {
-        let mut too_deep = None;
+    fn pair_forces<const DEFERRED: bool, const TIMED: bool>(
+        &mut self,
+        increment_dt: f64,
+        detection: &mut Duration,
+    ) -> Option<usize> {
         let p = &self.particles;
-        self.detector
-            .candidates(&p.pos, &p.radius, &mut self.candidates);
+        let start = TIMED.then(Instant::now);
+        self.detector.lend(&p.pos, &p.radius, &mut self.candidates);
+        if let Some(start) = start {
+            *detection += start.elapsed();
+        }
         self.pairs.begin();
-        let candidates = std::mem::take(&mut self.candidates);
-        for &(i, j) in &candidates {
+        let mut candidates = std::mem::take(&mut self.candidates);
+        let too_deep = if !DEFERRED && !L::ACTIVE && self.pool.is_some() {
+            self.parallel_pairs(&candidates, increment_dt)
+        } else {
+            self.serial_pairs::<DEFERRED>(&candidates, increment_dt)
+        };
+        self.detector.give_back(&mut candidates);
+        self.candidates = candidates;
+        self.pairs.finish();
+        too_deep
+    }
+
+    /// The pair contacts of `candidates` on the calling thread.
+    fn serial_pairs<const DEFERRED: bool>(
+        &mut self,
+        candidates: &[(u32, u32)],
+        increment_dt: f64,
+    ) -> Option<usize> {
+        let mut too_deep = None;
+        for &(i, j) in candidates {
             let (i, j) = (i as usize, j as usize);
             let p = &self.particles;
             let (ri, rj) = (p.radius[i], p.radius[j]);
@@ -319,8 +445,91 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             let previous = self.pairs.previous(key);
             self.apply_contact::<DEFERRED>(i, Some(j), &geo, dv, previous, increment_dt, key);
         }
-        self.candidates = candidates;
-        self.pairs.finish();
+        too_deep
+    }
+
+    /// The pair contacts of `candidates` on the thread pool (explicit scheme, no ledger); see
+    /// [`Self::with_threads`]. Returns what [`Self::serial_pairs`] returns, bitwise.
+    fn parallel_pairs(&mut self, candidates: &[(u32, u32)], increment_dt: f64) -> Option<usize> {
+        let pool = Arc::clone(self.pool.as_ref().expect("a thread pool"));
+        let count = self.threads * CHUNKS_PER_THREAD;
+        self.chunks.resize_with(count, PairChunk::default);
+        let per = candidates.len().div_ceil(count).max(1);
+        let (p, physics, o, pairs) = (&self.particles, &self.physics, self.options, &self.pairs);
+        pool.install(|| {
+            self.chunks
+                .par_iter_mut()
+                .zip(candidates.par_chunks(per))
+                .for_each(|(chunk, cands)| {
+                    chunk.out.clear();
+                    chunk.too_deep = None;
+                    let Some(&(i0, j0)) = cands.first() else {
+                        return;
+                    };
+                    let mut history = pairs.reader_from(pair_key(i0 as usize, j0 as usize));
+                    for &(i, j) in cands {
+                        let (i, j) = (i as usize, j as usize);
+                        let (ri, rj) = (p.radius[i], p.radius[j]);
+                        let Some(geo) = ContactGeometry::disks(p.pos[i], ri, p.pos[j], rj) else {
+                            continue;
+                        };
+                        if chunk.too_deep.is_none()
+                            && geo.overlap >= MAX_OVERLAP_FRACTION * ri.min(rj)
+                        {
+                            chunk.too_deep = Some(if ri <= rj { i } else { j });
+                        }
+                        let dv_lin = p.vel[j] - p.vel[i];
+                        let dv = RelativeVelocity {
+                            normal: dv_lin.dot(&geo.n),
+                            tangential: if T::ACTIVE {
+                                dv_lin.dot(&geo.t) + p.omega[i] * ri + p.omega[j] * rj
+                            } else {
+                                0.0
+                            },
+                        };
+                        let key = pair_key(i, j);
+                        let previous = history.previous(key);
+                        let (f_n, f_t) = trial_springs::<T>(
+                            physics,
+                            &geo,
+                            dv,
+                            previous,
+                            increment_dt,
+                            o.history,
+                            o.onset,
+                        );
+                        let f = limits::<T>(physics, f_n, f_t, dv);
+                        chunk.out.push(PairOut {
+                            key,
+                            hist: SpringHistory {
+                                f_n,
+                                f_t: f.spring_t,
+                                n: geo.n,
+                            },
+                            on_i: geo.n * f.normal() + geo.t * f.tangential(),
+                            torque_i: f.tangential() * ri,
+                            torque_j: f.tangential() * rj,
+                        });
+                    }
+                });
+        });
+        // Applied in candidate order, with the operations of `apply_contact`.
+        let mut too_deep = None;
+        for chunk in &self.chunks {
+            too_deep = too_deep.or(chunk.too_deep);
+            for c in &chunk.out {
+                let (i, j) = unpack_key(c.key);
+                self.pairs.keep(c.key, c.hist);
+                self.force[i] += c.on_i;
+                if T::ACTIVE {
+                    self.torque[i] -= c.torque_i;
+                }
+                self.force[j] -= c.on_i;
+                if T::ACTIVE {
+                    self.torque[j] -= c.torque_j;
+                }
+            }
+        }
         too_deep
     }
 
@@ -459,6 +668,13 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                         0.0
                     } else {
                         c.weight * self.physics.ct * tangential
+                    };
+                    // The spring energy the slide removed, for the applied spring (not for the
+                    // corrected limit this round would have chosen).
+                    f.slip_loss = if f.sliding && self.physics.kt > 0.0 {
+                        f.spring_t * (c.f_t - f.spring_t) / self.physics.kt
+                    } else {
+                        0.0
                     };
                 } else {
                     changed = true;
@@ -628,6 +844,11 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
     /// The energy ledger's totals (all zero with [`crate::NoLedger`]).
     pub fn ledger(&self) -> LedgerTotals {
         self.ledger.totals()
+    }
+
+    /// The pair detector.
+    pub fn detector(&self) -> &D {
+        &self.detector
     }
 
     /// The external-force provider (for scenes that inspect their own state).

@@ -70,6 +70,17 @@ impl ContactStore {
             .then(|| self.hist[self.cursor])
     }
 
+    /// A read-only cursor over the previous pass's histories starting at the first key not
+    /// below `key`, for looking keys up from several threads at once (each thread a contiguous,
+    /// increasing range of keys). Call between [`Self::begin`] and the first [`Self::keep`].
+    pub fn reader_from(&self, key: u64) -> HistoryReader<'_> {
+        HistoryReader {
+            keys: &self.keys,
+            hist: &self.hist,
+            cursor: self.keys.partition_point(|&k| k < key),
+        }
+    }
+
     /// Records the history of an active contact for the next pass.
     #[inline(always)]
     pub fn keep(&mut self, key: u64, hist: SpringHistory) {
@@ -124,6 +135,26 @@ impl ContactStore {
             self.keys.push(k);
             self.hist.push(h);
         }
+    }
+}
+
+/// A merge cursor over the histories of the previous pass ([`ContactStore::reader_from`]).
+#[derive(Clone, Debug)]
+pub struct HistoryReader<'a> {
+    keys: &'a [u64],
+    hist: &'a [SpringHistory],
+    cursor: usize,
+}
+
+impl HistoryReader<'_> {
+    /// As [`ContactStore::previous`]: keys in strictly increasing order.
+    #[inline(always)]
+    pub fn previous(&mut self, key: u64) -> Option<SpringHistory> {
+        while self.cursor < self.keys.len() && self.keys[self.cursor] < key {
+            self.cursor += 1;
+        }
+        (self.cursor < self.keys.len() && self.keys[self.cursor] == key)
+            .then(|| self.hist[self.cursor])
     }
 }
 
