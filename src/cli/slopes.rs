@@ -1,0 +1,197 @@
+//! `dem slopes --packings-only [--quick] [--stiff] [--seed N] [--threads N] [--out DIR]
+//! [--reports DIR]`: makes the twelve packings of thesis section 4.1 (DESIGN.md, "Command line
+//! contract"), writes them as packing files to `DIR` (default `packings/`, replaced whole) with
+//! a VTK series of packing (j)'s settling under `DIR/vtk/`, and writes the packings page
+//! `packings.md` and its figures to `reports/` (`packings_stiff.md` with `--stiff`; with
+//! `--quick` the page goes to `DIR/report/` instead, so a smoke run never touches `reports/`).
+//! Same bytes for the same seed at any thread count (timings are printed, not written).
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use dem_validation::packing::study::{self, Options};
+use dem_validation::packing::{file, page, vtk};
+use dem_validation::report::Provenance;
+
+use super::error::CliError;
+use super::report::{revision, write_atomically, write_page};
+use super::staged_dir::StagedDir;
+
+/// Arguments of `dem slopes`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Make the packings only (without it: the packings if missing, then the study).
+    #[arg(long)]
+    packings_only: bool,
+    /// Packings (a) and (j) only, one try each, no body-force packings, no stability probe.
+    #[arg(long)]
+    quick: bool,
+    /// The stiffness of the thesis's static-deflection claim instead of Table 4-1's K_n.
+    #[arg(long)]
+    stiff: bool,
+    /// Base seed of the specimen generation (packing k uses seed + k).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Worker threads (default: all cores). Results do not depend on it.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    threads: Option<u32>,
+    /// Where the packing files go (replaced whole).
+    #[arg(long, value_name = "DIR", default_value = "packings")]
+    out: PathBuf,
+    /// Where the packings page goes (ignored with --quick).
+    #[arg(long, value_name = "DIR", default_value = "reports")]
+    reports: PathBuf,
+    /// Study: run only shard i of n (1 <= i <= n) and write no report (see --merge).
+    #[arg(long, value_name = "i/n", value_parser = parse_shard)]
+    shard: Option<(usize, usize)>,
+    /// Study: assemble the report from the run files of these study directories (no runs).
+    #[arg(long, value_name = "DIR", num_args = 1..)]
+    merge: Vec<PathBuf>,
+    /// Study: where run results and checkpoints go (default `slopes`, `slopes-quick` with --quick).
+    #[arg(long, value_name = "DIR")]
+    study_out: Option<PathBuf>,
+}
+
+fn parse_shard(s: &str) -> Result<(usize, usize), String> {
+    dem_validation::slope::study::parse_shard(s)
+}
+
+/// Runs the subcommand: the packings (made first if their files are missing), then the study.
+pub fn main(args: Args) -> Result<(), CliError> {
+    if args.packings_only {
+        return packings(args);
+    }
+    if let Some(n) = args.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n as usize)
+            .build_global()
+            .map_err(|e| CliError::bad_input(format!("--threads {n}: {e}")))?;
+    }
+    if args.merge.is_empty() && !super::slopes_study::packings_present(&args.out, args.quick) {
+        eprintln!(
+            "slopes: packing files missing in {}; making them first",
+            args.out.display()
+        );
+        packings(Args {
+            packings_only: true,
+            threads: None,
+            merge: Vec::new(),
+            shard: None,
+            study_out: None,
+            ..args_clone(&args)
+        })?;
+    }
+    let quick = args.quick;
+    super::slopes_study::main(super::slopes_study::StudyArgs {
+        quick,
+        shard: args.shard,
+        merge: args.merge,
+        packings: args.out,
+        out: args
+            .study_out
+            .unwrap_or_else(|| PathBuf::from(if quick { "slopes-quick" } else { "slopes" })),
+        reports: args.reports,
+    })
+}
+
+fn args_clone(a: &Args) -> Args {
+    Args {
+        packings_only: a.packings_only,
+        quick: a.quick,
+        stiff: a.stiff,
+        seed: a.seed,
+        threads: a.threads,
+        out: a.out.clone(),
+        reports: a.reports.clone(),
+        shard: a.shard,
+        merge: a.merge.clone(),
+        study_out: a.study_out.clone(),
+    }
+}
+
+/// The packings step (`--packings-only`).
+fn packings(args: Args) -> Result<(), CliError> {
+    if let Some(n) = args.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n as usize)
+            .build_global()
+            .map_err(|e| CliError::bad_input(format!("--threads {n}: {e}")))?;
+    }
+    let mut command = String::from("cargo run --release -- slopes --packings-only");
+    for (on, flag) in [(args.quick, " --quick"), (args.stiff, " --stiff")] {
+        if on {
+            command.push_str(flag);
+        }
+    }
+    if args.seed != 1 {
+        command.push_str(&format!(" --seed {}", args.seed));
+    }
+    let clock = Instant::now();
+    let options = Options {
+        seed: args.seed,
+        stiff: args.stiff,
+        quick: args.quick,
+    };
+    let study = study::run(options, &|name| {
+        eprintln!(
+            "slopes: {name} settled ({:.0} s)",
+            clock.elapsed().as_secs_f64()
+        )
+    })
+    .map_err(|e| CliError::unstable(format!("slopes: {e}")))?;
+    let staged = StagedDir::create(&args.out)?;
+    for p in &study.packings {
+        let comment = format!(
+            "Packing {} made by `{command}` (seed {}): {} disks, surface slope {:.2} deg, settled \
+             at t = {:.2} s.\nA saved state (format_version 1, README \"Packing files\"): velocities \
+             are half-step values, contacts the spring history of the last step.",
+            p.label,
+            args.seed,
+            p.measured.count,
+            p.measured.line.angle_deg(),
+            p.settled.t
+        );
+        let path = staged.path().join(format!("{}.toml", p.name));
+        write_atomically(&path, &file::to_toml(&p.state, &comment))?;
+    }
+    for (k, frame) in study.frames.iter().enumerate() {
+        let path = staged.path().join(format!("vtk/settling_j_{k:04}.vtk"));
+        let text = vtk::polydata(frame.t, &frame.pos, &study.frame_radius, &frame.vel);
+        write_atomically(&path, &text)?;
+    }
+    let prov = Provenance {
+        command,
+        revision: revision(),
+    };
+    let (file, prefix) = if args.stiff {
+        ("packings_stiff.md", "packing_stiff_")
+    } else {
+        ("packings.md", "packing_")
+    };
+    let page = page::page(&study, &prov, file, prefix);
+    let reports = if args.quick {
+        staged.path().join("report")
+    } else {
+        args.reports.clone()
+    };
+    if args.quick {
+        write_page(&reports, &page)?;
+    }
+    staged.commit()?;
+    if !args.quick {
+        write_page(&reports, &page)?;
+    }
+    println!(
+        "wrote {} packings to {} and {} ({:.1} s)",
+        study.packings.len(),
+        args.out.display(),
+        if args.quick {
+            args.out.join("report").join(file)
+        } else {
+            reports.join(file)
+        }
+        .display(),
+        clock.elapsed().as_secs_f64()
+    );
+    Ok(())
+}

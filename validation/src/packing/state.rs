@@ -1,0 +1,98 @@
+//! A packing's complete state between two steps: what a packing file holds and what a later
+//! run resumes from exactly.
+
+use dem_kernel::contact::SpringHistory;
+use dem_kernel::{
+    Coulomb, EnergyLedger, ExternalForces, Material, Nbs, NoExternal, NoLedger, Particles,
+    SchemeOptions, Setup, Simulation, Vec2, Wall,
+};
+
+/// The settling composition: NBS contact detection, the Coulomb law, no ledger.
+pub type PackingSim<E> = Simulation<Nbs, Coulomb, E, NoLedger>;
+
+/// Everything needed to resume a run exactly: particles (positions at `steps_done * dt`,
+/// half-step velocities `V^{T - dT/2}` of the next step), walls, material, gravity, the time
+/// step and the contact history of the last step taken (thesis sign: force on i, compression
+/// `f_n < 0`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PackingState {
+    /// Particles; `vel` and `omega` are half-step values.
+    pub particles: Particles,
+    /// Walls.
+    pub walls: Vec<Wall>,
+    /// Material.
+    pub material: Material,
+    /// Gravity, m/s^2.
+    pub gravity: Vec2,
+    /// Time step, s.
+    pub dt: f64,
+    /// Disk-disk contact history `(i, j, history)`, `i < j`, sorted.
+    pub pairs: Vec<(usize, usize, SpringHistory)>,
+    /// Disk-wall contact history `(wall, particle, history)`, sorted.
+    pub wall_contacts: Vec<(usize, usize, SpringHistory)>,
+}
+
+impl PackingState {
+    /// Captures a running simulation's state after its last step.
+    pub fn capture<E: ExternalForces, L: EnergyLedger>(
+        sim: &Simulation<Nbs, Coulomb, E, L>,
+        gravity: Vec2,
+    ) -> Self {
+        PackingState {
+            particles: sim.particles().clone(),
+            walls: sim.walls().to_vec(),
+            material: *sim.material(),
+            gravity,
+            dt: sim.dt(),
+            pairs: sim.pair_contacts().map(|(i, j, h)| (i, j, *h)).collect(),
+            wall_contacts: sim
+                .wall_contact_list()
+                .map(|(w, i, h)| (w, i, *h))
+                .collect(),
+        }
+    }
+
+    /// A simulation that continues from this state, its clock restarted at t = 0 (thesis
+    /// scheme options; the history is loaded so the next step adds its spring increment).
+    pub fn resume(&self) -> PackingSim<NoExternal> {
+        self.resume_with(NoExternal)
+    }
+
+    /// As [`Self::resume`], with external forces.
+    pub fn resume_with<E: ExternalForces>(&self, external: E) -> PackingSim<E> {
+        let setup = Setup {
+            particles: self.particles.clone(),
+            walls: self.walls.clone(),
+            material: self.material,
+            gravity: self.gravity,
+            dt: self.dt,
+            options: SchemeOptions::default(),
+        };
+        let mut sim = Simulation::new(setup, Nbs::new(), Coulomb, external, NoLedger);
+        sim.load_history(
+            0,
+            self.pairs.iter().copied(),
+            self.wall_contacts.iter().copied(),
+        );
+        sim
+    }
+}
+
+/// The settling box: a floor `y = 0` and side walls `x = 0` and `x = width`.
+pub fn box_walls(width: f64) -> Vec<Wall> {
+    let wall = |p: Vec2, n: Vec2| Wall::new(p, n).expect("non-zero normal");
+    vec![
+        wall(Vec2::new(0.0, 0.0), Vec2::new(0.0, 1.0)),
+        wall(Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0)),
+        wall(Vec2::new(width, 0.0), Vec2::new(-1.0, 0.0)),
+    ]
+}
+
+/// Particles at rest from centres and radii, masses from the material's mass model.
+pub fn particles_at_rest(disks: impl IntoIterator<Item = (Vec2, f64)>, m: &Material) -> Particles {
+    let mut p = Particles::new();
+    for (c, r) in disks {
+        p.push(c, Vec2::zeros(), 0.0, r, m.density, m.mass_model);
+    }
+    p
+}
