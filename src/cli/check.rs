@@ -1,0 +1,35 @@
+//! `dem check SCENE.toml`: prints the predicted stable time step of the scene on its first line
+//! (`predicted_max_dt = <seconds>`), then human-readable detail (which mode or contact binds,
+//! omega, zeta, the rule of thumb, the global-damping accuracy limit), and a warning when the
+//! scene's dt exceeds the prediction (DESIGN.md, "Command line contract"). Bad input exits with
+//! status 2, as in `run`; a dt above the prediction is a warning, not an error (status 0).
+
+use std::path::PathBuf;
+
+use dem_validation::stability::predict_scene;
+
+use super::error::CliError;
+use super::scene_file;
+
+/// Arguments of `dem check`.
+#[derive(clap::Args)]
+#[command(
+    after_help = "Exit status: 0 success (also when dt exceeds the prediction: that is \
+                        a warning); 1 I/O error; 2 bad input."
+)]
+pub struct Args {
+    /// The scene file (TOML; see README.md, "Scene files").
+    scene: PathBuf,
+}
+
+/// Runs the subcommand.
+pub fn main(args: Args) -> Result<(), CliError> {
+    let scene = scene_file::load(&args.scene)?;
+    let prediction = predict_scene(&scene);
+    println!("predicted_max_dt = {}", prediction.max_dt);
+    print!("{}", prediction.detail(scene.dt()));
+    if let Some(w) = prediction.warning(scene.dt()) {
+        eprintln!("dem: warning: {}: {w}", args.scene.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,138 @@
+//! Closed-form stability and accuracy limits of the thesis's central-difference cycle
+//! (section 3.7) for one linear degree of freedom, derived here.
+//!
+//! One mode of natural frequency `omega`, dashpot per unit mass `gamma = c/m` read at the lagged
+//! half-step velocity `u_n = v_{n-1/2}`, and global damping `alpha` on the centred velocity:
+//!
+//! `(1 + alpha dt/2) u_{n+1} = (1 - alpha dt/2) u_n + dt (-omega^2 x_n - gamma u_n)`,
+//! `x_{n+1} = x_n + dt u_{n+1}`.
+//!
+//! Eliminating `u` (`dt u_n = x_n - x_{n-1}`) gives the three-term recurrence
+//! `D x_{n+1} - (2 - gamma dt - omega^2 dt^2) x_n + (1 - alpha dt/2 - gamma dt) x_{n-1} = 0`
+//! with `D = 1 + alpha dt/2`, i.e. the characteristic polynomial
+//! `p(z) = D z^2 - tau z + P`, `tau = 2 - gamma dt - omega^2 dt^2`,
+//! `P = 1 - alpha dt/2 - gamma dt`.
+//! Both roots lie in the unit disk iff (Schur–Cohn / Jury for a quadratic)
+//! `p(1) > 0`, `p(-1) > 0` and `|P| < D`:
+//!
+//! * `p(1) = omega^2 dt^2 > 0`: always;
+//! * `P < D` iff `(alpha + gamma) dt > 0`, and `P > -D` iff `gamma dt < 2`;
+//! * `p(-1) = D + tau + P = 4 - 2 gamma dt - omega^2 dt^2 > 0` — note that `alpha` cancels.
+//!
+//! The last condition is a quadratic in `dt`; its positive root is
+//! `dt* = (sqrt(gamma^2 + 4 omega^2) - gamma)/omega^2 = 4/(sqrt(4 omega^2 + gamma^2) + gamma)`,
+//! and with `zeta = gamma/(2 omega)` this is **`dt* = (2/omega)(sqrt(1 + zeta^2) - zeta)`**
+//! ([`lagged_dashpot_limit`]). Since `omega dt* < 2`, `gamma dt* = 2 zeta omega dt* < 2` follows,
+//! so `p(-1) > 0` is the only binding condition. With no dashpot, `dt* = 2/omega`
+//! ([`undamped_limit`]); at `zeta >> 1`, `dt* -> 1/(zeta omega) = 2/gamma`: the dashpot alone,
+//! `u_{n+1} = (1 - gamma dt) u_n`, over-corrects beyond `gamma dt = 2`.
+//!
+//! Global damping does not move the limit: a centred (Crank–Nicolson) damping term is
+//! unconditionally stable. But its velocity factor with no force, `u_{n+1} = k u_n` with
+//! `k = (1 - alpha dt/2)/(1 + alpha dt/2)` ([`global_damping_factor`]), turns negative for
+//! `alpha dt > 2`: the velocity then flips sign every step while its magnitude still decays —
+//! bounded but wrong (the exact factor `exp(-alpha dt)` is positive). That is an accuracy limit,
+//! `dt < 2/alpha` ([`global_damping_accuracy_limit`]), not a stability limit.
+//!
+//! These are checked against the eigenvalues of the one-step matrix of
+//! [`dem_oracles::discrete::LinearRecurrence`] in the tests; the oracle's own
+//! `max_stable_dt` is what the scene predictions call.
+
+/// Undamped central-difference limit `dt < 2/omega` (module doc, `gamma = 0`).
+pub fn undamped_limit(omega: f64) -> f64 {
+    2.0 / omega
+}
+
+/// Lagged-dashpot limit `dt < (2/omega)(sqrt(1 + zeta^2) - zeta)`, evaluated as
+/// `(2/omega)/(sqrt(1 + zeta^2) + zeta)` (the same number without cancellation). `zeta` is the
+/// damping ratio of the contact dashpot alone, `gamma/(2 omega)`.
+pub fn lagged_dashpot_limit(omega: f64, zeta: f64) -> f64 {
+    undamped_limit(omega) / (1.0f64.hypot(zeta) + zeta)
+}
+
+/// The velocity factor of the global-damping update with no force,
+/// `(1 - alpha dt/2)/(1 + alpha dt/2)`.
+pub fn global_damping_factor(alpha: f64, dt: f64) -> f64 {
+    let half = 0.5 * alpha * dt;
+    (1.0 - half) / (1.0 + half)
+}
+
+/// The accuracy limit of global damping, `dt < 2/alpha` (infinite for `alpha = 0`): beyond it
+/// [`global_damping_factor`] is negative.
+pub fn global_damping_accuracy_limit(alpha: f64) -> f64 {
+    if alpha > 0.0 {
+        2.0 / alpha
+    } else {
+        f64::INFINITY
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dem_oracles::discrete::LinearRecurrence;
+
+    fn rec(omega: f64, zeta: f64, alpha: f64, dt: f64) -> LinearRecurrence {
+        LinearRecurrence {
+            omega2: omega * omega,
+            c_over_m: 2.0 * zeta * omega,
+            alpha,
+            f_over_m: 0.0,
+            dt,
+        }
+    }
+
+    /// The derived limit separates spectral radius <= 1 from > 1 of the oracle's amplification
+    /// matrix, for damping ratios from 0 to 30 and global damping up to 10 omega.
+    #[test]
+    fn derived_limit_is_the_spectral_boundary_of_the_amplification_matrix() {
+        let omega = 298.1;
+        for &zeta in &[0.0, 0.05, 0.5, 1.0, 3.0, 22.3, 30.0] {
+            for &alpha in &[0.0, 3.0, 10.0 * omega] {
+                let dt = lagged_dashpot_limit(omega, zeta);
+                let oracle = rec(omega, zeta, alpha, 1.0).max_stable_dt();
+                assert!(
+                    (dt - oracle).abs() <= 4.0 * f64::EPSILON * dt,
+                    "{dt} vs {oracle}"
+                );
+                let below = rec(omega, zeta, alpha, dt * (1.0 - 1e-6)).spectral_radius();
+                let above = rec(omega, zeta, alpha, dt * (1.0 + 1e-6)).spectral_radius();
+                assert!(below <= 1.0 + 1e-12, "zeta {zeta} alpha {alpha}: {below}");
+                assert!(above > 1.0, "zeta {zeta} alpha {alpha}: {above}");
+            }
+        }
+        assert_eq!(lagged_dashpot_limit(omega, 0.0), undamped_limit(omega));
+    }
+
+    /// `p(-1) = 4 - 2 gamma dt - omega^2 dt^2` vanishes at the limit (module doc).
+    #[test]
+    fn the_limit_is_the_root_of_p_at_minus_one() {
+        let (omega, zeta) = (386.0, 0.7);
+        let (dt, gamma) = (lagged_dashpot_limit(omega, zeta), 2.0 * zeta * omega);
+        let p = 4.0 - 2.0 * gamma * dt - omega * omega * dt * dt;
+        assert!(p.abs() <= 16.0 * f64::EPSILON * 4.0, "{p}");
+    }
+
+    /// With no force the oracle's velocity update multiplies `u` by the derived factor; it is
+    /// positive below `alpha dt = 2`, zero there and negative beyond (a sign flip every step).
+    #[test]
+    fn global_damping_factor_flips_sign_at_alpha_dt_two() {
+        let alpha = 50.0;
+        let limit = global_damping_accuracy_limit(alpha);
+        assert_eq!(limit, 0.04);
+        for (dt, sign) in [(0.5 * limit, 1.0), (limit, 0.0), (1.5 * limit, -1.0)] {
+            let r = LinearRecurrence {
+                omega2: 0.0,
+                c_over_m: 0.0,
+                alpha,
+                f_over_m: 0.0,
+                dt,
+            };
+            let u = r.step(dem_oracles::discrete::State { x: 0.0, u: 1.0 }).u;
+            assert!((u - global_damping_factor(alpha, dt)).abs() <= 2.0 * f64::EPSILON);
+            assert_eq!(u.signum() * (u != 0.0) as i32 as f64, sign, "dt {dt}: {u}");
+            assert!(u.abs() <= 1.0, "bounded: {u}");
+        }
+        assert_eq!(global_damping_accuracy_limit(0.0), f64::INFINITY);
+    }
+}

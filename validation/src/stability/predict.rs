@@ -1,0 +1,309 @@
+//! The predicted stable time step of a network or a scene: the minimum over modes of the
+//! one-degree-of-freedom limit with that mode's frequency and damping ratio.
+//!
+//! Why the minimum over modes is exact for the linearised network: with `K phi_k =
+//! omega_k^2 M phi_k`, `phi^T M phi = I`, the kernel's update
+//! `M (u_{n+1} - u_n)/dt = -K x_n - beta K u_n - alpha M (u_n + u_{n+1})/2` becomes, in modal
+//! coordinates `x = sum_k phi_k xi_k`, one independent copy of the 1-DOF recurrence per mode
+//! with `omega^2 = omega_k^2`, `gamma = beta omega_k^2` (the lagged dashpot) and the same centred
+//! `alpha` — because both dashpot and global damping are diagonal in the same basis (Rayleigh
+//! form). The lag matters only for the `beta K` part, which is read at `u_n`; `alpha M` is
+//! centred and drops out of the limit ([`super::closed_form`]). The system is stable iff every
+//! mode is, so `dt_max = min_k dt*(omega_k, zeta_k)`, `zeta_k = beta omega_k / 2`. Since
+//! `4/(sqrt(4 omega^2 + beta^2 omega^4) + beta omega^2)` decreases with `omega`, the top mode
+//! binds. Each limit is the oracle's [`LinearRecurrence::max_stable_dt`].
+//!
+//! A scene at t = 0 ([`predict_scene`]) uses the contacts present then, and, for the contacts a
+//! run may still make, a single contact of the lightest disk with a wall and of the two lightest
+//! disks with each other; the smallest of these limits is the prediction. A network that forms
+//! later (a falling packing) can be stiffer than any single contact — a disk pressed from several
+//! sides: see the safety factor of [`SAFETY_FACTOR`].
+
+use dem_kernel::{Nbs, PairDetector, Particles, Vec2};
+use dem_oracles::discrete::LinearRecurrence;
+
+use super::closed_form::global_damping_accuracy_limit;
+use super::network::{Link, Method, Network, Spectrum};
+use crate::scene::Scene;
+
+/// `summary.json`'s `suggested_dt` is this fraction of the predicted limit: it covers a network
+/// whose top frequency is up to twice that of the t = 0 prediction (a disk squeezed by contacts
+/// on several sides: `omega^2` grows with the coordination number, at most about 4x for the
+/// 4-6 contacts of a 2D packing).
+pub const SAFETY_FACTOR: f64 = 0.5;
+
+/// The 1-DOF limit of one mode: `omega^2 = omega_k^2`, `gamma = beta omega_k^2`.
+pub fn mode_limit(omega: f64, beta: f64, alpha: f64) -> f64 {
+    let omega2 = omega * omega;
+    LinearRecurrence {
+        omega2,
+        c_over_m: beta * omega2,
+        alpha,
+        f_over_m: 0.0,
+        dt: 1.0,
+    }
+    .max_stable_dt()
+}
+
+/// The limit of a network and the mode that binds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NetworkLimit {
+    /// The largest stable dt, s (infinite with no contact).
+    pub max_dt: f64,
+    /// The binding mode's frequency, rad/s.
+    pub omega: f64,
+    /// Its contact-dashpot damping ratio `beta omega/2`.
+    pub zeta_dashpot: f64,
+    /// Its total damping ratio `beta omega/2 + alpha/(2 omega)`.
+    pub zeta_total: f64,
+    /// The spectrum.
+    pub spectrum: Spectrum,
+}
+
+/// The limit of `network` with contact damping `beta` and global damping `alpha`: the minimum
+/// of [`mode_limit`] over its modes (module doc).
+pub fn network_limit(network: &Network, beta: f64, alpha: f64) -> NetworkLimit {
+    let spectrum = network.spectrum();
+    let candidates: Vec<f64> = if spectrum.omegas.is_empty() {
+        vec![spectrum.omega_max]
+    } else {
+        spectrum.omegas.clone()
+    };
+    let (omega, max_dt) = candidates
+        .into_iter()
+        .filter(|&w| w > 0.0)
+        .map(|w| {
+            (
+                w,
+                if w.is_finite() {
+                    mode_limit(w, beta, alpha)
+                } else {
+                    0.0
+                },
+            )
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap_or((0.0, f64::INFINITY));
+    NetworkLimit {
+        max_dt,
+        omega,
+        zeta_dashpot: 0.5 * beta * omega,
+        zeta_total: 0.5 * beta * omega
+            + if omega > 0.0 {
+                0.5 * alpha / omega
+            } else {
+                0.0
+            },
+        spectrum,
+    }
+}
+
+/// What the prediction of a scene rests on.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Binding {
+    /// The contact network present at t = 0; the link with the largest share of the top mode.
+    Network {
+        /// Number of contacts at t = 0.
+        contacts: usize,
+        /// The binding contact.
+        link: Option<Link>,
+        /// How the top frequency was found.
+        method: Method,
+    },
+    /// A single contact that may form later: the lightest disk on a wall (`j = None`) or the
+    /// two lightest disks.
+    SingleContact(Link),
+}
+
+/// The prediction for a scene (what `dem check` prints).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Prediction {
+    /// Predicted largest stable dt, s.
+    pub max_dt: f64,
+    /// The binding limit's detail.
+    pub limit: NetworkLimit,
+    /// What binds.
+    pub binding: Binding,
+    /// The limit of the t = 0 network alone (infinite with no contact).
+    pub network_dt: f64,
+    /// The rule of thumb `2 sqrt(m_min / K_n)`, s: the undamped limit of the lightest disk on
+    /// one normal spring, of which codes take a fraction.
+    pub rule_of_thumb: f64,
+    /// The global-damping accuracy limit `2/alpha`, s.
+    pub accuracy_limit: f64,
+    /// Contact damping and global damping of the scene.
+    pub beta: f64,
+    /// Global damping, 1/s.
+    pub alpha: f64,
+}
+
+/// Contacts as index pairs: `(i, j)` for disks, `(wall, i)` for walls.
+type Contacts = Vec<(usize, usize)>;
+
+/// The pairs overlapping at the current positions (the cell search) and the wall contacts.
+fn contacts_now(p: &Particles, walls: &[dem_kernel::Wall]) -> (Contacts, Contacts) {
+    let mut candidates = Vec::new();
+    if p.len() > 1 {
+        Nbs::new().candidates(&p.pos, &p.radius, &mut candidates);
+    }
+    let pairs = candidates
+        .into_iter()
+        .map(|(i, j)| (i as usize, j as usize))
+        .filter(|&(i, j)| {
+            let d2 = (p.pos[j] - p.pos[i]).norm_squared();
+            let reach = p.radius[i] + p.radius[j];
+            d2 < reach * reach && d2 > 0.0
+        })
+        .collect();
+    let mut on_walls = Vec::new();
+    for (w, wall) in walls.iter().enumerate() {
+        for i in 0..p.len() {
+            if wall.distance(p.pos[i]) < p.radius[i] {
+                on_walls.push((w, i));
+            }
+        }
+    }
+    (pairs, on_walls)
+}
+
+/// The prediction for `scene` at t = 0 (module doc).
+pub fn predict_scene(scene: &Scene) -> Prediction {
+    let setup = scene.setup();
+    let (p, m) = (&setup.particles, &setup.material);
+    let kt = if scene.composition().friction {
+        m.kt
+    } else {
+        0.0
+    };
+    let (pairs, on_walls) = contacts_now(p, &setup.walls);
+    let contacts = pairs.len() + on_walls.len();
+    let network = Network::from_contacts(p, &setup.walls, pairs, on_walls, m.kn, kt);
+    let net = network_limit(&network, m.beta, m.alpha);
+    let mut order: Vec<usize> = (0..p.len()).collect();
+    order.sort_by(|&a, &b| p.mass[a].total_cmp(&p.mass[b]).then(a.cmp(&b)));
+    let mut singles = Vec::new();
+    if !setup.walls.is_empty() {
+        singles.push(Link {
+            i: order[0],
+            j: None,
+            n: Vec2::new(0.0, -1.0),
+        });
+    }
+    if p.len() > 1 {
+        singles.push(Link {
+            i: order[0],
+            j: Some(order[1]),
+            n: Vec2::new(1.0, 0.0),
+        });
+    }
+    let mut best = (
+        net.clone(),
+        Binding::Network {
+            contacts,
+            link: net.spectrum.binding,
+            method: net.spectrum.method,
+        },
+    );
+    for link in singles {
+        let single = network_limit(&Network::new(p, vec![link], m.kn, kt), m.beta, m.alpha);
+        if single.max_dt < best.0.max_dt {
+            best = (single, Binding::SingleContact(link));
+        }
+    }
+    let m_min = p.mass[order[0]];
+    Prediction {
+        max_dt: best.0.max_dt,
+        limit: best.0,
+        binding: best.1,
+        network_dt: net.max_dt,
+        rule_of_thumb: 2.0 * (m_min / m.kn).sqrt(),
+        accuracy_limit: global_damping_accuracy_limit(m.alpha),
+        beta: m.beta,
+        alpha: m.alpha,
+    }
+}
+
+impl Prediction {
+    /// The time step to retry an unstable run with: [`SAFETY_FACTOR`] x the prediction, and
+    /// within the global-damping accuracy limit.
+    pub fn suggested_dt(&self) -> f64 {
+        (SAFETY_FACTOR * self.max_dt).min(SAFETY_FACTOR * self.accuracy_limit)
+    }
+
+    /// The warning for a scene whose dt exceeds the prediction, if it does.
+    pub fn warning(&self, dt: f64) -> Option<String> {
+        (dt > self.max_dt).then(|| {
+            format!(
+                "time.dt = {dt} s exceeds the predicted stable limit {} s ({:.3}x); the run \
+                 is expected to blow up (suggested dt = {} s)",
+                self.max_dt,
+                dt / self.max_dt,
+                self.suggested_dt()
+            )
+        })
+    }
+
+    /// The human-readable detail printed by `dem check` after its first line.
+    pub fn detail(&self, dt: f64) -> String {
+        let l = &self.limit;
+        let binds = match &self.binding {
+            Binding::Network {
+                contacts,
+                link,
+                method,
+            } => {
+                let how = match method {
+                    Method::Dense => "dense eigenvalues",
+                    Method::Gershgorin => "Gershgorin upper bound on omega",
+                };
+                format!(
+                    "binding: top mode of the t = 0 contact network ({contacts} contacts, {} \
+                     dof, {how}); largest strain-energy share in {}",
+                    l.spectrum.dof,
+                    link.map_or("-".to_string(), describe)
+                )
+            }
+            Binding::SingleContact(link) => format!(
+                "binding: a single contact that may form later, {} (t = 0 network limit: {} s)",
+                describe(*link),
+                self.network_dt
+            ),
+        };
+        let mut s = format!(
+            "{binds}\nomega = {} rad/s, zeta (contact dashpot, beta omega/2) = {}, zeta (with \
+             global damping) = {}\n",
+            l.omega, l.zeta_dashpot, l.zeta_total
+        );
+        s += &format!(
+            "limit: dt < (2/omega)(sqrt(1 + zeta^2) - zeta) with the dashpot's zeta; global \
+             damping (centred) does not move it\nrule of thumb 2 sqrt(m_min/k_n) = {} s \
+             (prediction = {:.4} of it)\naccuracy limit of global damping 2/alpha = {} s \
+             (alpha = {} 1/s; beyond it velocities flip sign every step)\nscene dt = {dt} s \
+             = {:.4} of the prediction; suggested dt = {} s (safety factor {SAFETY_FACTOR})\n",
+            self.rule_of_thumb,
+            self.max_dt / self.rule_of_thumb,
+            self.accuracy_limit,
+            self.alpha,
+            dt / self.max_dt,
+            self.suggested_dt()
+        );
+        if dt > self.accuracy_limit {
+            s += &format!(
+                "warning: alpha dt = {} > 2: global damping flips the velocity sign every step \
+                 (bounded but wrong)\n",
+                self.alpha * dt
+            );
+        }
+        if let Some(w) = self.warning(dt) {
+            s += &format!("warning: {w}\n");
+        }
+        s
+    }
+}
+
+fn describe(link: Link) -> String {
+    match link.j {
+        Some(j) => format!("contact particles[{}]-particles[{j}]", link.i),
+        None => format!("contact of particles[{}] with a wall", link.i),
+    }
+}
