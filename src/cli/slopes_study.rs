@@ -1,0 +1,124 @@
+//! The parametric study of `dem slopes` (thesis 5.2; DESIGN.md "Command line contract"):
+//! `dem slopes [--quick] [--shard i/n] [--threads N] [--packings DIR] [--study-out DIR]`
+//! runs the study's runs that are not finished yet into the study directory (default
+//! `slopes/`, with `--quick` `slopes-quick/`): `runs/<id>.json` per finished run,
+//! `checkpoints/<id>.json` for runs in progress (a stopped study resumes from them). Without
+//! `--shard` it then writes the report: `reports/slopes.md`, `reports/slopes.csv` and
+//! `reports/figures/slopes_*.svg` (with `--quick`: under `slopes-quick/report/`, never
+//! `reports/`). With `--shard i/n` it runs only the runs whose index is `i - 1` modulo `n` and
+//! writes no report; `dem slopes --merge DIR... [--quick]` then assembles the report from the
+//! run files of the given study directories (e.g. one per shard, or one shared directory).
+//! Packing files are read from `--packings DIR` (default `packings/`); missing ones are made
+//! first by the packings step.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use dem_validation::packing::file;
+use dem_validation::packing::PackingState;
+use dem_validation::report::Provenance;
+use dem_validation::slope::{page, study};
+
+use super::error::CliError;
+use super::report::{revision, write_page};
+
+/// What the study part of `dem slopes` was asked to do.
+pub struct StudyArgs {
+    /// Quick mode.
+    pub quick: bool,
+    /// Shard `(i, n)`.
+    pub shard: Option<(usize, usize)>,
+    /// Directories to merge (merge mode when non-empty).
+    pub merge: Vec<PathBuf>,
+    /// Packing files directory.
+    pub packings: PathBuf,
+    /// Study directory.
+    pub out: PathBuf,
+    /// Reports directory (full mode).
+    pub reports: PathBuf,
+}
+
+/// Loads the packings the runs need.
+pub fn load_packings(
+    dir: &Path,
+    names: &[String],
+) -> Result<BTreeMap<String, PackingState>, CliError> {
+    let mut out = BTreeMap::new();
+    for n in names {
+        let path = dir.join(format!("{n}.toml"));
+        let text = std::fs::read_to_string(&path).map_err(|e| CliError::io("reading", &path, e))?;
+        let state = file::from_toml(&text)
+            .map_err(|e| CliError::bad_input(format!("{}: {e}", path.display())))?;
+        out.insert(n.clone(), state);
+    }
+    Ok(out)
+}
+
+/// Whether every packing file the runs need exists.
+pub fn packings_present(dir: &Path, quick: bool) -> bool {
+    study::needed_packings(&study::runs(quick))
+        .iter()
+        .all(|n| dir.join(format!("{n}.toml")).exists())
+}
+
+/// Runs the study (or merges) and writes the report.
+pub fn main(a: StudyArgs) -> Result<(), CliError> {
+    let clock = Instant::now();
+    let specs = study::runs(a.quick);
+    let packings = load_packings(&a.packings, &study::needed_packings(&specs))?;
+    let dirs = if a.merge.is_empty() {
+        let mine = study::shard(specs.clone(), a.shard);
+        let total = mine.len();
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let bar = indicatif::ProgressBar::new(total as u64);
+        let computed = study::execute(&mine, &packings, &a.out, &|r| {
+            let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            bar.set_message(format!("{} ({:.1} s)", r.spec.id, r.wall_s));
+            bar.set_position(k as u64);
+        })
+        .map_err(|e| CliError::unstable(format!("slopes: {e}")))?;
+        bar.finish_and_clear();
+        eprintln!(
+            "slopes: {computed} runs computed, {} already finished, in {:.1} s",
+            total - computed,
+            clock.elapsed().as_secs_f64()
+        );
+        if a.shard.is_some() {
+            println!(
+                "shard done: results in {}; assemble with `dem slopes --merge DIR...`",
+                a.out.display()
+            );
+            return Ok(());
+        }
+        vec![a.out.clone()]
+    } else {
+        a.merge.clone()
+    };
+    let results =
+        study::collect(&specs, &dirs).map_err(|e| CliError::bad_input(format!("slopes: {e}")))?;
+    let mut command = String::from("cargo run --release -- slopes");
+    if a.quick {
+        command.push_str(" --quick");
+    }
+    let prov = Provenance {
+        command,
+        revision: revision(),
+    };
+    let page = page::page(&results, &packings, &prov, a.quick);
+    let target = if a.quick {
+        a.out.join("report")
+    } else {
+        a.reports.clone()
+    };
+    write_page(&target, &page)?;
+    let cpu: f64 = results.iter().map(|r| r.wall_s).sum();
+    println!(
+        "wrote {} ({} runs; {:.1} s of run time in total, {:.1} s wall now)",
+        target.join("slopes.md").display(),
+        results.len(),
+        cpu,
+        clock.elapsed().as_secs_f64()
+    );
+    Ok(())
+}

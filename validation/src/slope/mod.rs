@@ -1,0 +1,32 @@
+//! The reinforced-slope flow study of thesis sections 4.3, 4.4 and 5.2: surface particles
+//! ([`surface`]), the flow-generated drag ([`drag`]), reinforcement springs ([`springs`]) and
+//! their patterns ([`pattern`]), composed as the scene's external forces ([`forces`]); one run
+//! with its measurements and energy ledger ([`run`], [`spec`]), resumable from checkpoints
+//! ([`checkpoint`]); the parametric study ([`study`]) and its report ([`page`], [`figures`],
+//! [`findings`], [`analysis`]).
+//!
+//! The kernel stays unaware of all of it: drag and springs enter through
+//! [`dem_kernel::ExternalForces`], the measurements read the state between steps.
+
+pub mod analysis;
+pub mod checkpoint;
+pub mod drag;
+pub mod figures;
+pub mod findings;
+pub mod forces;
+pub mod page;
+pub mod pattern;
+pub mod run;
+pub mod spec;
+pub mod springs;
+pub mod study;
+pub mod surface;
+pub mod synthetic;
+
+pub use drag::{flow_velocity, Drag};
+pub use forces::SlopeForces;
+pub use pattern::Pattern;
+pub use run::{run, Checkpointing, RunError};
+pub use spec::{EnergyBook, Perturbation, RunResult, RunSpec, Scheme};
+pub use springs::{SpringLaw, Springs};
+pub use surface::SurfaceRule;

@@ -1,0 +1,302 @@
+//! One run of the slope study: a packing, a surface rule, a reinforcing pattern and a drag,
+//! stepped to `t_end`, measuring the average surface displacement of thesis 5.2.1,
+//!
+//! `DeltaS^T = DeltaS^{T - dT} + (1/n) sum_{i in S^T} sqrt(dx(i)^2 + dy(i)^2)`,
+//!
+//! where `S^T` is the surface set of the step (the set the drag acted on), `n = |S^T|`, and
+//! `dx, dy` the displacement of particle i during the step (`dT V^{T + dT/2}`, exactly what
+//! the integrator adds to its position). DeltaS is a cumulative path length, not a distance
+//! from the start.
+//!
+//! Composition: NBS detection, Coulomb friction, [`SlopeForces`], the kernel's [`Ledger`].
+//! The packing's contact history is loaded (`load_history`), so the first step continues the
+//! settled packing and the velocity step is `h = dT` throughout.
+
+use std::path::Path;
+use std::time::Instant;
+
+use dem_kernel::{Coulomb, Ledger, Nbs, Setup, Simulation};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+
+use super::checkpoint::{combine, Checkpoint, Tally};
+use super::drag::Drag;
+use super::forces::SlopeForces;
+use super::pattern::Pattern;
+use super::spec::{EnergyBook, RunResult, RunSpec};
+use super::springs::{SpringLaw, Springs};
+use super::surface::{box_width, SurfaceRule};
+use crate::packing::measure::{regression, surface_particles};
+use crate::packing::PackingState;
+
+/// The simulation type of a slope run.
+pub type SlopeSim = Simulation<Nbs, Coulomb, SlopeForces, Ledger>;
+
+/// Interval of the recorded Delta-S samples, s.
+pub const SAMPLE_EVERY: f64 = 0.01;
+
+/// How a run saves checkpoints.
+#[derive(Clone, Copy, Debug)]
+pub struct Checkpointing<'a> {
+    /// Checkpoint file (read at start if present, rewritten every `every`).
+    pub path: Option<&'a Path>,
+    /// Interval between checkpoints, s of simulated time.
+    pub every: f64,
+    /// Stop (as if killed) after this many steps: for tests of the resume.
+    pub stop_after: Option<u64>,
+}
+
+impl Checkpointing<'_> {
+    /// No checkpoints.
+    pub fn none() -> Self {
+        Checkpointing {
+            path: None,
+            every: f64::INFINITY,
+            stop_after: None,
+        }
+    }
+}
+
+/// Why a run returned without a result.
+#[derive(Debug)]
+pub enum RunError {
+    /// Stopped by [`Checkpointing::stop_after`].
+    Stopped(u64),
+    /// Bad input or I/O.
+    Other(String),
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Stopped(k) => write!(f, "stopped after {k} steps"),
+            RunError::Other(s) => f.write_str(s),
+        }
+    }
+}
+
+/// Slope of a packing by thesis 4.1 (regression of the linear-rule surface centres), degrees.
+pub fn packing_slope(state: &PackingState) -> f64 {
+    let width = box_width(&state.walls).unwrap_or(0.52);
+    surface_particles(&state.particles.pos, width)
+        .and_then(|s| {
+            let pts: Vec<_> = s.iter().map(|&i| state.particles.pos[i]).collect();
+            regression(&pts)
+        })
+        .map_or(f64::NAN, |l| l.angle_deg())
+}
+
+/// The initial state of a run: the packing, perturbed if the spec says so.
+fn initial(spec: &RunSpec, packing: &PackingState) -> PackingState {
+    let mut s = packing.clone();
+    if let Some(p) = spec.perturbation {
+        let mut rng = StdRng::seed_from_u64(p.seed);
+        for x in &mut s.particles.pos {
+            x.x += p.amplitude * rng.gen_range(-1.0..1.0);
+            x.y += p.amplitude * rng.gen_range(-1.0..1.0);
+        }
+    }
+    s
+}
+
+/// The surface set at t = 0 and the springs of a run.
+pub fn reinforcement(spec: &RunSpec, state: &PackingState) -> (Vec<usize>, Springs) {
+    let p = &state.particles;
+    let width = box_width(&state.walls).unwrap_or(0.52);
+    let surface = spec.rule.select(&p.pos, &p.radius, width);
+    let springs = if spec.pattern == Pattern::None {
+        Springs::none()
+    } else {
+        let law = SpringLaw {
+            k: spec.kr_over_kn * state.material.kn,
+            breakable: spec.breakable,
+            resists_compression: spec.resists_compression,
+        };
+        Springs::new(
+            law,
+            &spec.pattern.pairs(&surface, &p.pos, &p.radius),
+            &p.pos,
+        )
+    };
+    (surface, springs)
+}
+
+/// Builds the simulation at t = 0 (or from a checkpoint).
+fn build(spec: &RunSpec, state: &PackingState, ck: Option<&Checkpoint>) -> (SlopeSim, Tally, u64) {
+    let width = box_width(&state.walls).unwrap_or(0.52);
+    let (surface, mut springs) = reinforcement(spec, state);
+    let mut particles = state.particles.clone();
+    let (mut pairs, mut walls) = (state.pairs.clone(), state.wall_contacts.clone());
+    let mut surface = surface;
+    let mut tally = Tally::default();
+    let mut steps = 0;
+    if let Some(c) = ck {
+        let r = c.restore();
+        particles.pos = r.pos;
+        particles.vel = r.vel;
+        particles.theta = r.theta;
+        particles.omega = r.omega;
+        pairs = r.pairs;
+        walls = r.walls;
+        surface = r.surface;
+        springs.list = r.springs;
+        springs.broken_energy = r.broken_energy;
+        tally = r.tally;
+        steps = r.steps;
+    }
+    let forces = SlopeForces::new(
+        spec.rule,
+        width,
+        spec.dt,
+        Drag::thesis(spec.h),
+        springs,
+        surface,
+    );
+    let setup = Setup {
+        particles,
+        walls: state.walls.clone(),
+        material: state.material,
+        gravity: state.gravity,
+        dt: spec.dt,
+        options: spec.scheme.options(),
+    };
+    let mut sim = Simulation::new(setup, Nbs::new(), Coulomb, forces, Ledger::default());
+    sim.load_history(steps, pairs, walls);
+    if ck.is_none() {
+        tally.contact_energy_initial = sim.stored_spring_energy();
+        tally
+            .series
+            .push([0.0, 0.0, sim.external().surface.len() as f64]);
+    }
+    (sim, tally, steps)
+}
+
+fn save(path: &Path, c: &Checkpoint) -> Result<(), RunError> {
+    let text = serde_json::to_string(c).map_err(|e| RunError::Other(e.to_string()))?;
+    let tmp = path.with_extension("tmp");
+    if let Some(d) = path.parent() {
+        std::fs::create_dir_all(d).map_err(|e| RunError::Other(format!("{}: {e}", d.display())))?;
+    }
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|e| RunError::Other(format!("{}: {e}", path.display())))
+}
+
+fn load(path: &Path, id: &str) -> Option<Checkpoint> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let c: Checkpoint = serde_json::from_str(&text).ok()?;
+    (c.id == id).then_some(c)
+}
+
+/// Runs (or resumes) one run.
+pub fn run(
+    spec: &RunSpec,
+    packing: &PackingState,
+    ck: Checkpointing,
+) -> Result<RunResult, RunError> {
+    let clock = Instant::now();
+    let state = initial(spec, packing);
+    let saved = ck.path.and_then(|p| load(p, &spec.id));
+    let resumed = saved.is_some();
+    let (mut sim, mut tally, start) = build(spec, &state, saved.as_ref());
+    let n_steps = spec.steps();
+    let dt = spec.dt;
+    let sample = (SAMPLE_EVERY / dt).round().max(1.0) as u64;
+    let ck_every = if ck.every.is_finite() {
+        (ck.every / dt).round().max(1.0) as u64
+    } else {
+        u64::MAX
+    };
+    let mut failure = None;
+    for k in start + 1..=n_steps {
+        if let Err(f) = sim.step() {
+            failure = Some(format!(
+                "{} at t = {} s (particle {}, {})",
+                f.reason, f.t, f.particle, f.quantity
+            ));
+            break;
+        }
+        let forces = sim.external();
+        let p = sim.particles();
+        tally.drag_work += forces.drag_work(p, dt);
+        let n = forces.surface.len();
+        let ds_prev = tally.ds;
+        if n > 0 {
+            let path: f64 = forces.surface.iter().map(|&i| p.vel[i].norm() * dt).sum();
+            tally.ds += path / n as f64;
+        }
+        tally.ds_integral += 0.5 * (ds_prev + tally.ds) * dt;
+        if k.is_multiple_of(sample) {
+            tally.series.push([k as f64 * dt, tally.ds, n as f64]);
+        }
+        if k.is_multiple_of(ck_every) && k < n_steps {
+            if let Some(path) = ck.path {
+                let c = Checkpoint::capture(
+                    &spec.id,
+                    k,
+                    p,
+                    sim.pair_contacts(),
+                    sim.wall_contact_list(),
+                    &forces.surface,
+                    &forces.springs,
+                    &tally,
+                    combine(&tally.ledger, &sim.ledger(), resumed),
+                );
+                save(path, &c)?;
+            }
+        }
+        if ck.stop_after == Some(k) {
+            return Err(RunError::Stopped(k));
+        }
+    }
+    Ok(finish(spec, &state, &sim, &tally, resumed, failure, clock))
+}
+
+fn finish(
+    spec: &RunSpec,
+    state: &PackingState,
+    sim: &SlopeSim,
+    tally: &Tally,
+    resumed: bool,
+    failure: Option<String>,
+    clock: Instant,
+) -> RunResult {
+    let forces = sim.external();
+    let l = combine(&tally.ledger, &sim.ledger(), resumed);
+    let reinforcement_stored = forces.springs.stored_energy(&sim.particles().pos);
+    let energy = EnergyBook {
+        drag_work: tally.drag_work,
+        gravity_work: l.work_body,
+        reinforcement_work: l.work_external - tally.drag_work,
+        contact_spring_work: l.work_spring,
+        dashpot: l.dissipated_dashpot,
+        friction: l.dissipated_friction,
+        global: l.dissipated_global,
+        broken_springs: forces.springs.broken_energy,
+        kinetic_change: l.kinetic - l.kinetic_initial,
+        contact_stored_change: sim.stored_spring_energy() - tally.contact_energy_initial,
+        reinforcement_stored,
+    };
+    let t = sim.time();
+    let (_, springs) = reinforcement(spec, state);
+    let surface_initial = match spec.rule {
+        SurfaceRule::LinearFixed => forces.surface.len(),
+        _ => tally.series.first().map_or(0, |s| s[2] as usize),
+    };
+    RunResult {
+        spec: spec.clone(),
+        slope_deg: packing_slope(state),
+        particles: state.particles.len(),
+        surface_initial,
+        springs: springs.list.len(),
+        broken: forces.springs.broken_count(),
+        ds_end: tally.ds,
+        ds_time_avg: if t > 0.0 { tally.ds_integral / t } else { 0.0 },
+        max_tension: forces.springs.max_tension(),
+        series: tally.series.clone(),
+        energy,
+        steps: sim.steps_done(),
+        failure,
+        wall_s: clock.elapsed().as_secs_f64(),
+    }
+}

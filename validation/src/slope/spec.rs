@@ -1,0 +1,152 @@
+//! What one run of the study is ([`RunSpec`]) and what it gives ([`RunResult`]).
+
+use dem_kernel::SchemeOptions;
+use serde::{Deserialize, Serialize};
+
+use super::pattern::Pattern;
+use super::surface::SurfaceRule;
+
+/// The time-stepping scheme of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Scheme {
+    /// The thesis's central-difference cycle (lagged dashpots; dt bound near 1e-5 s by beta).
+    Thesis,
+    /// [`SchemeOptions::second_order`]: implicit centred dashpots, stable at larger dt.
+    SecondOrder,
+}
+
+impl Scheme {
+    /// The kernel options.
+    pub fn options(self) -> SchemeOptions {
+        match self {
+            Scheme::Thesis => SchemeOptions::thesis(),
+            Scheme::SecondOrder => SchemeOptions::second_order(),
+        }
+    }
+}
+
+/// A perturbed copy of a run: every centre coordinate moved by `amplitude * u`, u uniform in
+/// [-1, 1) from a seeded generator (for the ensemble statistics of the regression tests).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Perturbation {
+    /// Seed of the generator.
+    pub seed: u64,
+    /// Largest displacement per coordinate, m.
+    pub amplitude: f64,
+}
+
+/// One run of the parametric study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunSpec {
+    /// Unique identifier, also the file stem of its result and checkpoint.
+    pub id: String,
+    /// Which set of the study it belongs to (table grouping).
+    pub set: String,
+    /// Packing name (file stem of the packing file).
+    pub packing: String,
+    /// Surface rule.
+    pub rule: SurfaceRule,
+    /// Reinforcing pattern.
+    pub pattern: Pattern,
+    /// Spring stiffness as a multiple of K_n.
+    pub kr_over_kn: f64,
+    /// Whether springs break at 2 cm/s.
+    pub breakable: bool,
+    /// Whether springs also resist compression.
+    pub resists_compression: bool,
+    /// Drag coefficient H, N/m.
+    pub h: f64,
+    /// Run length, s.
+    pub t_end: f64,
+    /// Time step, s.
+    pub dt: f64,
+    /// Scheme.
+    pub scheme: Scheme,
+    /// Optional perturbation of the initial positions.
+    pub perturbation: Option<Perturbation>,
+}
+
+impl RunSpec {
+    /// Number of steps (t_end / dt, rounded).
+    pub fn steps(&self) -> u64 {
+        (self.t_end / self.dt).round() as u64
+    }
+}
+
+/// Where the work done on the particles went over a run, J (thesis 3.7 energy identity, see
+/// [`dem_kernel::ledger`]). Losses are positive.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EnergyBook {
+    /// Work of the drag.
+    pub drag_work: f64,
+    /// Work of gravity (potential energy released).
+    pub gravity_work: f64,
+    /// Work of the reinforcement springs on the particles.
+    pub reinforcement_work: f64,
+    /// Work of the contact springs on the particles.
+    pub contact_spring_work: f64,
+    /// Dissipated by the contact dashpots.
+    pub dashpot: f64,
+    /// Dissipated by Coulomb sliding.
+    pub friction: f64,
+    /// Dissipated by global damping.
+    pub global: f64,
+    /// Elastic energy of reinforcement springs lost when they broke.
+    pub broken_springs: f64,
+    /// Kinetic energy at the end minus at the start.
+    pub kinetic_change: f64,
+    /// Elastic energy in the contact springs at the end minus at the start.
+    pub contact_stored_change: f64,
+    /// Elastic energy in the intact reinforcement springs at the end.
+    pub reinforcement_stored: f64,
+}
+
+impl EnergyBook {
+    /// `W_drag + W_gravity - (dK + dE_contact + E_reinf + D_dashpot + D_friction + D_global +
+    /// D_broken)`: zero to the scheme's accuracy (the ledger closes exactly; the spring
+    /// energies match their work only to O(dt)).
+    pub fn residual(&self) -> f64 {
+        self.drag_work + self.gravity_work
+            - (self.kinetic_change
+                + self.contact_stored_change
+                + self.reinforcement_stored
+                + self.dashpot
+                + self.friction
+                + self.global
+                + self.broken_springs)
+    }
+}
+
+/// The outcome of one run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunResult {
+    /// What was run.
+    pub spec: RunSpec,
+    /// Surface slope of the packing at t = 0 (regression of the linear-rule surface centres,
+    /// thesis 4.1), degrees.
+    pub slope_deg: f64,
+    /// Particle count.
+    pub particles: usize,
+    /// Surface particles at t = 0.
+    pub surface_initial: usize,
+    /// Reinforcement springs.
+    pub springs: usize,
+    /// Springs broken by the end.
+    pub broken: usize,
+    /// Delta-S at the end of the run, m.
+    pub ds_end: f64,
+    /// Time average of Delta-S(t) over [0, t_end] (trapezoidal rule over the steps), m.
+    pub ds_time_avg: f64,
+    /// Largest tension in any reinforcement spring, N.
+    pub max_tension: f64,
+    /// `(t, Delta-S, surface count)` every 0.01 s, from t = 0.
+    pub series: Vec<[f64; 3]>,
+    /// The energy ledger.
+    pub energy: EnergyBook,
+    /// Steps taken.
+    pub steps: u64,
+    /// Kernel failure, if the run stopped early.
+    pub failure: Option<String>,
+    /// Wall-clock time of the run, s (timing only: not in the report's tables).
+    pub wall_s: f64,
+}
