@@ -1,0 +1,143 @@
+//! `dem bench [--threads N] [--sizes N,..] [--write-report]`: the cost of one time step on dense
+//! settled packings (issue 6): ns per particle-step split into contact detection, contact
+//! forces and integration, peak memory per particle, the speed-up on N threads, and the same
+//! packing run by LAMMPS (one rank) where `lmp` is installed, measured in the same run. With
+//! `--write-report` it also writes `reports/scaling.md` and its figures.
+
+use std::path::{Path, PathBuf};
+
+use dem_validation::bench::{self, lammps, page, Base, SizeResult};
+use dem_validation::report::Provenance;
+
+use super::error::CliError;
+use super::report::{revision, write_page};
+
+/// Arguments of `dem bench`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Threads of the multi-thread column (1 skips it).
+    #[arg(long, value_name = "N", default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..))]
+    threads: u32,
+    /// Packing sizes (disks).
+    #[arg(long, value_name = "N,..", value_delimiter = ',',
+          default_values_t = [350usize, 1_000, 10_000, 100_000, 1_000_000])]
+    sizes: Vec<usize>,
+    /// Timing samples per size (the median is reported).
+    #[arg(long, value_name = "K", default_value_t = 7)]
+    samples: usize,
+    /// Directory with settled_10000.data, W_10000.txt and in.dem2d.
+    #[arg(long, value_name = "DIR", default_value = "../shared/lammps")]
+    data: PathBuf,
+    /// Skip LAMMPS even where `lmp` is installed.
+    #[arg(long)]
+    no_lammps: bool,
+    /// Also write reports/scaling.md and reports/figures/scaling_*.svg.
+    #[arg(long)]
+    write_report: bool,
+    /// Where the report goes.
+    #[arg(long, value_name = "DIR", default_value = "reports")]
+    out: PathBuf,
+}
+
+/// Runs the subcommand.
+pub fn main(args: Args) -> Result<(), CliError> {
+    let base = Base::load(&args.data).map_err(CliError::bad_input)?;
+    let threads = args.threads as usize;
+    let load = page::load_average();
+    eprintln!(
+        "dem bench: {} cores, load average {}",
+        std::thread::available_parallelism().map_or(0, |n| n.get()),
+        load.as_deref().unwrap_or("unknown")
+    );
+    let lmp = if args.no_lammps {
+        None
+    } else {
+        lammps::lmp_binary()
+    };
+    if lmp.is_none() {
+        eprintln!(
+            "LAMMPS: `lmp` not found{} — the LAMMPS column is skipped (Debian package `lammps`)",
+            if args.no_lammps { " (--no-lammps)" } else { "" }
+        );
+    }
+    let small = bench::small_scenes(args.samples.max(3));
+    for (name, ns) in &small {
+        eprintln!("  {name:<42} {ns:>8.1} ns/step");
+    }
+    let mut rows: Vec<(SizeResult, Option<lammps::LammpsTiming>)> = Vec::new();
+    for &n in &args.sizes {
+        let r = bench::measure_size(&base, n, args.samples.max(1), threads);
+        let l = match (&lmp, n >= 10_000) {
+            (Some(lmp), true) => match run_lammps(lmp, &base, n, &args.data) {
+                Ok(t) => Some(t),
+                Err(e) => {
+                    eprintln!("LAMMPS at n = {n}: {e}");
+                    None
+                }
+            },
+            _ => None,
+        };
+        eprintln!("{}", page::row_text(&r, l.as_ref()));
+        rows.push((r, l));
+    }
+    let command = format!(
+        "cargo run --release -- bench --threads {threads}{}",
+        if args.write_report {
+            " --write-report"
+        } else {
+            ""
+        }
+    );
+    let results = page::Results {
+        small,
+        sizes: rows,
+        lammps: lmp.is_some(),
+        load,
+    };
+    println!("{}", page::table(&results));
+    if args.write_report {
+        let prov = Provenance {
+            command,
+            revision: revision(),
+        };
+        write_page(&args.out, &page::page(&results, &prov))?;
+        eprintln!("wrote {}", args.out.join("scaling.md").display());
+    }
+    Ok(())
+}
+
+/// Writes the packing of `n` disks for LAMMPS and times `in.dem2d` on it (one rank, same dt,
+/// masses and Table 4-1 springs; steps chosen for about 1-3 s).
+fn run_lammps(
+    lmp: &Path,
+    base: &Base,
+    n: usize,
+    dir: &Path,
+) -> Result<lammps::LammpsTiming, String> {
+    let scratch = std::env::temp_dir().join(format!("dem-bench-lammps-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).map_err(|e| e.to_string())?;
+    let data = scratch.join(format!("packing_{n}.data"));
+    let (disks, width) = base.packing(n);
+    lammps::write_data(
+        &data,
+        disks.iter().copied(),
+        disks.len(),
+        width,
+        base.data.y_range,
+    )
+    .map_err(|e| format!("writing {}: {e}", data.display()))?;
+    drop(disks);
+    let input = std::fs::canonicalize(dir.join("in.dem2d")).map_err(|e| e.to_string())?;
+    let run = lammps::LammpsRun {
+        input,
+        data: data.clone(),
+        width,
+        beta: bench::material().beta,
+        dt: bench::DT,
+        warm: 5,
+        steps: (20_000_000 / n).clamp(10, 1000),
+    };
+    let t = lammps::run_lammps(lmp, &run, &scratch);
+    std::fs::remove_dir_all(&scratch).ok();
+    t
+}

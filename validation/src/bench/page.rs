@@ -1,0 +1,332 @@
+//! The table of `dem bench` and the scaling page `reports/scaling.md`.
+
+use crate::markdown::Table;
+use crate::plot::{LinePlot, Scale, Series, Style};
+use crate::report::{Page, Section};
+
+use super::lammps::LammpsTiming;
+use super::SizeResult;
+
+/// Everything one `dem bench` run measured.
+#[derive(Clone, Debug)]
+pub struct Results {
+    /// Small scenes: name and ns per step.
+    pub small: Vec<(&'static str, f64)>,
+    /// Packing sizes with the LAMMPS timing of the same packing where run.
+    pub sizes: Vec<(SizeResult, Option<LammpsTiming>)>,
+    /// Whether `lmp` was found.
+    pub lammps: bool,
+    /// `/proc/loadavg` at the start (1, 5, 15 minutes).
+    pub load: Option<String>,
+}
+
+/// The first three fields of `/proc/loadavg`.
+pub fn load_average() -> Option<String> {
+    let s = std::fs::read_to_string("/proc/loadavg").ok()?;
+    Some(s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+}
+
+fn f1(x: f64) -> String {
+    format!("{x:.1}")
+}
+
+fn opt(x: Option<f64>, digits: usize) -> String {
+    x.map_or("–".into(), |x| format!("{x:.digits$}"))
+}
+
+/// One progress line.
+pub fn row_text(r: &SizeResult, l: Option<&LammpsTiming>) -> String {
+    format!(
+        "  n = {:>8}: {:>6.1} ns/particle-step (detect {:.1} [NBS call {:.1}], forces {:.1}, \
+         integrate {:.1}); {} threads {}; {} B/particle; LAMMPS {}",
+        r.n,
+        r.total,
+        r.detection,
+        r.nbs_call,
+        r.forces,
+        r.integration,
+        r.multi.map_or(1, |m| m.0),
+        opt(r.multi.map(|m| m.1), 1),
+        opt(r.bytes_per_particle, 0),
+        opt(l.map(|l| l.ns_per_particle_step()), 1),
+    )
+}
+
+/// The main table (Markdown).
+pub fn table(res: &Results) -> String {
+    let threads = res
+        .sizes
+        .iter()
+        .find_map(|(r, _)| r.multi.map(|m| m.0))
+        .unwrap_or(2);
+    let mut t = Table::new(&[
+        "n".to_string(),
+        "contacts/disk".into(),
+        "ns/particle-step, 1 thread".into(),
+        "detection".into(),
+        "(NBS call without skin)".into(),
+        "contact forces".into(),
+        "integration".into(),
+        format!("{threads} threads"),
+        "speed-up".into(),
+        "bytes/particle (peak RSS / n)".into(),
+        "LAMMPS 1 rank".into(),
+        "LAMMPS / ours".into(),
+    ]);
+    for (r, l) in &res.sizes {
+        let lmp = l.map(|l| l.ns_per_particle_step());
+        t.row(vec![
+            r.n.to_string(),
+            format!("{:.2}", r.contacts_per_particle),
+            f1(r.total),
+            f1(r.detection),
+            f1(r.nbs_call),
+            f1(r.forces),
+            f1(r.integration),
+            opt(r.multi.map(|m| m.1), 1),
+            opt(r.multi.map(|m| r.total / m.1), 2),
+            opt(r.bytes_per_particle, 0),
+            if res.lammps {
+                opt(lmp, 1)
+            } else {
+                "not installed".into()
+            },
+            opt(lmp.map(|l| l / r.total), 1),
+        ]);
+    }
+    let mut s = t.render();
+    let mut small = Table::new(&["small scene", "ns/step"]);
+    for (name, ns) in &res.small {
+        small.row(vec![name.to_string(), f1(*ns)]);
+    }
+    s.push('\n');
+    s.push_str(&small.render());
+    s
+}
+
+fn at(res: &Results, n: usize) -> Option<&(SizeResult, Option<LammpsTiming>)> {
+    res.sizes.iter().find(|(r, _)| r.n == n)
+}
+
+fn verdict(ok: bool) -> &'static str {
+    if ok {
+        "met"
+    } else {
+        "not met"
+    }
+}
+
+/// The targets of issue 6 beside the measured figures.
+pub fn targets(res: &Results) -> String {
+    let mut t = Table::new(&["target", "measured", ""]);
+    if let Some((r, _)) = at(res, 100_000) {
+        t.row(vec![
+            "dense packing, 1 thread, n = 10^5: <= 30 ns/particle-step".into(),
+            format!("{:.1}", r.total),
+            verdict(r.total <= 30.0).into(),
+        ]);
+        let in_range: Vec<f64> = res
+            .sizes
+            .iter()
+            .filter(|(r, _)| (1_000..=1_000_000).contains(&r.n))
+            .map(|(r, _)| r.total)
+            .collect();
+        let (lo, hi) = in_range
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        t.row(vec![
+            "within 1.5x of the n = 10^5 figure from 10^3 to 10^6".into(),
+            format!("{:.2}x .. {:.2}x", lo / r.total, hi / r.total),
+            verdict(hi <= 1.5 * r.total && lo >= r.total / 1.5).into(),
+        ]);
+    }
+    for n in [10_000, 100_000, 1_000_000] {
+        if let Some((r, l)) = at(res, n) {
+            let (m, ok) = match l {
+                Some(l) => {
+                    let ratio = l.ns_per_particle_step() / r.total;
+                    (format!("{ratio:.1}x"), verdict(ratio >= 5.0))
+                }
+                None => ("LAMMPS not run".into(), "–"),
+            };
+            t.row(vec![
+                format!("at least 5x faster than LAMMPS one rank, n = {n}"),
+                m,
+                ok.into(),
+            ]);
+        }
+    }
+    for (r, _) in res.sizes.iter().filter(|(r, _)| r.n >= 100_000) {
+        if let Some((k, ns)) = r.multi {
+            let s = r.total / ns;
+            t.row(vec![
+                format!("{k} threads >= 1.7x one thread, n = {}", r.n),
+                format!("{s:.2}x"),
+                verdict(s >= 1.7).into(),
+            ]);
+        }
+    }
+    if let Some((r, _)) = at(res, 1_000_000) {
+        if let Some(b) = r.bytes_per_particle {
+            t.row(vec![
+                "<= 200 bytes per particle at n = 10^6 (peak RSS / n)".into(),
+                format!("{b:.0}"),
+                verdict(b <= 200.0).into(),
+            ]);
+        }
+    }
+    if let Some((_, ns)) = res.small.first() {
+        t.row(vec![
+            "single disk on a wall < 10 ns/step".into(),
+            f1(*ns),
+            verdict(*ns < 10.0).into(),
+        ]);
+    }
+    t.render()
+}
+
+/// The scaling figure: ns per particle-step against n, log axes.
+pub fn scaling_figure(res: &Results) -> String {
+    let line =
+        |label: &str, f: &dyn Fn(&SizeResult, Option<&LammpsTiming>) -> Option<f64>| Series {
+            label: label.into(),
+            points: res
+                .sizes
+                .iter()
+                .filter_map(|(r, l)| f(r, l.as_ref()).map(|y| (r.n as f64, y)))
+                .collect(),
+        };
+    let mut series = vec![
+        line("total, 1 thread", &|r, _| Some(r.total)),
+        line("contact forces", &|r, _| Some(r.forces)),
+        line("integration", &|r, _| Some(r.integration)),
+        line("detection (skin rebuilds)", &|r, _| {
+            (r.detection > 0.0).then_some(r.detection)
+        }),
+    ];
+    if let Some(k) = res.sizes.iter().find_map(|(r, _)| r.multi.map(|m| m.0)) {
+        series.push(line(&format!("total, {k} threads"), &|r, _| {
+            r.multi.map(|m| m.1)
+        }));
+    }
+    if res.sizes.iter().any(|(_, l)| l.is_some()) {
+        series.push(line("LAMMPS, 1 rank", &|_, l| {
+            l.map(|l| l.ns_per_particle_step())
+        }));
+    }
+    LinePlot {
+        title: "Cost of one step on dense settled packings".into(),
+        x_label: "n (disks)".into(),
+        y_label: "ns per particle-step".into(),
+        x_scale: Scale::Log,
+        y_scale: Scale::Log,
+        series,
+    }
+    .to_svg_styled(&Style {
+        markers: true,
+        ..Style::default()
+    })
+}
+
+/// The small-scene figure: ns per step of each composition.
+pub fn small_figure(res: &Results) -> String {
+    let series = res
+        .small
+        .iter()
+        .enumerate()
+        .map(|(k, (name, ns))| Series {
+            label: name.to_string(),
+            points: vec![(k as f64 + 1.0, *ns)],
+        })
+        .collect();
+    LinePlot {
+        title: "One step of a small scene: what it uses is what it pays".into(),
+        x_label: "scene".into(),
+        y_label: "ns per step".into(),
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        series,
+    }
+    .to_svg_styled(&Style {
+        markers: true,
+        ..Style::default()
+    })
+}
+
+/// `reports/scaling.md`.
+pub fn page(res: &Results, prov: &crate::report::Provenance) -> Page {
+    let mut s = Section::new("Measured");
+    s.push(&format!(
+        "Medians of repeated batches of about 2·10^6 particle-steps each, on this machine \
+         ({} cores; load average at the start {}: the cores are shared, so the figures are \
+         noisy). Scene: the settled 10^4-disk Table 4-1 packing of `../shared/lammps/` \
+         (radii 5-10 mm, sphere mass, K_n = 200 N/m, K_t = 20 N/m, phi = 35 deg, beta = 0.15 s, \
+         alpha = 3 /s, dt = {} s, floor and two side walls, gravity), cropped to the disks \
+         nearest the left wall for n < 10^4 and tiled side by side {} m apart for n > 10^4. \
+         Composition: NBS behind a {} mm Verlet skin, Coulomb friction, no ledger. The split \
+         is measured inside the step with a clock per phase.",
+        std::thread::available_parallelism().map_or(0, |n| n.get()),
+        res.load.as_deref().unwrap_or("unknown"),
+        super::DT,
+        super::TILE_GAP,
+        super::SKIN * 1e3,
+    ));
+    s.push(&table(res));
+    if !res.lammps {
+        s.push("LAMMPS (`lmp`) was not installed: its column is skipped.");
+    } else {
+        s.push(
+            "LAMMPS: `in.dem2d` of `../shared/lammps/` on the same packing written out by our \
+             code (`pair_style gran/hooke/history`, `dimension 2`, one rank, same dt, masses and \
+             springs, neighbour skin 1 mm, no global damping), timed by its own \"Loop time\" \
+             after 5 warm-up steps, in the same run.",
+        );
+    }
+    s.figure(
+        "figures/scaling_packing.svg",
+        "ns per particle-step against n (log axes), split into phases",
+        scaling_figure(res),
+    );
+    s.figure(
+        "figures/scaling_small.svg",
+        "One step of the small scenes",
+        small_figure(res),
+    );
+    let mut t = Section::new("Targets of issue 6");
+    t.push(&targets(res));
+    t.push(NOTES);
+    let intro = "Cost of one time step: dense settled packings from 350 to 10^6 disks, the \
+                 speed-up from threads (bitwise-identical results), memory per particle, and \
+                 LAMMPS on the same packing where installed.";
+    let mut markdown = format!(
+        "# Timestep cost and scaling\n\nGenerated by `{}` at revision `{}`. Do not edit by \
+         hand.\n\n{intro}\n\n",
+        prov.command, prov.revision
+    );
+    let mut figures = Vec::new();
+    for sec in [s, t] {
+        markdown.push_str(&sec.markdown);
+        figures.extend(sec.figures);
+    }
+    Page {
+        file: "scaling.md".into(),
+        markdown,
+        figures,
+    }
+}
+
+const NOTES: &str = "What the kernel does for speed, each bitwise neutral (`tests/determinism.rs` \
+hashes the state after N steps with all pairs, NBS, NBS behind the skin, on 1, 2 and 3 threads, \
+against the hash recorded before this work):\n\n\
+- Verlet skin over NBS (`dem_kernel::Skin`): the candidate list is built for radii grown by half \
+the skin and kept until a particle moved 0.4 skin; the contact loop still filters by overlap. \
+Detection drops from one NBS call per step (the column \"NBS call without skin\") to the \
+displacement test (the \"detection\" column); the settled packings never rebuild.\n\
+- The skin lends its list to the step instead of copying it (`PairDetector::lend`).\n\
+- Threads (`Simulation::with_threads`): pair contacts are computed in parallel over contiguous \
+chunks of the sorted candidate list and applied on one thread in candidate order, so each force \
+is summed in the serial order. On this shared two-core machine the second core is rarely free, so \
+the multi-thread column measures contention as much as the code.\n\n\
+Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
+for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
+the effective mass, and it has no global damping.";
