@@ -21,14 +21,23 @@ struct Cli {
 enum Command {
     /// Runs one scene and writes DIR/trajectory.csv and DIR/summary.json.
     Run(cli::run::Args),
+    /// Prints the predicted stable dt of a scene and warns when its dt exceeds it.
+    Check(cli::check::Args),
     /// Regenerates the validation pages of reports/ (the main job).
     Report(cli::report::Args),
+    /// Times one step on dense packings (and LAMMPS where installed); --write-report for reports/scaling.md.
+    Bench(cli::bench::Args),
+    /// Makes the packings of thesis 4.1 (with --packings-only) and writes reports/packings.md.
+    Slopes(cli::slopes::Args),
 }
 
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
         Command::Run(args) => cli::run::main(args),
+        Command::Check(args) => cli::check::main(args),
         Command::Report(args) => cli::report::main(args),
+        Command::Bench(args) => cli::bench::main(args),
+        Command::Slopes(args) => cli::slopes::main(args),
     };
     cli::error::exit(result)
 }

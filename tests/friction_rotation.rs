@@ -393,7 +393,7 @@ fn disk_slides_above_the_limit_angle_with_the_coulomb_acceleration() {
 /// `mu K_n (|dV_n| dT + beta |Delta dV_n|)`, `|Delta dV_n| <= omega_n |v_y0| dT (1 + 2 zeta)`, while
 /// the trial grows by `K_t dV_t (dT + beta)`. The smallest dV_t during the impact is above the
 /// rigid end value `v_x0 - 2 mu |v_y0| (1 + 1/kappa) >= 0.24` m/s, so with K_t = K_n the margin is
-/// > 6: no stick step at all, and a stick phase (which would lower J_t by at most mu times the
+/// more than 6: no stick step at all, and a stick phase (which would lower J_t by at most mu times the
 /// normal impulse it lasted) contributes nothing. Each step then applies exactly
 /// `F_t = mu |F_n + D_n|`, and J_t - mu J_n is round-off: with alpha = 0 the update is
 /// `v += (F/m) dT`, each rounding at most eps (|v| + |a| dT) per component; over the N_c steps of

@@ -56,6 +56,91 @@ pub fn disk_mass(radius: f64) -> f64 {
     PI * radius * radius * PARTICLE_DENSITY
 }
 
+/// Sampling interval of the section 5.1 figures: "Data points for every 0.02 sec were used to
+/// create the figures" (section 5.1.1).
+pub const FIGURE_SAMPLING_INTERVAL: f64 = 0.02;
+/// Figure 5-3: "Once the system was over-damped, beta = 0.1, [...] the particle settled into its
+/// quasi-static equilibrium within about 0.5 seconds" (section 5.1.1), s.
+pub const FIG_5_3_OVER_DAMPED_SETTLING_TIME: f64 = 0.5;
+/// Figure 5-9: "the error increases to a maximum value of 3% for beta = 0.001" (section 5.1.2), %.
+pub const FIG_5_9_PEAK_ERROR_BETA_0_001: f64 = 3.0;
+/// Figure 5-9: "[...] and 8% for beta = 0.01" (section 5.1.2), %.
+pub const FIG_5_9_PEAK_ERROR_BETA_0_01: f64 = 8.0;
+/// Figure 5-9: "[...] and then decreases to about 1%" (section 5.1.2, the two under-damped
+/// cases beta = 0.001 and 0.01), %.
+pub const FIG_5_9_LATE_ERROR_UNDER_DAMPED: f64 = 1.0;
+/// Figure 5-9: "The final error in calculating particle velocity after collision decreased from
+/// about 6%" at beta = 0 (section 5.1.2), %.
+pub const FIG_5_9_FINAL_ERROR_UNDAMPED: f64 = 6.0;
+/// Figure 5-9: "[...] to 0.01% as the damping coefficient, beta, increased from zero to 0.1"
+/// (section 5.1.2), %.
+pub const FIG_5_9_FINAL_ERROR_BETA_0_1: f64 = 0.01;
+/// Figure 5-9: for the over-damped contact the difference from the analytical solution "was
+/// negligible, less than 0.16%, throughout the collision" (section 5.1.2), %.
+pub const FIG_5_9_OVER_DAMPED_MAX_ERROR: f64 = 0.16;
+/// The largest beta of Figures 5-9 to 5-12, 0.1 s, the over-damped collision (section 5.1.2).
+pub const COLLISION_BETA_CALLED_OVER_DAMPED: f64 = 0.1;
+/// Figure 5-11: "Change in momentum of the system was negligible in all simulations, less than
+/// 10^-12 %" (section 5.1.2), %.
+pub const FIG_5_11_MOMENTUM_CHANGE_BOUND: f64 = 1e-12;
+/// Figure 5-12: the kinetic-energy change "increased from 0% to about 50%" (section 5.1.2), %.
+pub const FIG_5_12_KINETIC_ENERGY_CHANGE: f64 = 50.0;
+/// Figure 5-12: "[...] as the contact damping coefficient, beta, was increased from zero to
+/// 0.05. The dissipation of the kinetic energy of the system did not change as beta increased
+/// from 0.05 to 0.1" (section 5.1.2), s.
+pub const FIG_5_12_PLATEAU_BETA: f64 = 0.05;
+
+// Section 4.3-4.4 and 5.2: the reinforced-slope study.
+
+/// Reinforcing spring stiffness as a multiple of K_n, `K_r = 0.2 K_n` (sections 4.3, 5.2.1).
+pub const REINFORCEMENT_STIFFNESS_RATIO: f64 = 0.2;
+/// Stiff, unbreakable variant `K_r = 100 K_n` (section 5.2.2, second set).
+pub const STIFF_REINFORCEMENT_RATIO: f64 = 100.0;
+/// Springs break when either end's speed exceeds 2 cm/s (section 4.3), m/s.
+pub const REINFORCEMENT_BREAK_SPEED: f64 = 0.02;
+/// Drag ramp duration, 1 s (sections 4.4, 5.2.1), s.
+pub const DRAG_RAMP: f64 = 1.0;
+/// Run length, 3 s (section 5.2.1), s.
+pub const SLOPE_RUN_TIME: f64 = 3.0;
+/// Drag coefficients H = 3.2, 4.0, 4.4 N/m (section 4.4).
+pub const DRAG_H: [f64; 3] = [3.2, 4.0, 4.4];
+/// The flow velocities stated for those H, 0.65, 0.73, 0.76 m/s (section 4.4).
+pub const STATED_FLOW_VELOCITY: [f64; 3] = [0.65, 0.73, 0.76];
+/// Water density of the drag equation, 1000 kg/m^3 (section 4.4).
+pub const WATER_DENSITY: f64 = 1000.0;
+/// Drag coefficient C_d = 0.75 (section 4.4).
+pub const DRAG_COEFFICIENT: f64 = 0.75;
+/// Surface-rule side strips: x < 4 cm and x > 48 cm (section 5.2.2), m.
+pub const SURFACE_STRIPS: [f64; 2] = [0.04, 0.48];
+/// Envelope ("more advanced") surface update interval, 0.01 s (section 5.2.2), s.
+pub const SURFACE_UPDATE_INTERVAL: f64 = 0.01;
+/// Linear fit `Delta-S = 0.52 x slope` (cm, degrees) at 0.65 m/s, H = 3.2 (section 6).
+pub const FIT_H32_SLOPE: f64 = 0.52;
+/// Linear fit `Delta-S = 0.74 x slope + 0.12` (cm, degrees) at 0.73 m/s, H = 4.0 (section 6).
+pub const FIT_H40: (f64, f64) = (0.74, 0.12);
+/// Reductions by reinforcement, 10 % to 65 % (identical packings, envelope rule, H = 3.2;
+/// section 5.2.2, Fig. 5-28), %.
+pub const REDUCTION_H32: (f64, f64) = (10.0, 65.0);
+/// Reductions on the 8.7 degree packing, 29 % to 65 % (section 5.2.2), %.
+pub const REDUCTION_H32_LOWEST_SLOPE: (f64, f64) = (29.0, 65.0);
+/// Reductions at H = 4.0, 11 % to 64 % (section 5.2.2, Fig. 5-31), %.
+pub const REDUCTION_H40: (f64, f64) = (11.0, 64.0);
+/// 25 % deep and 50 % shallow: the most effective patterns, 32 % to 65 % (section 6), %.
+pub const REDUCTION_BEST_PATTERNS: (f64, f64) = (32.0, 65.0);
+/// Increase of displacements for +25 % drag (3.2 -> 4.0), 35 % to 96 % (Fig. 5-32), %.
+pub const INCREASE_25_PERCENT_DRAG: (f64, f64) = (35.0, 96.0);
+/// Maximum spring forces 0.24 to 0.67 N (section 5.2.2, Fig. 5-29), N.
+pub const MAX_SPRING_FORCE: (f64, f64) = (0.24, 0.67);
+/// Linear rule, 8.7 and 12.9 degree packings: reinforcement reduced displacements 2 % to 24 %
+/// (section 5.2.2, Fig. 5-24), %.
+pub const REDUCTION_LINEAR_RULE: (f64, f64) = (2.0, 24.0);
+/// +10 % drag (4.0 -> 4.4), linear rule: 3 % to 45 % increase (section 5.2.2, Fig. 5-25), %.
+pub const INCREASE_10_PERCENT_DRAG: (f64, f64) = (3.0, 45.0);
+/// ... except the unreinforced 12.9 degree packing, 7 % decrease (section 5.2.2), %.
+pub const DECREASE_10_PERCENT_DRAG_12_9: f64 = -7.0;
+/// Random packings: reinforcement reduced displacements in 35 of 40 runs (section 6).
+pub const RANDOM_REDUCED_RUNS: (usize, usize) = (35, 40);
+
 #[cfg(test)]
 mod tests {
     use super::*;

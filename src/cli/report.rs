@@ -1,7 +1,7 @@
-//! `dem report [--out DIR] [--threads N]`: regenerates the validation pages of `reports/` from
-//! nothing (DESIGN.md, "Command line contract"). Sections are computed in parallel; the output
-//! does not depend on the thread count. Each file is written to a temporary name and renamed into
-//! place, so a page is never left half-written.
+//! `dem report [--out DIR] [--threads N]`: regenerates the validation and stability pages of
+//! `reports/` from nothing (DESIGN.md, "Command line contract"). Sections are computed in
+//! parallel; the output does not depend on the thread count. Each file is written to a temporary
+//! name and renamed into place, so a page is never left half-written.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -82,5 +82,8 @@ pub fn main(args: Args) -> Result<(), CliError> {
     bar.finish_and_clear();
     write_page(&args.out, &page)?;
     println!("wrote {}", args.out.join(&page.file).display());
+    let stability = dem_validation::stability::page::stability_page(&prov, &|| {});
+    write_page(&args.out, &stability)?;
+    println!("wrote {}", args.out.join(&stability.file).display());
     Ok(())
 }

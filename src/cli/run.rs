@@ -46,7 +46,12 @@ pub fn main(args: Args) -> Result<(), CliError> {
         out,
         threads: _,
     } = args;
-    let scene = scene_file::load(&scene)?;
+    let path = scene;
+    let scene = scene_file::load(&path)?;
+    // The warning of `dem check`, repeated before the run.
+    if let Some(w) = dem_validation::stability::predict_scene(&scene).warning(scene.dt()) {
+        eprintln!("dem: warning: {}: {w}", path.display());
+    }
     let staged = StagedDir::create(&out)?;
     let csv = staged.path().join("trajectory.csv");
     let mut writer =

@@ -50,6 +50,45 @@ const PALETTE: [RGBColor; 10] = [
     RGBColor(0, 0, 0),
 ];
 
+/// Where the legend box sits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Legend {
+    /// Upper right corner (the default).
+    #[default]
+    UpperRight,
+    /// Upper left corner.
+    UpperLeft,
+    /// Lower left corner.
+    LowerLeft,
+    /// Lower right corner.
+    LowerRight,
+}
+
+impl Legend {
+    fn position(self) -> SeriesLabelPosition {
+        match self {
+            Legend::UpperRight => SeriesLabelPosition::UpperRight,
+            Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
+            Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
+            Legend::LowerRight => SeriesLabelPosition::LowerRight,
+        }
+    }
+}
+
+/// Optional drawing style of a [`LinePlot`]; the default is what [`LinePlot::to_svg`] draws.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Style {
+    /// Legend position.
+    pub legend: Legend,
+    /// Draw a small circle at every point (for sparse data such as sweeps over a parameter).
+    pub markers: bool,
+    /// Indices of the series drawn dashed.
+    pub dashed: Vec<usize>,
+    /// Palette index of each series (by series index); series beyond its length, or all when
+    /// empty, take their own index.
+    pub colours: Vec<usize>,
+}
+
 fn transform(v: f64, s: Scale) -> Option<f64> {
     match s {
         Scale::Linear => v.is_finite().then_some(v),
@@ -76,16 +115,25 @@ impl LinePlot {
     /// Renders the plot as an SVG document string. Log axes plot log10 of the values and say so
     /// in the axis label.
     pub fn to_svg(&self) -> String {
+        self.to_svg_styled(&Style::default())
+    }
+
+    /// Renders the plot with the given [`Style`] (legend position, markers, dashes, colours).
+    pub fn to_svg_styled(&self, style: &Style) -> String {
         let mut svg = String::new();
         {
             let backend = SVGBackend::with_string(&mut svg, (720, 450));
-            self.draw(backend)
+            self.draw(backend, style)
                 .expect("drawing into a string cannot fail");
         }
         svg
     }
 
-    fn draw(&self, backend: SVGBackend) -> Result<(), Box<dyn std::error::Error + '_>> {
+    fn draw(
+        &self,
+        backend: SVGBackend,
+        style: &Style,
+    ) -> Result<(), Box<dyn std::error::Error + '_>> {
         let root = backend.into_drawing_area();
         root.fill(&WHITE)?;
         let data: Vec<Vec<(f64, f64)>> = self
@@ -118,16 +166,23 @@ impl LinePlot {
             .y_desc(label(&self.y_label, self.y_scale))
             .draw()?;
         for (k, (s, pts)) in self.series.iter().zip(&data).enumerate() {
-            let color = PALETTE[k % PALETTE.len()];
-            chart
-                .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))?
-                .label(s.label.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                });
+            let color = PALETTE[style.colours.get(k).copied().unwrap_or(k) % PALETTE.len()];
+            let line = color.stroke_width(2);
+            let drawn = if style.dashed.contains(&k) {
+                chart.draw_series(DashedLineSeries::new(pts.iter().copied(), 6, 4, line))?
+            } else {
+                chart.draw_series(LineSeries::new(pts.iter().copied(), line))?
+            };
+            drawn.label(s.label.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+            });
+            if style.markers {
+                chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
+            }
         }
         chart
             .configure_series_labels()
+            .position(style.legend.position())
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .draw()?;

@@ -1,5 +1,7 @@
 //! Running a validated [`Scene`] to the end: one dispatch to the kernel composition the scene
 //! needs, then the step loop, handing each output frame to a caller-supplied sink. No I/O here.
+//! Besides the kernel's guard rails, the loop stops a run whose mechanical energy grows
+//! ([`crate::stability::guard`], checked every 64 steps).
 //!
 //! Output times are t = 0, every `output_every`, and `t_end`; `t` is (step number) x dT. The
 //! velocities of a frame are time-synchronous: the scene's `v(0)` at t = 0, and later the mean of
@@ -9,11 +11,13 @@
 use std::time::Instant;
 
 use dem_kernel::{
-    AllPairs, Coulomb, Failure, Frictionless, NoExternal, NoLedger, NoPairs, PairDetector,
-    Particles, Simulation, TangentialLaw, Vec2,
+    AllPairs, Coulomb, Failure, Frictionless, Ledger, NoExternal, NoPairs, PairDetector, Particles,
+    Simulation, TangentialLaw, Vec2,
 };
 
 use crate::scene::Scene;
+use crate::stability::guard::EnergyGuard;
+use crate::stability::predict_scene;
 
 /// The state of all particles at one output time, indexed by particle id (scene order).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -105,8 +109,15 @@ fn drive<D: PairDetector + Default, T: TangentialLaw, E>(
         D::default(),
         T::default(),
         NoExternal,
-        NoLedger,
+        Ledger::default(),
     );
+    if let Some(saved) = scene.saved_history() {
+        // A packing file: resume from its contact history and half-step velocities.
+        sim.load_history(0, saved.pairs.iter().copied(), saved.walls.iter().copied());
+    }
+    // Energy growth in a run that can only lose energy (scenes have no external forces and
+    // beta, alpha >= 0): see `stability::guard` for the tolerance and the cost.
+    let mut guard = EnergyGuard::new(&sim, predict_scene(scene).limit.omega);
     let dt = scene.dt();
     let mut frame = Frame::default();
     // t = 0: the kernel's velocities before the first step are the scene's v(0).
@@ -120,6 +131,10 @@ fn drive<D: PairDetector + Default, T: TangentialLaw, E>(
             frame.capture(sim.particles(), n, dt);
         }
         if let Err(f) = sim.step() {
+            failure = Some(f);
+            break;
+        }
+        if let Some(f) = guard.check(&sim) {
             failure = Some(f);
             break;
         }

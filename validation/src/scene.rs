@@ -7,6 +7,7 @@ mod error;
 mod file;
 mod material;
 mod overlap;
+mod saved;
 mod stability;
 #[cfg(test)]
 mod tests;
@@ -15,7 +16,8 @@ mod time;
 use dem_kernel::{SchemeOptions, Setup};
 
 pub use error::SceneError;
-pub use file::{Scheme, Start, TangentialHistory};
+pub use file::{DampingName, OnsetName, Scheme, Start, TangentialHistory};
+pub use saved::{SavedHistory, FORMAT_VERSION};
 
 /// A validated scene: everything a run needs, in SI units.
 #[derive(Clone, Debug)]
@@ -26,6 +28,9 @@ pub struct Scene {
     scheme: Scheme,
     start: Start,
     history: TangentialHistory,
+    onset: OnsetName,
+    damping: DampingName,
+    saved: Option<SavedHistory>,
     warnings: Vec<String>,
 }
 
@@ -50,6 +55,12 @@ impl Scene {
         let gravity = error::Key::top("gravity").vector(file.gravity.unwrap_or([0.0, -9.81]))?;
         let walls = bodies::walls(&file.walls)?;
         let particles = bodies::particles(&file.particles, &material, &walls)?;
+        let saved = saved::saved_history(
+            file.format_version,
+            &file.contacts,
+            particles.len(),
+            walls.len(),
+        )?;
         Ok(Scene {
             setup: Setup {
                 particles,
@@ -60,7 +71,8 @@ impl Scene {
                 options: SchemeOptions {
                     start: timing.start.into(),
                     history: timing.history.into(),
-                    ..SchemeOptions::default()
+                    onset: timing.onset.into(),
+                    damping: timing.damping.into(),
                 },
             },
             steps: timing.steps,
@@ -68,6 +80,9 @@ impl Scene {
             scheme: timing.scheme,
             start: timing.start,
             history: timing.history,
+            onset: timing.onset,
+            damping: timing.damping,
+            saved,
             warnings,
         })
     }
@@ -108,6 +123,23 @@ impl Scene {
         self.history
     }
 
+    /// `time.onset` (after the scheme's default).
+    pub fn onset(&self) -> OnsetName {
+        self.onset
+    }
+
+    /// `time.damping` (after the scheme's default).
+    pub fn damping(&self) -> DampingName {
+        self.damping
+    }
+
+    /// The saved contact history of a packing file (`format_version` given), to be loaded
+    /// with [`dem_kernel::Simulation::load_history`] so the run resumes exactly; `None` for a
+    /// plain scene, whose initial contacts start from their overlaps.
+    pub fn saved_history(&self) -> Option<&SavedHistory> {
+        self.saved.as_ref()
+    }
+
     /// Notes about keys that were accepted but have no effect.
     pub fn warnings(&self) -> &[String] {
         &self.warnings
@@ -122,18 +154,9 @@ impl Scene {
         }
     }
 
-    /// A rule-of-thumb stable time step for the lightest particle, s: the undamped spring limit
-    /// `2 sqrt(m_min / k_n)` reduced for the contact dashpot and halved for contacts on several
-    /// sides (see the `stability` module). Reported with a run that went unstable.
+    /// The time step to retry an unstable run with, s: half the predicted stable limit (see the
+    /// `stability` module). Reported with a run that went unstable.
     pub fn suggested_dt(&self) -> f64 {
-        let m = &self.setup.material;
-        let m_min = self
-            .setup
-            .particles
-            .mass
-            .iter()
-            .copied()
-            .fold(f64::INFINITY, f64::min);
-        stability::suggested_dt(m_min, m.kn, m.beta)
+        stability::suggested_dt(self)
     }
 }

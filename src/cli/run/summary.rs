@@ -3,7 +3,7 @@
 
 use dem_kernel::{Failure, MassModel};
 use dem_validation::run::Outcome;
-use dem_validation::scene::{Scene, Scheme, Start, TangentialHistory};
+use dem_validation::scene::{DampingName, OnsetName, Scene, Scheme, Start, TangentialHistory};
 use serde::Serialize;
 
 /// What contacts present at t = 0 start with (DESIGN.md, "Contacts").
@@ -16,6 +16,8 @@ pub struct Summary<'a> {
     scheme: Scheme,
     start: Start,
     tangential_history: TangentialHistory,
+    onset: OnsetName,
+    damping: DampingName,
     dt: f64,
     steps: u64,
     t_end: f64,
@@ -58,6 +60,8 @@ impl<'a> Summary<'a> {
             scheme: scene.scheme(),
             start: scene.start(),
             tangential_history: scene.tangential_history(),
+            onset: scene.onset(),
+            damping: scene.damping(),
             dt: scene.dt(),
             steps: scene.steps(),
             t_end: scene.steps() as f64 * scene.dt(),

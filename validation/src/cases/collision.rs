@@ -1,7 +1,7 @@
 //! Two-disk head-on collision (thesis 5.1.2): disk 1 at v0 = 1 cm/s hits disk 2 at rest; both
 //! 7.5 mm, frictionless, no gravity, no global damping.
 
-use super::{CaseOptions, OverlapSeries};
+use super::{CaseOptions, OverlapSeries, Unstable};
 use dem_kernel::{
     AllPairs, Frictionless, Material, NoExternal, NoLedger, Particles, Setup, Simulation, Vec2,
 };
@@ -66,12 +66,17 @@ pub struct CollisionSeries {
     pub v2_half: Vec<f64>,
 }
 
-/// Runs `steps` steps.
-pub fn run(opt: &CaseOptions, steps: usize) -> CollisionSeries {
-    let mut sim = Simulation::new(setup(opt), AllPairs, Frictionless, NoExternal, NoLedger);
+/// Runs `steps` steps of `setup` (the collision scene); a step that fails ends the run with the
+/// kernel's failure and the steps recorded before it.
+pub fn record(
+    setup: Setup,
+    steps: usize,
+) -> Result<CollisionSeries, Box<Unstable<CollisionSeries>>> {
+    let dt = setup.dt;
+    let mut sim = Simulation::new(setup, AllPairs, Frictionless, NoExternal, NoLedger);
     let mut s = CollisionSeries {
         overlap: OverlapSeries {
-            dt: opt.dt,
+            dt,
             ..Default::default()
         },
         ..Default::default()
@@ -79,7 +84,12 @@ pub fn run(opt: &CaseOptions, steps: usize) -> CollisionSeries {
     for n in 0..=steps {
         let p = sim.particles();
         let (x1, x2, u1, u2) = (p.pos[0].x, p.pos[1].x, p.vel[0].x, p.vel[1].x);
-        sim.step().expect("the collision scene stays finite");
+        if let Err(failure) = sim.step() {
+            return Err(Box::new(Unstable {
+                failure,
+                partial: s,
+            }));
+        }
         let q = sim.particles();
         let (w1, w2) = if n == 0 {
             (u1, u2)
@@ -94,5 +104,13 @@ pub fn run(opt: &CaseOptions, steps: usize) -> CollisionSeries {
         s.v1_half.push(u1);
         s.v2_half.push(u2);
     }
-    s
+    Ok(s)
+}
+
+/// Runs `steps` steps of the scene of `opt`, which must stay stable (see [`record`]).
+pub fn run(opt: &CaseOptions, steps: usize) -> CollisionSeries {
+    match record(setup(opt), steps) {
+        Ok(s) => s,
+        Err(u) => panic!("the collision scene went unstable: {}", u.failure),
+    }
 }

@@ -4,7 +4,17 @@
 pub mod collision;
 pub mod wall;
 
-use dem_kernel::{MassModel, SchemeOptions};
+use dem_kernel::{Failure, MassModel, SchemeOptions};
+
+/// A run that stopped early: the failure and what was recorded before it (boxed in the
+/// `Result`s, being large).
+#[derive(Clone, Debug)]
+pub struct Unstable<S> {
+    /// Why and where the kernel stopped.
+    pub failure: Failure,
+    /// The steps recorded before the failing one.
+    pub partial: S,
+}
 
 /// The quantities of a one-dimensional validation scene after each step, indexed by step
 /// number n = 0..=steps: the overlap at `t_n = n dT` and the overlap rate as the half-step value

@@ -1,7 +1,7 @@
 //! Particle settling on a rigid wall (thesis 5.1.1): a 7.5 mm disk starts at rest, just
 //! touching a floor, and settles under gravity on a frictionless normal contact.
 
-use super::{CaseOptions, OverlapSeries};
+use super::{CaseOptions, OverlapSeries, Unstable};
 use dem_kernel::{
     Frictionless, Material, NoExternal, NoLedger, NoPairs, Particles, Setup, Simulation, Vec2, Wall,
 };
@@ -42,21 +42,37 @@ pub fn mass(opt: &CaseOptions) -> f64 {
     opt.mass_model.mass(RADIUS, Material::table_4_1().density)
 }
 
-/// Runs `steps` steps and records the overlap `r - y` and its rate `-v_y`.
-pub fn run(opt: &CaseOptions, steps: usize) -> OverlapSeries {
-    let mut sim = Simulation::new(setup(opt), NoPairs, Frictionless, NoExternal, NoLedger);
+/// Runs `steps` steps of `setup` (the wall scene, possibly with another gravity) and records
+/// the overlap `r - y` and its rate `-v_y`; a step that fails ends the run with the kernel's
+/// failure and the steps recorded before it.
+pub fn record(setup: Setup, steps: usize) -> Result<OverlapSeries, Box<Unstable<OverlapSeries>>> {
+    let dt = setup.dt;
+    let mut sim = Simulation::new(setup, NoPairs, Frictionless, NoExternal, NoLedger);
     let mut s = OverlapSeries {
-        dt: opt.dt,
+        dt,
         ..Default::default()
     };
     for n in 0..=steps {
         let p = sim.particles();
         let (y, u) = (p.pos[0].y, -p.vel[0].y);
-        sim.step().expect("the wall scene stays finite");
+        if let Err(failure) = sim.step() {
+            return Err(Box::new(Unstable {
+                failure,
+                partial: s,
+            }));
+        }
         let next = -sim.particles().vel[0].y;
         s.overlap.push(RADIUS - y);
         s.rate_half.push(u);
         s.rate.push(if n == 0 { u } else { 0.5 * (u + next) });
     }
-    s
+    Ok(s)
+}
+
+/// Runs `steps` steps of the scene of `opt`, which must stay stable (see [`record`]).
+pub fn run(opt: &CaseOptions, steps: usize) -> OverlapSeries {
+    match record(setup(opt), steps) {
+        Ok(s) => s,
+        Err(u) => panic!("the wall scene went unstable: {}", u.failure),
+    }
 }

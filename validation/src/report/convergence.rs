@@ -6,17 +6,35 @@ use crate::compare::{collision, wall as wall_cmp};
 use crate::fit::{observed_order, OrderFit};
 use crate::markdown::{sig, Table};
 use crate::plot::{LinePlot, Scale, Series};
-use dem_kernel::StartVelocity;
+use dem_kernel::{Damping, SchemeOptions, StartVelocity};
 
 /// The dt values of the convergence study: 1e-4 / 2^k, k = 0..7.
 pub fn convergence_dts() -> Vec<f64> {
     (0..8).map(|k| 1e-4 / 2f64.powi(k)).collect()
 }
 
-fn start_name(s: StartVelocity) -> &'static str {
-    match s {
-        StartVelocity::Thesis => "thesis",
-        StartVelocity::HalfStep => "half_step",
+/// The schemes compared: the thesis reading, the thesis reading with only the half-step start,
+/// and the second-order scheme.
+pub fn schemes() -> Vec<(&'static str, SchemeOptions)> {
+    let half_step = SchemeOptions {
+        start: StartVelocity::HalfStep,
+        ..SchemeOptions::thesis()
+    };
+    vec![
+        ("thesis", SchemeOptions::thesis()),
+        ("thesis + half-step start", half_step),
+        ("second order", SchemeOptions::second_order()),
+    ]
+}
+
+/// The order derived for a scheme on a wall or collision case with contact damping `beta`.
+fn derived_order(scheme: &SchemeOptions, beta: f64, collision: bool) -> &'static str {
+    let lagged = scheme.damping == Damping::Lagged && beta > 0.0;
+    let thesis_start = scheme.start == StartVelocity::Thesis && !collision;
+    if lagged || thesis_start {
+        "1"
+    } else {
+        "2"
     }
 }
 
@@ -53,7 +71,7 @@ pub fn section() -> Section {
         "beta (s)",
         "alpha (1/s)",
         "zeta",
-        "start",
+        "scheme",
         "quantity",
         "order",
         "fit range dt (s)",
@@ -61,22 +79,20 @@ pub fn section() -> Section {
         "derived",
     ]);
     let mut curves = Vec::new();
-    for start in [StartVelocity::Thesis, StartVelocity::HalfStep] {
+    for (name, scheme) in schemes() {
         for (beta, alpha) in [(0.0, 0.0), (0.01, 0.0), (0.1, 0.0), (0.0, 3.0), (0.01, 3.0)] {
             let (mut eo, mut ev) = (Vec::new(), Vec::new());
             for &dt in &dts {
-                let mut opt = CaseOptions::thesis(dt, beta, alpha);
-                opt.scheme.start = start;
+                let opt = CaseOptions {
+                    scheme,
+                    ..CaseOptions::thesis(dt, beta, alpha)
+                };
                 let e = wall_cmp::run_errors(&opt, 0.1);
                 eo.push(e.overlap);
                 ev.push(e.rate);
             }
             let zeta = wall_cmp::oracle(&CaseOptions::thesis(1e-4, beta, alpha)).zeta();
-            let derived = if start == StartVelocity::Thesis || beta > 0.0 {
-                "1"
-            } else {
-                "2"
-            };
+            let derived = derived_order(&scheme, beta, false);
             for (q, e) in [("overlap", &eo), ("rate", &ev)] {
                 let (order, range) = fit_cells(observed_order(&dts, e));
                 t.row(vec![
@@ -84,7 +100,7 @@ pub fn section() -> Section {
                     beta.to_string(),
                     alpha.to_string(),
                     format!("{zeta:.3}"),
-                    start_name(start).into(),
+                    name.into(),
                     q.into(),
                     order,
                     range,
@@ -92,10 +108,12 @@ pub fn section() -> Section {
                     derived.into(),
                 ]);
             }
-            curves.push(Series {
-                label: format!("{}, beta {beta}, alpha {alpha}", start_name(start)),
-                points: dts.iter().copied().zip(eo).collect(),
-            });
+            if alpha == 0.0 && beta != 0.1 {
+                curves.push(Series {
+                    label: format!("{name}, beta {beta}"),
+                    points: dts.iter().copied().zip(eo).collect(),
+                });
+            }
         }
     }
     for beta in [0.0, 0.001, 0.01, 0.1] {
@@ -134,7 +152,15 @@ pub fn section() -> Section {
          (2) The dashpot reads the lagged half-step velocity `V^{T - dT/2}`: with the half-step \
          start and beta > 0 the order stays 1.00, so the lag alone costs the order. In the \
          collision the disks start touching and no force acts at n = 0, so the start convention \
-         does not matter and only the lag does.",
+         does not matter and only the lag does. (3) The second-order scheme centres the dashpots \
+         (solved implicitly, like the thesis's global damping), starts new springs at the overlap \
+         force and lets the dashpot act from the estimated moment of touch (the leapfrog impulse of \
+         the first contact step is weighted by `1/2 + overlap/(|dV_n| dT)`): order 2.00 on the wall \
+         with contact and global damping, and order 2 for the restitution. Its collision v1 \
+         max-norm stays first order for beta > 0 for a measured reason: touching at t = 0 is not \
+         contact (`d < r_i + r_j`), so the first half step `V^{dT/2} = v0` misses the dashpot that \
+         acts from t = 0+ in the oracle, an O(c v0 dT / mu) error in that one velocity, corrected \
+         at the next step; the restitution after the collision is second order.",
     );
     s.figure(
         "figures/convergence_wall.svg",

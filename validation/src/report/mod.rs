@@ -6,6 +6,8 @@ pub mod collision;
 pub mod convergence;
 pub mod discrete;
 pub mod errata;
+pub mod figures;
+pub mod work_precision;
 
 use rayon::prelude::*;
 
@@ -114,6 +116,14 @@ pub fn validation_sections() -> Vec<Box<dyn Fn() -> Section + Send + Sync>> {
         Box::new(discrete::section),
         Box::new(convergence::section),
         Box::new(collision::section),
+        Box::new(figures::sweep_tables::section),
+        Box::new(figures::settling::section),
+        Box::new(figures::time_step::section),
+        Box::new(figures::global_damping::section),
+        Box::new(figures::velocity_error::section),
+        Box::new(figures::velocities::section),
+        Box::new(figures::conservation::section),
+        Box::new(work_precision::section),
         Box::new(errata::section),
     ]
 }

@@ -54,6 +54,7 @@ pub(super) fn particles(
             }
         }
         particles.push(pos, vel, omega, r, material.density, material.mass_model);
+        particles.theta[i] = key("theta").finite(file.theta)?;
         let (mass, inertia) = (particles.mass[i], particles.inertia[i]);
         if !(mass > 0.0 && mass.is_finite() && inertia > 0.0 && inertia.is_finite()) {
             return Err(key("r").error(format!(

@@ -2,13 +2,14 @@
 //! ("Scene file (TOML)"). Every table rejects unknown keys; optional keys are `Option`s so the
 //! validator can tell "given" from "defaulted" (and warn about keys that have no effect).
 
-use dem_kernel::{HistoryUpdate, StartVelocity};
+use dem_kernel::{Damping, HistoryUpdate, Onset, StartVelocity};
 use serde::{Deserialize, Serialize};
 
 /// The whole file. Only `particles` is required.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct SceneFile {
+    pub format_version: Option<i64>,
     pub gravity: Option<[f64; 2]>,
     #[serde(default)]
     pub material: MaterialFile,
@@ -17,6 +18,8 @@ pub(super) struct SceneFile {
     #[serde(default)]
     pub walls: Vec<WallFile>,
     pub particles: Vec<ParticleFile>,
+    #[serde(default)]
+    pub contacts: Vec<ContactFile>,
 }
 
 /// `[material]`.
@@ -46,6 +49,8 @@ pub(super) struct TimeFile {
     pub scheme: Option<Scheme>,
     pub start: Option<Start>,
     pub tangential_history: Option<TangentialHistory>,
+    pub onset: Option<OnsetName>,
+    pub damping: Option<DampingName>,
 }
 
 /// One `[[walls]]` entry.
@@ -69,6 +74,21 @@ pub(super) struct ParticleFile {
     pub vy: f64,
     #[serde(default)]
     pub omega: f64,
+    #[serde(default)]
+    pub theta: f64,
+}
+
+/// One `[[contacts]]` entry of a packing file (saved contact history): `i` and `j` for a disk
+/// pair, `i` and `wall` for a disk-wall contact.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ContactFile {
+    pub i: usize,
+    pub j: Option<usize>,
+    pub wall: Option<usize>,
+    pub f_n: f64,
+    pub f_t: f64,
+    pub n: [f64; 2],
 }
 
 /// `material.mass_model`.
@@ -86,9 +106,51 @@ pub(super) enum MassModelName {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Scheme {
-    /// The central-difference cycle of thesis section 3.7 (the only one so far).
+    /// The central-difference cycle of thesis section 3.7 as the thesis reads: defaults
+    /// `start = "thesis"`, `onset = "increment"`, `damping = "lagged"`.
     #[default]
     Thesis,
+    /// The same cycle with every first-order ingredient removed: defaults
+    /// `start = "half_step"`, `onset = "overlap"`, `damping = "implicit"`.
+    SecondOrder,
+}
+
+/// `time.onset`: the first spring force of a new contact (kernel [`Onset`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OnsetName {
+    /// The spring starts at zero; its first increment includes the gap closed in the step.
+    Increment,
+    /// The normal spring starts at `-k_n overlap`; the dashpot acts from the estimated touch.
+    Overlap,
+}
+
+impl From<OnsetName> for Onset {
+    fn from(o: OnsetName) -> Self {
+        match o {
+            OnsetName::Increment => Onset::Increment,
+            OnsetName::Overlap => Onset::Overlap,
+        }
+    }
+}
+
+/// `time.damping`: where the dashpots read the velocity (kernel [`Damping`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DampingName {
+    /// At the lagged half-step velocity, explicitly (the thesis reading).
+    Lagged,
+    /// At the mean velocity of the step, solved implicitly.
+    Implicit,
+}
+
+impl From<DampingName> for Damping {
+    fn from(d: DampingName) -> Self {
+        match d {
+            DampingName::Lagged => Damping::Lagged,
+            DampingName::Implicit => Damping::Implicit,
+        }
+    }
 }
 
 /// `time.start`: how the first half-step velocity follows from `v(0)` (kernel

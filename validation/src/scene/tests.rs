@@ -91,6 +91,30 @@ fn every_key_is_read() {
 }
 
 #[test]
+fn second_order_scheme_sets_its_defaults_and_keys_override_them() {
+    let text = |extra: &str| {
+        format!("[time]\ndt = 1e-5\nt_end = 0.01\nscheme = \"second_order\"\n{extra}[[particles]]\nx = 0.0\ny = 0.0\nr = 0.01\n")
+    };
+    let scene = Scene::from_toml_str(&text("")).unwrap();
+    assert_eq!(
+        scene.setup().options,
+        dem_kernel::SchemeOptions::second_order()
+    );
+    let scene =
+        Scene::from_toml_str(&text("damping = \"lagged\"\nonset = \"increment\"\n")).unwrap();
+    let o = scene.setup().options;
+    assert_eq!(
+        (o.damping, o.onset, o.start),
+        (
+            dem_kernel::Damping::Lagged,
+            dem_kernel::Onset::Increment,
+            dem_kernel::StartVelocity::HalfStep
+        )
+    );
+    assert!(err(&text("damping = \"sideways\"\n")).contains("damping"));
+}
+
+#[test]
 fn integers_are_accepted_as_numbers() {
     assert!(Scene::from_toml_str("[[particles]]\nx = 0\ny = 1\nr = 1\n").is_ok());
 }
@@ -263,10 +287,14 @@ fn composition_follows_the_scene() {
 
 #[test]
 fn suggested_dt_is_the_halved_spring_limit_without_damping() {
-    let scene = Scene::from_toml_str(&one_particle("[material]\nbeta = 0.0")).unwrap();
+    // A disk that may touch a floor: the predicted limit is 2/omega of its normal contact
+    // (the rolling mode, 3.5 K_t/m, is softer), halved.
+    let floor = "[[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n";
+    let undamped = format!("[material]\nbeta = 0.0\nalpha = 0.0\n{floor}");
+    let scene = Scene::from_toml_str(&one_particle(&undamped)).unwrap();
     let m = scene.setup().particles.mass[0];
     assert!((scene.suggested_dt() - (m / 200.0).sqrt()).abs() < 1e-15);
-    let damped = Scene::from_toml_str(&one_particle("")).unwrap();
+    let damped = Scene::from_toml_str(&one_particle(floor)).unwrap();
     assert!(damped.suggested_dt() < scene.suggested_dt());
 }
 

@@ -2,7 +2,7 @@
 //! and the scheme options.
 
 use super::error::{Key, SceneError};
-use super::file::{Scheme, Start, TangentialHistory, TimeFile};
+use super::file::{DampingName, OnsetName, Scheme, Start, TangentialHistory, TimeFile};
 
 /// Relative tolerance on "a whole number of steps".
 const WHOLE_TOLERANCE: f64 = 1e-9;
@@ -19,19 +19,28 @@ pub(super) struct Timing {
     pub scheme: Scheme,
     pub start: Start,
     pub history: TangentialHistory,
+    pub onset: OnsetName,
+    pub damping: DampingName,
 }
 
 /// Defaults: dt = 1e-6 s, t_end = 1 s, output_every = 0.01 s, the thesis readings.
 pub(super) fn timing(file: &TimeFile) -> Result<Timing, SceneError> {
     let key = |name| Key::of("time", name);
     let dt = key("dt").positive(file.dt.unwrap_or(1e-6))?;
+    let scheme = file.scheme.unwrap_or_default();
+    let (start, onset, damping) = match scheme {
+        Scheme::Thesis => (Start::Thesis, OnsetName::Increment, DampingName::Lagged),
+        Scheme::SecondOrder => (Start::HalfStep, OnsetName::Overlap, DampingName::Implicit),
+    };
     Ok(Timing {
         dt,
         steps: whole_steps(key("t_end"), file.t_end.unwrap_or(1.0), dt)?,
         output_steps: whole_steps(key("output_every"), file.output_every.unwrap_or(0.01), dt)?,
-        scheme: file.scheme.unwrap_or_default(),
-        start: file.start.unwrap_or_default(),
+        scheme,
+        start: file.start.unwrap_or(start),
         history: file.tangential_history.unwrap_or_default(),
+        onset: file.onset.unwrap_or(onset),
+        damping: file.damping.unwrap_or(damping),
     })
 }
 
