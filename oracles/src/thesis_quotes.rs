@@ -141,6 +141,16 @@ pub const DECREASE_10_PERCENT_DRAG_12_9: f64 = -7.0;
 /// Random packings: reinforcement reduced displacements in 35 of 40 runs (section 6).
 pub const RANDOM_REDUCED_RUNS: (usize, usize) = (35, 40);
 
+/// Figures quoted from peer codes, not from the thesis: kept in this module so that every
+/// quotation of the project lives in one place.
+pub mod peer {
+    /// LAMMPS `gran/hooke/history` with `limit_damping`, beta = 0.001 s, sphere mass: relative
+    /// restitution error of the two-disk collision of 5.1.2 against the no-tension oracle at
+    /// dt = 1e-4, 1e-5, 1e-6 s, measured on a machine of this project's kind (issue 3's text).
+    pub const LAMMPS_RESTITUTION_ERROR: [(f64, f64); 3] =
+        [(1e-4, 2.4e-3), (1e-5, 2.3e-4), (1e-6, 2.3e-5)];
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -72,6 +72,7 @@ pub fn section() -> Section {
         ]);
     }
     s.push(&t.render());
+    s.push(&second_order_table());
     s.push(
         "With no tension the disks always separate (e > 0 for every zeta, about 1/(4 zeta^2) for \
          large zeta), so the thesis's statement that over-damped disks \"act as a single joint \
@@ -80,4 +81,46 @@ pub fn section() -> Section {
          never reaches 50 %.",
     );
     s
+}
+
+/// The restitution error at beta = 0.001 s, sphere mass: the thesis scheme, the second-order
+/// scheme, and LAMMPS as quoted.
+fn second_order_table() -> String {
+    use dem_kernel::SchemeOptions;
+    use dem_oracles::thesis_quotes::peer::LAMMPS_RESTITUTION_ERROR;
+    let rel = |scheme, dt| {
+        let r = measure(
+            &CaseOptions {
+                scheme,
+                ..CaseOptions::thesis(dt, 0.001, 0.0)
+            },
+            0.03,
+        );
+        ((r.restitution - r.restitution_oracle) / r.restitution_oracle).abs()
+    };
+    let at_target = rel(SchemeOptions::second_order(), 1e-5);
+    let mut t = Table::new(&[
+        "dt (s)",
+        "thesis scheme",
+        "second-order scheme",
+        "LAMMPS gran/hooke/history (quoted)",
+    ]);
+    for (dt, lammps) in LAMMPS_RESTITUTION_ERROR {
+        t.row(vec![
+            sig(dt, 1),
+            sig(rel(SchemeOptions::thesis(), dt), 2),
+            sig(rel(SchemeOptions::second_order(), dt), 2),
+            sig(lammps, 2),
+        ]);
+    }
+    format!(
+        "Relative restitution error `|e - e_oracle| / e_oracle` against the no-tension oracle, \
+         beta = 0.001 s, sphere mass. The thesis scheme and LAMMPS are first order; the \
+         second-order scheme (`scheme = \"second_order\"`: half-step start, onset at the overlap \
+         force with the dashpot acting from the estimated touch, dashpots implicit at the mean \
+         velocity) reaches {} at dt = 1e-5 s: the target of 1e-6 is {}.\n\n{}",
+        sig(at_target, 2),
+        if at_target <= 1e-6 { "met" } else { "not met" },
+        t.render()
+    )
 }
