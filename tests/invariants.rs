@@ -294,7 +294,12 @@ proptest! {
     ///   a slip-displacement error `eps W dT` per step in the spring (N of them) and a dashpot
     ///   force error `c_t eps W`, drifting by `c_t eps W N^2 dT^2/(2 m_min)`.
     ///
-    /// Summed over both runs, `eps_x = eps [k_max A N^2 dT^2 + 2 N dT W + c_t W N^2 dT^2/m_min]`,
+    /// - once the velocities differ, every position update rounds on its own: an ulp of
+    ///   `X = max |x|` per step (this term was missing at first; a proptest case with three
+    ///   contacts on a disk showed a 25-ulp gap over 200 steps).
+    ///
+    /// Summed over both runs,
+    /// `eps_x = eps [k_max A N^2 dT^2 + N X + 2 N dT W + c_t W N^2 dT^2/m_min]`,
     /// carried with the measured gain G; tolerance `4 G eps_x` (same reason as above).
     #[test]
     fn renumbered_particles_give_the_renumbered_run(
@@ -340,7 +345,11 @@ proptest! {
                 w_rel = w_rel.max(2.0 * fastest);
             }
             let ct = sc.setup.material.beta * sc.setup.material.kt;
+            // Once the two runs' velocities differ at all, each position update `x += v dT`
+            // rounds on its own: up to an ulp of |x| per step, N of them.
+            let x_max = a.iter().flat_map(|f| f.pos.iter()).map(|p| p.x.abs().max(p.y.abs())).fold(0.0, f64::max);
             let eps_x = EPS * (k_max as f64 * acc * n * n * dt * dt
+                + n * x_max
                 + if friction { 2.0 * n * dt * w_rel + ct * w_rel * n * n * dt * dt / m_min }
                   else { 0.0 });
             let tol = 4.0 * g * eps_x;
