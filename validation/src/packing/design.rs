@@ -7,8 +7,13 @@
 //! [`COUNT_TOLERANCE`]. Settling compacts the heap (generated solid fraction about 0.7, settled
 //! about 0.88) and lets its surface slump, so the generated drop is the settled one divided by
 //! [`SLOPE_RETENTION`]: `hL - hR = W tan(theta) / kappa`. After settling, a packing whose slope
-//! misses the target by more than [`SLOPE_TOLERANCE_DEG`] is generated once more with `kappa`
-//! corrected by the ratio of the tangents it achieved, and settled again.
+//! misses the target by more than [`SLOPE_TOLERANCE_DEG`] is generated again, up to
+//! [`KAPPA_ROUNDS`] times, with `kappa` re-estimated from all its tries so far (a secant on
+//! the settled tangent against the generated one between the closest tries either side of
+//! the target once there are such, else the least-squares ratio of settled to generated
+//! tangents, a secant through the origin that averages the noise of the few surface particles
+//! of the flattest heaps instead of chasing it), then up to [`SEED_RETRIES`] times more with that `kappa` and another seed. The try
+//! closest to the target is kept.
 
 use dem_kernel::Material;
 
@@ -31,6 +36,17 @@ pub const COUNT_TOLERANCE: f64 = 0.03;
 pub const SLOPE_RETENTION: f64 = 0.59;
 /// A settled slope further than this from its target triggers one more try, degrees.
 pub const SLOPE_TOLERANCE_DEG: f64 = 0.75;
+/// Most kappa-correction rounds of a heap after its first try.
+pub const KAPPA_ROUNDS: usize = 3;
+/// Most retries with another seed after the kappa rounds.
+pub const SEED_RETRIES: usize = 2;
+/// Seed of retry `r` of a heap: its seed plus `r * SEED_STRIDE` (clear of the base seeds
+/// `seed + k` of the ten heaps).
+pub const SEED_STRIDE: u64 = 1000;
+/// The body-force search stops within this of its target slope, degrees.
+pub const PEAK_TOLERANCE_DEG: f64 = 0.5;
+/// Most settling runs of the body-force search.
+pub const PEAK_RUNS: usize = 6;
 /// Disks per m^2 of domain for the first guess of `H` (observed: about 0.7 fill of 7 mm disks).
 const DENSITY_GUESS: f64 = 4650.0;
 

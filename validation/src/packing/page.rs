@@ -157,15 +157,26 @@ fn method(study: &Study) -> String {
          left wall: its mean height is iterated until the count is within {} % of the target, \
          its drop is W tan(slope) / kappa with kappa = {SLOPE_RETENTION} (the ratio of settled to \
          generated slope tangents seen in a trial). A heap whose settled slope misses the target \
-         by more than {} deg is generated once more with kappa corrected by the achieved ratio \
-         (column *tries*). Targets: counts {}..{} and slopes {}..{} deg, evenly spaced (thesis \
-         quotes: the ranges, not the individual values).\n\n",
+         by more than {} deg is generated and settled again, up to {} times with kappa \
+         re-estimated from all its tries: once tries lie on both sides of the target, by the \
+         secant (regula falsi) of the settled slope's tangent against the generated one between \
+         the closest try above and the closest below, kept within the middle 80 % of that \
+         bracket; before that, by the least-squares ratio of settled to generated tangents over \
+         all tries (a secant through the origin: the flattest heaps have only a few surface \
+         particles, so one try's slope is noisy and chasing it would not converge); then up to \
+         {} times with that kappa and the seed plus {} per retry (a corrected design whose \
+         generation cannot reach the count is skipped); the try closest to the target is kept (column *tries*: how many were made). Targets: counts {}..{} and slopes {}..{} \
+         deg, evenly spaced (thesis quotes: the ranges, not the individual values). {}\n\n",
         100.0 * design::COUNT_TOLERANCE,
         design::SLOPE_TOLERANCE_DEG,
+        design::KAPPA_ROUNDS,
+        design::SEED_RETRIES,
+        design::SEED_STRIDE,
         QUOTED_COUNTS.0,
         QUOTED_COUNTS.1,
         QUOTED_SLOPES_DEG.0,
-        QUOTED_SLOPES_DEG.1
+        QUOTED_SLOPES_DEG.1,
+        heap_outcome(study)
     ));
     s.push_str(&format!(
         "**Settling** from rest under gravity with NBS contact detection and the Coulomb law, \
@@ -193,24 +204,115 @@ fn method(study: &Study) -> String {
         ));
     }
     if !study.options.quick {
-        let lines: Vec<String> = BODY_FORCES
-            .iter()
-            .map(|(a, b, peak, t)| {
-                format!(
-                    "y = {a} x + {} cm with {peak} m g (target {t} deg)",
-                    b * 100.0
-                )
-            })
-            .collect();
-        s.push_str(&format!(
-            "**Body-force packings** (thesis 4.1): the specimen of (j) settles under gravity plus a \
-             horizontal force on the particles whose centres lie above a line, ramped from 0 to \
-             the peak over 1 s and back to 0 at 2 s, membership re-evaluated every step: {}. \
-             Checked for rest from 4 s on.\n\n",
-            lines.join("; ")
-        ));
+        s.push_str(&body_forces(study));
     }
     s
+}
+
+/// A number with at most three decimals, trailing zeros dropped (0.14 * 100 prints as 14).
+fn short(x: f64) -> String {
+    let t = format!("{x:.3}");
+    let t = t.trim_end_matches('0').trim_end_matches('.');
+    if t == "-0" {
+        "0".into()
+    } else {
+        t.into()
+    }
+}
+
+/// Whether every heap is within the tolerance, and which are not.
+fn heap_outcome(study: &Study) -> String {
+    let tol = design::SLOPE_TOLERANCE_DEG;
+    let missed: Vec<String> = study
+        .packings
+        .iter()
+        .filter(|p| p.body_force.is_none())
+        .filter(|p| (p.measured.line.angle_deg() - p.target_slope_deg).abs() > tol)
+        .map(|p| {
+            format!(
+                "{} at {} deg for {} deg after {} tries",
+                p.label,
+                f(p.measured.line.angle_deg(), 2),
+                f(p.target_slope_deg, 1),
+                p.tries
+            )
+        })
+        .collect();
+    let retried: Vec<String> = study
+        .packings
+        .iter()
+        .filter(|p| p.body_force.is_none() && p.trials.len() > 1)
+        .map(|p| {
+            let tries: Vec<String> = p
+                .trials
+                .iter()
+                .map(|t| format!("{} (kappa {})", f(t.slope_deg, 2), f(t.param, 3)))
+                .collect();
+            format!("{} {}", p.label, tries.join(", "))
+        })
+        .collect();
+    let tries = if retried.is_empty() {
+        String::new()
+    } else {
+        format!(" Slopes of the tries, deg: {}.", retried.join("; "))
+    };
+    if missed.is_empty() {
+        format!("All heaps settled within {tol} deg of their targets.{tries}")
+    } else {
+        format!(
+            "**Not all heaps reached their targets:** {} miss by more than {tol} deg ({}).",
+            missed.len(),
+            missed.join("; "),
+        ) + &tries
+    }
+}
+
+fn body_forces(study: &Study) -> String {
+    let tol = design::PEAK_TOLERANCE_DEG;
+    let mut parts = Vec::new();
+    for (a, b, thesis_peak, target) in BODY_FORCES {
+        let Some(p) = study.packings.iter().find(|p| {
+            p.body_force
+                .is_some_and(|bf| bf.slope == a && bf.intercept == b)
+        }) else {
+            continue;
+        };
+        let found = p.body_force.map_or(f64::NAN, |bf| bf.peak);
+        let got = p.measured.line.angle_deg();
+        let runs: Vec<String> = p
+            .trials
+            .iter()
+            .map(|t| format!("{} m g: {} deg", short(t.param), f(t.slope_deg, 2)))
+            .collect();
+        let verdict = if (got - target).abs() <= tol {
+            format!("within {tol} deg")
+        } else {
+            format!("**not within {tol} deg** after {} runs", p.trials.len())
+        };
+        parts.push(format!(
+            "{}: y = {} x + {} cm, target {target} deg; the thesis's peak {thesis_peak} m g (a \
+             thesis value); peak found {} m g, settled slope {} deg ({verdict}; runs {})",
+            p.label,
+            short(a),
+            short(100.0 * b),
+            short(found),
+            f(got, 2),
+            runs.join(", ")
+        ));
+    }
+    format!(
+        "**Body-force packings** (thesis 4.1): the specimen of (j) settles under gravity plus a \
+         horizontal force on the particles whose centres lie above the thesis's line, ramped \
+         from 0 to the peak over 1 s and back to 0 at 2 s, membership re-evaluated every step, \
+         checked for rest from 4 s on. Our heap (j) is not the thesis's, so the thesis's peak \
+         need not give its slope: the peak is found by a deterministic search, the first run at \
+         the thesis's peak, then regula falsi between the latest runs above and below the target \
+         slope (packing (j), unforced, is the zero-force end; each step kept within the middle 80 \
+         % of the bracket), stopping within {tol} deg or after {} runs, the closest run kept. The \
+         rows are labelled by the thesis's peaks. {}.\n\n",
+        design::PEAK_RUNS,
+        parts.join(". ")
+    )
 }
 
 fn results_table(study: &Study) -> String {

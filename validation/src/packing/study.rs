@@ -129,8 +129,10 @@ pub struct Packing {
     pub target_slope_deg: f64,
     /// The specimen it settled from.
     pub specimen: Specimen,
-    /// Generation-and-settling tries (2 when the slope was corrected).
+    /// Generation-and-settling tries of a heap, or settling runs of the body-force search.
     pub tries: usize,
+    /// Every try, in order (the kept one is the closest to the target).
+    pub trials: Vec<Trial>,
     /// The body force, for the packings of Fig. 4-4.
     pub body_force: Option<HorizontalBodyForce>,
     /// The settling run.
@@ -139,6 +141,18 @@ pub struct Packing {
     pub state: PackingState,
     /// Its measurements.
     pub measured: Measured,
+}
+
+/// One try of a heap (`param` = kappa) or one run of the body-force search (`param` = the
+/// peak force over the weight).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trial {
+    /// kappa, or the peak fraction of the weight.
+    pub param: f64,
+    /// Seed of the specimen.
+    pub seed: u64,
+    /// Settled slope, degrees.
+    pub slope_deg: f64,
 }
 
 /// The measured stability limit of the settling step.
@@ -235,84 +249,220 @@ fn settle_specimen<E: ExternalForces>(
     Ok((settled, PackingState::capture(&sim, GRAVITY)))
 }
 
-/// Makes one heap: generate, settle, measure; once more with a corrected slope design if the
-/// settled slope misses the target (not in quick mode).
+/// Makes one heap: generate, settle, measure; while the settled slope misses the target
+/// (not in quick mode), again with `kappa` re-estimated from all tries ([`next_kappa`], up to
+/// [`design::KAPPA_ROUNDS`] rounds), then with other seeds (up to [`design::SEED_RETRIES`]).
+/// A corrected design whose generation cannot reach the count is skipped (on to the next
+/// seed). The try closest to the target is kept. Each heap's tries are sequential, so the result does
+/// not depend on the thread count.
 fn heap(
     target: &Target,
     seed: u64,
     material: Material,
     dt: f64,
     quick: bool,
-    mut frames: Option<&mut Vec<Frame>>,
+    frames: Option<&mut Vec<Frame>>,
 ) -> Result<Packing, String> {
     let mut kappa = SLOPE_RETENTION;
-    let tries = if quick { 1 } else { 2 };
+    let (rounds, retries) = if quick {
+        (0, 0)
+    } else {
+        (design::KAPPA_ROUNDS, design::SEED_RETRIES)
+    };
     let criterion = Criterion::packing(HEAP_T_MIN, T_MAX);
-    let mut last = None;
-    for attempt in 1..=tries {
-        let specimen = design::heap_specimen(target, kappa, seed).map_err(|e| e.to_string())?;
-        if let Some(f) = frames.as_deref_mut() {
-            f.clear();
-        }
+    let mut trials: Vec<Trial> = Vec::new();
+    let mut best: Option<(Packing, Option<Vec<Frame>>)> = None;
+    let (mut round, mut retry) = (0, 0);
+    loop {
+        let try_seed = seed + retry as u64 * design::SEED_STRIDE;
+        let specimen = match design::heap_specimen(target, kappa, try_seed) {
+            Ok(s) => s,
+            Err(e) if trials.is_empty() => return Err(e.to_string()),
+            // A corrected design that cannot reach the count: on to the next seed.
+            Err(_) if retry < retries => {
+                round = rounds;
+                retry += 1;
+                continue;
+            }
+            Err(_) => break,
+        };
+        let mut f = Vec::new();
         let (settled, state) = settle_specimen(
             &specimen,
             material,
             dt,
             NoExternal,
             &criterion,
-            frames.as_deref_mut(),
+            frames.is_some().then_some(&mut f),
         )?;
         let measured = Measured::of(&state.particles, &state.walls)?;
         let got = measured.line.angle_deg();
+        trials.push(Trial {
+            param: kappa,
+            seed: try_seed,
+            slope_deg: got,
+        });
+        let miss = (got - target.slope_deg).abs();
         let packing = Packing {
             name: format!("packing_{}", target.label),
             label: format!("({})", target.label),
             target_slope_deg: target.slope_deg,
             specimen,
-            tries: attempt,
+            tries: trials.len(),
+            trials: Vec::new(),
             body_force: None,
             settled,
             state,
             measured,
         };
-        if (got - target.slope_deg).abs() <= SLOPE_TOLERANCE_DEG || got <= 0.0 {
-            return Ok(packing);
+        let better = best
+            .as_ref()
+            .is_none_or(|(b, _)| miss < (b.measured.line.angle_deg() - target.slope_deg).abs());
+        if better {
+            best = Some((packing, frames.is_some().then_some(f)));
         }
-        kappa *= got.to_radians().tan() / target.slope_deg.to_radians().tan();
-        last = Some(packing);
+        if miss <= SLOPE_TOLERANCE_DEG || got <= 0.0 {
+            break;
+        }
+        if round < rounds {
+            kappa = next_kappa(&trials, target.slope_deg).clamp(0.2, 1.5);
+            round += 1;
+        } else if retry < retries {
+            retry += 1;
+        } else {
+            break;
+        }
     }
-    Ok(last.expect("at least one try"))
+    let (mut packing, f) = best.expect("at least one try");
+    packing.tries = trials.len();
+    packing.trials = trials;
+    if let (Some(out), Some(f)) = (frames, f) {
+        *out = f;
+    }
+    Ok(packing)
 }
 
-/// Settles packing (j)'s specimen under one of [`BODY_FORCES`].
+/// The next kappa of a heap from its tries (kappa, settled slope), in terms of the generated
+/// tangent `g = tan(target) / kappa`: once tries lie on both sides of the target, the secant
+/// (regula falsi) on `tan(settled)` against `g` between the closest try above and the closest
+/// below, kept within the middle 80 % of that bracket; before that, the least-squares ratio of
+/// `tan(settled)` to `g` over all tries (a secant through the origin, which averages the noise
+/// of the few surface particles instead of chasing it).
+fn next_kappa(trials: &[Trial], target_deg: f64) -> f64 {
+    let t = target_deg.to_radians().tan();
+    let pts: Vec<(f64, f64)> = trials
+        .iter()
+        .map(|tr| (t / tr.param, tr.slope_deg.to_radians().tan()))
+        .collect();
+    let above = pts
+        .iter()
+        .filter(|p| p.1 > t)
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    let below = pts
+        .iter()
+        .filter(|p| p.1 <= t)
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    if let (Some(&(g1, s1)), Some(&(g2, s2))) = (above, below) {
+        let g = g1 + (t - s1) * (g2 - g1) / (s2 - s1);
+        let (lo, hi) = (g1.min(g2), g1.max(g2));
+        let w = hi - lo;
+        return t / g.clamp(lo + 0.1 * w, hi - 0.1 * w);
+    }
+    let (mut sg, mut gg) = (0.0, 0.0);
+    for &(g, s) in &pts {
+        sg += s * g;
+        gg += g * g;
+    }
+    sg / gg
+}
+
+/// Settles packing (j)'s specimen under one of [`BODY_FORCES`], searching the peak force
+/// (thesis procedure and line kept) for the target slope: the first run at the thesis's peak,
+/// then regula falsi between the latest runs on either side of the target (packing (j)
+/// itself, settled with no force, is the zero-force end), each step kept inside the middle
+/// 80 % of the bracket, or, before a run overshoots, the secant through the last two
+/// undershooting points (at most doubling the peak). Stops within
+/// [`design::PEAK_TOLERANCE_DEG`] or after [`design::PEAK_RUNS`] runs; the closest run is kept.
 fn body_force_packing(
     j: &Packing,
     k: usize,
     material: Material,
     dt: f64,
 ) -> Result<Packing, String> {
-    let (slope, intercept, peak, target) = BODY_FORCES[k];
-    let force = HorizontalBodyForce {
-        slope,
-        intercept,
-        peak,
-        g: GRAVITY.norm(),
-        ramp: 1.0,
-    };
+    let (slope, intercept, thesis_peak, target) = BODY_FORCES[k];
     let criterion = Criterion::packing(BODY_FORCE_T_MIN, T_MAX);
-    let (settled, state) = settle_specimen(&j.specimen, material, dt, force, &criterion, None)?;
-    let measured = Measured::of(&state.particles, &state.walls)?;
-    Ok(Packing {
-        name: format!("packing_j_bf{:03}", (peak * 100.0).round() as u32),
-        label: format!("(j) + {peak} m g"),
-        target_slope_deg: target,
-        specimen: j.specimen.clone(),
-        tries: 1,
-        body_force: Some(force),
-        settled,
-        state,
-        measured,
-    })
+    // (peak, slope): the last point with the slope above the target, and below it.
+    let mut above = (0.0, j.measured.line.angle_deg());
+    let mut prev_above: Option<(f64, f64)> = None;
+    let mut below: Option<(f64, f64)> = None;
+    let mut peak = thesis_peak;
+    let mut trials: Vec<Trial> = Vec::new();
+    let mut best: Option<Packing> = None;
+    for _ in 0..design::PEAK_RUNS {
+        let force = HorizontalBodyForce {
+            slope,
+            intercept,
+            peak,
+            g: GRAVITY.norm(),
+            ramp: 1.0,
+        };
+        let (settled, state) = settle_specimen(&j.specimen, material, dt, force, &criterion, None)?;
+        let measured = Measured::of(&state.particles, &state.walls)?;
+        let got = measured.line.angle_deg();
+        trials.push(Trial {
+            param: peak,
+            seed: j.trials.last().map_or(0, |t| t.seed),
+            slope_deg: got,
+        });
+        let miss = (got - target).abs();
+        let better = best
+            .as_ref()
+            .is_none_or(|b| miss < (b.measured.line.angle_deg() - target).abs());
+        if better {
+            best = Some(Packing {
+                name: format!("packing_j_bf{:03}", (thesis_peak * 100.0).round() as u32),
+                label: format!("(j) + {thesis_peak} m g"),
+                target_slope_deg: target,
+                specimen: j.specimen.clone(),
+                tries: 0,
+                trials: Vec::new(),
+                body_force: Some(force),
+                settled,
+                state,
+                measured,
+            });
+        }
+        if miss <= design::PEAK_TOLERANCE_DEG {
+            break;
+        }
+        if got > target {
+            prev_above = Some(above);
+            above = (peak, got);
+        } else {
+            below = Some((peak, got));
+        }
+        peak = match below {
+            Some(b) => {
+                let w = b.0 - above.0;
+                let secant = above.0 + w * (above.1 - target) / (above.1 - b.1);
+                secant.clamp(above.0 + 0.1 * w, b.0 - 0.1 * w)
+            }
+            None => {
+                let (p0, s0) = prev_above.unwrap_or((0.0, above.1));
+                let (p1, s1) = above;
+                let next = if s0 > s1 && p1 > p0 {
+                    p1 + (p1 - p0) * (s1 - target) / (s0 - s1)
+                } else {
+                    2.0 * p1
+                };
+                next.min(2.0 * p1)
+            }
+        };
+    }
+    let mut packing = best.expect("at least one run");
+    packing.tries = trials.len();
+    packing.trials = trials;
+    Ok(packing)
 }
 
 /// Whether a trial run at `dt` stays stable: no kernel failure and an unbalanced-force ratio
