@@ -50,6 +50,10 @@ pub struct Args {
     /// Study: where run results and checkpoints go (default `slopes`, `slopes-quick` with --quick).
     #[arg(long, value_name = "DIR")]
     study_out: Option<PathBuf>,
+    /// Run only the ensemble check of the implicit scheme (issue 7) and write `ensemble.md`
+    /// (with --quick: the shortened check, page under the study directory's `report/`).
+    #[arg(long, conflicts_with_all = ["packings_only", "shard", "merge"])]
+    ensemble_check: bool,
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
@@ -66,6 +70,17 @@ pub fn main(args: Args) -> Result<(), CliError> {
             .num_threads(n as usize)
             .build_global()
             .map_err(|e| CliError::bad_input(format!("--threads {n}: {e}")))?;
+    }
+    if args.ensemble_check {
+        let quick = args.quick;
+        return super::slopes_study::ensemble(
+            quick,
+            &args.out,
+            &args
+                .study_out
+                .unwrap_or_else(|| PathBuf::from(if quick { "slopes-quick" } else { "slopes" })),
+            &args.reports,
+        );
     }
     if args.merge.is_empty() && !super::slopes_study::packings_present(&args.out, args.quick) {
         eprintln!(
@@ -106,6 +121,7 @@ fn args_clone(a: &Args) -> Args {
         shard: a.shard,
         merge: a.merge.clone(),
         study_out: a.study_out.clone(),
+        ensemble_check: a.ensemble_check,
     }
 }
 

@@ -9,7 +9,8 @@
 //! writes no report; `dem slopes --merge DIR... [--quick]` then assembles the report from the
 //! run files of the given study directories (e.g. one per shard, or one shared directory).
 //! Packing files are read from `--packings DIR` (default `packings/`); missing ones are made
-//! first by the packings step.
+//! first by the packings step. `dem slopes --ensemble-check [--quick]` runs only the ensemble
+//! check of the implicit scheme ([`ensemble`]).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -18,7 +19,7 @@ use std::time::Instant;
 use dem_validation::packing::file;
 use dem_validation::packing::PackingState;
 use dem_validation::report::Provenance;
-use dem_validation::slope::{page, study};
+use dem_validation::slope::{ensemble as check, page, study};
 
 use super::error::CliError;
 use super::report::{revision, write_page};
@@ -119,6 +120,52 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
         results.len(),
         cpu,
         clock.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// `dem slopes --ensemble-check [--quick]`: the ensemble check of issue 7
+/// ([`dem_validation::slope::ensemble`]), all runs in parallel; writes `ensemble.md` and its
+/// figure to `reports` (with `quick`: the shortened check, to `out/report/`).
+pub fn ensemble(quick: bool, packings: &Path, out: &Path, reports: &Path) -> Result<(), CliError> {
+    let clock = Instant::now();
+    let config = if quick {
+        check::Config::short()
+    } else {
+        check::Config::full()
+    };
+    let loaded = load_packings(packings, std::slice::from_ref(&config.packing))?;
+    let packing = &loaded[&config.packing];
+    let total = config.specs().len();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let outcome = check::check(&config, packing, &|r| {
+        let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        eprintln!(
+            "ensemble: {k}/{total} {} done ({:.1} s)",
+            r.spec.id, r.wall_s
+        );
+    })
+    .map_err(|e| CliError::unstable(format!("slopes --ensemble-check: {e}")))?;
+    let mut command = String::from("cargo run --release -- slopes --ensemble-check");
+    if quick {
+        command.push_str(" --quick");
+    }
+    let prov = Provenance {
+        command,
+        revision: revision(),
+    };
+    let page = check::page(&outcome, &prov);
+    let target = if quick {
+        out.join("report")
+    } else {
+        reports.to_path_buf()
+    };
+    write_page(&target, &page)?;
+    println!(
+        "wrote {} ({total} runs, {:.1} s)\n{}",
+        target.join(&page.file).display(),
+        clock.elapsed().as_secs_f64(),
+        check::conclusion(&outcome)
     );
     Ok(())
 }

@@ -11,6 +11,7 @@
 pub mod analysis;
 pub mod checkpoint;
 pub mod drag;
+pub mod ensemble;
 pub mod figures;
 pub mod findings;
 pub mod forces;
