@@ -13,11 +13,7 @@ pub const V0: f64 = 0.01;
 
 /// The collision scene: the disks just touch at t = 0.
 pub fn setup(opt: &CaseOptions) -> Setup {
-    let mut material = Material::table_4_1();
-    material.beta = opt.beta;
-    material.alpha = opt.alpha;
-    material.friction_angle_deg = 0.0;
-    material.mass_model = opt.mass_model;
+    let material = opt.material();
     let mut particles = Particles::new();
     let rho = material.density;
     particles.push(

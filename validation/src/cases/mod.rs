@@ -76,6 +76,18 @@ impl CaseOptions {
         }
     }
 
+    /// Table 4-1's density and K_n with these damping constants and mass model, frictionless
+    /// (the 5.1 scenes are normal contacts only).
+    pub fn material(&self) -> dem_kernel::Material {
+        dem_kernel::Material {
+            beta: self.beta,
+            alpha: self.alpha,
+            friction_angle_deg: 0.0,
+            mass_model: self.mass_model,
+            ..dem_kernel::Material::table_4_1()
+        }
+    }
+
     /// The same options with another mass model.
     pub fn with_mass_model(self, mass_model: MassModel) -> Self {
         CaseOptions { mass_model, ..self }

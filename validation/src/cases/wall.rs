@@ -13,11 +13,7 @@ pub const GRAVITY: f64 = 9.81;
 
 /// The wall-settling scene for the given options (Table 4-1 density and K_n).
 pub fn setup(opt: &CaseOptions) -> Setup {
-    let mut material = Material::table_4_1();
-    material.beta = opt.beta;
-    material.alpha = opt.alpha;
-    material.friction_angle_deg = 0.0;
-    material.mass_model = opt.mass_model;
+    let material = opt.material();
     let mut particles = Particles::new();
     particles.push(
         Vec2::new(0.0, RADIUS),
