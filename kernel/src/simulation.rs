@@ -424,23 +424,10 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         let mut too_deep = None;
         for &(i, j) in candidates {
             let (i, j) = (i as usize, j as usize);
-            let p = &self.particles;
-            let (ri, rj) = (p.radius[i], p.radius[j]);
-            let Some(geo) = ContactGeometry::disks(p.pos[i], ri, p.pos[j], rj) else {
+            let Some((geo, dv)) = pair_contact::<T>(&self.particles, i, j) else {
                 continue;
             };
-            if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * ri.min(rj) {
-                too_deep = Some(if ri <= rj { i } else { j });
-            }
-            let dv_lin = p.vel[j] - p.vel[i];
-            let dv = RelativeVelocity {
-                normal: dv_lin.dot(&geo.n),
-                tangential: if T::ACTIVE {
-                    dv_lin.dot(&geo.t) + p.omega[i] * ri + p.omega[j] * rj
-                } else {
-                    0.0
-                },
-            };
+            too_deep = too_deep.or_else(|| too_deep_member(&self.particles, i, j, &geo));
             let key = pair_key(i, j);
             let previous = self.pairs.previous(key);
             self.apply_contact::<DEFERRED>(i, Some(j), &geo, dv, previous, increment_dt, key);
@@ -469,24 +456,11 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                     let mut history = pairs.reader_from(pair_key(i0 as usize, j0 as usize));
                     for &(i, j) in cands {
                         let (i, j) = (i as usize, j as usize);
-                        let (ri, rj) = (p.radius[i], p.radius[j]);
-                        let Some(geo) = ContactGeometry::disks(p.pos[i], ri, p.pos[j], rj) else {
+                        let Some((geo, dv)) = pair_contact::<T>(p, i, j) else {
                             continue;
                         };
-                        if chunk.too_deep.is_none()
-                            && geo.overlap >= MAX_OVERLAP_FRACTION * ri.min(rj)
-                        {
-                            chunk.too_deep = Some(if ri <= rj { i } else { j });
-                        }
-                        let dv_lin = p.vel[j] - p.vel[i];
-                        let dv = RelativeVelocity {
-                            normal: dv_lin.dot(&geo.n),
-                            tangential: if T::ACTIVE {
-                                dv_lin.dot(&geo.t) + p.omega[i] * ri + p.omega[j] * rj
-                            } else {
-                                0.0
-                            },
-                        };
+                        let (ri, rj) = (p.radius[i], p.radius[j]);
+                        chunk.too_deep = chunk.too_deep.or_else(|| too_deep_member(p, i, j, &geo));
                         let key = pair_key(i, j);
                         let previous = history.previous(key);
                         let (f_n, f_t) = trial_springs::<T>(
@@ -861,4 +835,33 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
 #[inline(always)]
 fn wall_key(w: usize, i: usize) -> u64 {
     ((w as u64) << 32) | i as u64
+}
+
+/// Geometry and relative velocity (j with respect to i, at the half-step velocities) of disks
+/// i and j, or `None` when they do not overlap.
+#[inline(always)]
+fn pair_contact<T: TangentialLaw>(
+    p: &Particles,
+    i: usize,
+    j: usize,
+) -> Option<(ContactGeometry, RelativeVelocity)> {
+    let (ri, rj) = (p.radius[i], p.radius[j]);
+    let geo = ContactGeometry::disks(p.pos[i], ri, p.pos[j], rj)?;
+    let dv_lin = p.vel[j] - p.vel[i];
+    let dv = RelativeVelocity {
+        normal: dv_lin.dot(&geo.n),
+        tangential: if T::ACTIVE {
+            dv_lin.dot(&geo.t) + p.omega[i] * ri + p.omega[j] * rj
+        } else {
+            0.0
+        },
+    };
+    Some((geo, dv))
+}
+
+/// The smaller disk of a contact deeper than [`MAX_OVERLAP_FRACTION`] of its radius, if any.
+#[inline(always)]
+fn too_deep_member(p: &Particles, i: usize, j: usize, geo: &ContactGeometry) -> Option<usize> {
+    let (ri, rj) = (p.radius[i], p.radius[j]);
+    (geo.overlap >= MAX_OVERLAP_FRACTION * ri.min(rj)).then_some(if ri <= rj { i } else { j })
 }
