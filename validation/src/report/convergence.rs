@@ -79,6 +79,8 @@ pub fn section() -> Section {
         "derived",
     ]);
     let mut curves = Vec::new();
+    // Overlap orders by (scheme, beta, alpha), quoted in the explanation below.
+    let mut wall_orders: Vec<(&str, f64, f64, f64)> = Vec::new();
     for (name, scheme) in schemes() {
         for (beta, alpha) in [(0.0, 0.0), (0.01, 0.0), (0.1, 0.0), (0.0, 3.0), (0.01, 3.0)] {
             let (mut eo, mut ev) = (Vec::new(), Vec::new());
@@ -93,6 +95,9 @@ pub fn section() -> Section {
             }
             let zeta = wall_cmp::oracle(&CaseOptions::thesis(1e-4, beta, alpha)).zeta();
             let derived = derived_order(&scheme, beta, false);
+            if let Some(f) = observed_order(&dts, &eo) {
+                wall_orders.push((name, beta, alpha, f.order));
+            }
             for (q, e) in [("overlap", &eo), ("rate", &ev)] {
                 let (order, range) = fit_cells(observed_order(&dts, e));
                 t.row(vec![
@@ -142,26 +147,40 @@ pub fn section() -> Section {
         ]);
     }
     s.push(&t.render());
-    s.push(
+    let ord = |name: &str, beta: f64, alpha: f64| {
+        wall_orders
+            .iter()
+            .find(|o| o.0 == name && o.1 == beta && o.2 == alpha)
+            .map_or("-".to_string(), |o| format!("{:.2}", o.3))
+    };
+    let (half, second) = ("thesis + half-step start", "second order");
+    s.push(&format!(
         "Why the orders below 2, measured: the leapfrog is second order by itself (the half-step \
-         start without contact damping shows 2.00, with and without global damping, which the \
-         thesis evaluates at the mean of the two half-step velocities). (1) The thesis start takes \
-         `v(0)` as `V^{-dT/2}`: the exact discrete solution is \
+         start without contact damping shows {} and {} with alpha = 3 1/s, which the thesis \
+         evaluates at the mean of the two half-step velocities). (1) The thesis start takes \
+         `v(0)` as `V^{{-dT/2}}`: the exact discrete solution is \
          `y_n = y_0 cos(theta (n + 1/2)) / cos(theta/2)`, a phase lead of half a step, first \
-         order; switching only the start to the half step turns 1.00 into 2.00 at beta = 0. \
-         (2) The dashpot reads the lagged half-step velocity `V^{T - dT/2}`: with the half-step \
-         start and beta > 0 the order stays 1.00, so the lag alone costs the order. In the \
+         order; switching only the start to the half step turns {} into {} at beta = 0. \
+         (2) The dashpot reads the lagged half-step velocity `V^{{T - dT/2}}`: with the half-step \
+         start and beta = 0.01 s the order is {}, so the lag alone costs the order. In the \
          collision the disks start touching and no force acts at n = 0, so the start convention \
          does not matter and only the lag does. (3) The second-order scheme centres the dashpots \
          (solved implicitly, like the thesis's global damping), starts new springs at the overlap \
          force and lets the dashpot act from the estimated moment of touch (the leapfrog impulse of \
-         the first contact step is weighted by `1/2 + overlap/(|dV_n| dT)`): order 2.00 on the wall \
-         with contact and global damping, and order 2 for the restitution. Its collision v1 \
-         max-norm stays first order for beta > 0 for a measured reason: touching at t = 0 is not \
-         contact (`d < r_i + r_j`), so the first half step `V^{dT/2} = v0` misses the dashpot that \
-         acts from t = 0+ in the oracle, an O(c v0 dT / mu) error in that one velocity, corrected \
-         at the next step; the restitution after the collision is second order.",
-    );
+         the first contact step is weighted by `1/2 + overlap/(|dV_n| dT)`): order {} on the wall \
+         with beta = 0.01 s and {} with alpha = 3 1/s added; the restitution orders are in the table. \
+         Its collision v1 max-norm stays first order for beta > 0 for a measured reason: touching \
+         at t = 0 is not contact (`d < r_i + r_j`), so the first half step `V^{{dT/2}} = v0` misses \
+         the dashpot that acts from t = 0+ in the oracle, an O(c v0 dT / mu) error in that one \
+         velocity, corrected at the next step.",
+        ord(half, 0.0, 0.0),
+        ord(half, 0.0, 3.0),
+        ord("thesis", 0.0, 0.0),
+        ord(half, 0.0, 0.0),
+        ord(half, 0.01, 0.0),
+        ord(second, 0.01, 0.0),
+        ord(second, 0.01, 3.0),
+    ));
     s.figure(
         "figures/convergence_wall.svg",
         "Wall settling: max overlap error / (m g / k) against dt, sphere mass",

@@ -3,12 +3,13 @@
 //! one more dashpot (errata), so each run is also held against the oscillator with
 //! `beta + alpha m / k`.
 
+use super::overlap_plot;
 use super::settling::{window, RUN_TIME};
 use super::{failed, slug, thin, wall_oracle, wall_run, CONVENTIONS};
 use crate::cases::CaseOptions;
 use crate::compare::wall::errors;
 use crate::markdown::{sig, Table};
-use crate::plot::{Legend, LinePlot, Scale, Series, Style};
+use crate::plot::Series;
 use crate::report::Section;
 use crate::sweep::grid::{to_standard_gravity, ALPHAS};
 use dem_oracles::derived::damped_frequency;
@@ -90,18 +91,7 @@ pub fn section() -> Section {
                     slug(mass_model)
                 ),
                 &format!("Fig. {fig} recomputed: overlap over time for several alpha, {what}"),
-                LinePlot {
-                    title: format!("Fig. {fig}, {what}"),
-                    x_label: "t (s)".into(),
-                    y_label: "overlap (mm)".into(),
-                    x_scale: Scale::Linear,
-                    y_scale: Scale::Linear,
-                    series: curves,
-                }
-                .to_svg_styled(&Style {
-                    legend: Legend::LowerRight,
-                    ..Style::default()
-                }),
+                overlap_plot(format!("Fig. {fig}, {what}"), curves),
             );
         }
     }

@@ -155,6 +155,23 @@ pub fn conventions() -> String {
     )
 }
 
+/// An overlap-over-time plot (Figs. 5-3, 5-6, 5-7), legend at the lower right.
+pub fn overlap_plot(title: String, series: Vec<crate::plot::Series>) -> String {
+    use crate::plot::{Legend, LinePlot, Scale, Style};
+    LinePlot {
+        title,
+        x_label: "t (s)".into(),
+        y_label: "overlap (mm)".into(),
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        series,
+    }
+    .to_svg_styled(&Style {
+        legend: Legend::LowerRight,
+        ..Style::default()
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

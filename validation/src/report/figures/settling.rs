@@ -1,10 +1,11 @@
 //! Fig. 5-3: the overlap over time for several contact damping values (thesis 5.1.1),
 //! dt = 1e-4 s as the thesis, alpha = 0.
 
+use super::overlap_plot;
 use super::{conventions, failed, slug, thin, wall_oracle, wall_run, CONVENTIONS};
 use crate::cases::{CaseOptions, OverlapSeries};
 use crate::markdown::{sig, Table};
-use crate::plot::{Legend, LinePlot, Scale, Series, Style};
+use crate::plot::Series;
 use crate::report::Section;
 use crate::sweep::grid::wall_betas;
 use dem_kernel::MassModel;
@@ -102,18 +103,7 @@ pub fn section() -> Section {
         s.figure(
             &format!("figures/fig5_3_{}.svg", slug(mass_model)),
             &format!("Fig. 5-3 recomputed, {name}: overlap over time, dt = 1e-4 s"),
-            LinePlot {
-                title: format!("Fig. 5-3, {name}"),
-                x_label: "t (s)".into(),
-                y_label: "overlap (mm)".into(),
-                x_scale: Scale::Linear,
-                y_scale: Scale::Linear,
-                series: curves,
-            }
-            .to_svg_styled(&Style {
-                legend: Legend::LowerRight,
-                ..Style::default()
-            }),
+            overlap_plot(format!("Fig. 5-3, {name}"), curves),
         );
     }
     s.push(&t.render());
