@@ -28,7 +28,19 @@ pub const WALL: u32 = u32::MAX;
 /// At most this many solves per step while contact statuses change.
 pub const MAX_STATUS_ROUNDS: usize = 4;
 
-/// Relative residual `|r| <= TOLERANCE |b|` at which conjugate gradients stop.
+/// Conjugate gradients stop at `|r| <= max(INCREMENT_TOLERANCE |b - A q-|, TOLERANCE |b|)`.
+///
+/// `b - A q-` is the residual of "nothing changes", i.e. the step's impulse, so the solve's
+/// error is about this fraction of the step's velocity change. The scheme's own error is
+/// larger at every step we use: its global error relative to the motion is of order
+/// `(omega dT)^2`, 9e-8 at the smallest step of the convergence sweeps (omega dT = 3e-4), so
+/// 1e-9 stays an order below it. Measuring against `|b|` alone, which holds the momentum,
+/// solved moving packings' increments to 1e-11 or better for nothing: on packing (j) at
+/// dT = 1e-4 s the increment rule takes 17 iterations per solve instead of 19.
+pub const INCREMENT_TOLERANCE: f64 = 1e-9;
+
+/// The floor of the stopping rule relative to `|b|` (see [`INCREMENT_TOLERANCE`]), for steps
+/// whose impulse vanishes (a packing at rest).
 pub const TOLERANCE: f64 = 1e-13;
 
 /// A contact whose dashpots are solved implicitly, with what its limits need.
@@ -99,44 +111,80 @@ pub fn onset_weight(overlap: f64, dv_n: f64, dt: f64) -> f64 {
 pub struct ImplicitDamping {
     /// The contacts of the current step.
     pub contacts: Vec<DampedContact>,
+    links: Vec<Link>,
+    q0: Vec<[f64; 3]>,
+    b: Vec<[f64; 3]>,
+    x: Vec<[f64; 3]>,
+    /// Reciprocal of A's diagonal (the Jacobi preconditioner).
     diag: Vec<[f64; 3]>,
     r: Vec<[f64; 3]>,
-    z: Vec<[f64; 3]>,
     p: Vec<[f64; 3]>,
     ap: Vec<[f64; 3]>,
 }
 
-/// `out += C q` over the active dashpots (`c_n` for unclamped, `c_t` for sticking contacts).
-fn add_damping(contacts: &[DampedContact], cn: f64, ct: f64, q: &[[f64; 3]], out: &mut [[f64; 3]]) {
-    for c in contacts {
-        let cn = if c.forces.clamped { 0.0 } else { cn * c.weight };
-        let ct = if c.forces.sliding { 0.0 } else { ct * c.weight };
-        if cn == 0.0 && ct == 0.0 {
-            continue;
-        }
-        let i = c.i as usize;
+/// One active dashpot of a solve, with its coefficients already weighted and scaled by h/2:
+/// the compact form the conjugate-gradient loop reads (a fifth of a [`DampedContact`]'s bytes
+/// and no status branches; it cut the loop's time by about a third on packing (j)).
+#[derive(Clone, Copy, Debug)]
+struct Link {
+    i: u32,
+    j: u32,
+    n: Vec2,
+    t: Vec2,
+    ri: f64,
+    rj: f64,
+    /// `h/2 c_n` (0 while clamped).
+    cn: f64,
+    /// `h/2 c_t` (0 while sliding).
+    ct: f64,
+}
+
+impl Link {
+    /// The link of `c` with its statuses, or `None` when neither dashpot acts.
+    fn of(c: &DampedContact, half_h: f64, cn: f64, ct: f64) -> Option<Self> {
+        let cn = if c.forces.clamped { 0.0 } else { cn * c.weight } * half_h;
+        let ct = if c.forces.sliding { 0.0 } else { ct * c.weight } * half_h;
+        (cn != 0.0 || ct != 0.0).then_some(Link {
+            i: c.i,
+            j: c.j,
+            n: c.n,
+            t: c.t,
+            ri: c.ri,
+            rj: c.rj,
+            cn,
+            ct,
+        })
+    }
+}
+
+/// `out += (h/2) C q` over the links.
+///
+/// The dashpot force on i is `D = c_n dV_n n + c_t dV_t t` with torque `-c_t dV_t r_i`
+/// (thesis 3.5, relative velocity of j with respect to i); `C q` is minus that force on i and
+/// plus it on j.
+fn add_damping(links: &[Link], q: &[[f64; 3]], out: &mut [[f64; 3]]) {
+    for l in links {
+        let i = l.i as usize;
         let qi = q[i];
-        let qj = if c.j == WALL {
+        let qj = if l.j == WALL {
             [0.0; 3]
         } else {
-            q[c.j as usize]
+            q[l.j as usize]
         };
         let dvx = qj[0] - qi[0];
         let dvy = qj[1] - qi[1];
-        let dvn = dvx * c.n.x + dvy * c.n.y;
-        let dvt = dvx * c.t.x + dvy * c.t.y + qi[2] * c.ri + qj[2] * c.rj;
-        // Dashpot force on i is D = cn dvn n + ct dvt t, torque -ct dvt r_i; C q is minus that.
-        let (dn, dt) = (cn * dvn, ct * dvt);
-        let fx = dn * c.n.x + dt * c.t.x;
-        let fy = dn * c.n.y + dt * c.t.y;
+        let dn = l.cn * (dvx * l.n.x + dvy * l.n.y);
+        let dt = l.ct * (dvx * l.t.x + dvy * l.t.y + qi[2] * l.ri + qj[2] * l.rj);
+        let fx = dn * l.n.x + dt * l.t.x;
+        let fy = dn * l.n.y + dt * l.t.y;
         out[i][0] -= fx;
         out[i][1] -= fy;
-        out[i][2] += dt * c.ri;
-        if c.j != WALL {
-            let j = c.j as usize;
+        out[i][2] += dt * l.ri;
+        if l.j != WALL {
+            let j = l.j as usize;
             out[j][0] += fx;
             out[j][1] += fy;
-            out[j][2] += dt * c.rj;
+            out[j][2] += dt * l.rj;
         }
     }
 }
@@ -150,28 +198,25 @@ fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
 
 /// The operator `A = M' + h/2 C` of the module doc, `M' = M (1 + alpha h/2)`.
 struct Operator<'a> {
-    contacts: &'a [DampedContact],
+    links: &'a [Link],
     mass: &'a [f64],
     inertia: &'a [f64],
     scale: f64,
-    half_h: f64,
-    cn: f64,
-    ct: f64,
 }
 
 impl Operator<'_> {
-    fn apply(&self, q: &[[f64; 3]], out: &mut [[f64; 3]]) {
+    /// `out = A q`; returns `q . A q`.
+    fn apply(&self, q: &[[f64; 3]], out: &mut [[f64; 3]]) -> f64 {
         out.fill([0.0; 3]);
-        add_damping(self.contacts, self.cn, self.ct, q, out);
+        add_damping(self.links, q, out);
+        let mut q_aq = 0.0;
         for (k, o) in out.iter_mut().enumerate() {
             let m = self.mass[k] * self.scale;
             let i = self.inertia[k] * self.scale;
-            *o = [
-                m * q[k][0] + self.half_h * o[0],
-                m * q[k][1] + self.half_h * o[1],
-                i * q[k][2] + self.half_h * o[2],
-            ];
+            *o = [m * q[k][0] + o[0], m * q[k][1] + o[1], i * q[k][2] + o[2]];
+            q_aq += q[k][0] * o[0] + q[k][1] * o[1] + q[k][2] * o[2];
         }
+        q_aq
     }
 
     /// Diagonal of A, for the Jacobi preconditioner.
@@ -183,30 +228,20 @@ impl Operator<'_> {
                 .zip(self.inertia)
                 .map(|(m, i)| [m * self.scale, m * self.scale, i * self.scale]),
         );
-        for c in self.contacts {
-            let cn = if c.forces.clamped {
-                0.0
-            } else {
-                self.cn * c.weight
-            } * self.half_h;
-            let ct = if c.forces.sliding {
-                0.0
-            } else {
-                self.ct * c.weight
-            } * self.half_h;
+        for l in self.links {
             let d = [
-                cn * c.n.x * c.n.x + ct * c.t.x * c.t.x,
-                cn * c.n.y * c.n.y + ct * c.t.y * c.t.y,
+                l.cn * l.n.x * l.n.x + l.ct * l.t.x * l.t.x,
+                l.cn * l.n.y * l.n.y + l.ct * l.t.y * l.t.y,
             ];
-            let i = c.i as usize;
+            let i = l.i as usize;
             diag[i][0] += d[0];
             diag[i][1] += d[1];
-            diag[i][2] += ct * c.ri * c.ri;
-            if c.j != WALL {
-                let j = c.j as usize;
+            diag[i][2] += l.ct * l.ri * l.ri;
+            if l.j != WALL {
+                let j = l.j as usize;
                 diag[j][0] += d[0];
                 diag[j][1] += d[1];
-                diag[j][2] += ct * c.rj * c.rj;
+                diag[j][2] += l.ct * l.rj * l.rj;
             }
         }
     }
@@ -238,71 +273,107 @@ pub struct Solve<'a> {
 
 impl ImplicitDamping {
     /// Solves for `q+` with the contacts' current statuses; writes it into `vel_out`,
-    /// `omega_out`. Returns the number of conjugate-gradient iterations.
-    pub fn solve(&mut self, s: &Solve, vel_out: &mut [Vec2], omega_out: &mut [f64]) -> usize {
+    /// `omega_out`. Returns the number of conjugate-gradient iterations. With `again`, the
+    /// statuses of a few contacts changed since the last solve of the same step, whose
+    /// solution is then the starting guess.
+    pub fn solve(
+        &mut self,
+        s: &Solve,
+        again: bool,
+        vel_out: &mut [Vec2],
+        omega_out: &mut [f64],
+    ) -> usize {
         let n = s.mass.len();
+        let half_h = 0.5 * s.h;
+        self.links.clear();
+        self.links.extend(
+            self.contacts
+                .iter()
+                .filter_map(|c| Link::of(c, half_h, s.cn, s.ct)),
+        );
         let op = Operator {
-            contacts: &self.contacts,
+            links: &self.links,
             mass: s.mass,
             inertia: s.inertia,
             scale: 1.0 + 0.5 * s.alpha * s.h,
-            half_h: 0.5 * s.h,
-            cn: s.cn,
-            ct: s.ct,
         };
         let keep = 1.0 - 0.5 * s.alpha * s.h;
         // b = M (1 - alpha h/2) q- - h/2 C q- + h F.
-        let q0: Vec<[f64; 3]> = (0..n)
-            .map(|k| [s.vel[k].x, s.vel[k].y, s.omega[k]])
-            .collect();
-        let mut b = vec![[0.0; 3]; n];
-        add_damping(&self.contacts, s.cn, s.ct, &q0, &mut b);
-        for k in 0..n {
+        self.q0.clear();
+        self.q0
+            .extend((0..n).map(|k| [s.vel[k].x, s.vel[k].y, s.omega[k]]));
+        let q0 = &self.q0;
+        self.b.clear();
+        self.b.resize(n, [0.0; 3]);
+        add_damping(&self.links, q0, &mut self.b);
+        for (k, bk) in self.b.iter_mut().enumerate() {
             let (m, i) = (s.mass[k], s.inertia[k]);
-            b[k] = [
-                m * keep * q0[k][0] - 0.5 * s.h * b[k][0] + s.h * s.force[k].x,
-                m * keep * q0[k][1] - 0.5 * s.h * b[k][1] + s.h * s.force[k].y,
-                i * keep * q0[k][2] - 0.5 * s.h * b[k][2] + s.h * s.torque[k],
+            *bk = [
+                m * keep * q0[k][0] - bk[0] + s.h * s.force[k].x,
+                m * keep * q0[k][1] - bk[1] + s.h * s.force[k].y,
+                i * keep * q0[k][2] - bk[2] + s.h * s.torque[k],
             ];
         }
         op.diagonal(&mut self.diag);
-        // Start from the undamped-contact update (exact when no dashpot is active).
-        let mut x: Vec<[f64; 3]> = (0..n)
-            .map(|k| [0, 1, 2].map(|c| b[k][c] / self.diag[k][c]))
-            .collect();
+        // The preconditioner as reciprocals: the loop below multiplies (divisions cost it a
+        // fifth of its time).
+        for d in &mut self.diag {
+            *d = d.map(|v| 1.0 / v);
+        }
+        // Start from q- plus the Jacobi estimate of the increment (A (q+ - q-) = b - A q-,
+        // whose right side holds only the step's forces): a quarter fewer iterations on
+        // packing (j) than starting from D^-1 b. A re-solve after status changes starts from
+        // the last solution instead.
         self.ap.resize(n, [0.0; 3]);
-        op.apply(&x, &mut self.ap);
+        op.apply(q0, &mut self.ap);
+        let impulse = self
+            .b
+            .iter()
+            .zip(&self.ap)
+            .map(|(b, a)| (0..3).map(|c| (b[c] - a[c]).powi(2)).sum::<f64>())
+            .sum::<f64>();
+        if !(again && self.x.len() == n) {
+            self.x.clear();
+            self.x.extend((0..n).map(|k| {
+                [0, 1, 2].map(|c| q0[k][c] + (self.b[k][c] - self.ap[k][c]) * self.diag[k][c])
+            }));
+        }
+        op.apply(&self.x, &mut self.ap);
         self.r.clear();
         self.r
-            .extend((0..n).map(|k| [0, 1, 2].map(|c| b[k][c] - self.ap[k][c])));
-        self.z.clear();
-        self.z
-            .extend((0..n).map(|k| [0, 1, 2].map(|c| self.r[k][c] / self.diag[k][c])));
-        self.p.clone_from(&self.z);
-        let target = TOLERANCE * dot(&b, &b).sqrt();
-        let mut rz = dot(&self.r, &self.z);
+            .extend((0..n).map(|k| [0, 1, 2].map(|c| self.b[k][c] - self.ap[k][c])));
+        self.p.clear();
+        self.p
+            .extend((0..n).map(|k| [0, 1, 2].map(|c| self.r[k][c] * self.diag[k][c])));
+        let target = (INCREMENT_TOLERANCE * INCREMENT_TOLERANCE * impulse)
+            .max(TOLERANCE * TOLERANCE * dot(&self.b, &self.b));
+        let mut rz = dot(&self.r, &self.p);
+        let mut rr = dot(&self.r, &self.r);
         let mut iterations = 0;
-        while dot(&self.r, &self.r).sqrt() > target && iterations < 10 * (3 * n + 1) {
-            op.apply(&self.p, &mut self.ap);
-            let step = rz / dot(&self.p, &self.ap);
-            for (k, xk) in x.iter_mut().enumerate() {
-                for (c, xkc) in xk.iter_mut().enumerate() {
-                    *xkc += step * self.p[k][c];
-                    self.r[k][c] -= step * self.ap[k][c];
-                    self.z[k][c] = self.r[k][c] / self.diag[k][c];
+        while rr > target && iterations < 10 * (3 * n + 1) {
+            let step = rz / op.apply(&self.p, &mut self.ap);
+            // One pass: x += step p, r -= step A p, and the new r.z and r.r (z = D^-1 r is
+            // formed on the fly and folded into p below).
+            let (mut rz_next, mut rr_next) = (0.0, 0.0);
+            for k in 0..n {
+                for c in 0..3 {
+                    self.x[k][c] += step * self.p[k][c];
+                    let r = self.r[k][c] - step * self.ap[k][c];
+                    self.r[k][c] = r;
+                    rz_next += r * r * self.diag[k][c];
+                    rr_next += r * r;
                 }
             }
-            let rz_next = dot(&self.r, &self.z);
             let ratio = rz_next / rz;
-            rz = rz_next;
-            for (pk, zk) in self.p.iter_mut().zip(&self.z) {
-                for (pkc, zkc) in pk.iter_mut().zip(zk) {
-                    *pkc = zkc + ratio * *pkc;
+            (rz, rr) = (rz_next, rr_next);
+            for k in 0..n {
+                for c in 0..3 {
+                    self.p[k][c] = self.r[k][c] * self.diag[k][c] + ratio * self.p[k][c];
                 }
             }
             iterations += 1;
         }
-        for ((v, w), q) in vel_out.iter_mut().zip(omega_out.iter_mut()).zip(&x) {
+        for ((v, w), q) in vel_out.iter_mut().zip(omega_out.iter_mut()).zip(&self.x) {
             *v = Vec2::new(q[0], q[1]);
             *w = q[2];
         }

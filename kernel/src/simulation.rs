@@ -613,18 +613,15 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 ct: if T::ACTIVE { self.physics.ct } else { 0.0 },
             };
             self.implicit
-                .solve(&solve, &mut self.next_vel, &mut self.next_omega);
-            // Correct the statuses from the dashpots at the mean velocity.
-            let mean_v: Vec<Vec2> = (0..n)
-                .map(|k| (p.vel[k] + self.next_vel[k]) * 0.5)
-                .collect();
-            let mean_w: Vec<f64> = (0..n)
-                .map(|k| 0.5 * (p.omega[k] + self.next_omega[k]))
-                .collect();
+                .solve(&solve, round > 0, &mut self.next_vel, &mut self.next_omega);
+            // Correct the statuses from the dashpots at the mean velocity (the relative
+            // velocity is linear in the velocities: the mean of the two ends').
             let last = round + 1 == MAX_STATUS_ROUNDS;
             let mut changed = false;
             for c in &mut self.implicit.contacts {
-                let (normal, tangential) = c.relative(&mean_v, &mean_w);
+                let (n0, t0) = c.relative(&p.vel, &p.omega);
+                let (n1, t1) = c.relative(&self.next_vel, &self.next_omega);
+                let (normal, tangential) = (0.5 * (n0 + n1), 0.5 * (t0 + t1));
                 let dv = RelativeVelocity { normal, tangential };
                 let mut f = limits::<T>(&self.physics, c.f_n, c.f_t, dv);
                 if last || (f.clamped == c.forces.clamped && f.sliding == c.forces.sliding) {
