@@ -54,6 +54,10 @@ pub struct Args {
     /// (with --quick: the shortened check, page under the study directory's `report/`).
     #[arg(long, conflicts_with_all = ["packings_only", "shard", "merge"])]
     ensemble_check: bool,
+    /// Ensemble check: perturbed copies per arm (default 15, 5 with --quick).
+    #[arg(long, value_name = "N", requires = "ensemble_check",
+          value_parser = clap::value_parser!(u64).range(2..))]
+    copies: Option<u64>,
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
@@ -75,6 +79,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
         let quick = args.quick;
         return super::slopes_study::ensemble(
             quick,
+            args.copies,
             &args.out,
             &args
                 .study_out
@@ -122,6 +127,7 @@ fn args_clone(a: &Args) -> Args {
         merge: a.merge.clone(),
         study_out: a.study_out.clone(),
         ensemble_check: a.ensemble_check,
+        copies: a.copies,
     }
 }
 

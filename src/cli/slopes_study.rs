@@ -126,14 +126,24 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
 
 /// `dem slopes --ensemble-check [--quick]`: the ensemble check of issue 7
 /// ([`dem_validation::slope::ensemble`]), all runs in parallel; writes `ensemble.md` and its
-/// figure to `reports` (with `quick`: the shortened check, to `out/report/`).
-pub fn ensemble(quick: bool, packings: &Path, out: &Path, reports: &Path) -> Result<(), CliError> {
+/// figure to `reports` (with `quick`: the shortened check, to `out/report/`); `copies`
+/// overrides the copies per arm.
+pub fn ensemble(
+    quick: bool,
+    copies: Option<u64>,
+    packings: &Path,
+    out: &Path,
+    reports: &Path,
+) -> Result<(), CliError> {
     let clock = Instant::now();
-    let config = if quick {
+    let mut config = if quick {
         check::Config::short()
     } else {
         check::Config::full()
     };
+    if let Some(n) = copies {
+        config.copies = n;
+    }
     let loaded = load_packings(packings, std::slice::from_ref(&config.packing))?;
     let packing = &loaded[&config.packing];
     let total = config.specs().len();

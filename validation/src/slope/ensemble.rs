@@ -34,8 +34,12 @@ pub const H: f64 = 4.0;
 pub const T_END: f64 = 3.0;
 /// Run length of the shortened check (the `#[ignore]`d test and `--quick`), s.
 pub const T_END_SHORT: f64 = 1.5;
-/// Perturbed copies per arm.
+/// Perturbed copies per arm of the shortened check (the minimum).
 pub const COPIES: u64 = 5;
+/// Perturbed copies per arm of the full check. Five proved too few for a 3 s run: the first
+/// five reference copies averaged 14.30 cm, fifteen 13.9 cm (the sample sd of five is itself
+/// uncertain by a third), so the full check runs fifteen.
+pub const COPIES_FULL: u64 = 15;
 /// The thesis's time step, s.
 pub const DT_THESIS: f64 = 1e-6;
 
@@ -73,7 +77,7 @@ impl Config {
     /// The check with run length `t_end`: reference = thesis scheme at [`DT_THESIS`]; judged =
     /// the study's second-order scheme at [`DT`] and, with `middle`, the thesis scheme at
     /// 1e-5 s (near its dashpot limit) and the second-order scheme at [`DT`] / 4.
-    pub fn new(t_end: f64, middle: bool) -> Self {
+    pub fn new(t_end: f64, middle: bool, copies: u64) -> Self {
         let arm = |scheme: Scheme, dt: f64| Arm {
             name: format!(
                 "{}_dt{:.0}us",
@@ -96,20 +100,21 @@ impl Config {
             rule: SurfaceRule::LinearFixed,
             h: H,
             t_end,
-            copies: COPIES,
+            copies,
             amplitude: PERTURBATION,
             arms,
         }
     }
 
-    /// The full check: [`T_END`], with the middle points.
+    /// The full check: [`T_END`], with the middle points, [`COPIES_FULL`] copies.
     pub fn full() -> Self {
-        Self::new(T_END, true)
+        Self::new(T_END, true, COPIES_FULL)
     }
 
-    /// The shortened check: [`T_END_SHORT`], reference and the study's step only.
+    /// The shortened check: [`T_END_SHORT`], reference and the study's step only, [`COPIES`]
+    /// copies.
     pub fn short() -> Self {
-        Self::new(T_END_SHORT, false)
+        Self::new(T_END_SHORT, false, COPIES)
     }
 
     /// The run of `arm`, copy `copy` (1-based seed).
