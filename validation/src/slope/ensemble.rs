@@ -669,11 +669,12 @@ mod tests {
     #[test]
     fn config_names_distinct_runs() {
         let c = Config::full();
+        let runs = 4 * COPIES_FULL as usize;
         let mut ids: Vec<String> = c.specs().iter().map(|s| s.id.clone()).collect();
-        assert_eq!(ids.len(), 20);
+        assert_eq!(ids.len(), runs);
         ids.sort();
         ids.dedup();
-        assert_eq!(ids.len(), 20);
+        assert_eq!(ids.len(), runs);
         assert!(c.specs().iter().all(|s| s.perturbation.is_some()));
     }
 }
