@@ -34,14 +34,27 @@ pub fn unpack_key(key: u64) -> (usize, usize) {
     ((key >> 32) as usize, (key & 0xffff_ffff) as usize)
 }
 
-/// Sorted contact histories with a merge cursor.
+/// Sorted contact histories, merged in place each pass.
+///
+/// One list serves as both the previous pass's histories (read ahead of a cursor) and the new
+/// pass's (written behind it). A contact that starts where no old entry has been consumed
+/// yet would overwrite an unread one: that old entry moves to a small queue of pending entries
+/// first (their keys all precede the unread rest of the list, so the merge stays ordered). The
+/// queue holds at most the contacts started ahead of the ended ones in a pass, a handful,
+/// where a second list cost 40 bytes per contact (about 70 bytes per particle in a settled
+/// packing).
 #[derive(Clone, Debug, Default)]
 pub struct ContactStore {
     keys: Vec<u64>,
     hist: Vec<SpringHistory>,
-    next_keys: Vec<u64>,
-    next_hist: Vec<SpringHistory>,
-    cursor: usize,
+    /// Unread entries of the previous pass moved out of the way of new ones, in key order.
+    pending: std::collections::VecDeque<(u64, SpringHistory)>,
+    /// First unread entry of the previous pass in `keys` / `hist`.
+    read: usize,
+    /// Next entry of this pass (entries before it are this pass's).
+    write: usize,
+    /// End of the previous pass's entries.
+    old_len: usize,
 }
 
 impl ContactStore {
@@ -53,45 +66,73 @@ impl ContactStore {
     /// Starts a detection pass.
     #[inline(always)]
     pub fn begin(&mut self) {
-        self.next_keys.clear();
-        self.next_hist.clear();
-        self.cursor = 0;
+        self.pending.clear();
+        self.read = 0;
+        self.write = 0;
+        self.old_len = self.keys.len();
     }
 
     /// The history of contact `key` carried from the previous pass, or `None` for a contact that
-    /// starts now. Keys must be asked for in strictly increasing order within a pass.
+    /// starts now. Keys must be asked for in strictly increasing order within a pass, each one
+    /// followed by its [`Self::keep`]; entries passed over are dropped (contacts that ended).
     #[inline(always)]
     pub fn previous(&mut self, key: u64) -> Option<SpringHistory> {
-        debug_assert!(self.next_keys.last().is_none_or(|&k| k < key));
-        while self.cursor < self.keys.len() && self.keys[self.cursor] < key {
-            self.cursor += 1;
+        debug_assert!(self.write == 0 || self.keys[self.write - 1] < key);
+        while let Some(&(k, h)) = self.pending.front() {
+            if k > key {
+                return None;
+            }
+            self.pending.pop_front();
+            if k == key {
+                return Some(h);
+            }
         }
-        (self.cursor < self.keys.len() && self.keys[self.cursor] == key)
-            .then(|| self.hist[self.cursor])
+        while self.read < self.old_len && self.keys[self.read] < key {
+            self.read += 1;
+        }
+        if self.read < self.old_len && self.keys[self.read] == key {
+            self.read += 1;
+            return Some(self.hist[self.read - 1]);
+        }
+        None
     }
 
     /// A read-only cursor over the previous pass's histories starting at the first key not
     /// below `key`, for looking keys up from several threads at once (each thread a contiguous,
     /// increasing range of keys). Call between [`Self::begin`] and the first [`Self::keep`].
     pub fn reader_from(&self, key: u64) -> HistoryReader<'_> {
+        debug_assert!(self.write == 0 && self.pending.is_empty());
+        let keys = &self.keys[..self.old_len];
         HistoryReader {
-            keys: &self.keys,
-            hist: &self.hist,
-            cursor: self.keys.partition_point(|&k| k < key),
+            keys,
+            hist: &self.hist[..self.old_len],
+            cursor: keys.partition_point(|&k| k < key),
         }
     }
 
     /// Records the history of an active contact for the next pass.
     #[inline(always)]
     pub fn keep(&mut self, key: u64, hist: SpringHistory) {
-        self.next_keys.push(key);
-        self.next_hist.push(hist);
+        let w = self.write;
+        if w == self.keys.len() {
+            self.keys.push(key);
+            self.hist.push(hist);
+        } else {
+            if w == self.read && w < self.old_len {
+                // The slot holds an unread old entry: move it out of the way.
+                self.pending.push_back((self.keys[w], self.hist[w]));
+                self.read += 1;
+            }
+            self.keys[w] = key;
+            self.hist[w] = hist;
+        }
+        self.write = w + 1;
     }
 
     /// Number of contacts kept so far in this pass (the slot the next [`Self::keep`] fills).
     #[inline(always)]
     pub fn kept(&self) -> usize {
-        self.next_keys.len()
+        self.write
     }
 
     /// After [`Self::finish`], the active contact that was kept in `slot` (see [`Self::kept`]).
@@ -103,8 +144,11 @@ impl ContactStore {
     /// Ends the pass: contacts not kept are dropped.
     #[inline(always)]
     pub fn finish(&mut self) {
-        std::mem::swap(&mut self.keys, &mut self.next_keys);
-        std::mem::swap(&mut self.hist, &mut self.next_hist);
+        self.keys.truncate(self.write);
+        self.hist.truncate(self.write);
+        self.pending.clear();
+        self.old_len = self.write;
+        self.read = self.write;
     }
 
     /// Number of active contacts.
@@ -135,6 +179,7 @@ impl ContactStore {
             self.keys.push(k);
             self.hist.push(h);
         }
+        self.finish();
     }
 }
 
@@ -189,6 +234,41 @@ mod tests {
         s.finish();
         let got: Vec<_> = s.iter().map(|(k, x)| (k, x.f_n)).collect();
         assert_eq!(got, vec![(2, -2.0), (5, -5.5), (9, -9.5)]);
+    }
+
+    /// Random passes (contacts ending, starting and persisting anywhere in the list) against a
+    /// map-based model of what the merge must give.
+    #[test]
+    fn in_place_merge_matches_a_map_over_random_passes() {
+        use std::collections::BTreeMap;
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut store = ContactStore::new();
+        let mut model: BTreeMap<u64, f64> = BTreeMap::new();
+        for pass in 0..2000 {
+            // Each pass: a random subset of 0..64 (density varies from pass to pass).
+            let density = next() % 64;
+            let keys: Vec<u64> = (0..64).filter(|_| next() % 64 < density).collect();
+            store.begin();
+            let mut new_model = BTreeMap::new();
+            for &k in &keys {
+                let got = store.previous(k).map(|x| x.f_n);
+                assert_eq!(got, model.get(&k).copied(), "pass {pass}, key {k}");
+                let f = (pass * 100 + k as usize) as f64;
+                store.keep(k, h(f));
+                new_model.insert(k, f);
+            }
+            store.finish();
+            model = new_model;
+            let listed: Vec<(u64, f64)> = store.iter().map(|(k, x)| (k, x.f_n)).collect();
+            let expected: Vec<(u64, f64)> = model.iter().map(|(&k, &f)| (k, f)).collect();
+            assert_eq!(listed, expected, "pass {pass}");
+        }
     }
 
     #[test]
