@@ -5,9 +5,8 @@
 
 use std::f64::consts::PI;
 
-use dem_kernel::{
-    Coulomb, Material, Nbs, NoExternal, NoLedger, SchemeOptions, Setup, Simulation, Vec2,
-};
+use dem_kernel::{Coulomb, Material, NoExternal, NoLedger, SchemeOptions, Setup, Simulation, Vec2};
+use dem_validation::detection::detector;
 use dem_validation::packing::design::{self, Target};
 use dem_validation::packing::measure::{
     regression, surface_particles, void_ratio, GeometricContacts, Region,
@@ -99,7 +98,7 @@ fn settled_small() -> (Specimen, PackingState, f64) {
         dt: design::DT,
         options: SchemeOptions::default(),
     };
-    let mut sim = Simulation::new(setup, Nbs::new(), Coulomb, NoExternal, NoLedger);
+    let mut sim = Simulation::new(setup, detector(), Coulomb, NoExternal, NoLedger);
     let settled = settle(&mut sim, g, &Criterion::packing(0.2, 6.0), |_, _| {}).unwrap();
     (s, PackingState::capture(&sim, g), settled.t)
 }

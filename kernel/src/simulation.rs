@@ -87,6 +87,9 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
     implicit: ImplicitDamping,
     next_vel: Vec<Vec2>,
     next_omega: Vec<f64>,
+    /// The damped update's factors for a full step (two divisions, formed once: they were a
+    /// third of a one-disk step's time).
+    full_step: DampedUpdate,
     threads: usize,
     pool: Option<Arc<rayon::ThreadPool>>,
     chunks: Vec<PairChunk>,
@@ -149,6 +152,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             implicit: ImplicitDamping::default(),
             next_vel: Vec::new(),
             next_omega: Vec::new(),
+            full_step: DampedUpdate::new(setup.material.alpha, setup.dt),
             threads: 1,
             pool: None,
             chunks: Vec::new(),
@@ -558,7 +562,11 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
 
     /// The explicit update of section 3.7 over a velocity step `h`.
     fn explicit_velocities(&mut self, h: f64) {
-        let update = DampedUpdate::new(self.material.alpha, h);
+        let update = if h == self.dt {
+            self.full_step
+        } else {
+            DampedUpdate::new(self.material.alpha, h)
+        };
         let p = &mut self.particles;
         for i in 0..p.len() {
             let mut f = self.force[i];
@@ -566,8 +574,13 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 f += self.external_force[i];
             }
             p.vel[i] = update.velocity(p.vel[i], f / p.mass[i] + self.gravity);
-            let torque = if T::ACTIVE { self.torque[i] } else { 0.0 };
-            p.omega[i] = update.spin(p.omega[i], torque / p.inertia[i]);
+            // Without a tangential law there is no torque (0 / I = 0: no division needed).
+            let spin = if T::ACTIVE {
+                self.torque[i] / p.inertia[i]
+            } else {
+                0.0
+            };
+            p.omega[i] = update.spin(p.omega[i], spin);
         }
     }
 

@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod cases;
 pub mod compare;
+pub mod detection;
 pub mod fit;
 pub mod markdown;
 pub mod packing;

@@ -13,23 +13,22 @@ use std::time::Instant;
 
 use dem_kernel::{
     Coulomb, Material, Nbs, NoExternal, NoLedger, Particles, PhaseTimes, SchemeOptions, Setup,
-    Simulation, Skin, Vec2,
+    Simulation, Vec2,
 };
 
+use crate::detection::{detector, Detector};
 use crate::packing::box_walls;
 use lammps::{DataDisk, DataFile};
 
 /// The composition timed: NBS behind a Verlet skin, the Coulomb law, no external forces, no
 /// ledger (the composition of the packing study).
-pub type BenchSim = Simulation<Skin<Nbs>, Coulomb, NoExternal, NoLedger>;
+pub type BenchSim = Simulation<Detector, Coulomb, NoExternal, NoLedger>;
 
 /// Time step of the timing runs, s (the Table 4-1 packings' step).
 pub const DT: f64 = 1e-5;
 /// Gap between tiled copies, m: one largest diameter, so disks pressed into the side walls of
 /// neighbouring copies (overlaps up to a radius) do not overlap each other.
 pub const TILE_GAP: f64 = 0.02;
-/// Verlet skin of the timing runs, m (LAMMPS `neighbor 0.001 bin` in `in.dem2d`).
-pub const SKIN: f64 = 0.001;
 
 /// Where the shared LAMMPS inputs live, relative to the workspace root.
 pub fn shared_dir(root: &Path) -> PathBuf {
@@ -117,14 +116,7 @@ pub fn setup(disks: &[DataDisk], width: f64) -> Setup {
 
 /// The timed simulation of a packing.
 pub fn simulation(setup: Setup, threads: usize) -> BenchSim {
-    Simulation::new(
-        setup,
-        Skin::new(Nbs::new(), SKIN),
-        Coulomb,
-        NoExternal,
-        NoLedger,
-    )
-    .with_threads(threads)
+    Simulation::new(setup, detector(), Coulomb, NoExternal, NoLedger).with_threads(threads)
 }
 
 /// Median of a sample (sorts it).

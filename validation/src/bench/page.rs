@@ -269,7 +269,7 @@ pub fn page(res: &Results, prov: &crate::report::Provenance) -> Page {
         res.load.as_deref().unwrap_or("unknown"),
         super::DT,
         super::TILE_GAP,
-        super::SKIN * 1e3,
+        crate::detection::SKIN * 1e3,
     ));
     s.push(&table(res));
     if !res.lammps {

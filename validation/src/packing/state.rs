@@ -1,14 +1,15 @@
 //! A packing's complete state between two steps: what a packing file holds and what a later
 //! run resumes from exactly.
 
+use crate::detection::{detector, Detector};
 use dem_kernel::contact::SpringHistory;
 use dem_kernel::{
-    Coulomb, EnergyLedger, ExternalForces, Material, Nbs, NoExternal, NoLedger, Particles,
+    Coulomb, EnergyLedger, ExternalForces, Material, NoExternal, NoLedger, Particles,
     SchemeOptions, Setup, Simulation, Vec2, Wall,
 };
 
 /// The settling composition: NBS contact detection, the Coulomb law, no ledger.
-pub type PackingSim<E> = Simulation<Nbs, Coulomb, E, NoLedger>;
+pub type PackingSim<E> = Simulation<Detector, Coulomb, E, NoLedger>;
 
 /// Everything needed to resume a run exactly: particles (positions at `steps_done * dt`,
 /// half-step velocities `V^{T - dT/2}` of the next step), walls, material, gravity, the time
@@ -35,7 +36,7 @@ pub struct PackingState {
 impl PackingState {
     /// Captures a running simulation's state after its last step.
     pub fn capture<E: ExternalForces, L: EnergyLedger>(
-        sim: &Simulation<Nbs, Coulomb, E, L>,
+        sim: &Simulation<Detector, Coulomb, E, L>,
         gravity: Vec2,
     ) -> Self {
         PackingState {
@@ -68,7 +69,7 @@ impl PackingState {
             dt: self.dt,
             options: SchemeOptions::default(),
         };
-        let mut sim = Simulation::new(setup, Nbs::new(), Coulomb, external, NoLedger);
+        let mut sim = Simulation::new(setup, detector(), Coulomb, external, NoLedger);
         sim.load_history(
             0,
             self.pairs.iter().copied(),

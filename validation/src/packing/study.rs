@@ -4,6 +4,7 @@
 //! (Fig. 4-4). Packings are made in parallel (rayon); each is computed sequentially from its
 //! seed, so the results do not depend on the thread count.
 
+use crate::detection::detector;
 use dem_kernel::{Failure, Material, NoExternal, Particles, SchemeOptions, Setup, Vec2};
 use rayon::prelude::*;
 
@@ -13,7 +14,7 @@ use super::generate::Specimen;
 use super::measure::{self, GeometricContacts, Line, Region, VoidRatio};
 use super::settle::{residual, settle, Criterion, Settled};
 use super::state::{box_walls, particles_at_rest, PackingSim, PackingState};
-use dem_kernel::{Coulomb, ExternalForces, Nbs, NoLedger, Simulation};
+use dem_kernel::{Coulomb, ExternalForces, NoLedger, Simulation};
 
 /// Gravity, m/s^2.
 pub const GRAVITY: Vec2 = Vec2::new(0.0, -9.81);
@@ -226,7 +227,7 @@ fn settle_specimen<E: ExternalForces>(
 ) -> Result<(Settled, PackingState), String> {
     let mut sim: PackingSim<E> = Simulation::new(
         setup(specimen, material, dt),
-        Nbs::new(),
+        detector(),
         Coulomb,
         external,
         NoLedger,
@@ -471,7 +472,7 @@ fn body_force_packing(
 fn stable_at(specimen: &Specimen, material: Material, dt: f64, trial: f64) -> bool {
     let mut sim: PackingSim<NoExternal> = Simulation::new(
         setup(specimen, material, dt),
-        Nbs::new(),
+        detector(),
         Coulomb,
         NoExternal,
         NoLedger,

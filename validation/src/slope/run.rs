@@ -12,10 +12,11 @@
 //! The packing's contact history is loaded (`load_history`), so the first step continues the
 //! settled packing and the velocity step is `h = dT` throughout.
 
+use crate::detection::{detector, Detector};
 use std::path::Path;
 use std::time::Instant;
 
-use dem_kernel::{Coulomb, Ledger, Nbs, Setup, Simulation};
+use dem_kernel::{Coulomb, Ledger, Setup, Simulation};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -30,7 +31,7 @@ use crate::packing::measure::{regression, surface_particles};
 use crate::packing::PackingState;
 
 /// The simulation type of a slope run.
-pub type SlopeSim = Simulation<Nbs, Coulomb, SlopeForces, Ledger>;
+pub type SlopeSim = Simulation<Detector, Coulomb, SlopeForces, Ledger>;
 
 /// Interval of the recorded Delta-S samples, s.
 pub const SAMPLE_EVERY: f64 = 0.01;
@@ -160,7 +161,7 @@ fn build(spec: &RunSpec, state: &PackingState, ck: Option<&Checkpoint>) -> (Slop
         dt: spec.dt,
         options: spec.scheme.options(),
     };
-    let mut sim = Simulation::new(setup, Nbs::new(), Coulomb, forces, Ledger::default());
+    let mut sim = Simulation::new(setup, detector(), Coulomb, forces, Ledger::default());
     sim.load_history(steps, pairs, walls);
     if ck.is_none() {
         tally.contact_energy_initial = sim.stored_spring_energy();
