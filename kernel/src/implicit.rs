@@ -355,20 +355,27 @@ impl ImplicitDamping {
             // One pass: x += step p, r -= step A p, and the new r.z and r.r (z = D^-1 r is
             // formed on the fly and folded into p below).
             let (mut rz_next, mut rr_next) = (0.0, 0.0);
-            for k in 0..n {
+            // Zipped slices, not indexing through `self`: the loop then keeps its pointers in
+            // registers and drops the bounds checks (a quarter of the solve's time).
+            for (((x, r), p), (ap, d)) in self
+                .x
+                .iter_mut()
+                .zip(self.r.iter_mut())
+                .zip(&self.p)
+                .zip(self.ap.iter().zip(&self.diag))
+            {
                 for c in 0..3 {
-                    self.x[k][c] += step * self.p[k][c];
-                    let r = self.r[k][c] - step * self.ap[k][c];
-                    self.r[k][c] = r;
-                    rz_next += r * r * self.diag[k][c];
-                    rr_next += r * r;
+                    x[c] += step * p[c];
+                    r[c] -= step * ap[c];
+                    rz_next += r[c] * r[c] * d[c];
+                    rr_next += r[c] * r[c];
                 }
             }
             let ratio = rz_next / rz;
             (rz, rr) = (rz_next, rr_next);
-            for k in 0..n {
+            for ((p, r), d) in self.p.iter_mut().zip(&self.r).zip(&self.diag) {
                 for c in 0..3 {
-                    self.p[k][c] = self.r[k][c] * self.diag[k][c] + ratio * self.p[k][c];
+                    p[c] = r[c] * d[c] + ratio * p[c];
                 }
             }
             iterations += 1;

@@ -315,7 +315,7 @@ pub fn page(
     s.push(&runs_table(all));
     sections.push(s);
     let mut s = Section::new("Energy ledger of each run (mJ)");
-    s.push("Where the work of the drag and of gravity goes. The kernel's ledger closes exactly for the kinetic energy (`dK = W_drag + W_gravity + W_contact springs + W_reinforcement - dashpots - global`, the last column, round-off). The contact springs' loss is `-W - dE_stored` (Coulomb sliding plus the incremental springs' and history projection's non-conservation); the kernel's own slip-loss figure is shown beside it. Reinforcement work = `-(stored + broken)` to the scheme's accuracy.");
+    s.push("Where the work of the drag and of gravity goes. The kernel's ledger closes exactly for the kinetic energy (`dK = W_drag + W_gravity + W_contact springs + W_reinforcement - dashpots - global`, the last column, round-off). The contact springs' loss is `-W - dE_stored` (Coulomb sliding plus the incremental springs' and history projection's non-conservation); the kernel's own slip-loss figure is shown beside it. That figure, `F_t (F_t,trial - F_t) / K_t` summed over sliding steps, assumes the spring slides back to the Coulomb limit; with beta = 0.15 s (tangential damping ratio about 24) it is mostly the tangential dashpot that carries a contact over the limit, the spring is then set to the limit in the dashpot's direction (loaded up to it, or reversed), and the figure goes negative, by far more than the energy in play: it is not an energy and does not enter the books. What the sliding rule really adds or removes is the column before it. Reinforcement work = `-(stored + broken)` to the scheme's accuracy.");
     s.push(&energy_table(all));
     sections.push(s);
     let mut s = Section::new("Flow velocity implied by H");
