@@ -4,10 +4,13 @@
 //! The full check is `cargo run --release -- slopes --ensemble-check` (reports/ensemble.md).
 //! Needs the packing files of `packings/` (`dem slopes --packings-only`).
 //!
-//! Status: this is the acceptance criterion and it does NOT hold yet. The full check
-//! (3 s, reports/ensemble.md) puts the study's mean 4.7 % below the dt = 1e-6 s reference,
-//! outside its min-max range, and the thesis scheme at dt = 1e-5 s equally far; the test is
-//! kept as the criterion to meet, not weakened.
+//! Status: this is the acceptance criterion and it does NOT hold yet. Here (1.5 s, five
+//! copies) the study's mean time-averaged Delta-S is 7.13 cm against a reference range of
+//! 7.26-7.63 cm (run at 86e9b49). The full check (3 s, fifteen copies, reports/ensemble.md)
+//! puts the study's mean inside the reference range but 3.5 % (3 standard errors) below its
+//! mean; the second-order scheme at dt = 2.5e-5 s is still 2.1 % low, so the bias falls with dt
+//! far more slowly than a second-order error. The test is kept as the criterion to meet, not
+//! weakened.
 
 use std::path::Path;
 
@@ -15,7 +18,7 @@ use dem_validation::packing::file;
 use dem_validation::slope::ensemble::{check, Config};
 
 #[test]
-#[ignore = "slow (five runs of 1.5e6 steps at dt = 1e-6 s, ~10 min) and currently failing: see reports/ensemble.md"]
+#[ignore = "slow (five runs of 1.5e6 steps at dt = 1e-6 s, ~2-4 min on 2 cores) and currently failing: see reports/ensemble.md"]
 fn study_dt_lies_within_the_fine_ensemble_spread() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/packing_j.toml");
     let text = std::fs::read_to_string(&path).expect("packings/packing_j.toml");
