@@ -29,7 +29,7 @@ pub mod simulation;
 pub mod skin;
 pub mod wall;
 
-pub use contact::tangential::{Coulomb, Frictionless, TangentialLaw};
+pub use contact::tangential::{Coulomb, DissipativeCoulomb, Frictionless, TangentialLaw};
 pub use detect::{AllPairs, NoPairs, PairDetector};
 pub use external::{ExternalForces, NoExternal};
 pub use guard::Failure;

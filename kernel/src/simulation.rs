@@ -603,14 +603,22 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 self.torque[i] = 0.0;
             }
             for c in &self.implicit.contacts {
-                let on_i = c.n * c.forces.spring_n + c.t * c.forces.spring_t;
+                // A sliding contact's tangential force is fixed by the limit: its spring plus
+                // whatever dashpot part the law assigns (none for `Coulomb`); only a sticking
+                // contact's tangential dashpot is solved for.
+                let f_t = if c.forces.sliding && c.forces.dashpot_t != 0.0 {
+                    c.forces.spring_t + c.forces.dashpot_t
+                } else {
+                    c.forces.spring_t
+                };
+                let on_i = c.n * c.forces.spring_n + c.t * f_t;
                 let i = c.i as usize;
                 self.force[i] += on_i;
-                self.torque[i] -= c.forces.spring_t * c.ri;
+                self.torque[i] -= f_t * c.ri;
                 if c.j != WALL {
                     let j = c.j as usize;
                     self.force[j] -= on_i;
-                    self.torque[j] -= c.forces.spring_t * c.rj;
+                    self.torque[j] -= f_t * c.rj;
                 }
             }
             let solve = Solve {
@@ -648,8 +656,11 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                     } else {
                         c.weight * self.physics.cn * normal
                     };
-                    f.dashpot_t = if f.sliding || !T::ACTIVE {
+                    f.dashpot_t = if !T::ACTIVE {
                         0.0
+                    } else if f.sliding {
+                        // The fixed part the solve applied (see the force sum above).
+                        c.forces.dashpot_t
                     } else {
                         c.weight * self.physics.ct * tangential
                     };
