@@ -62,30 +62,45 @@ impl TangentialLaw for Coulomb {
 
     #[inline(always)]
     fn limit(phys: &ContactPhysics, f_t: f64, d_t: f64, normal: f64) -> TangentialForce {
-        let cap = normal.abs() * phys.tan_phi + phys.cohesion;
-        let total = f_t + d_t;
-        if total.abs() <= cap {
-            return TangentialForce {
-                spring: f_t,
-                dashpot: d_t,
-                slip_loss: 0.0,
-                sliding: false,
-            };
-        }
-        let sliding = cap.copysign(total);
-        // Friction work of the step: the limit force times the slip the spring could not take,
-        // (f_t - F_t) / K_t.
-        let loss = if phys.kt > 0.0 {
-            sliding * (f_t - sliding) / phys.kt
-        } else {
-            0.0
+        coulomb_limit(phys, f_t, d_t, normal, |cap, total| {
+            (cap.copysign(total), 0.0)
+        })
+    }
+}
+
+/// The Coulomb limit of thesis 3.5, `|F_t + D_t| <= |F_n + D_n| tan(phi) + c`: the trial forces
+/// while it holds, else the sliding forces `split(cap, total) = (spring, dashpot)`. The friction
+/// work of a sliding step is the spring force times the slip the spring could not take,
+/// `F_t (F_t,trial - F_t) / K_t`.
+#[inline(always)]
+fn coulomb_limit(
+    phys: &ContactPhysics,
+    f_t: f64,
+    d_t: f64,
+    normal: f64,
+    split: impl FnOnce(f64, f64) -> (f64, f64),
+) -> TangentialForce {
+    let cap = normal.abs() * phys.tan_phi + phys.cohesion;
+    let total = f_t + d_t;
+    if total.abs() <= cap {
+        return TangentialForce {
+            spring: f_t,
+            dashpot: d_t,
+            slip_loss: 0.0,
+            sliding: false,
         };
-        TangentialForce {
-            spring: sliding,
-            dashpot: 0.0,
-            slip_loss: loss,
-            sliding: true,
-        }
+    }
+    let (spring, dashpot) = split(cap, total);
+    let loss = if phys.kt > 0.0 {
+        spring * (f_t - spring) / phys.kt
+    } else {
+        0.0
+    };
+    TangentialForce {
+        spring,
+        dashpot,
+        slip_loss: loss,
+        sliding: true,
     }
 }
 
@@ -110,29 +125,11 @@ impl TangentialLaw for DissipativeCoulomb {
 
     #[inline(always)]
     fn limit(phys: &ContactPhysics, f_t: f64, d_t: f64, normal: f64) -> TangentialForce {
-        let cap = normal.abs() * phys.tan_phi + phys.cohesion;
-        let total = f_t + d_t;
-        if total.abs() <= cap {
-            return TangentialForce {
-                spring: f_t,
-                dashpot: d_t,
-                slip_loss: 0.0,
-                sliding: false,
-            };
-        }
-        // max/min rather than clamp: a NaN cap must not panic (the guards report it).
-        let spring = f_t.max(-cap).min(cap);
-        let loss = if phys.kt > 0.0 {
-            spring * (f_t - spring) / phys.kt
-        } else {
-            0.0
-        };
-        TangentialForce {
-            spring,
-            dashpot: cap.copysign(total) - spring,
-            slip_loss: loss,
-            sliding: true,
-        }
+        coulomb_limit(phys, f_t, d_t, normal, |cap, total| {
+            // max/min rather than clamp: a NaN cap must not panic (the guards report it).
+            let spring = f_t.max(-cap).min(cap);
+            (spring, cap.copysign(total) - spring)
+        })
     }
 }
 
