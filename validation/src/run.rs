@@ -11,8 +11,8 @@
 use std::time::Instant;
 
 use dem_kernel::{
-    AllPairs, Coulomb, Failure, Frictionless, Ledger, NoExternal, NoPairs, PairDetector, Particles,
-    Simulation, TangentialLaw, Vec2,
+    AllPairs, Coulomb, DissipativeCoulomb, Failure, Frictionless, Ledger, NoExternal, NoPairs,
+    PairDetector, Particles, Simulation, TangentialLaw, Vec2,
 };
 
 use crate::scene::Scene;
@@ -90,11 +90,13 @@ fn is_output_step(scene: &Scene, n: u64) -> bool {
 /// [`Outcome`].
 pub fn run<E>(scene: &Scene, sink: impl FnMut(&Frame) -> Result<(), E>) -> Result<Outcome, E> {
     let c = scene.composition();
-    match (c.pairs, c.friction) {
-        (false, false) => drive::<NoPairs, Frictionless, E>(scene, sink),
-        (false, true) => drive::<NoPairs, Coulomb, E>(scene, sink),
-        (true, false) => drive::<AllPairs, Frictionless, E>(scene, sink),
-        (true, true) => drive::<AllPairs, Coulomb, E>(scene, sink),
+    match (c.pairs, c.friction, c.dissipative) {
+        (false, false, _) => drive::<NoPairs, Frictionless, E>(scene, sink),
+        (false, true, false) => drive::<NoPairs, Coulomb, E>(scene, sink),
+        (false, true, true) => drive::<NoPairs, DissipativeCoulomb, E>(scene, sink),
+        (true, false, _) => drive::<AllPairs, Frictionless, E>(scene, sink),
+        (true, true, false) => drive::<AllPairs, Coulomb, E>(scene, sink),
+        (true, true, true) => drive::<AllPairs, DissipativeCoulomb, E>(scene, sink),
     }
 }
 

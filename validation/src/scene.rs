@@ -16,7 +16,7 @@ mod time;
 use dem_kernel::{SchemeOptions, Setup};
 
 pub use error::SceneError;
-pub use file::{DampingName, OnsetName, Scheme, Start, TangentialHistory};
+pub use file::{DampingName, OnsetName, Scheme, SlidingSplit, Start, TangentialHistory};
 pub use saved::{SavedHistory, FORMAT_VERSION};
 
 /// A validated scene: everything a run needs, in SI units.
@@ -30,6 +30,7 @@ pub struct Scene {
     history: TangentialHistory,
     onset: OnsetName,
     damping: DampingName,
+    sliding: SlidingSplit,
     saved: Option<SavedHistory>,
     warnings: Vec<String>,
 }
@@ -42,6 +43,8 @@ pub struct Composition {
     /// The Coulomb tangential law: needed iff `kt > 0` and (`tan(phi) > 0` or `cohesion > 0`).
     /// Otherwise the tangential force is identically zero and the frictionless law is exact.
     pub friction: bool,
+    /// With friction: the energy-consistent sliding split (`material.sliding = "dissipative"`).
+    pub dissipative: bool,
 }
 
 impl Scene {
@@ -82,6 +85,7 @@ impl Scene {
             history: timing.history,
             onset: timing.onset,
             damping: timing.damping,
+            sliding: file.material.sliding.unwrap_or_default(),
             saved,
             warnings,
         })
@@ -133,6 +137,11 @@ impl Scene {
         self.damping
     }
 
+    /// `material.sliding`.
+    pub fn sliding(&self) -> SlidingSplit {
+        self.sliding
+    }
+
     /// The saved contact history of a packing file (`format_version` given), to be loaded
     /// with [`dem_kernel::Simulation::load_history`] so the run resumes exactly; `None` for a
     /// plain scene, whose initial contacts start from their overlaps.
@@ -151,6 +160,7 @@ impl Scene {
         Composition {
             pairs: self.setup.particles.len() > 1,
             friction: m.kt > 0.0 && (m.friction_angle_deg > 0.0 || m.cohesion > 0.0),
+            dissipative: self.sliding == SlidingSplit::Dissipative,
         }
     }
 

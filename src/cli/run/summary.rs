@@ -3,7 +3,9 @@
 
 use dem_kernel::{Failure, MassModel};
 use dem_validation::run::Outcome;
-use dem_validation::scene::{DampingName, OnsetName, Scene, Scheme, Start, TangentialHistory};
+use dem_validation::scene::{
+    DampingName, OnsetName, Scene, Scheme, SlidingSplit, Start, TangentialHistory,
+};
 use serde::Serialize;
 
 /// What contacts present at t = 0 start with (DESIGN.md, "Contacts").
@@ -18,6 +20,7 @@ pub struct Summary<'a> {
     tangential_history: TangentialHistory,
     onset: OnsetName,
     damping: DampingName,
+    sliding: SlidingSplit,
     dt: f64,
     steps: u64,
     t_end: f64,
@@ -62,6 +65,7 @@ impl<'a> Summary<'a> {
             tangential_history: scene.tangential_history(),
             onset: scene.onset(),
             damping: scene.damping(),
+            sliding: scene.sliding(),
             dt: scene.dt(),
             steps: scene.steps(),
             t_end: scene.steps() as f64 * scene.dt(),
@@ -78,10 +82,10 @@ impl<'a> Summary<'a> {
             } else {
                 "none"
             },
-            tangential_law: if composition.friction {
-                "coulomb"
-            } else {
-                "frictionless"
+            tangential_law: match (composition.friction, composition.dissipative) {
+                (false, _) => "frictionless",
+                (true, false) => "coulomb",
+                (true, true) => "dissipative_coulomb",
             },
             stable: outcome.stable(),
             failure: outcome.failure.as_ref().map(|f: &Failure| FailureSummary {

@@ -37,6 +37,7 @@ pub(super) struct MaterialFile {
     pub alpha: Option<f64>,
     pub mass_model: Option<MassModelName>,
     pub thickness: Option<f64>,
+    pub sliding: Option<SlidingSplit>,
 }
 
 /// `[time]`.
@@ -100,6 +101,18 @@ pub(super) enum MassModelName {
     Sphere,
     /// m = pi r^2 rho t.
     Disk,
+}
+
+/// `material.sliding`: how a sliding contact's capped tangential force is split between its
+/// spring and its dashpot (kernel [`dem_kernel::Coulomb`] and [`dem_kernel::DissipativeCoulomb`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SlidingSplit {
+    /// The spring carries the limit, the dashpot is off (Cundall-Strack; the thesis reading).
+    #[default]
+    Spring,
+    /// The spring only unloads to the limit, the dashpot carries the rest (cannot gain energy).
+    Dissipative,
 }
 
 /// `time.scheme`: the time-integration scheme.

@@ -274,8 +274,20 @@ fn composition_follows_the_scene() {
         }
         Scene::from_toml_str(&text).unwrap().composition()
     };
-    let c = |pairs, friction| Composition { pairs, friction };
+    let c = |pairs, friction| Composition {
+        pairs,
+        friction,
+        dissipative: false,
+    };
     assert_eq!(composition("", 1), c(false, true));
+    assert_eq!(
+        composition("sliding = \"dissipative\"", 2),
+        Composition {
+            dissipative: true,
+            ..c(true, true)
+        }
+    );
+    assert_eq!(composition("sliding = \"spring\"", 2), c(true, true));
     assert_eq!(composition("", 2), c(true, true));
     assert_eq!(composition("friction_angle_deg = 0.0", 2), c(true, false));
     assert_eq!(
@@ -383,4 +395,11 @@ proptest! {
             prop_assert!(!e.to_string().is_empty());
         }
     }
+}
+
+#[test]
+fn an_unknown_sliding_split_is_an_error_naming_the_key_and_the_choices() {
+    let text = "[material]\nsliding = \"both\"\n[[particles]]\nx = 0.0\ny = 0.0\nr = 0.0075\n";
+    let e = Scene::from_toml_str(text).unwrap_err().to_string();
+    assert!(e.contains("sliding") && e.contains("dissipative"), "{e}");
 }
