@@ -123,8 +123,9 @@ pub struct ImplicitDamping {
 }
 
 /// One active dashpot of a solve, with its coefficients already weighted and scaled by h/2:
-/// the compact form the conjugate-gradient loop reads (a fifth of a [`DampedContact`]'s bytes
-/// and no status branches; it cut the loop's time by about a third on packing (j)).
+/// the compact form the conjugate-gradient loop reads (72 bytes, half a [`DampedContact`], and
+/// no status branches). With the fused passes, the start and the stopping rule below it took a
+/// 3 s packing (j) run at dT = 1e-4 s from 13-15 s to 9 s wall (same background load).
 #[derive(Clone, Copy, Debug)]
 struct Link {
     i: u32,
@@ -315,13 +316,12 @@ impl ImplicitDamping {
             ];
         }
         op.diagonal(&mut self.diag);
-        // The preconditioner as reciprocals: the loop below multiplies (divisions cost it a
-        // fifth of its time).
+        // The preconditioner as reciprocals: the loop below multiplies instead of dividing.
         for d in &mut self.diag {
             *d = d.map(|v| 1.0 / v);
         }
         // Start from q- plus the Jacobi estimate of the increment (A (q+ - q-) = b - A q-,
-        // whose right side holds only the step's forces): a quarter fewer iterations on
+        // whose right side holds only the step's forces): a fifth fewer iterations on
         // packing (j) than starting from D^-1 b. A re-solve after status changes starts from
         // the last solution instead.
         self.ap.resize(n, [0.0; 3]);
@@ -356,7 +356,8 @@ impl ImplicitDamping {
             // formed on the fly and folded into p below).
             let (mut rz_next, mut rr_next) = (0.0, 0.0);
             // Zipped slices, not indexing through `self`: the loop then keeps its pointers in
-            // registers and drops the bounds checks (a quarter of the solve's time).
+            // registers and drops the bounds checks (the solve's own time about halved: 36 % of a step
+            // before, 24 % after, a 1.5 s run 5.2 -> 4.1 s).
             for (((x, r), p), (ap, d)) in self
                 .x
                 .iter_mut()
