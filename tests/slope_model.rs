@@ -30,6 +30,7 @@ fn spec(pattern: Pattern, rule: SurfaceRule, stiff: bool, t_end: f64) -> RunSpec
         dt: study::DT,
         scheme: Scheme::SecondOrder,
         perturbation: None,
+        sliding: Default::default(),
     }
 }
 

@@ -45,6 +45,7 @@ fn main() {
                 seed,
                 amplitude: 1e-9,
             }),
+            sliding: Default::default(),
         };
         let c = Instant::now();
         let r = run(&spec, &packing, Checkpointing::none()).unwrap();

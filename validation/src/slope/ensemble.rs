@@ -136,6 +136,7 @@ impl Config {
                 seed: copy,
                 amplitude: self.amplitude,
             }),
+            sliding: Default::default(),
         }
     }
 

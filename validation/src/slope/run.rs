@@ -16,7 +16,8 @@ use crate::detection::{detector, Detector};
 use std::path::Path;
 use std::time::Instant;
 
-use dem_kernel::{Coulomb, Ledger, Setup, Simulation};
+use crate::scene::SlidingSplit;
+use dem_kernel::{Coulomb, DissipativeCoulomb, Ledger, Setup, Simulation, TangentialLaw};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -31,7 +32,7 @@ use crate::packing::measure::{regression, surface_particles};
 use crate::packing::PackingState;
 
 /// The simulation type of a slope run.
-pub type SlopeSim = Simulation<Detector, Coulomb, SlopeForces, Ledger>;
+pub type SlopeSim<T = Coulomb> = Simulation<Detector, T, SlopeForces, Ledger>;
 
 /// Interval of the recorded Delta-S samples, s.
 pub const SAMPLE_EVERY: f64 = 0.01;
@@ -123,7 +124,11 @@ pub fn reinforcement(spec: &RunSpec, state: &PackingState) -> (Vec<usize>, Sprin
 }
 
 /// Builds the simulation at t = 0 (or from a checkpoint).
-fn build(spec: &RunSpec, state: &PackingState, ck: Option<&Checkpoint>) -> (SlopeSim, Tally, u64) {
+fn build<T: TangentialLaw>(
+    spec: &RunSpec,
+    state: &PackingState,
+    ck: Option<&Checkpoint>,
+) -> (SlopeSim<T>, Tally, u64) {
     let width = box_width(&state.walls).unwrap_or(0.52);
     let (surface, mut springs) = reinforcement(spec, state);
     let mut particles = state.particles.clone();
@@ -161,7 +166,7 @@ fn build(spec: &RunSpec, state: &PackingState, ck: Option<&Checkpoint>) -> (Slop
         dt: spec.dt,
         options: spec.scheme.options(),
     };
-    let mut sim = Simulation::new(setup, detector(), Coulomb, forces, Ledger::default());
+    let mut sim = Simulation::new(setup, detector(), T::default(), forces, Ledger::default());
     sim.load_history(steps, pairs, walls);
     if ck.is_none() {
         tally.contact_energy_initial = sim.stored_spring_energy();
@@ -189,8 +194,19 @@ fn load(path: &Path, id: &str) -> Option<Checkpoint> {
     (c.id == id).then_some(c)
 }
 
-/// Runs (or resumes) one run.
+/// Runs (or resumes) one run, with the tangential law its `sliding` names.
 pub fn run(
+    spec: &RunSpec,
+    packing: &PackingState,
+    ck: Checkpointing,
+) -> Result<RunResult, RunError> {
+    match spec.sliding {
+        SlidingSplit::Spring => run_with::<Coulomb>(spec, packing, ck),
+        SlidingSplit::Dissipative => run_with::<DissipativeCoulomb>(spec, packing, ck),
+    }
+}
+
+fn run_with<T: TangentialLaw>(
     spec: &RunSpec,
     packing: &PackingState,
     ck: Checkpointing,
@@ -199,7 +215,7 @@ pub fn run(
     let state = initial(spec, packing);
     let saved = ck.path.and_then(|p| load(p, &spec.id));
     let resumed = saved.is_some();
-    let (mut sim, mut tally, start) = build(spec, &state, saved.as_ref());
+    let (mut sim, mut tally, start) = build::<T>(spec, &state, saved.as_ref());
     let n_steps = spec.steps();
     let dt = spec.dt;
     let sample = (SAMPLE_EVERY / dt).round().max(1.0) as u64;
@@ -253,10 +269,10 @@ pub fn run(
     Ok(finish(spec, &state, &sim, &tally, resumed, failure, clock))
 }
 
-fn finish(
+fn finish<T: TangentialLaw>(
     spec: &RunSpec,
     state: &PackingState,
-    sim: &SlopeSim,
+    sim: &SlopeSim<T>,
     tally: &Tally,
     resumed: bool,
     failure: Option<String>,

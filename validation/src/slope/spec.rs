@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use super::pattern::Pattern;
 use super::surface::SurfaceRule;
+use crate::scene::SlidingSplit;
 
 /// The time-stepping scheme of a run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -64,6 +65,10 @@ pub struct RunSpec {
     pub scheme: Scheme,
     /// Optional perturbation of the initial positions.
     pub perturbation: Option<Perturbation>,
+    /// How sliding contacts split their force (default: the thesis reading, the spring
+    /// carries the limit; absent in result files written before the key existed).
+    #[serde(default)]
+    pub sliding: SlidingSplit,
 }
 
 impl RunSpec {

@@ -82,6 +82,7 @@ fn spec(
         dt,
         scheme: Scheme::SecondOrder,
         perturbation: None,
+        sliding: Default::default(),
     }
 }
 
