@@ -58,6 +58,10 @@ pub struct Args {
     #[arg(long, value_name = "N", requires = "ensemble_check",
           value_parser = clap::value_parser!(u64).range(2..))]
     copies: Option<u64>,
+    /// Ensemble check: the sliding split of every run (`spring`: the thesis reading;
+    /// `dissipative`: the energy-consistent split).
+    #[arg(long, value_name = "SPLIT", requires = "ensemble_check", value_parser = ["spring", "dissipative"])]
+    sliding: Option<String>,
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
@@ -80,6 +84,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
         return super::slopes_study::ensemble(
             quick,
             args.copies,
+            args.sliding.as_deref() == Some("dissipative"),
             &args.out,
             &args
                 .study_out
@@ -128,6 +133,7 @@ fn args_clone(a: &Args) -> Args {
         study_out: a.study_out.clone(),
         ensemble_check: a.ensemble_check,
         copies: a.copies,
+        sliding: a.sliding.clone(),
     }
 }
 

@@ -127,10 +127,12 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
 /// `dem slopes --ensemble-check [--quick]`: the ensemble check of issue 7
 /// ([`dem_validation::slope::ensemble`]), all runs in parallel; writes `ensemble.md` and its
 /// figure to `reports` (with `quick`: the shortened check, to `out/report/`); `copies`
-/// overrides the copies per arm.
+/// overrides the copies per arm; `dissipative` runs every arm with the energy-consistent sliding
+/// split.
 pub fn ensemble(
     quick: bool,
     copies: Option<u64>,
+    dissipative: bool,
     packings: &Path,
     out: &Path,
     reports: &Path,
@@ -143,6 +145,9 @@ pub fn ensemble(
     };
     if let Some(n) = copies {
         config.copies = n;
+    }
+    if dissipative {
+        config.sliding = dem_validation::scene::SlidingSplit::Dissipative;
     }
     let loaded = load_packings(packings, std::slice::from_ref(&config.packing))?;
     let packing = &loaded[&config.packing];
@@ -159,6 +164,9 @@ pub fn ensemble(
     let mut command = String::from("cargo run --release -- slopes --ensemble-check");
     if quick {
         command.push_str(" --quick");
+    }
+    if dissipative {
+        command.push_str(" --sliding dissipative");
     }
     let prov = Provenance {
         command,

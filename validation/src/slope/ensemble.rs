@@ -25,6 +25,7 @@ use crate::markdown::Table;
 use crate::packing::PackingState;
 use crate::plot::{LinePlot, Scale, Series};
 use crate::report::{Page, Provenance, Section};
+use crate::scene::SlidingSplit;
 
 /// The packing of the check (thesis Fig. 4-3 (j), 350 disks).
 pub const PACKING: &str = "packing_j";
@@ -69,6 +70,8 @@ pub struct Config {
     pub copies: u64,
     /// Largest displacement per coordinate, m.
     pub amplitude: f64,
+    /// The sliding split of every run (default: the thesis reading, `Coulomb`).
+    pub sliding: SlidingSplit,
     /// The reference arm (first) and the arms judged against it.
     pub arms: Vec<Arm>,
 }
@@ -102,6 +105,7 @@ impl Config {
             t_end,
             copies,
             amplitude: PERTURBATION,
+            sliding: SlidingSplit::default(),
             arms,
         }
     }
@@ -136,7 +140,7 @@ impl Config {
                 seed: copy,
                 amplitude: self.amplitude,
             }),
-            sliding: Default::default(),
+            sliding: self.sliding,
         }
     }
 
@@ -552,7 +556,7 @@ pub fn conclusion(o: &Outcome) -> String {
     s
 }
 
-/// The page `ensemble.md`.
+/// The page `ensemble.md` (`ensemble_dissipative.md` for the dissipative sliding split).
 pub fn page(o: &Outcome, prov: &Provenance) -> Page {
     let c = &o.config;
     let r = o.reference();
@@ -580,7 +584,8 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
          rule `{}` (the linear rule of thesis 5.2.2 evaluated at t = 0 and kept, as the study's \
          `random` set uses for this packing; {} surface particles). Each ensemble is {} copies of \
          the packing with every centre coordinate moved by `a u`, u uniform in [-1, 1), \
-         a = {:.0e} m, seeds 1 to {} (the same initial states in every ensemble). {length}\n\n\
+         a = {:.0e} m, seeds 1 to {} (the same initial states in every ensemble). Sliding \
+         contacts: {}. {length}\n\n\
          Reference: the thesis's scheme (section 3.7: full-step start, onset by increment, \
          dashpots lagged by half a step) at the thesis's dt = {:.0e} s. Judged: {}. The study \
          runs the second-order scheme (half-step start, onset at the overlap force, dashpots and \
@@ -598,6 +603,10 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
         c.copies,
         c.amplitude,
         c.copies,
+        match c.sliding {
+            SlidingSplit::Spring => "the spring carries the Coulomb limit (`Coulomb`, the thesis reading)",
+            SlidingSplit::Dissipative => "the spring only unloads to the limit, the dashpot carries the rest (`DissipativeCoulomb`, `--sliding dissipative`)",
+        },
         r.arm.dt,
         judged.join("; "),
         DT,
@@ -628,8 +637,12 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
          from the 1e-9 m perturbation as the flow develops.\n\n{}",
         spread_table(o)
     ));
+    let suffix = match o.config.sliding {
+        SlidingSplit::Spring => "",
+        SlidingSplit::Dissipative => "_dissipative",
+    };
     detail.figure(
-        "figures/ensemble_delta_s.svg",
+        &format!("figures/ensemble{suffix}_delta_s.svg"),
         "Delta-S(t) of every run of every ensemble",
         figure(o),
     );
@@ -645,7 +658,7 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
         figures.extend(s.figures);
     }
     Page {
-        file: "ensemble.md".into(),
+        file: format!("ensemble{suffix}.md"),
         markdown,
         figures,
     }
