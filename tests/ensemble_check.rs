@@ -9,8 +9,11 @@
 //! 7.26-7.63 cm (run at 86e9b49). The full check (3 s, fifteen copies, reports/ensemble.md)
 //! puts the study's mean inside the reference range but 3.5 % (3 standard errors) below its
 //! mean; the second-order scheme at dt = 2.5e-5 s is still 2.1 % low, so the bias falls with dt
-//! far more slowly than a second-order error. The test is kept as the criterion to meet, not
-//! weakened.
+//! far more slowly than a second-order error. Its cause is the default sliding split
+//! (`Coulomb`), whose energy creation depends on dt: with `DissipativeCoulomb`
+//! (`--sliding dissipative`) the 15-copy means were 13.34 cm (reference) and 13.49 cm (study's
+//! dt), within two standard errors. The test is kept as the criterion to meet, not weakened;
+//! whether it passes with the dissipative split as the default is the next thing to run.
 
 use std::path::Path;
 
