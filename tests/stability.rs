@@ -16,15 +16,6 @@ use dem_validation::stability::packing::Packing;
 use dem_validation::stability::predict::network_limit;
 use dem_validation::stability::predict_scene;
 
-fn p(beta: f64, alpha: f64, kn: f64, radius_ratio: f64) -> Params {
-    Params {
-        beta,
-        alpha,
-        kn,
-        radius_ratio,
-    }
-}
-
 /// 2% below the prediction is bounded, 20% above is blown up.
 fn brackets(case: &dyn Case) {
     let limit = case.predicted().max_dt;
@@ -42,11 +33,11 @@ fn brackets(case: &dyn Case) {
 #[test]
 fn wall_limits_bracket_the_prediction() {
     for q in [
-        p(0.0, 0.0, 200.0, 1.0),
-        p(0.01, 0.0, 200.0, 1.0),
-        p(0.15, 3.0, 200.0, 1.0),
-        p(0.0, 500.0, 200.0, 1.0),
-        p(0.15, 3.0, 2e4, 1.0),
+        Params::new(0.0, 0.0, 200.0, 1.0),
+        Params::new(0.01, 0.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 200.0, 1.0),
+        Params::new(0.0, 500.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 2e4, 1.0),
     ] {
         brackets(&WallCase(q));
     }
@@ -55,10 +46,10 @@ fn wall_limits_bracket_the_prediction() {
 #[test]
 fn collision_limits_bracket_the_prediction() {
     for q in [
-        p(0.0, 0.0, 200.0, 1.0),
-        p(0.15, 3.0, 200.0, 1.0),
-        p(0.15, 3.0, 200.0, 0.5),
-        p(0.15, 0.0, 2e4, 2.0),
+        Params::new(0.0, 0.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 200.0, 0.5),
+        Params::new(0.15, 0.0, 2e4, 2.0),
     ] {
         brackets(&CollisionCase(q));
     }
@@ -69,7 +60,10 @@ fn packing_limits_bracket_the_prediction() {
     let packing = Packing::settle(10, 10, 200.0);
     assert!(packing.residual_speed < 1e-6, "{}", packing.residual_speed);
     assert!(packing.pairs.len() > 150, "a connected packing");
-    for q in [p(0.002, 0.0, 200.0, 1.0), p(0.15, 3.0, 200.0, 1.0)] {
+    for q in [
+        Params::new(0.002, 0.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 200.0, 1.0),
+    ] {
         brackets(&PackingCase {
             packing: packing.clone(),
             params: q,
@@ -81,7 +75,7 @@ fn packing_limits_bracket_the_prediction() {
 /// the dashpot's zeta = beta omega/2 (the top mode, normal; the collision is frictionless).
 #[test]
 fn single_contact_prediction_is_the_closed_form() {
-    let case = CollisionCase(p(0.15, 3.0, 200.0, 0.5));
+    let case = CollisionCase(Params::new(0.15, 3.0, 200.0, 0.5));
     let l = case.predicted();
     let m = |r: f64| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3) * 2560.0;
     let omega = natural_frequency(200.0, reduced_mass(m(0.0075), m(0.00375)));

@@ -323,7 +323,7 @@ the skin and kept until a particle moved 0.4 skin; the contact loop still filter
 Detection drops from one NBS call per step (the column \"NBS call without skin\") to the \
 displacement test (the \"detection\" column); the settled packings never rebuild.\n\
 - The skin lends its list to the step instead of copying it (`PairDetector::lend`).\n\
-- The contact store merges each step's sorted contacts into its one list in place (an unread old entry in the way of a new contact waits in a short queue) instead of building a second list: 439 -> 307-341 B per particle at n = 10^6.\n\
+- The contact store merges each step's sorted contacts into its one list in place (an unread old entry in the way of a new contact waits in a short queue) instead of building a second list (the bytes/particle column measures the result).\n\
 - Threads (`Simulation::with_threads`): pair contacts are computed in parallel over contiguous \
 chunks of the sorted candidate list and applied on one thread in candidate order, so each force \
 is summed in the serial order. On this shared two-core machine the second core is rarely free, so \

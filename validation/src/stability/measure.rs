@@ -54,6 +54,18 @@ pub struct Params {
     pub radius_ratio: f64,
 }
 
+impl Params {
+    /// The parameters in field order (the measured case lists are long tables of these).
+    pub const fn new(beta: f64, alpha: f64, kn: f64, radius_ratio: f64) -> Self {
+        Params {
+            beta,
+            alpha,
+            kn,
+            radius_ratio,
+        }
+    }
+}
+
 /// A scene whose stability is measured.
 pub trait Case {
     /// The predicted limit (linearised network of the case's contacts).

@@ -14,48 +14,39 @@ use crate::markdown::{sig, Table};
 use crate::plot::{LinePlot, Scale, Series};
 use crate::report::{assemble, Page, Provenance, Section};
 
-fn p(beta: f64, alpha: f64, kn: f64, radius_ratio: f64) -> Params {
-    Params {
-        beta,
-        alpha,
-        kn,
-        radius_ratio,
-    }
-}
-
 /// The measured cases: (scene, parameters).
 fn cases(packing: &Packing, stiff: &Packing) -> Vec<(&'static str, Params, Box<dyn Case>)> {
     let mut v: Vec<(&'static str, Params, Box<dyn Case>)> = Vec::new();
     let wall = [
-        p(0.0, 0.0, 200.0, 1.0),
-        p(0.001, 0.0, 200.0, 1.0),
-        p(0.01, 0.0, 200.0, 1.0),
-        p(0.15, 0.0, 200.0, 1.0),
-        p(0.15, 3.0, 200.0, 1.0),
-        p(0.0, 500.0, 200.0, 1.0),
-        p(0.0, 0.0, 20000.0, 1.0),
-        p(0.15, 3.0, 20000.0, 1.0),
+        Params::new(0.0, 0.0, 200.0, 1.0),
+        Params::new(0.001, 0.0, 200.0, 1.0),
+        Params::new(0.01, 0.0, 200.0, 1.0),
+        Params::new(0.15, 0.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 200.0, 1.0),
+        Params::new(0.0, 500.0, 200.0, 1.0),
+        Params::new(0.0, 0.0, 20000.0, 1.0),
+        Params::new(0.15, 3.0, 20000.0, 1.0),
     ];
     for q in wall {
         v.push(("wall", q, Box::new(super::measure::WallCase(q))));
     }
     let collision = [
-        p(0.0, 0.0, 200.0, 1.0),
-        p(0.01, 0.0, 200.0, 1.0),
-        p(0.15, 3.0, 200.0, 1.0),
-        p(0.15, 3.0, 200.0, 0.5),
-        p(0.15, 3.0, 200.0, 2.0),
-        p(0.01, 0.0, 200.0, 0.5),
-        p(0.15, 3.0, 20000.0, 1.0),
+        Params::new(0.0, 0.0, 200.0, 1.0),
+        Params::new(0.01, 0.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 200.0, 0.5),
+        Params::new(0.15, 3.0, 200.0, 2.0),
+        Params::new(0.01, 0.0, 200.0, 0.5),
+        Params::new(0.15, 3.0, 20000.0, 1.0),
     ];
     for q in collision {
         v.push(("collision", q, Box::new(CollisionCase(q))));
     }
     for q in [
-        p(0.0005, 0.0, 200.0, 1.0),
-        p(0.002, 0.0, 200.0, 1.0),
-        p(0.15, 0.0, 200.0, 1.0),
-        p(0.15, 3.0, 200.0, 1.0),
+        Params::new(0.0005, 0.0, 200.0, 1.0),
+        Params::new(0.002, 0.0, 200.0, 1.0),
+        Params::new(0.15, 0.0, 200.0, 1.0),
+        Params::new(0.15, 3.0, 200.0, 1.0),
     ] {
         v.push((
             "packing",
@@ -66,7 +57,7 @@ fn cases(packing: &Packing, stiff: &Packing) -> Vec<(&'static str, Params, Box<d
             }),
         ));
     }
-    let q = p(0.015, 3.0, 20000.0, 1.0);
+    let q = Params::new(0.015, 3.0, 20000.0, 1.0);
     v.push((
         "packing",
         q,
