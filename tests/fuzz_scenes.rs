@@ -243,15 +243,16 @@ fn generated_scenes_through_the_command_line_exit_0_2_or_3() {
     let _ = fs::remove_dir_all(&dir);
     fs::create_dir_all(&dir).unwrap();
     let mut g = Lcg(2017);
-    // A second stream picks half of the scenes with a [material] table to run the
-    // energy-consistent sliding split (the first stream's scenes stay as they were).
+    // A second stream picks half of the scenes with a [material] table to run the spring
+    // sliding split instead of the default dissipative one (the first stream's scenes stay as
+    // they were).
     let mut split = Lcg(7);
     let mut statuses = [0usize; 4];
     let mut valid = 0;
     while valid < 300 {
         let mut text = scene_text(&mut g);
         if split.chance(0.5) {
-            text = text.replacen("[material]\n", "[material]\nsliding = \"dissipative\"\n", 1);
+            text = text.replacen("[material]\n", "[material]\nsliding = \"spring\"\n", 1);
         }
         let is_valid = Scene::from_toml_str(&text).is_ok();
         if !is_valid && g.chance(0.8) {

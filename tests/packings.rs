@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use dem_kernel::{Coulomb, Material, NoExternal, NoLedger, SchemeOptions, Setup, Simulation, Vec2};
+use dem_kernel::{Material, NoExternal, NoLedger, SchemeOptions, Setup, Simulation, Vec2};
 use dem_validation::detection::detector;
 use dem_validation::packing::design::{self, Target};
 use dem_validation::packing::measure::{
@@ -13,7 +13,7 @@ use dem_validation::packing::measure::{
 };
 use dem_validation::packing::{
     box_walls, file, generate, particles_at_rest, settle, Criterion, Domain, GenerationSpec,
-    PackingState, Specimen,
+    PackingState, SettlingLaw, Specimen,
 };
 use dem_validation::scene::Scene;
 
@@ -98,7 +98,13 @@ fn settled_small() -> (Specimen, PackingState, f64) {
         dt: design::DT,
         options: SchemeOptions::default(),
     };
-    let mut sim = Simulation::new(setup, detector(), Coulomb, NoExternal, NoLedger);
+    let mut sim = Simulation::new(
+        setup,
+        detector(),
+        SettlingLaw::default(),
+        NoExternal,
+        NoLedger,
+    );
     let settled = settle(&mut sim, g, &Criterion::packing(0.2, 6.0), |_, _| {}).unwrap();
     (s, PackingState::capture(&sim, g), settled.t)
 }

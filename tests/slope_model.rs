@@ -144,6 +144,47 @@ fn a_stopped_run_resumes_bit_for_bit() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A checkpoint left under a run's id by another spec (here: the other sliding split) is not
+/// resumed, and a finished result is not reused for a changed packing.
+#[test]
+fn saved_runs_are_reused_only_for_the_same_spec_and_packing() {
+    let dir = std::env::temp_dir().join(format!("slope_key_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let ck = dir.join("ck.json");
+    let s = spec(Pattern::None, SurfaceRule::LinearEveryStep, false, 0.3);
+    let keep = |stop_after| Checkpointing {
+        path: Some(&ck),
+        every: 0.1,
+        stop_after,
+    };
+    assert!(matches!(
+        run(&s, heap(), keep(Some(2500))),
+        Err(RunError::Stopped(2500))
+    ));
+    let other = RunSpec {
+        sliding: dem_validation::scene::SlidingSplit::Spring,
+        ..s.clone()
+    };
+    let fresh = run(&other, heap(), Checkpointing::none()).unwrap();
+    let from_ck = run(&other, heap(), keep(None)).unwrap();
+    assert_eq!(
+        from_ck.series, fresh.series,
+        "the other spec's checkpoint was resumed"
+    );
+
+    let short = RunSpec { t_end: 0.02, ..s };
+    let mut packings =
+        std::collections::BTreeMap::from([("synthetic".to_string(), heap().clone())]);
+    let specs = std::slice::from_ref(&short);
+    assert_eq!(study::execute(specs, &packings, &dir, &|_| {}).unwrap(), 1);
+    let dirs = std::slice::from_ref(&dir);
+    assert!(study::collect(specs, &packings, dirs).is_ok());
+    packings.get_mut("synthetic").unwrap().particles.pos[0].x += 1e-9;
+    assert!(study::collect(specs, &packings, dirs).is_err());
+    assert_eq!(study::execute(specs, &packings, &dir, &|_| {}).unwrap(), 1);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn shards_partition_the_study() {
     let all = runs(false);

@@ -64,7 +64,7 @@ fn execute(specs: &[RunSpec], tag: &str) -> Vec<RunResult> {
     }
     let dir = TempDir::new(tag);
     study::execute(specs, packings, &dir.0, &|_| {}).expect("quick study runs");
-    study::collect(specs, std::slice::from_ref(&dir.0)).expect("all runs finished")
+    study::collect(specs, packings, std::slice::from_ref(&dir.0)).expect("all runs finished")
 }
 
 /// The results table, every number to three significant digits (SI units).

@@ -12,6 +12,7 @@ use std::time::Instant;
 use dem_validation::packing::study::{self, Options};
 use dem_validation::packing::{file, page, vtk};
 use dem_validation::report::Provenance;
+use dem_validation::scene::SlidingSplit;
 
 use super::error::CliError;
 use super::report::{revision, write_atomically, write_page};
@@ -58,8 +59,9 @@ pub struct Args {
     #[arg(long, value_name = "N", requires = "ensemble_check",
           value_parser = clap::value_parser!(u64).range(2..))]
     copies: Option<u64>,
-    /// Ensemble check: the sliding split of every run (`spring`: the thesis reading;
-    /// `dissipative`: the energy-consistent split).
+    /// Ensemble check: the sliding split of every run (`dissipative`, the default: the
+    /// energy-consistent split; `spring`: the Cundall-Strack split, written to
+    /// `ensemble_spring.md`).
     #[arg(long, value_name = "SPLIT", requires = "ensemble_check", value_parser = ["spring", "dissipative"])]
     sliding: Option<String>,
 }
@@ -84,7 +86,10 @@ pub fn main(args: Args) -> Result<(), CliError> {
         return super::slopes_study::ensemble(
             quick,
             args.copies,
-            args.sliding.as_deref() == Some("dissipative"),
+            match args.sliding.as_deref() {
+                Some("spring") => SlidingSplit::Spring,
+                _ => SlidingSplit::Dissipative,
+            },
             &args.out,
             &args
                 .study_out

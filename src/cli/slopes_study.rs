@@ -19,6 +19,7 @@ use std::time::Instant;
 use dem_validation::packing::file;
 use dem_validation::packing::PackingState;
 use dem_validation::report::Provenance;
+use dem_validation::scene::SlidingSplit;
 use dem_validation::slope::{ensemble as check, page, study};
 
 use super::error::CliError;
@@ -96,8 +97,8 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     } else {
         a.merge.clone()
     };
-    let results =
-        study::collect(&specs, &dirs).map_err(|e| CliError::bad_input(format!("slopes: {e}")))?;
+    let results = study::collect(&specs, &packings, &dirs)
+        .map_err(|e| CliError::bad_input(format!("slopes: {e}")))?;
     let mut command = String::from("cargo run --release -- slopes");
     if a.quick {
         command.push_str(" --quick");
@@ -127,12 +128,11 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
 /// `dem slopes --ensemble-check [--quick]`: the ensemble check of issue 7
 /// ([`dem_validation::slope::ensemble`]), all runs in parallel; writes `ensemble.md` and its
 /// figure to `reports` (with `quick`: the shortened check, to `out/report/`); `copies`
-/// overrides the copies per arm; `dissipative` runs every arm with the energy-consistent sliding
-/// split.
+/// overrides the copies per arm; `sliding` is the sliding split of every run.
 pub fn ensemble(
     quick: bool,
     copies: Option<u64>,
-    dissipative: bool,
+    sliding: SlidingSplit,
     packings: &Path,
     out: &Path,
     reports: &Path,
@@ -146,9 +146,7 @@ pub fn ensemble(
     if let Some(n) = copies {
         config.copies = n;
     }
-    if dissipative {
-        config.sliding = dem_validation::scene::SlidingSplit::Dissipative;
-    }
+    config.sliding = sliding;
     let loaded = load_packings(packings, std::slice::from_ref(&config.packing))?;
     let packing = &loaded[&config.packing];
     let total = config.specs().len();
@@ -165,8 +163,8 @@ pub fn ensemble(
     if quick {
         command.push_str(" --quick");
     }
-    if dissipative {
-        command.push_str(" --sliding dissipative");
+    if sliding == SlidingSplit::Spring {
+        command.push_str(" --sliding spring");
     }
     let prov = Provenance {
         command,

@@ -43,7 +43,8 @@ pub struct Composition {
     /// The Coulomb tangential law: needed iff `kt > 0` and (`tan(phi) > 0` or `cohesion > 0`).
     /// Otherwise the tangential force is identically zero and the frictionless law is exact.
     pub friction: bool,
-    /// With friction: the energy-consistent sliding split (`material.sliding = "dissipative"`).
+    /// With friction: the energy-consistent sliding split (`material.sliding = "dissipative"`,
+    /// the default).
     pub dissipative: bool,
 }
 

@@ -42,8 +42,8 @@ impl TangentialLaw for Frictionless {
 /// Linear tangential spring-dashpot with the Coulomb limit of thesis section 3.5,
 /// `|F_t + D_t| <= |F_n + D_n| tan(phi) + c`.
 ///
-/// Where the thesis is silent (what F_t and D_t become when the limit binds) we choose the
-/// sliding contact of Cundall and Strack: the total is set to the limit with the sign of the
+/// What F_t and D_t become when the limit binds, on which the thesis is silent, follows the
+/// sliding contact of Cundall and Strack here: the total is set to the limit with the sign of the
 /// trial total, carried entirely by the spring (`F_t = +-limit`, which is also the new history),
 /// and the tangential dashpot acts only while the contact sticks. The friction loss of the step
 /// is the limit force times the slip the spring could not take, `F_t (F_t,trial - F_t) / K_t`.
@@ -114,9 +114,11 @@ fn coulomb_limit(
 /// `D_t,trial = total - F_t,trial` has the sign `s` and `|s cap - F_t| < |D_t,trial|`.
 /// The friction loss is `F_t (F_t,trial - F_t) / K_t >= 0`, as in [`Coulomb`].
 ///
-/// Not the thesis's reading (section 3.5 is silent on the split); offered for comparison: in
-/// a hand-run CLI fuzz (300 scenes) it removed 4 of the 5 energy-guard stops below the
-/// predicted dt that [`Coulomb`] shows.
+/// Section 3.5 is silent on the split; this is the one the scene files, the packings and the
+/// slope study use ([`Coulomb`] stays selectable). In a CLI fuzz of 300 scenes it removed 4
+/// of the 5 energy-guard stops below the predicted dt that [`Coulomb`] shows, and it brings
+/// the slope study's dt of 1e-4 s within two standard errors of the dt = 1e-6 s reference
+/// (`reports/ensemble.md`).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct DissipativeCoulomb;
 

@@ -24,4 +24,4 @@ pub use body_force::HorizontalBodyForce;
 pub use domain::Domain;
 pub use generate::{generate, Disk, DiskKind, Dropped, GenerationError, GenerationSpec, Specimen};
 pub use settle::{settle, Criterion, Residual, SettleError, Settled};
-pub use state::{box_walls, particles_at_rest, PackingSim, PackingState};
+pub use state::{box_walls, particles_at_rest, PackingSim, PackingState, SettlingLaw};

@@ -179,7 +179,7 @@ fn method(study: &Study) -> String {
         heap_outcome(study)
     ));
     s.push_str(&format!(
-        "**Settling** from rest under gravity with NBS contact detection and the Coulomb law, \
+        "**Settling** from rest under gravity with NBS contact detection and the Coulomb law (the dissipative sliding split), \
          until, at a check every {} s (not before 0.5 s), the unbalanced-force ratio sum|F_c + m \
          g| / sum m|g| < {} and the largest speed < {} m/s; the table gives the simulated time \
          this took (the thesis ran a fixed {} s, a thesis value).\n\n",

@@ -4,12 +4,16 @@
 use crate::detection::{detector, Detector};
 use dem_kernel::contact::SpringHistory;
 use dem_kernel::{
-    Coulomb, EnergyLedger, ExternalForces, Material, NoExternal, NoLedger, Particles,
-    SchemeOptions, Setup, Simulation, Vec2, Wall,
+    DissipativeCoulomb, EnergyLedger, ExternalForces, Material, NoExternal, NoLedger, Particles,
+    SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
 };
 
-/// The settling composition: NBS contact detection, the Coulomb law, no ledger.
-pub type PackingSim<E> = Simulation<Detector, Coulomb, E, NoLedger>;
+/// The tangential law of the settling runs: the Coulomb limit with the energy-consistent
+/// sliding split (thesis 3.5 is silent on the split; see [`DissipativeCoulomb`]).
+pub type SettlingLaw = DissipativeCoulomb;
+
+/// The settling composition: NBS contact detection, [`SettlingLaw`], no ledger.
+pub type PackingSim<E> = Simulation<Detector, SettlingLaw, E, NoLedger>;
 
 /// Everything needed to resume a run exactly: particles (positions at `steps_done * dt`,
 /// half-step velocities `V^{T - dT/2}` of the next step), walls, material, gravity, the time
@@ -35,8 +39,8 @@ pub struct PackingState {
 
 impl PackingState {
     /// Captures a running simulation's state after its last step.
-    pub fn capture<E: ExternalForces, L: EnergyLedger>(
-        sim: &Simulation<Detector, Coulomb, E, L>,
+    pub fn capture<T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
+        sim: &Simulation<Detector, T, E, L>,
         gravity: Vec2,
     ) -> Self {
         PackingState {
@@ -69,7 +73,13 @@ impl PackingState {
             dt: self.dt,
             options: SchemeOptions::default(),
         };
-        let mut sim = Simulation::new(setup, detector(), Coulomb, external, NoLedger);
+        let mut sim = Simulation::new(
+            setup,
+            detector(),
+            SettlingLaw::default(),
+            external,
+            NoLedger,
+        );
         sim.load_history(
             0,
             self.pairs.iter().copied(),

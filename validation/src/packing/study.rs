@@ -13,8 +13,8 @@ use super::design::{self, Target, BOX_WIDTH, SLOPE_RETENTION, SLOPE_TOLERANCE_DE
 use super::generate::Specimen;
 use super::measure::{self, GeometricContacts, Line, Region, VoidRatio};
 use super::settle::{residual, settle, Criterion, Settled};
-use super::state::{box_walls, particles_at_rest, PackingSim, PackingState};
-use dem_kernel::{Coulomb, ExternalForces, NoLedger, Simulation};
+use super::state::{box_walls, particles_at_rest, PackingSim, PackingState, SettlingLaw};
+use dem_kernel::{ExternalForces, NoLedger, Simulation};
 
 /// Gravity, m/s^2.
 pub const GRAVITY: Vec2 = Vec2::new(0.0, -9.81);
@@ -228,7 +228,7 @@ fn settle_specimen<E: ExternalForces>(
     let mut sim: PackingSim<E> = Simulation::new(
         setup(specimen, material, dt),
         detector(),
-        Coulomb,
+        SettlingLaw::default(),
         external,
         NoLedger,
     );
@@ -473,7 +473,7 @@ fn stable_at(specimen: &Specimen, material: Material, dt: f64, trial: f64) -> bo
     let mut sim: PackingSim<NoExternal> = Simulation::new(
         setup(specimen, material, dt),
         detector(),
-        Coulomb,
+        SettlingLaw::default(),
         NoExternal,
         NoLedger,
     );

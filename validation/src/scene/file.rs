@@ -108,11 +108,20 @@ pub(super) enum MassModelName {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SlidingSplit {
-    /// The spring carries the limit, the dashpot is off (Cundall-Strack; the thesis reading).
-    #[default]
+    /// The spring carries the limit, the dashpot is off (the Cundall-Strack convention; a
+    /// dominant dashpot then loads the spring up or reverses it, creating stored energy).
     Spring,
     /// The spring only unloads to the limit, the dashpot carries the rest (cannot gain energy).
+    /// The default: thesis 3.5 is silent on the split.
+    #[default]
     Dissipative,
+}
+
+impl SlidingSplit {
+    /// [`SlidingSplit::Spring`], as a function (the serde default of older result files).
+    pub fn spring() -> Self {
+        SlidingSplit::Spring
+    }
 }
 
 /// `time.scheme`: the time-integration scheme.

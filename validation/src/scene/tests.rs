@@ -277,17 +277,17 @@ fn composition_follows_the_scene() {
     let c = |pairs, friction| Composition {
         pairs,
         friction,
-        dissipative: false,
+        dissipative: true,
     };
     assert_eq!(composition("", 1), c(false, true));
+    assert_eq!(composition("sliding = \"dissipative\"", 2), c(true, true));
     assert_eq!(
-        composition("sliding = \"dissipative\"", 2),
+        composition("sliding = \"spring\"", 2),
         Composition {
-            dissipative: true,
+            dissipative: false,
             ..c(true, true)
         }
     );
-    assert_eq!(composition("sliding = \"spring\"", 2), c(true, true));
     assert_eq!(composition("", 2), c(true, true));
     assert_eq!(composition("friction_angle_deg = 0.0", 2), c(true, false));
     assert_eq!(

@@ -66,8 +66,9 @@ pub struct Tally {
 /// A saved run state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Checkpoint {
-    /// Run identifier it belongs to.
-    pub id: String,
+    /// [`super::spec::RunSpec::key`] of the run it belongs to (0 in older files).
+    #[serde(default)]
+    pub key: u64,
     /// Steps taken.
     pub steps: u64,
     pos: Vec<[Bits; 2]>,
@@ -115,7 +116,7 @@ impl Checkpoint {
     /// Captures a state.
     #[allow(clippy::too_many_arguments)]
     pub fn capture<'a>(
-        id: &str,
+        key: u64,
         steps: u64,
         p: &Particles,
         pairs: impl Iterator<Item = (usize, usize, &'a SpringHistory)>,
@@ -127,7 +128,7 @@ impl Checkpoint {
     ) -> Self {
         let l = ledger;
         Checkpoint {
-            id: id.to_string(),
+            key,
             steps,
             pos: p.pos.iter().map(|&v| b2(v)).collect(),
             vel: p.vel.iter().map(|&v| b2(v)).collect(),

@@ -70,7 +70,7 @@ pub struct Config {
     pub copies: u64,
     /// Largest displacement per coordinate, m.
     pub amplitude: f64,
-    /// The sliding split of every run (default: the thesis reading, `Coulomb`).
+    /// The sliding split of every run (default: dissipative, as in the study).
     pub sliding: SlidingSplit,
     /// The reference arm (first) and the arms judged against it.
     pub arms: Vec<Arm>,
@@ -556,7 +556,7 @@ pub fn conclusion(o: &Outcome) -> String {
     s
 }
 
-/// The page `ensemble.md` (`ensemble_dissipative.md` for the dissipative sliding split).
+/// The page `ensemble.md` (`ensemble_spring.md` for the spring sliding split).
 pub fn page(o: &Outcome, prov: &Provenance) -> Page {
     let c = &o.config;
     let r = o.reference();
@@ -604,8 +604,8 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
         c.amplitude,
         c.copies,
         match c.sliding {
-            SlidingSplit::Spring => "the spring carries the Coulomb limit (`Coulomb`, the thesis reading)",
-            SlidingSplit::Dissipative => "the spring only unloads to the limit, the dashpot carries the rest (`DissipativeCoulomb`, `--sliding dissipative`)",
+            SlidingSplit::Spring => "the spring carries the Coulomb limit, the dashpot is off (`Coulomb`, the Cundall-Strack split, `--sliding spring`; it creates stored energy when the dashpot carries a contact over the limit)",
+            SlidingSplit::Dissipative => "the spring only unloads to the limit, the dashpot carries the rest (`DissipativeCoulomb`, the study's split: it cannot create energy)",
         },
         r.arm.dt,
         judged.join("; "),
@@ -638,8 +638,8 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
         spread_table(o)
     ));
     let suffix = match o.config.sliding {
-        SlidingSplit::Spring => "",
-        SlidingSplit::Dissipative => "_dissipative",
+        SlidingSplit::Spring => "_spring",
+        SlidingSplit::Dissipative => "",
     };
     detail.figure(
         &format!("figures/ensemble{suffix}_delta_s.svg"),

@@ -47,6 +47,7 @@ pub const CHOICES: &str = "\
 - **Drag**: +x (downslope: the heaps are high at the left wall), on the surface set of each step, `H r(i) min(t / 1 s, 1)`.
 - **Identical-particle runs**: all five cases at both drags for both sets (the thesis's Figs. 5-23 to 5-32 need them).
 - **Scheme and step**: the second-order scheme (implicit centred dashpots) at dt = 1e-4 s, see \"Time step\"; the thesis used its explicit scheme at 1e-6 s.
+- **Sliding split (3.5)**: the Coulomb check is on the total `|F_t + D_t|`; when it binds, the spring only unloads to the limit and the tangential dashpot carries the rest of the capped total (kernel `DissipativeCoulomb`, in the settling runs too), so sliding cannot create energy. The Cundall-Strack split (the whole limit in the spring, dashpot off) loads the spring up or reverses it whenever the dashpot carried the contact over the limit, the usual case at beta = 0.15 s; it biased the time-averaged Delta-S at the study's dt (`ensemble.md` / `ensemble_spring.md`).
 - **Mass model**: sphere (Table 4-1 numbers, DESIGN.md).";
 
 /// The results table of all study runs (Markdown).
@@ -315,7 +316,7 @@ pub fn page(
     s.push(&runs_table(all));
     sections.push(s);
     let mut s = Section::new("Energy ledger of each run (mJ)");
-    s.push("Where the work of the drag and of gravity goes. The kernel's ledger closes exactly for the kinetic energy (`dK = W_drag + W_gravity + W_contact springs + W_reinforcement - dashpots - global`, the last column, round-off). The contact springs' loss is `-W - dE_stored` (Coulomb sliding plus the incremental springs' and history projection's non-conservation); the kernel's own slip-loss figure is shown beside it. That figure, `F_t (F_t,trial - F_t) / K_t` summed over sliding steps, assumes the spring slides back to the Coulomb limit; with the thesis's heavy contact damping it is mostly the tangential dashpot that carries a contact over the limit, the spring is then set to the limit in the dashpot's direction (loaded up to it, or reversed), and the figure goes negative, by far more than the energy in play: it is not an energy and does not enter the books. What the sliding rule really adds or removes is the column before it. Reinforcement work = `-(stored + broken)` to the scheme's accuracy.");
+    s.push("Where the work of the drag and of gravity goes. The kernel's ledger closes exactly for the kinetic energy (`dK = W_drag + W_gravity + W_contact springs + W_reinforcement - dashpots - global`, the last column, round-off). The contact springs' loss is `-W - dE_stored` (Coulomb sliding plus the incremental springs' and history projection's non-conservation); the kernel's own slip-loss figure, `F_t (F_t,trial - F_t) / K_t` summed over sliding steps, is shown beside it (with the dissipative split never negative; it does not enter the books). Reinforcement work = `-(stored + broken)` to the scheme's accuracy.");
     s.push(&energy_table(all));
     sections.push(s);
     let mut s = Section::new("Flow velocity implied by H");

@@ -8,7 +8,8 @@
 //! the integrator adds to its position). DeltaS is a cumulative path length, not a distance
 //! from the start.
 //!
-//! Composition: NBS detection, Coulomb friction, [`SlopeForces`], the kernel's [`Ledger`].
+//! Composition: NBS detection, the tangential law the spec's `sliding` names (default
+//! [`DissipativeCoulomb`]), [`SlopeForces`], the kernel's [`Ledger`].
 //! The packing's contact history is loaded (`load_history`), so the first step continues the
 //! settled packing and the velocity step is `h = dT` throughout.
 
@@ -32,7 +33,7 @@ use crate::packing::measure::{regression, surface_particles};
 use crate::packing::PackingState;
 
 /// The simulation type of a slope run.
-pub type SlopeSim<T = Coulomb> = Simulation<Detector, T, SlopeForces, Ledger>;
+pub type SlopeSim<T = DissipativeCoulomb> = Simulation<Detector, T, SlopeForces, Ledger>;
 
 /// Interval of the recorded Delta-S samples, s.
 pub const SAMPLE_EVERY: f64 = 0.01;
@@ -188,10 +189,10 @@ fn save(path: &Path, c: &Checkpoint) -> Result<(), RunError> {
         .map_err(|e| RunError::Other(format!("{}: {e}", path.display())))
 }
 
-fn load(path: &Path, id: &str) -> Option<Checkpoint> {
+fn load(path: &Path, key: u64) -> Option<Checkpoint> {
     let text = std::fs::read_to_string(path).ok()?;
     let c: Checkpoint = serde_json::from_str(&text).ok()?;
-    (c.id == id).then_some(c)
+    (c.key == key).then_some(c)
 }
 
 /// Runs (or resumes) one run, with the tangential law its `sliding` names.
@@ -213,7 +214,8 @@ fn run_with<T: TangentialLaw>(
 ) -> Result<RunResult, RunError> {
     let clock = Instant::now();
     let state = initial(spec, packing);
-    let saved = ck.path.and_then(|p| load(p, &spec.id));
+    let key = spec.key(packing);
+    let saved = ck.path.and_then(|p| load(p, key));
     let resumed = saved.is_some();
     let (mut sim, mut tally, start) = build::<T>(spec, &state, saved.as_ref());
     let n_steps = spec.steps();
@@ -249,7 +251,7 @@ fn run_with<T: TangentialLaw>(
         if k.is_multiple_of(ck_every) && k < n_steps {
             if let Some(path) = ck.path {
                 let c = Checkpoint::capture(
-                    &spec.id,
+                    key,
                     k,
                     p,
                     sim.pair_contacts(),
@@ -266,7 +268,10 @@ fn run_with<T: TangentialLaw>(
             return Err(RunError::Stopped(k));
         }
     }
-    Ok(finish(spec, &state, &sim, &tally, resumed, failure, clock))
+    Ok(RunResult {
+        key,
+        ..finish(spec, &state, &sim, &tally, resumed, failure, clock)
+    })
 }
 
 fn finish<T: TangentialLaw>(
@@ -302,6 +307,7 @@ fn finish<T: TangentialLaw>(
     };
     RunResult {
         spec: spec.clone(),
+        key: 0, // set by the caller, which computed it
         slope_deg: packing_slope(state),
         particles: state.particles.len(),
         surface_initial,

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use super::pattern::Pattern;
 use super::surface::SurfaceRule;
+use crate::packing::{file, PackingState};
 use crate::scene::SlidingSplit;
 
 /// The time-stepping scheme of a run.
@@ -65,9 +66,9 @@ pub struct RunSpec {
     pub scheme: Scheme,
     /// Optional perturbation of the initial positions.
     pub perturbation: Option<Perturbation>,
-    /// How sliding contacts split their force (default: the thesis reading, the spring
-    /// carries the limit; absent in result files written before the key existed).
-    #[serde(default)]
+    /// How sliding contacts split their force (default: dissipative). Result files written
+    /// before the key existed ran the spring split, which is what its absence reads as.
+    #[serde(default = "SlidingSplit::spring")]
     pub sliding: SlidingSplit,
 }
 
@@ -75,6 +76,20 @@ impl RunSpec {
     /// Number of steps (t_end / dt, rounded).
     pub fn steps(&self) -> u64 {
         (self.t_end / self.dt).round() as u64
+    }
+
+    /// What a saved result or checkpoint must match to be reused: a 64-bit FNV-1a digest of
+    /// this spec and of the packing's file text (so a regenerated packing, or a checkpoint
+    /// left by a run of another spec under the same id, is never taken for this run).
+    pub fn key(&self, packing: &PackingState) -> u64 {
+        let spec = serde_json::to_string(self).expect("a RunSpec serialises");
+        let packing = file::to_toml(packing, "");
+        [spec.as_bytes(), b"\n", packing.as_bytes()]
+            .iter()
+            .flat_map(|b| b.iter())
+            .fold(0xcbf2_9ce4_8422_2325, |h: u64, &b| {
+                (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+            })
     }
 }
 
@@ -127,6 +142,9 @@ impl EnergyBook {
 pub struct RunResult {
     /// What was run.
     pub spec: RunSpec,
+    /// [`RunSpec::key`] of the spec and packing it ran (0 in files written before the key).
+    #[serde(default)]
+    pub key: u64,
     /// Surface slope of the packing at t = 0 (regression of the linear-rule surface centres,
     /// thesis 4.1), degrees.
     pub slope_deg: f64,

@@ -227,11 +227,28 @@ pub fn checkpoint_path(dir: &Path, id: &str) -> PathBuf {
     dir.join("checkpoints").join(format!("{id}.json"))
 }
 
-/// Reads a finished run, if its file exists and holds this very spec.
-pub fn read_result(dir: &Path, spec: &RunSpec) -> Option<RunResult> {
+/// Reads a finished run, if its file exists and holds this very spec run on this very packing
+/// (`key` = [`RunSpec::key`]).
+pub fn read_result(dir: &Path, spec: &RunSpec, key: u64) -> Option<RunResult> {
     let text = std::fs::read_to_string(result_path(dir, &spec.id)).ok()?;
     let r: RunResult = serde_json::from_str(&text).ok()?;
-    (r.spec == *spec).then_some(r)
+    (r.spec == *spec && r.key == key).then_some(r)
+}
+
+/// The packing of each spec (an error names a spec whose packing is not loaded) and its key.
+fn keyed<'a>(
+    specs: &'a [RunSpec],
+    packings: &'a BTreeMap<String, PackingState>,
+) -> Result<Vec<(&'a RunSpec, &'a PackingState, u64)>, String> {
+    specs
+        .iter()
+        .map(|s| {
+            let p = packings
+                .get(&s.packing)
+                .ok_or_else(|| format!("run {}: packing {} not loaded", s.id, s.packing))?;
+            Ok((s, p, s.key(p)))
+        })
+        .collect()
 }
 
 fn write_result(dir: &Path, r: &RunResult) -> Result<(), String> {
@@ -255,19 +272,15 @@ pub fn execute(
     dir: &Path,
     progress: &(dyn Fn(&RunResult) + Sync),
 ) -> Result<usize, String> {
-    let pending: Vec<&RunSpec> = specs
-        .iter()
-        .filter(|s| read_result(dir, s).is_none())
+    let mut order: Vec<_> = keyed(specs, packings)?
+        .into_iter()
+        .filter(|&(s, _, key)| read_result(dir, s, key).is_none())
         .collect();
     // Longest first (small dt), so the last runs to start are short ones.
-    let mut order = pending.clone();
-    order.sort_by(|a, b| b.steps().cmp(&a.steps()).then(a.id.cmp(&b.id)));
+    order.sort_by(|(a, ..), (b, ..)| b.steps().cmp(&a.steps()).then(a.id.cmp(&b.id)));
     order
         .par_iter()
-        .map(|s| {
-            let packing = packings
-                .get(&s.packing)
-                .ok_or_else(|| format!("run {}: packing {} not loaded", s.id, s.packing))?;
+        .map(|&(s, packing, _)| {
             let ck = checkpoint_path(dir, &s.id);
             let r = run(
                 s,
@@ -287,13 +300,17 @@ pub fn execute(
     Ok(order.len())
 }
 
-/// Collects the finished results of `specs` from one or more directories (the merge step).
-/// Errors name the runs that are missing.
-pub fn collect(specs: &[RunSpec], dirs: &[PathBuf]) -> Result<Vec<RunResult>, String> {
+/// Collects the finished results of `specs`, run on `packings`, from one or more directories
+/// (the merge step). Errors name the runs that are missing.
+pub fn collect(
+    specs: &[RunSpec],
+    packings: &BTreeMap<String, PackingState>,
+    dirs: &[PathBuf],
+) -> Result<Vec<RunResult>, String> {
     let mut out = Vec::new();
     let mut missing = Vec::new();
-    for s in specs {
-        match dirs.iter().find_map(|d| read_result(d, s)) {
+    for (s, _, key) in keyed(specs, packings)? {
+        match dirs.iter().find_map(|d| read_result(d, s, key)) {
             Some(r) => out.push(r),
             None => missing.push(s.id.clone()),
         }

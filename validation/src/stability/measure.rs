@@ -26,9 +26,10 @@
 //! The bisection halves the bracket in log dt 16 times (relative resolution ~2e-5 of a
 //! factor-4 bracket).
 
+use crate::packing::SettlingLaw;
 use dem_kernel::{
-    AllPairs, Coulomb, ExternalForces, Frictionless, Material, NoExternal, NoLedger, NoPairs,
-    PairDetector, Particles, SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
+    AllPairs, ExternalForces, Frictionless, Material, NoExternal, NoLedger, NoPairs, PairDetector,
+    Particles, SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
 };
 
 use super::closed_form::global_damping_factor;
@@ -260,7 +261,13 @@ impl Case for PackingCase {
         setup.material.beta = self.params.beta;
         setup.material.alpha = self.params.alpha;
         self.packing.perturb(&mut setup.particles);
-        let mut sim = Simulation::new(setup, dem_kernel::Nbs::new(), Coulomb, NoExternal, NoLedger);
+        let mut sim = Simulation::new(
+            setup,
+            dem_kernel::Nbs::new(),
+            SettlingLaw::default(),
+            NoExternal,
+            NoLedger,
+        );
         self.packing.load(&mut sim);
         let damped = self.params.beta > 0.0 || self.params.alpha > 0.0;
         let initial = kinetic(sim.particles());

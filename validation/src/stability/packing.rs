@@ -1,17 +1,17 @@
 //! A small settled packing for the stability measurements: polydisperse disks (radii uniform in
 //! 5-10 mm, the thesis's range) dropped from a loose grid into a box (floor and two side walls)
-//! and settled with strong damping, using the kernel's cell search ([`Nbs`]) and Coulomb
-//! friction. Deterministic (a fixed linear congruential sequence, no random crate).
+//! and settled with strong damping, using the kernel's cell search ([`Nbs`]) and the Coulomb
+//! limit of [`SettlingLaw`]. Deterministic (a fixed linear congruential sequence, no random crate).
 //!
 //! Settling: contact damping at the critical value of the smallest disk on one contact,
 //! `beta = 2 sqrt(m_min / K_n)`, global damping `alpha = 20/s`, and a time step of a fifth of
 //! the single-contact limit for the coordination-4 frequency `2 sqrt(K_n/m_min)`, for 2 s of
 //! simulated time (the fall from the top row takes about 0.25 s).
 
+use crate::packing::SettlingLaw;
 use dem_kernel::contact::SpringHistory;
 use dem_kernel::{
-    Coulomb, Material, Nbs, NoExternal, NoLedger, Particles, SchemeOptions, Setup, Simulation,
-    Vec2, Wall,
+    Material, Nbs, NoExternal, NoLedger, Particles, SchemeOptions, Setup, Simulation, Vec2, Wall,
 };
 
 use super::closed_form::lagged_dashpot_limit;
@@ -88,7 +88,13 @@ impl Packing {
             dt,
             options: SchemeOptions::default(),
         };
-        let mut sim = Simulation::new(setup.clone(), Nbs::new(), Coulomb, NoExternal, NoLedger);
+        let mut sim = Simulation::new(
+            setup.clone(),
+            Nbs::new(),
+            SettlingLaw::default(),
+            NoExternal,
+            NoLedger,
+        );
         let steps = (2.0 / dt).ceil() as u64;
         for _ in 0..steps {
             sim.step().expect("the settling run is far below its limit");

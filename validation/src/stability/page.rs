@@ -3,7 +3,8 @@
 
 use std::time::Instant;
 
-use dem_kernel::{Coulomb, Ledger, Nbs, NoExternal, NoLedger, Simulation};
+use crate::packing::SettlingLaw;
+use dem_kernel::{Ledger, Nbs, NoExternal, NoLedger, Simulation};
 
 use super::closed_form::lagged_dashpot_limit;
 use super::guard::{EnergyGuard, CHECK_EVERY};
@@ -236,7 +237,7 @@ fn guard_section() -> Section {
             let mut sim = Simulation::new(
                 setup.clone(),
                 Nbs::new(),
-                Coulomb,
+                SettlingLaw::default(),
                 NoExternal,
                 Ledger::default(),
             );
@@ -250,7 +251,13 @@ fn guard_section() -> Section {
                 );
             }
         } else {
-            let mut sim = Simulation::new(setup.clone(), Nbs::new(), Coulomb, NoExternal, NoLedger);
+            let mut sim = Simulation::new(
+                setup.clone(),
+                Nbs::new(),
+                SettlingLaw::default(),
+                NoExternal,
+                NoLedger,
+            );
             soft.load(&mut sim);
             for _ in 0..steps {
                 sim.step().expect("stable");
