@@ -159,6 +159,12 @@ fn packings(args: Args) -> Result<(), CliError> {
     if args.seed != 1 {
         command.push_str(&format!(" --seed {}", args.seed));
     }
+    // The revision is read before anything is written: the staged output directory would
+    // otherwise show as an untracked change and mark every page dirty.
+    let prov = Provenance {
+        command,
+        revision: revision(),
+    };
     let clock = Instant::now();
     let options = Options {
         seed: args.seed,
@@ -175,10 +181,11 @@ fn packings(args: Args) -> Result<(), CliError> {
     let staged = StagedDir::create(&args.out)?;
     for p in &study.packings {
         let comment = format!(
-            "Packing {} made by `{command}` (seed {}): {} disks, surface slope {:.2} deg, settled \
+            "Packing {} made by `{}` (seed {}): {} disks, surface slope {:.2} deg, settled \
              at t = {:.2} s.\nA saved state (format_version 1, README \"Packing files\"): velocities \
              are half-step values, contacts the spring history of the last step.",
             p.label,
+            prov.command,
             args.seed,
             p.measured.count,
             p.measured.line.angle_deg(),
@@ -192,10 +199,6 @@ fn packings(args: Args) -> Result<(), CliError> {
         let text = vtk::polydata(frame.t, &frame.pos, &study.frame_radius, &frame.vel);
         write_atomically(&path, &text)?;
     }
-    let prov = Provenance {
-        command,
-        revision: revision(),
-    };
     let (file, prefix) = if args.stiff {
         ("packings_stiff.md", "packing_stiff_")
     } else {
