@@ -139,3 +139,42 @@ fn the_energy_guard_stops_a_dashpot_pumped_run() {
     let outcome = run(&scene, |_| Ok::<_, Infallible>(())).unwrap();
     assert!(outcome.stable(), "{:?}", outcome.failure);
 }
+
+/// A settled, prestressed packing at rest (100 disks, K_t = K_n/10, projected history) run on
+/// at a smaller step: every contact normal turns a little, moving force between the normal and
+/// the softer tangential spring, which raises the stored energy without any work (about 3e-14
+/// J in the first 64 steps, far above the guard's other allowances at rest). The ledger's
+/// `carried` term books it, so the guard stays quiet; the run loses energy otherwise.
+#[test]
+fn the_energy_guard_books_the_history_carried_onto_turned_normals() {
+    use dem_kernel::{Ledger, Nbs, NoExternal, Simulation};
+    use dem_validation::packing::SettlingLaw;
+    use dem_validation::stability::guard::EnergyGuard;
+    let soft = Packing::settle(10, 10, 200.0);
+    let mut setup = soft.setup.clone();
+    setup.dt = 1e-5;
+    let mut sim = Simulation::new(
+        setup,
+        Nbs::new(),
+        SettlingLaw::default(),
+        NoExternal,
+        Ledger::default(),
+    );
+    sim.load_history(0, soft.pairs.iter().copied(), soft.walls.iter().copied());
+    let omega = 2.0
+        * (200.0
+            / soft
+                .setup
+                .particles
+                .mass
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min))
+        .sqrt();
+    let mut guard = EnergyGuard::new(&sim, omega);
+    for _ in 0..20_000 {
+        sim.step().expect("stable");
+        assert_eq!(guard.check(&sim), None);
+    }
+    assert!(sim.ledger().carried != 0.0, "normals turned");
+}

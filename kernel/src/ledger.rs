@@ -42,6 +42,9 @@ pub struct LedgerTotals {
     pub dissipated_global: f64,
     /// Elastic energy removed from tangential springs by Coulomb sliding.
     pub dissipated_friction: f64,
+    /// Stored energy the springs gained by carrying their history onto the turned contact
+    /// frame ([`crate::contact::law::carried_energy`]; not the work of any force).
+    pub carried: f64,
 }
 
 impl LedgerTotals {
@@ -73,6 +76,8 @@ pub trait EnergyLedger: Send {
     );
     /// The applied forces of a disk-wall contact on disk i.
     fn wall(&mut self, i: usize, geo: &ContactGeometry, f: &ContactForces, ri: f64);
+    /// The stored energy one contact's history gained by being carried onto its new frame.
+    fn carried(&mut self, energy: f64);
     /// Called after the velocity update over `h` with the new half-step velocities.
     fn end_step(
         &mut self,
@@ -99,6 +104,8 @@ impl EnergyLedger for NoLedger {
     }
     #[inline(always)]
     fn wall(&mut self, _: usize, _: &ContactGeometry, _: &ContactForces, _: f64) {}
+    #[inline(always)]
+    fn carried(&mut self, _: f64) {}
     #[inline(always)]
     fn end_step(&mut self, _: &Particles, _: &[Vec2], _: Vec2, _: f64, _: f64) {}
     fn totals(&self) -> LedgerTotals {
@@ -197,6 +204,10 @@ impl EnergyLedger for Ledger {
             acc.torque[i] -= ft * ri;
         }
         self.totals.dissipated_friction += f.slip_loss;
+    }
+
+    fn carried(&mut self, energy: f64) {
+        self.totals.carried += energy;
     }
 
     fn end_step(&mut self, p: &Particles, external: &[Vec2], gravity: Vec2, alpha: f64, h: f64) {

@@ -6,7 +6,7 @@ use std::marker::PhantomData;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crate::contact::law::{limits, trial_springs};
+use crate::contact::law::{carried_energy, limits, trial_springs};
 use crate::contact::store::{pair_key, unpack_key};
 use crate::contact::tangential::TangentialLaw;
 use crate::contact::{ContactGeometry, ContactStore, RelativeVelocity, SpringHistory};
@@ -332,6 +332,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             j.map_or(0.0, |j| self.particles.radius[j]),
         );
         let o = self.options;
+        if L::ACTIVE {
+            if let Some(h) = &previous {
+                let e = carried_energy::<T>(&self.physics, h, geo, o.history);
+                self.ledger.carried(e);
+            }
+        }
         let (f_n, f_t) = trial_springs::<T>(
             &self.physics,
             geo,

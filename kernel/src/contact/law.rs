@@ -161,6 +161,32 @@ pub fn resolve<T: TangentialLaw>(
     )
 }
 
+/// The stored energy the history gains by being carried onto the current frame, J:
+/// `(F_n'^2 - F_n^2) / (2 K_n) + (F_t'^2 - F_t^2) / (2 K_t)` with `(F_n', F_t')` the carried
+/// components. Zero for [`HistoryUpdate::Rotate`]; for [`HistoryUpdate::Project`] the turn
+/// `dtheta` of the normal moves force between the two springs, to first order
+/// `F_n F_t dtheta (1/K_t - 1/K_n)`, which no force works for (with `K_t != K_n` the carried
+/// spring is not conservative). The energy ledger records it.
+#[inline(always)]
+pub fn carried_energy<T: TangentialLaw>(
+    phys: &ContactPhysics,
+    h: &SpringHistory,
+    geo: &ContactGeometry,
+    update: HistoryUpdate,
+) -> f64 {
+    if update == HistoryUpdate::Rotate {
+        return 0.0;
+    }
+    let (n, t) = carried_components::<T>(h, geo, update);
+    let normal = 0.5 * (n * n - h.f_n * h.f_n) / phys.kn;
+    let tangential = if phys.kt > 0.0 {
+        0.5 * (t * t - h.f_t * h.f_t) / phys.kt
+    } else {
+        0.0
+    };
+    normal + tangential
+}
+
 /// The previous spring force re-expressed on the current normal and tangent.
 #[inline(always)]
 fn carried_components<T: TangentialLaw>(
@@ -299,5 +325,31 @@ mod tests {
         );
         assert!((p.f_n + angle.cos()).abs() < 1e-15 && (p.f_t.abs() - angle.sin()).abs() < 1e-15);
         assert_eq!((r.f_n, r.f_t), (-1.0, 0.0));
+    }
+
+    /// The carried energy is the stored energy of the carried components minus that of the
+    /// history (here: the -1 N normal force turned by 0.1 rad), and to first order in a small
+    /// turn `F_n F_t dtheta (1/K_t - 1/K_n)` up to the sign of the turn; zero when rotating.
+    #[test]
+    fn carried_energy_is_the_stored_energy_the_turn_moves_between_the_springs() {
+        let phys = Material::table_4_1().contact_physics();
+        let turned = |angle: f64, f_t: f64| SpringHistory {
+            f_n: -1.0,
+            f_t,
+            n: Vec2::new(angle.cos(), -angle.sin()),
+        };
+        let e = |h: &SpringHistory, u| carried_energy::<Coulomb>(&phys, h, &geo(), u);
+        let angle: f64 = 0.1;
+        let expected =
+            0.5 * (angle.cos().powi(2) - 1.0) / phys.kn + 0.5 * angle.sin().powi(2) / phys.kt;
+        assert!((e(&turned(angle, 0.0), HistoryUpdate::Project) - expected).abs() < 1e-15);
+        assert_eq!(e(&turned(angle, 0.3), HistoryUpdate::Rotate), 0.0);
+        let small = 1e-6;
+        let first_order = 1.0 * 0.3 * small * (1.0 / phys.kt - 1.0 / phys.kn);
+        let got = e(&turned(small, 0.3), HistoryUpdate::Project);
+        assert!(
+            (got.abs() - first_order).abs() < 1e-3 * first_order,
+            "{got} vs {first_order}"
+        );
     }
 }

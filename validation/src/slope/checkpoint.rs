@@ -82,7 +82,7 @@ pub struct Checkpoint {
     broken_energy: Bits,
     tally: [Bits; 4],
     series: Vec<[Bits; 3]>,
-    ledger: [Bits; 8],
+    ledger: [Bits; 9],
 }
 
 /// What a checkpoint restores.
@@ -170,6 +170,7 @@ impl Checkpoint {
                 l.dissipated_dashpot,
                 l.dissipated_global,
                 l.dissipated_friction,
+                l.carried,
             ]
             .map(Bits),
         }
@@ -227,6 +228,7 @@ impl Checkpoint {
                     dissipated_dashpot: l[5],
                     dissipated_global: l[6],
                     dissipated_friction: l[7],
+                    carried: l[8],
                 },
             },
         }
@@ -248,5 +250,6 @@ pub fn combine(earlier: &LedgerTotals, now: &LedgerTotals, resumed: bool) -> Led
         dissipated_dashpot: earlier.dissipated_dashpot + now.dissipated_dashpot,
         dissipated_global: earlier.dissipated_global + now.dissipated_global,
         dissipated_friction: earlier.dissipated_friction + now.dissipated_friction,
+        carried: earlier.carried + now.carried,
     }
 }

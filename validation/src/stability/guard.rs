@@ -1,9 +1,12 @@
 //! Energy growth in a run that can only lose energy (no external forces, `beta, alpha >= 0`):
 //! the run-layer guard that complements the kernel's (kernel/src/guard.rs).
 //!
-//! Derivation. Write `E = K + S - W_body` with `K` the half-step kinetic energy, `S` the energy
-//! stored in the contact springs (their history) and `W_body` the work of gravity, all from the
-//! kernel's [`Ledger`]. For one linear spring with overlap `x_n`, `F_n = -k x_n`, the ledger's
+//! Derivation. Write `E = K + S - W_body - C` with `K` the half-step kinetic energy, `S` the
+//! energy stored in the contact springs (their history), `W_body` the work of gravity and `C`
+//! the stored energy the springs gained when their history was carried onto a turned contact
+//! frame (`LedgerTotals::carried`: with projection and `K_t != K_n` a turn moves force between
+//! the two springs, `F_n F_t dtheta (1/K_t - 1/K_n)` to first order, which no force works for;
+//! a prestressed packing at rest drifts by that much), all from the kernel's [`Ledger`]. For one linear spring with overlap `x_n`, `F_n = -k x_n`, the ledger's
 //! spring work per step is `h F_n (u_n + u_{n+1})/2` and `x_{n+1} - x_n = dt u_{n+1}`; the sum
 //! telescopes, `sum_n x_n (x_{n+1} - x_{n-1}) = x_{N-1} x_N - x_{-1} x_0`, so that exactly
 //!
@@ -110,7 +113,7 @@ impl EnergyGuard {
         self.openings += self.contacts.saturating_sub(contacts);
         self.contacts = contacts;
         self.k_peak = self.k_peak.max(totals.kinetic);
-        let e = totals.kinetic + s - totals.work_body;
+        let e = totals.kinetic + s - totals.work_body - totals.carried;
         self.scale = self.scale.max(totals.kinetic + s + totals.work_body.abs());
         let tolerance = b.abs()
             + self.b0.abs()
