@@ -41,6 +41,8 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn main(args: Args) -> Result<(), CliError> {
+    // Read before the measurements: the page names the revision that was measured.
+    let revision = revision();
     let base = Base::load(&args.data).map_err(CliError::bad_input)?;
     let threads = args.threads as usize;
     let load = page::load_average();
@@ -96,10 +98,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     };
     println!("{}", page::table(&results));
     if args.write_report {
-        let prov = Provenance {
-            command,
-            revision: revision(),
-        };
+        let prov = Provenance { command, revision };
         write_page(&args.out, &page::page(&results, &prov))?;
         eprintln!("wrote {}", args.out.join("scaling.md").display());
     }

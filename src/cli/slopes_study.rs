@@ -66,6 +66,8 @@ pub fn packings_present(dir: &Path, quick: bool) -> bool {
 
 /// Runs the study (or merges) and writes the report.
 pub fn main(a: StudyArgs) -> Result<(), CliError> {
+    // Read before the runs: the pages name the revision that computed them.
+    let revision = revision();
     let clock = Instant::now();
     let specs = study::runs(a.quick);
     let packings = load_packings(&a.packings, &study::needed_packings(&specs))?;
@@ -103,10 +105,7 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     if a.quick {
         command.push_str(" --quick");
     }
-    let prov = Provenance {
-        command,
-        revision: revision(),
-    };
+    let prov = Provenance { command, revision };
     let page = page::page(&results, &packings, &prov, a.quick);
     let target = if a.quick {
         a.out.join("report")
@@ -137,6 +136,7 @@ pub fn ensemble(
     out: &Path,
     reports: &Path,
 ) -> Result<(), CliError> {
+    let revision = revision();
     let clock = Instant::now();
     let mut config = if quick {
         check::Config::short()
@@ -166,10 +166,7 @@ pub fn ensemble(
     if sliding == SlidingSplit::Spring {
         command.push_str(" --sliding spring");
     }
-    let prov = Provenance {
-        command,
-        revision: revision(),
-    };
+    let prov = Provenance { command, revision };
     let page = check::page(&outcome, &prov);
     let target = if quick {
         out.join("report")
