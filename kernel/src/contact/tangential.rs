@@ -116,9 +116,7 @@ fn coulomb_limit(
 ///
 /// Section 3.5 is silent on the split; this is the one the scene files, the packings and the
 /// slope study use ([`Coulomb`] stays selectable). In a CLI fuzz of 300 scenes it removed 4
-/// of the 5 energy-guard stops below the predicted dt that [`Coulomb`] shows, and it brings
-/// the slope study's dt of 1e-4 s within two standard errors of the dt = 1e-6 s reference
-/// (`reports/ensemble.md`).
+/// of the 5 energy-guard stops below the predicted dt that [`Coulomb`] shows.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct DissipativeCoulomb;
 
