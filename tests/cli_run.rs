@@ -277,3 +277,25 @@ fn an_unstable_run_exits_3_with_a_failure_summary() {
     let suggested = failure["suggested_dt"].as_f64().unwrap();
     assert!(suggested > 0.0 && suggested < 1e-3, "{suggested}");
 }
+
+#[test]
+fn a_bad_ensemble_amplitude_exits_2_before_any_run() {
+    let dir = workdir("bad_amplitude");
+    let reports = dir.join("reports");
+    for bad in ["-1e-9", "0", "inf"] {
+        let output = Command::new(env!("CARGO_BIN_EXE_dem"))
+            .args([
+                "slopes",
+                "--ensemble-check",
+                &format!("--amplitude={bad}"),
+                "--reports",
+            ])
+            .arg(&reports)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{bad}: {stderr}");
+        assert!(stderr.contains("--amplitude"), "{bad}: {stderr}");
+        assert!(!reports.exists(), "{bad}: reports written");
+    }
+}

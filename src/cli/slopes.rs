@@ -64,6 +64,10 @@ pub struct Args {
     /// `ensemble_spring.md`).
     #[arg(long, value_name = "SPLIT", requires = "ensemble_check", value_parser = ["spring", "dissipative"])]
     sliding: Option<String>,
+    /// Ensemble check: the largest displacement per coordinate of the perturbed copies, m
+    /// (default 1e-9; written to `ensemble_a<M>.md`).
+    #[arg(long, value_name = "M", requires = "ensemble_check")]
+    amplitude: Option<f64>,
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
@@ -83,13 +87,17 @@ pub fn main(args: Args) -> Result<(), CliError> {
     }
     if args.ensemble_check {
         let quick = args.quick;
-        return super::slopes_study::ensemble(
+        let options = super::slopes_study::EnsembleArgs {
             quick,
-            args.copies,
-            match args.sliding.as_deref() {
+            copies: args.copies,
+            sliding: match args.sliding.as_deref() {
                 Some("spring") => SlidingSplit::Spring,
                 _ => SlidingSplit::Dissipative,
             },
+            amplitude: args.amplitude,
+        };
+        return super::slopes_study::ensemble(
+            &options,
             &args.out,
             &args
                 .study_out
@@ -139,6 +147,7 @@ fn args_clone(a: &Args) -> Args {
         ensemble_check: a.ensemble_check,
         copies: a.copies,
         sliding: a.sliding.clone(),
+        amplitude: a.amplitude,
     }
 }
 

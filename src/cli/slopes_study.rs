@@ -124,29 +124,48 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// What `dem slopes --ensemble-check` was asked for.
+pub struct EnsembleArgs {
+    /// The shortened check (`--quick`).
+    pub quick: bool,
+    /// Copies per arm instead of the default (`--copies`).
+    pub copies: Option<u64>,
+    /// Sliding split of every run (`--sliding`).
+    pub sliding: SlidingSplit,
+    /// Perturbation amplitude instead of the default 1e-9 m (`--amplitude`).
+    pub amplitude: Option<f64>,
+}
+
 /// `dem slopes --ensemble-check [--quick]`: the ensemble check of issue 7
-/// ([`dem_validation::slope::ensemble`]), all runs in parallel; writes `ensemble.md` and its
-/// figure to `reports` (with `quick`: the shortened check, to `out/report/`); `copies`
-/// overrides the copies per arm; `sliding` is the sliding split of every run.
+/// ([`dem_validation::slope::ensemble`]), all runs in parallel; writes `ensemble.md` (a page
+/// name with the non-default options) and its figure to `reports` (with `quick`: the
+/// shortened check, to `out/report/`).
 pub fn ensemble(
-    quick: bool,
-    copies: Option<u64>,
-    sliding: SlidingSplit,
+    args: &EnsembleArgs,
     packings: &Path,
     out: &Path,
     reports: &Path,
 ) -> Result<(), CliError> {
     let revision = revision();
     let clock = Instant::now();
+    let quick = args.quick;
     let mut config = if quick {
         check::Config::short()
     } else {
         check::Config::full()
     };
-    if let Some(n) = copies {
+    if let Some(n) = args.copies {
         config.copies = n;
     }
-    config.sliding = sliding;
+    config.sliding = args.sliding;
+    if let Some(a) = args.amplitude {
+        if !(a.is_finite() && a > 0.0) {
+            return Err(CliError::bad_input(format!(
+                "--amplitude {a}: must be a positive number of metres"
+            )));
+        }
+        config.amplitude = a;
+    }
     let loaded = load_packings(packings, std::slice::from_ref(&config.packing))?;
     let packing = &loaded[&config.packing];
     let total = config.specs().len();
@@ -163,8 +182,14 @@ pub fn ensemble(
     if quick {
         command.push_str(" --quick");
     }
-    if sliding == SlidingSplit::Spring {
+    if let Some(n) = args.copies {
+        command.push_str(&format!(" --copies {n}"));
+    }
+    if args.sliding == SlidingSplit::Spring {
         command.push_str(" --sliding spring");
+    }
+    if let Some(a) = args.amplitude {
+        command.push_str(&format!(" --amplitude {a:e}"));
     }
     let prov = Provenance { command, revision };
     let page = check::page(&outcome, &prov);

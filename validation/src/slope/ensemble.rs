@@ -556,7 +556,20 @@ pub fn conclusion(o: &Outcome) -> String {
     s
 }
 
-/// The page `ensemble.md` (`ensemble_spring.md` for the spring sliding split).
+/// What the page and figure names add for a check that is not the default one: `_spring` for
+/// the spring sliding split, `_a<amplitude>` (e.g. `_a1e-4`) for another perturbation size.
+fn page_suffix(c: &Config) -> String {
+    let mut s = String::new();
+    if c.sliding == SlidingSplit::Spring {
+        s.push_str("_spring");
+    }
+    if c.amplitude != PERTURBATION {
+        s.push_str(&format!("_a{:e}", c.amplitude));
+    }
+    s
+}
+
+/// The page `ensemble.md` (with [`page_suffix`] for a check that is not the default one).
 pub fn page(o: &Outcome, prov: &Provenance) -> Page {
     let c = &o.config;
     let r = o.reference();
@@ -637,10 +650,7 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
          from the 1e-9 m perturbation as the flow develops.\n\n{}",
         spread_table(o)
     ));
-    let suffix = match o.config.sliding {
-        SlidingSplit::Spring => "_spring",
-        SlidingSplit::Dissipative => "",
-    };
+    let suffix = page_suffix(&o.config);
     detail.figure(
         &format!("figures/ensemble{suffix}_delta_s.svg"),
         "Delta-S(t) of every run of every ensemble",
@@ -678,6 +688,16 @@ mod tests {
         let far = Stats::of(&[9.0, 9.1, 8.9, 9.0, 9.0]);
         let v = Verdict::of(&far, &r);
         assert!(!v.within_range && !v.within_2se);
+    }
+
+    #[test]
+    fn pages_of_other_checks_get_their_own_names() {
+        let mut c = Config::full();
+        assert_eq!(page_suffix(&c), "");
+        c.sliding = SlidingSplit::Spring;
+        assert_eq!(page_suffix(&c), "_spring");
+        c.amplitude = 1e-4;
+        assert_eq!(page_suffix(&c), "_spring_a1e-4");
     }
 
     #[test]
