@@ -268,7 +268,7 @@ fn guard_section() -> Section {
     let (plain, guarded) = (time(false), time(true));
     s.push(&format!(
         "The guard (`validation/src/stability/guard.rs`) needs the kernel's `Ledger`, which \
-         works every step, and checks `E = K + S - W_body` every {CHECK_EVERY} steps (O(n + \
+         works every step, and checks `E = K + S - W_body - C` (C: the stored energy the projected history gained on turned normals) every {CHECK_EVERY} steps (O(n + \
          contacts)). On the 100-disk packing: {:.2} us per step without, {:.2} us with ledger \
          and guard ({:+.0} %). Timings vary from run to run.",
         plain * 1e6,
