@@ -1,32 +1,33 @@
 //! The ensemble check of issue 7 ("Remove the damping limit"), shortened: Delta-S of packing
 //! (j) with the study's second-order scheme at its dt = 1e-4 s lies within the spread of an
-//! ensemble of the thesis scheme at dt = 1e-6 s (five copies, positions perturbed by 1e-9 m).
-//! The full check is `cargo run --release -- slopes --ensemble-check` (reports/ensemble.md).
-//! Needs the packing files of `packings/` (`dem slopes --packings-only`).
+//! ensemble of the thesis scheme at dt = 1e-6 s (five copies, 1.5 s). The full checks are
+//! `cargo run --release -- slopes --ensemble-check [--amplitude M]` (reports/ensemble.md,
+//! reports/ensemble_a1e-4.md). Needs the packing files of `packings/`
+//! (`dem slopes --packings-only`).
 //!
-//! Status: this is the issue's acceptance criterion and it does NOT hold yet. Here (1.5 s, five
-//! copies) the study's mean time-averaged Delta-S is 7.13 cm against a reference range of
-//! 7.26-7.63 cm (run at 86e9b49). The full check (3 s, fifteen copies, reports/ensemble.md)
-//! puts the study's mean inside the reference range but 3.5 % (3 standard errors) below its
-//! mean; the second-order scheme at dt = 2.5e-5 s is still 2.1 % low, so the bias falls with dt
-//! far more slowly than a second-order error. Its cause is the default sliding split
-//! (`Coulomb`), whose energy creation depends on dt: with `DissipativeCoulomb`
-//! (`--sliding dissipative`) the 15-copy means were 13.34 cm (reference) and 13.49 cm (study's
-//! dt), within two standard errors. The test is kept as the criterion to meet, not weakened;
-//! whether it passes with the dissipative split as the default is the next thing to run.
+//! Status of the issue's yardstick, copies perturbed by 1e-9 m: it does NOT hold. Here the
+//! study's mean time-averaged Delta-S is 6.66 cm against a reference range of 6.87-7.04 cm (run
+//! at 3f48320); the full check (3 s, fifteen copies) puts it 3.4 % below the reference, outside
+//! 2 SE and just outside the range. The verdict of such narrow ensembles depends on details
+//! at this level: with the spring sliding split the full check passes (-0.6 %), and last
+//! session's packings (settled with the spring split) gave the opposite pair of verdicts.
+//! Perturbing by 1e-4 m (a tenth of a typical overlap) instead moves the reference's own mean
+//! by 2.7 %, and the full check then has every arm within 2 SE (study's dt -1.2 %): the second
+//! test checks that yardstick, shortened in the same way.
 
 use std::path::Path;
 
 use dem_validation::packing::file;
 use dem_validation::slope::ensemble::{check, Config};
 
-#[test]
-#[ignore = "slow (five runs of 1.5e6 steps at dt = 1e-6 s, ~2-4 min on 2 cores) and currently failing: see reports/ensemble.md"]
-fn study_dt_lies_within_the_fine_ensemble_spread() {
+/// Runs the shortened check with copies perturbed by up to `amplitude` metres and asserts that
+/// every judged arm's mean time-averaged Delta-S lies within the reference's min-max range.
+fn shortened_check_holds(amplitude: f64) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/packing_j.toml");
     let text = std::fs::read_to_string(&path).expect("packings/packing_j.toml");
     let packing = file::from_toml(&text).expect("packing file");
-    let config = Config::short();
+    let mut config = Config::short();
+    config.amplitude = amplitude;
     let out = check(&config, &packing, &|_| {}).expect("ensemble runs");
     let reference = out.reference();
     assert_eq!(
@@ -43,4 +44,16 @@ fn study_dt_lies_within_the_fine_ensemble_spread() {
             a.arm.name, a.time_avg.mean, reference.time_avg.min, reference.time_avg.max
         );
     }
+}
+
+#[test]
+#[ignore = "slow (five runs of 1.5e6 steps at dt = 1e-6 s, ~2-4 min on 2 cores) and currently failing: see the module doc"]
+fn study_dt_lies_within_the_fine_ensemble_spread() {
+    shortened_check_holds(dem_validation::slope::study::PERTURBATION);
+}
+
+#[test]
+#[ignore = "slow (five runs of 1.5e6 steps at dt = 1e-6 s, ~2-4 min on 2 cores)"]
+fn study_dt_lies_within_the_spread_of_copies_perturbed_by_a_tenth_of_an_overlap() {
+    shortened_check_holds(1e-4);
 }
