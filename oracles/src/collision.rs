@@ -314,11 +314,14 @@ mod tests {
                 k * v0 * m.pos + c * v0 * m.vel
             };
             let step = 1.0 / (16.0 * p.omega() * (1.0 + 2.0 * zeta));
-            let mut hi = step;
+            // The bracket keeps the last sample with F > 0 itself: recomputing it as
+            // `hi - step` can round onto the root (critical damping puts it exactly on a sample).
+            let (mut lo, mut hi) = (0.0, step);
             while force(hi) > 0.0 {
+                lo = hi;
                 hi += step;
             }
-            let root = bisect(force, hi - step, hi);
+            let root = bisect(force, lo, hi);
             let tf = p.contact_duration().unwrap();
             let m = osc.unit_velocity(tf);
             let slope = (k * v0 * m.vel + c * v0 * m.acc).abs();
