@@ -108,13 +108,13 @@ pub fn csv(all: &[RunResult]) -> String {
          surface_initial,springs,broken,ds_end_m,ds_time_avg_m,change_percent,max_tension_n,\
          drag_work_j,gravity_work_j,dashpot_j,friction_kernel_j,contact_spring_work_j,\
          contact_stored_change_j,global_j,broken_springs_j,reinforcement_stored_j,\
-         reinforcement_work_j,kinetic_change_j,failure\n",
+         reinforcement_work_j,kinetic_change_j,carried_j,failure\n",
     );
     for r in all {
         let (p, e) = (&r.spec, &r.energy);
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             p.id,
             p.set,
             p.packing,
@@ -145,6 +145,7 @@ pub fn csv(all: &[RunResult]) -> String {
             e.reinforcement_stored,
             e.reinforcement_work,
             e.kinetic_change,
+            e.carried,
             r.failure.clone().unwrap_or_default()
         );
     }
@@ -162,6 +163,7 @@ fn energy_table(all: &[RunResult]) -> String {
         "dashpots",
         "global",
         "contact springs (-W - dE)",
+        "of which carried onto turned normals",
         "friction (kernel)",
         "broken springs",
         "reinf. stored",
@@ -185,6 +187,7 @@ fn energy_table(all: &[RunResult]) -> String {
             mj(e.dashpot),
             mj(e.global),
             mj(contact),
+            mj(-e.carried),
             mj(e.friction),
             mj(e.broken_springs),
             mj(e.reinforcement_stored),
@@ -316,7 +319,7 @@ pub fn page(
     s.push(&runs_table(all));
     sections.push(s);
     let mut s = Section::new("Energy ledger of each run (mJ)");
-    s.push("Where the work of the drag and of gravity goes. The kernel's ledger closes exactly for the kinetic energy (`dK = W_drag + W_gravity + W_contact springs + W_reinforcement - dashpots - global`, the last column, round-off). The contact springs' loss is `-W - dE_stored` (Coulomb sliding plus the incremental springs' and history projection's non-conservation); the kernel's own slip-loss figure, `F_t (F_t,trial - F_t) / K_t` summed over sliding steps, is shown beside it (with the dissipative split never negative; it does not enter the books). Reinforcement work = `-(stored + broken)` to the scheme's accuracy.");
+    s.push("Where the work of the drag and of gravity goes. The kernel's ledger closes exactly for the kinetic energy (`dK = W_drag + W_gravity + W_contact springs + W_reinforcement - dashpots - global`, the last column, round-off). The contact springs' loss is `-W - dE_stored` (Coulomb sliding plus the incremental springs' and history projection's non-conservation); the next column is the projection's share, minus the stored energy the history gained when it was carried onto turned normals (kernel ledger `carried`); the kernel's own slip-loss figure, `F_t (F_t,trial - F_t) / K_t` summed over sliding steps, is shown beside it (with the dissipative split never negative; it does not enter the books). Reinforcement work = `-(stored + broken)` to the scheme's accuracy.");
     s.push(&energy_table(all));
     sections.push(s);
     let mut s = Section::new("Flow velocity implied by H");

@@ -298,6 +298,7 @@ fn finish<T: TangentialLaw>(
         kinetic_change: l.kinetic - l.kinetic_initial,
         contact_stored_change: sim.stored_spring_energy() - tally.contact_energy_initial,
         reinforcement_stored,
+        carried: l.carried,
     };
     let t = sim.time();
     let (_, springs) = reinforcement(spec, state);

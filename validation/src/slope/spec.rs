@@ -37,6 +37,10 @@ pub struct Perturbation {
     pub amplitude: f64,
 }
 
+/// The version of what a [`RunResult`] holds, part of [`RunSpec::key`]: results of an older
+/// format are run again rather than read with missing figures (2: `EnergyBook::carried`).
+const RESULT_FORMAT: &[u8] = b"result format 2\n";
+
 /// One run of the parametric study.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunSpec {
@@ -84,7 +88,7 @@ impl RunSpec {
     pub fn key(&self, packing: &PackingState) -> u64 {
         let spec = serde_json::to_string(self).expect("a RunSpec serialises");
         let packing = file::to_toml(packing, "");
-        [spec.as_bytes(), b"\n", packing.as_bytes()]
+        [RESULT_FORMAT, spec.as_bytes(), b"\n", packing.as_bytes()]
             .iter()
             .flat_map(|b| b.iter())
             .fold(0xcbf2_9ce4_8422_2325, |h: u64, &b| {
@@ -119,6 +123,9 @@ pub struct EnergyBook {
     pub contact_stored_change: f64,
     /// Elastic energy in the intact reinforcement springs at the end.
     pub reinforcement_stored: f64,
+    /// Stored energy the contact springs gained by carrying their history onto turned normals
+    /// (kernel `LedgerTotals::carried`; part of `-W_contact - dE_contact`, worked by no force).
+    pub carried: f64,
 }
 
 impl EnergyBook {
