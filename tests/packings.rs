@@ -5,15 +5,14 @@
 
 use std::f64::consts::PI;
 
-use dem_kernel::{Material, NoExternal, NoLedger, SchemeOptions, Setup, Simulation, Vec2};
-use dem_validation::detection::detector;
+use dem_kernel::{Material, NoExternal, SchemeOptions, Setup, Vec2};
 use dem_validation::packing::design::{self, Target};
 use dem_validation::packing::measure::{
     regression, surface_particles, void_ratio, GeometricContacts, Region,
 };
 use dem_validation::packing::{
-    box_walls, file, generate, particles_at_rest, settle, Criterion, Domain, GenerationSpec,
-    PackingState, SettlingLaw, Specimen,
+    box_walls, file, generate, particles_at_rest, settle, settling_sim, Criterion, Domain,
+    GenerationSpec, PackingState, Specimen,
 };
 use dem_validation::scene::Scene;
 
@@ -98,13 +97,7 @@ fn settled_small() -> (Specimen, PackingState, f64) {
         dt: design::DT,
         options: SchemeOptions::default(),
     };
-    let mut sim = Simulation::new(
-        setup,
-        detector(),
-        SettlingLaw::default(),
-        NoExternal,
-        NoLedger,
-    );
+    let mut sim = settling_sim(setup, NoExternal);
     let settled = settle(&mut sim, g, &Criterion::packing(0.2, 6.0), |_, _| {}).unwrap();
     (s, PackingState::capture(&sim, g), settled.t)
 }

@@ -147,20 +147,12 @@ fn the_energy_guard_stops_a_dashpot_pumped_run() {
 /// `carried` term books it, so the guard stays quiet; the run loses energy otherwise.
 #[test]
 fn the_energy_guard_books_the_history_carried_onto_turned_normals() {
-    use dem_kernel::{Ledger, Nbs, NoExternal, Simulation};
-    use dem_validation::packing::SettlingLaw;
+    use dem_kernel::Ledger;
     use dem_validation::stability::guard::EnergyGuard;
     let soft = Packing::settle(10, 10, 200.0);
     let mut setup = soft.setup.clone();
     setup.dt = 1e-5;
-    let mut sim = Simulation::new(
-        setup,
-        Nbs::new(),
-        SettlingLaw::default(),
-        NoExternal,
-        Ledger::default(),
-    );
-    sim.load_history(0, soft.pairs.iter().copied(), soft.walls.iter().copied());
+    let mut sim = soft.simulation(setup, Ledger::default());
     let omega = 2.0
         * (200.0
             / soft

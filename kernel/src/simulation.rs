@@ -612,7 +612,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 // A sliding contact's tangential force is fixed by the limit: its spring plus
                 // whatever dashpot part the law assigns (none for `Coulomb`); only a sticking
                 // contact's tangential dashpot is solved for.
-                let f_t = if c.forces.sliding && c.forces.dashpot_t != 0.0 {
+                let f_t = if c.forces.sliding {
                     c.forces.spring_t + c.forces.dashpot_t
                 } else {
                     c.forces.spring_t

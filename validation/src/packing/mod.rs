@@ -24,4 +24,6 @@ pub use body_force::HorizontalBodyForce;
 pub use domain::Domain;
 pub use generate::{generate, Disk, DiskKind, Dropped, GenerationError, GenerationSpec, Specimen};
 pub use settle::{settle, Criterion, Residual, SettleError, Settled};
-pub use state::{box_walls, particles_at_rest, PackingSim, PackingState, SettlingLaw};
+pub use state::{
+    box_walls, particles_at_rest, settling_sim, PackingSim, PackingState, SettlingLaw,
+};

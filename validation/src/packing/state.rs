@@ -15,6 +15,17 @@ pub type SettlingLaw = DissipativeCoulomb;
 /// The settling composition: NBS contact detection, [`SettlingLaw`], no ledger.
 pub type PackingSim<E> = Simulation<Detector, SettlingLaw, E, NoLedger>;
 
+/// A fresh settling simulation of `setup` with the external forces `external`.
+pub fn settling_sim<E: ExternalForces>(setup: Setup, external: E) -> PackingSim<E> {
+    Simulation::new(
+        setup,
+        detector(),
+        SettlingLaw::default(),
+        external,
+        NoLedger,
+    )
+}
+
 /// Everything needed to resume a run exactly: particles (positions at `steps_done * dt`,
 /// half-step velocities `V^{T - dT/2}` of the next step), walls, material, gravity, the time
 /// step and the contact history of the last step taken (thesis sign: force on i, compression
@@ -73,13 +84,7 @@ impl PackingState {
             dt: self.dt,
             options: SchemeOptions::default(),
         };
-        let mut sim = Simulation::new(
-            setup,
-            detector(),
-            SettlingLaw::default(),
-            external,
-            NoLedger,
-        );
+        let mut sim = settling_sim(setup, external);
         sim.load_history(
             0,
             self.pairs.iter().copied(),

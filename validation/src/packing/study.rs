@@ -4,7 +4,6 @@
 //! (Fig. 4-4). Packings are made in parallel (rayon); each is computed sequentially from its
 //! seed, so the results do not depend on the thread count.
 
-use crate::detection::detector;
 use dem_kernel::{Failure, Material, NoExternal, Particles, SchemeOptions, Setup, Vec2};
 use rayon::prelude::*;
 
@@ -13,8 +12,8 @@ use super::design::{self, Target, BOX_WIDTH, SLOPE_RETENTION, SLOPE_TOLERANCE_DE
 use super::generate::Specimen;
 use super::measure::{self, GeometricContacts, Line, Region, VoidRatio};
 use super::settle::{residual, settle, Criterion, Settled};
-use super::state::{box_walls, particles_at_rest, PackingSim, PackingState, SettlingLaw};
-use dem_kernel::{ExternalForces, NoLedger, Simulation};
+use super::state::{box_walls, particles_at_rest, settling_sim, PackingState};
+use dem_kernel::ExternalForces;
 
 /// Gravity, m/s^2.
 pub const GRAVITY: Vec2 = Vec2::new(0.0, -9.81);
@@ -225,13 +224,7 @@ fn settle_specimen<E: ExternalForces>(
     criterion: &Criterion,
     mut frames: Option<&mut Vec<Frame>>,
 ) -> Result<(Settled, PackingState), String> {
-    let mut sim: PackingSim<E> = Simulation::new(
-        setup(specimen, material, dt),
-        detector(),
-        SettlingLaw::default(),
-        external,
-        NoLedger,
-    );
+    let mut sim = settling_sim(setup(specimen, material, dt), external);
     let every = (FRAME_EVERY / criterion.check_every).round() as usize;
     let mut k = 0;
     let settled = settle(&mut sim, GRAVITY, criterion, |t, p| {
@@ -470,13 +463,7 @@ fn body_force_packing(
 /// below 0.01 after `trial` seconds (a lagged dashpot past its limit does not always blow up:
 /// the no-tension clamp bounds it, and it shows as forces flipping sign every step instead).
 fn stable_at(specimen: &Specimen, material: Material, dt: f64, trial: f64) -> bool {
-    let mut sim: PackingSim<NoExternal> = Simulation::new(
-        setup(specimen, material, dt),
-        detector(),
-        SettlingLaw::default(),
-        NoExternal,
-        NoLedger,
-    );
+    let mut sim = settling_sim(setup(specimen, material, dt), NoExternal);
     let steps = (trial / dt).round() as u64;
     for _ in 0..steps {
         if let Err(Failure { .. }) = sim.step() {

@@ -3,11 +3,10 @@
 //! second-order scheme at a large step for a fixed time (no rest criterion). Not the study's
 //! packings (those are `dem slopes --packings-only`'s files).
 
-use crate::detection::detector;
-use dem_kernel::{NoExternal, NoLedger, SchemeOptions, Setup, Simulation};
+use dem_kernel::{NoExternal, SchemeOptions, Setup};
 
 use crate::packing::design::{heap_specimen, material, Target, SLOPE_RETENTION};
-use crate::packing::state::{box_walls, particles_at_rest, SettlingLaw};
+use crate::packing::state::{box_walls, particles_at_rest, settling_sim};
 use crate::packing::study::GRAVITY;
 use crate::packing::PackingState;
 
@@ -31,13 +30,7 @@ pub fn heap(count: usize, slope_deg: f64, seed: u64, settle: f64) -> Result<Pack
         dt: SETTLE_DT,
         options: SchemeOptions::second_order(),
     };
-    let mut sim = Simulation::new(
-        setup,
-        detector(),
-        SettlingLaw::default(),
-        NoExternal,
-        NoLedger,
-    );
+    let mut sim = settling_sim(setup, NoExternal);
     for _ in 0..(settle / SETTLE_DT).round() as u64 {
         sim.step()
             .map_err(|f| format!("settling failed: {}", f.reason))?;

@@ -6,8 +6,8 @@
 //! the stored energy the springs gained when their history was carried onto a turned contact
 //! frame (`LedgerTotals::carried`: with projection and `K_t != K_n` a turn moves force between
 //! the two springs, `F_n F_t dtheta (1/K_t - 1/K_n)` to first order, which no force works for;
-//! a prestressed packing at rest drifts by that much), all from the kernel's [`Ledger`]. For one linear spring with overlap `x_n`, `F_n = -k x_n`, the ledger's
-//! spring work per step is `h F_n (u_n + u_{n+1})/2` and `x_{n+1} - x_n = dt u_{n+1}`; the sum
+//! a prestressed packing at rest drifts by that much), all from the kernel's [`Ledger`]. For
+//! one linear spring with overlap `x_n`, `F_n = -k x_n`, the ledger's spring work per step is `h F_n (u_n + u_{n+1})/2` and `x_{n+1} - x_n = dt u_{n+1}`; the sum
 //! telescopes, `sum_n x_n (x_{n+1} - x_{n-1}) = x_{N-1} x_N - x_{-1} x_0`, so that exactly
 //!
 //! `E(N) - E(0) = -D - B(N) - B(0) - sum_ended b_c`, with `B = (dt/2) sum_c (F_n dV_n + F_t dV_t)`

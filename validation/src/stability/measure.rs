@@ -26,7 +26,6 @@
 //! The bisection halves the bracket in log dt 16 times (relative resolution ~2e-5 of a
 //! factor-4 bracket).
 
-use crate::packing::SettlingLaw;
 use dem_kernel::{
     AllPairs, ExternalForces, Frictionless, Material, NoExternal, NoLedger, NoPairs, PairDetector,
     Particles, SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
@@ -261,14 +260,7 @@ impl Case for PackingCase {
         setup.material.beta = self.params.beta;
         setup.material.alpha = self.params.alpha;
         self.packing.perturb(&mut setup.particles);
-        let mut sim = Simulation::new(
-            setup,
-            dem_kernel::Nbs::new(),
-            SettlingLaw::default(),
-            NoExternal,
-            NoLedger,
-        );
-        self.packing.load(&mut sim);
+        let mut sim = self.packing.simulation(setup, NoLedger);
         let damped = self.params.beta > 0.0 || self.params.alpha > 0.0;
         let initial = kinetic(sim.particles());
         envelope_bounded(quarters(&mut sim, steps_of(t_end, dt)), initial, damped)

@@ -11,7 +11,8 @@
 use crate::packing::SettlingLaw;
 use dem_kernel::contact::SpringHistory;
 use dem_kernel::{
-    Material, Nbs, NoExternal, NoLedger, Particles, SchemeOptions, Setup, Simulation, Vec2, Wall,
+    EnergyLedger, Material, Nbs, NoExternal, NoLedger, Particles, SchemeOptions, Setup, Simulation,
+    Vec2, Wall,
 };
 
 use super::closed_form::lagged_dashpot_limit;
@@ -139,11 +140,21 @@ impl Packing {
         }
     }
 
-    /// Loads the settled contact history into a fresh simulation of this packing.
-    pub fn load<D: dem_kernel::PairDetector, T: dem_kernel::TangentialLaw>(
+    /// A simulation that continues this settled packing from `setup` (its own [`Self::setup`],
+    /// possibly with another dt, damping or perturbed velocities), the contact history loaded.
+    pub fn simulation<L: EnergyLedger>(
         &self,
-        sim: &mut Simulation<D, T, NoExternal, NoLedger>,
-    ) {
+        setup: Setup,
+        ledger: L,
+    ) -> Simulation<Nbs, SettlingLaw, NoExternal, L> {
+        let mut sim = Simulation::new(
+            setup,
+            Nbs::new(),
+            SettlingLaw::default(),
+            NoExternal,
+            ledger,
+        );
         sim.load_history(0, self.pairs.iter().copied(), self.walls.iter().copied());
+        sim
     }
 }

@@ -3,8 +3,7 @@
 
 use std::time::Instant;
 
-use crate::packing::SettlingLaw;
-use dem_kernel::{Ledger, Nbs, NoExternal, NoLedger, Simulation};
+use dem_kernel::{Ledger, NoLedger};
 
 use super::closed_form::lagged_dashpot_limit;
 use super::guard::{EnergyGuard, CHECK_EVERY};
@@ -234,14 +233,7 @@ fn guard_section() -> Section {
     let time = |ledger: bool| {
         let clock = Instant::now();
         if ledger {
-            let mut sim = Simulation::new(
-                setup.clone(),
-                Nbs::new(),
-                SettlingLaw::default(),
-                NoExternal,
-                Ledger::default(),
-            );
-            sim.load_history(0, soft.pairs.iter().copied(), soft.walls.iter().copied());
+            let mut sim = soft.simulation(setup.clone(), Ledger::default());
             let mut guard = EnergyGuard::new(&sim, 700.0);
             for _ in 0..steps {
                 sim.step().expect("stable");
@@ -251,14 +243,7 @@ fn guard_section() -> Section {
                 );
             }
         } else {
-            let mut sim = Simulation::new(
-                setup.clone(),
-                Nbs::new(),
-                SettlingLaw::default(),
-                NoExternal,
-                NoLedger,
-            );
-            soft.load(&mut sim);
+            let mut sim = soft.simulation(setup.clone(), NoLedger);
             for _ in 0..steps {
                 sim.step().expect("stable");
             }
@@ -268,8 +253,8 @@ fn guard_section() -> Section {
     let (plain, guarded) = (time(false), time(true));
     s.push(&format!(
         "The guard (`validation/src/stability/guard.rs`) needs the kernel's `Ledger`, which \
-         works every step, and checks `E = K + S - W_body - C` (C: the stored energy the projected history gained on turned normals) every {CHECK_EVERY} steps (O(n + \
-         contacts)). On the 100-disk packing: {:.2} us per step without, {:.2} us with ledger \
+         works every step, and checks `E = K + S - W_body - C` (C: the stored energy the \
+         projected history gained on turned normals) every {CHECK_EVERY} steps (O(n + contacts)). On the 100-disk packing: {:.2} us per step without, {:.2} us with ledger \
          and guard ({:+.0} %). Timings vary from run to run.",
         plain * 1e6,
         guarded * 1e6,
