@@ -6,7 +6,7 @@ use std::marker::PhantomData;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crate::contact::law::{carried_energy, limits, trial_springs};
+use crate::contact::law::{carried_energy, limits, resolve, Resolved};
 use crate::contact::store::{pair_key, unpack_key};
 use crate::contact::tangential::TangentialLaw;
 use crate::contact::{ContactGeometry, ContactStore, RelativeVelocity, SpringHistory};
@@ -100,15 +100,13 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
 /// cost of starting each chunk's history cursor, a binary search).
 const CHUNKS_PER_THREAD: usize = 8;
 
-/// One contact of the parallel pair pass: its key, new history and the forces it applies, as
-/// the serial pass would apply them.
+/// One pair contact of the parallel pair pass, resolved on a worker and applied on the calling
+/// thread in candidate order.
 #[derive(Clone, Copy, Debug)]
 struct PairOut {
     key: u64,
-    hist: SpringHistory,
-    on_i: Vec2,
-    torque_i: f64,
-    torque_j: f64,
+    geo: ContactGeometry,
+    resolved: ResolvedContact,
 }
 
 /// The contacts one worker found in its contiguous range of candidates, in candidate order.
@@ -116,6 +114,46 @@ struct PairOut {
 struct PairChunk {
     out: Vec<PairOut>,
     too_deep: Option<usize>,
+}
+
+/// One contact resolved from the previous state by [`resolve`] (the same for the serial pass,
+/// the parallel pass and either scheme) and, for the energy ledger, the stored energy its
+/// history gained by being carried onto the current frame ([`carried_energy`]).
+#[derive(Clone, Copy, Debug)]
+struct ResolvedContact {
+    contact: Resolved,
+    /// `Some` for a contact with a history when a ledger records it.
+    carried: Option<f64>,
+}
+
+impl ResolvedContact {
+    /// Resolves the contact of geometry `geo` at relative velocity `dv` from its `previous`
+    /// history; the carried energy only when `ledger` is set.
+    #[inline(always)]
+    fn new<T: TangentialLaw>(
+        physics: &ContactPhysics,
+        options: SchemeOptions,
+        geo: &ContactGeometry,
+        dv: RelativeVelocity,
+        previous: Option<SpringHistory>,
+        increment_dt: f64,
+        ledger: bool,
+    ) -> Self {
+        let carried = match &previous {
+            Some(h) if ledger => Some(carried_energy::<T>(physics, h, geo, options.history)),
+            _ => None,
+        };
+        let contact = resolve::<T>(
+            physics,
+            geo,
+            dv,
+            previous,
+            increment_dt,
+            options.history,
+            options.onset,
+        );
+        ResolvedContact { contact, carried }
+    }
 }
 
 impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simulation<D, T, E, L> {
@@ -313,8 +351,8 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         too_deep
     }
 
-    /// Applies one contact's forces (explicit scheme) or records it for the implicit solve.
-    /// `j = None` is a wall.
+    /// Resolves one contact and applies its forces (explicit scheme) or records it for the
+    /// implicit solve. `j = None` is a wall.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn apply_contact<const DEFERRED: bool>(
@@ -327,61 +365,64 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         increment_dt: f64,
         key: u64,
     ) {
+        let o = self.options;
+        let resolved =
+            ResolvedContact::new::<T>(&self.physics, o, geo, dv, previous, increment_dt, L::ACTIVE);
+        if !DEFERRED {
+            self.commit_contact(i, j, geo, &resolved, key);
+            return;
+        }
+        if let Some(e) = resolved.carried {
+            self.ledger.carried(e);
+        }
         let (ri, rj) = (
             self.particles.radius[i],
             j.map_or(0.0, |j| self.particles.radius[j]),
         );
-        let o = self.options;
-        if L::ACTIVE {
-            if let Some(h) = &previous {
-                let e = carried_energy::<T>(&self.physics, h, geo, o.history);
-                self.ledger.carried(e);
-            }
-        }
-        let (f_n, f_t) = trial_springs::<T>(
-            &self.physics,
-            geo,
-            dv,
-            previous,
-            increment_dt,
-            o.history,
-            o.onset,
-        );
-        let f = limits::<T>(&self.physics, f_n, f_t, dv);
-        let hist = SpringHistory {
-            f_n,
-            f_t: f.spring_t,
-            n: geo.n,
-        };
         let store = if j.is_some() {
             &mut self.pairs
         } else {
             &mut self.wall_contacts
         };
-        if DEFERRED {
-            self.implicit.contacts.push(DampedContact {
-                i: i as u32,
-                j: j.map_or(WALL, |j| j as u32),
-                n: geo.n,
-                t: geo.t,
-                overlap: geo.overlap,
-                ri,
-                rj,
-                f_n,
-                f_t,
-                slot: store.kept(),
-                weight: match previous {
-                    None if o.onset == Onset::Overlap => {
-                        onset_weight(geo.overlap, dv.normal, increment_dt)
-                    }
-                    _ => 1.0,
-                },
-                forces: f,
-            });
-            store.keep(key, hist);
-            return;
+        self.implicit.contacts.push(DampedContact {
+            i: i as u32,
+            j: j.map_or(WALL, |j| j as u32),
+            n: geo.n,
+            t: geo.t,
+            overlap: geo.overlap,
+            ri,
+            rj,
+            f_n: resolved.contact.f_n,
+            f_t: resolved.contact.f_t,
+            slot: store.kept(),
+            weight: match previous {
+                None if o.onset == Onset::Overlap => {
+                    onset_weight(geo.overlap, dv.normal, increment_dt)
+                }
+                _ => 1.0,
+            },
+            forces: resolved.contact.forces,
+        });
+        store.keep(key, resolved.contact.history(geo));
+    }
+
+    /// Keeps a resolved contact's history and applies its force and torque to i and j (the
+    /// opposite force; `j = None` is a wall), and books it in the ledger: the one place where
+    /// the explicit scheme's contact forces enter the force sum, for both passes.
+    #[inline(always)]
+    fn commit_contact(
+        &mut self,
+        i: usize,
+        j: Option<usize>,
+        geo: &ContactGeometry,
+        resolved: &ResolvedContact,
+        key: u64,
+    ) {
+        if let Some(e) = resolved.carried {
+            self.ledger.carried(e);
         }
-        store.keep(key, hist);
+        let f = &resolved.contact.forces;
+        let ri = self.particles.radius[i];
         let on_i = geo.n * f.normal() + geo.t * f.tangential();
         self.force[i] += on_i;
         if T::ACTIVE {
@@ -389,13 +430,18 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         }
         match j {
             Some(j) => {
+                self.pairs.keep(key, resolved.contact.history(geo));
+                let rj = self.particles.radius[j];
                 self.force[j] -= on_i;
                 if T::ACTIVE {
                     self.torque[j] -= f.tangential() * rj;
                 }
-                self.ledger.pair(i, j, geo, &f, ri, rj);
+                self.ledger.pair(i, j, geo, f, ri, rj);
             }
-            None => self.ledger.wall(i, geo, &f, ri),
+            None => {
+                self.wall_contacts.keep(key, resolved.contact.history(geo));
+                self.ledger.wall(i, geo, f, ri);
+            }
         }
     }
 
@@ -414,7 +460,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         }
         self.pairs.begin();
         let mut candidates = std::mem::take(&mut self.candidates);
-        let too_deep = if !DEFERRED && !L::ACTIVE && self.pool.is_some() {
+        let too_deep = if !DEFERRED && self.pool.is_some() {
             self.parallel_pairs(&candidates, increment_dt)
         } else {
             self.serial_pairs::<DEFERRED>(&candidates, increment_dt)
@@ -445,13 +491,19 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         too_deep
     }
 
-    /// The pair contacts of `candidates` on the thread pool (explicit scheme, no ledger); see
-    /// [`Self::with_threads`]. Returns what [`Self::serial_pairs`] returns, bitwise.
+    /// The pair contacts of `candidates` on the thread pool (explicit scheme); see
+    /// [`Self::with_threads`]. Returns what [`Self::serial_pairs`] returns, bitwise: each
+    /// contact is resolved on a worker and committed here in candidate order.
     fn parallel_pairs(&mut self, candidates: &[(u32, u32)], increment_dt: f64) -> Option<usize> {
         let pool = Arc::clone(self.pool.as_ref().expect("a thread pool"));
-        let count = self.threads * CHUNKS_PER_THREAD;
-        self.chunks.resize_with(count, PairChunk::default);
-        let per = candidates.len().div_ceil(count).max(1);
+        let per = candidates
+            .len()
+            .div_ceil(self.threads * CHUNKS_PER_THREAD)
+            .max(1);
+        // Exactly one chunk per slice of candidates: a chunk left over from a step with more
+        // candidates would otherwise be applied again with its stale contacts.
+        self.chunks
+            .resize_with(candidates.len().div_ceil(per), PairChunk::default);
         let (p, physics, o, pairs) = (&self.particles, &self.physics, self.options, &self.pairs);
         pool.install(|| {
             self.chunks
@@ -469,51 +521,32 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                         let Some((geo, dv)) = pair_contact::<T>(p, i, j) else {
                             continue;
                         };
-                        let (ri, rj) = (p.radius[i], p.radius[j]);
                         chunk.too_deep = chunk.too_deep.or_else(|| too_deep_member(p, i, j, &geo));
                         let key = pair_key(i, j);
                         let previous = history.previous(key);
-                        let (f_n, f_t) = trial_springs::<T>(
+                        let resolved = ResolvedContact::new::<T>(
                             physics,
+                            o,
                             &geo,
                             dv,
                             previous,
                             increment_dt,
-                            o.history,
-                            o.onset,
+                            L::ACTIVE,
                         );
-                        let f = limits::<T>(physics, f_n, f_t, dv);
-                        chunk.out.push(PairOut {
-                            key,
-                            hist: SpringHistory {
-                                f_n,
-                                f_t: f.spring_t,
-                                n: geo.n,
-                            },
-                            on_i: geo.n * f.normal() + geo.t * f.tangential(),
-                            torque_i: f.tangential() * ri,
-                            torque_j: f.tangential() * rj,
-                        });
+                        chunk.out.push(PairOut { key, geo, resolved });
                     }
                 });
         });
-        // Applied in candidate order, with the operations of `apply_contact`.
         let mut too_deep = None;
-        for chunk in &self.chunks {
+        let chunks = std::mem::take(&mut self.chunks);
+        for chunk in &chunks {
             too_deep = too_deep.or(chunk.too_deep);
             for c in &chunk.out {
                 let (i, j) = unpack_key(c.key);
-                self.pairs.keep(c.key, c.hist);
-                self.force[i] += c.on_i;
-                if T::ACTIVE {
-                    self.torque[i] -= c.torque_i;
-                }
-                self.force[j] -= c.on_i;
-                if T::ACTIVE {
-                    self.torque[j] -= c.torque_j;
-                }
+                self.commit_contact(i, Some(j), &c.geo, &c.resolved, c.key);
             }
         }
+        self.chunks = chunks;
         too_deep
     }
 

@@ -137,8 +137,34 @@ pub fn limits<T: TangentialLaw>(
     }
 }
 
-/// Forces of one contact and its new spring history (the explicit thesis scheme: the dashpots
-/// read the same lagged velocity as the spring increment). See [`trial_springs`].
+/// One contact resolved from its previous history: the trial springs and the applied forces.
+/// What the serial and the threaded contact pass of the kernel, the implicit scheme's first
+/// status guess and the unit tests all compute, with [`resolve`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Resolved {
+    /// Trial normal spring force, before the no-tension clamp: the new history's `f_n`.
+    pub f_n: f64,
+    /// Trial tangential spring force, before the Coulomb limit.
+    pub f_t: f64,
+    /// The applied forces (the dashpots at the relative velocity passed to [`resolve`]).
+    pub forces: ContactForces,
+}
+
+impl Resolved {
+    /// The spring history the contact carries into the next step: the trial normal spring
+    /// (kept even when the clamp acts) and the applied tangential spring, on the current normal.
+    #[inline(always)]
+    pub fn history(&self, geo: &ContactGeometry) -> SpringHistory {
+        SpringHistory {
+            f_n: self.f_n,
+            f_t: self.forces.spring_t,
+            n: geo.n,
+        }
+    }
+}
+
+/// Resolves one contact: [`trial_springs`] then [`limits`], the dashpots reading `dv` (the
+/// explicit thesis scheme: the same lagged velocity as the spring increment).
 #[inline(always)]
 pub fn resolve<T: TangentialLaw>(
     phys: &ContactPhysics,
@@ -148,17 +174,13 @@ pub fn resolve<T: TangentialLaw>(
     increment_dt: f64,
     update: HistoryUpdate,
     onset: Onset,
-) -> (ContactForces, SpringHistory) {
+) -> Resolved {
     let (f_n, f_t) = trial_springs::<T>(phys, geo, dv, previous, increment_dt, update, onset);
-    let forces = limits::<T>(phys, f_n, f_t, dv);
-    (
-        forces,
-        SpringHistory {
-            f_n,
-            f_t: forces.spring_t,
-            n: geo.n,
-        },
-    )
+    Resolved {
+        f_n,
+        f_t,
+        forces: limits::<T>(phys, f_n, f_t, dv),
+    }
 }
 
 /// The stored energy the history gains by being carried onto the current frame, J:
@@ -222,7 +244,7 @@ mod tests {
             normal: -0.01,
             tangential: 0.0,
         };
-        let (f, h) = resolve::<Frictionless>(
+        let res_h = resolve::<Frictionless>(
             &phys,
             &geo(),
             dv,
@@ -231,6 +253,7 @@ mod tests {
             HistoryUpdate::Project,
             Onset::Increment,
         );
+        let (f, h) = (res_h.forces, res_h.history(&geo()));
         assert_eq!(h.f_n, phys.kn * -0.01 * 1e-4);
         assert_eq!(f.dashpot_n, phys.cn * -0.01);
         assert_eq!(f.normal(), h.f_n + phys.cn * -0.01);
@@ -249,7 +272,7 @@ mod tests {
             normal: 0.1,
             tangential: 0.0,
         };
-        let (f, h) = resolve::<Frictionless>(
+        let res_h = resolve::<Frictionless>(
             &phys,
             &geo(),
             dv,
@@ -258,6 +281,7 @@ mod tests {
             HistoryUpdate::Project,
             Onset::Increment,
         );
+        let (f, h) = (res_h.forces, res_h.history(&geo()));
         assert_eq!(f.normal(), 0.0);
         assert!(h.f_n < 0.0 && (h.f_n - (-1e-3 + phys.kn * 0.1 * 1e-6)).abs() < 1e-18);
     }
@@ -276,7 +300,7 @@ mod tests {
             normal: 0.0,
             tangential: 1.0,
         };
-        let (f, h) = resolve::<Coulomb>(
+        let res_h = resolve::<Coulomb>(
             &phys,
             &geo(),
             dv,
@@ -285,6 +309,7 @@ mod tests {
             HistoryUpdate::Project,
             Onset::Increment,
         );
+        let (f, h) = (res_h.forces, res_h.history(&geo()));
         let cap = 0.1 * phys.tan_phi;
         assert!((f.tangential() - cap).abs() < 1e-15);
         assert_eq!(h.f_t, f.spring_t);
@@ -305,7 +330,7 @@ mod tests {
             normal: 0.0,
             tangential: 0.0,
         };
-        let (_, p) = resolve::<Coulomb>(
+        let res_p = resolve::<Coulomb>(
             &phys,
             &geo(),
             dv,
@@ -314,7 +339,8 @@ mod tests {
             HistoryUpdate::Project,
             Onset::Increment,
         );
-        let (_, r) = resolve::<Coulomb>(
+        let (_, p) = (res_p.forces, res_p.history(&geo()));
+        let res_r = resolve::<Coulomb>(
             &phys,
             &geo(),
             dv,
@@ -323,6 +349,7 @@ mod tests {
             HistoryUpdate::Rotate,
             Onset::Increment,
         );
+        let (_, r) = (res_r.forces, res_r.history(&geo()));
         assert!((p.f_n + angle.cos()).abs() < 1e-15 && (p.f_t.abs() - angle.sin()).abs() < 1e-15);
         assert_eq!((r.f_n, r.f_t), (-1.0, 0.0));
     }

@@ -7,5 +7,5 @@ pub mod store;
 pub mod tangential;
 
 pub use geometry::ContactGeometry;
-pub use law::{resolve, ContactForces, RelativeVelocity};
+pub use law::{resolve, ContactForces, RelativeVelocity, Resolved};
 pub use store::{ContactStore, SpringHistory};
