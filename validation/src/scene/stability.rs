@@ -4,9 +4,10 @@
 //! [`crate::stability::SAFETY_FACTOR`] = 1/2, and at most half the global-damping accuracy
 //! limit `2/alpha`.
 //!
-//! It replaces the rule of thumb `0.5 * 2 sqrt(m_min / k_n) * (sqrt(1 + zeta^2) - zeta)` for the
-//! lightest disk on one contact, which ignores the stiffer network of a packing (a disk pressed
-//! from several sides: `omega^2` up to about 4x) and rotation.
+//! It replaces the rule of thumb `0.5 * 2 sqrt(m_min / k_n) / (sqrt(1 + zeta^2) + zeta)` (that
+//! is, `... * (sqrt(1 + zeta^2) - zeta)` without its cancellation) for the lightest disk on one
+//! contact, which ignores the stiffer network of a packing (a disk pressed from several sides:
+//! `omega^2` up to about 4x) and rotation.
 
 use super::Scene;
 

@@ -11,7 +11,9 @@
 //! centred and drops out of the limit ([`super::closed_form`]). The system is stable iff every
 //! mode is, so `dt_max = min_k dt*(omega_k, zeta_k)`, `zeta_k = beta omega_k / 2`. Since
 //! `4/(sqrt(4 omega^2 + beta^2 omega^4) + beta omega^2)` decreases with `omega`, the top mode
-//! binds. Each limit is the oracle's [`LinearRecurrence::max_stable_dt`].
+//! binds. Each limit is the oracle's
+//! [`dem_oracles::discrete::LinearRecurrence::max_stable_dt`], evaluated without cancellation or
+//! overflow ([`mode_limit`]).
 //!
 //! A scene at t = 0 ([`predict_scene`]) uses the contacts present then, and, for the contacts a
 //! run may still make, a single contact of the lightest disk with a wall and of the two lightest
@@ -20,9 +22,8 @@
 //! sides: see the safety factor of [`SAFETY_FACTOR`].
 
 use dem_kernel::{Nbs, PairDetector, Particles, Vec2};
-use dem_oracles::discrete::LinearRecurrence;
 
-use super::closed_form::global_damping_accuracy_limit;
+use super::closed_form::{global_damping_accuracy_limit, lagged_dashpot_limit};
 use super::network::{Link, Method, Network, Spectrum};
 use crate::scene::Scene;
 
@@ -32,17 +33,16 @@ use crate::scene::Scene;
 /// 4-6 contacts of a 2D packing).
 pub const SAFETY_FACTOR: f64 = 0.5;
 
-/// The 1-DOF limit of one mode: `omega^2 = omega_k^2`, `gamma = beta omega_k^2`.
-pub fn mode_limit(omega: f64, beta: f64, alpha: f64) -> f64 {
-    let omega2 = omega * omega;
-    LinearRecurrence {
-        omega2,
-        c_over_m: beta * omega2,
-        alpha,
-        f_over_m: 0.0,
-        dt: 1.0,
-    }
-    .max_stable_dt()
+/// The 1-DOF limit of one mode: `omega^2 = omega_k^2`, `gamma = beta omega_k^2`, i.e.
+/// `zeta = beta omega_k / 2`. Evaluated as [`lagged_dashpot_limit`],
+/// `(2/omega)/(sqrt(1 + zeta^2) + zeta)`: the oracle's
+/// [`dem_oracles::discrete::LinearRecurrence::max_stable_dt`] (the closed form's tests hold the
+/// two together) in a form that neither cancels (as
+/// `sqrt(1 + zeta^2) - zeta` does for `zeta >> 1`) nor overflows (`gamma = beta omega^2` and
+/// `gamma^2` do for extreme `beta`, where the limit `~ 1/(zeta omega)` is still a number).
+/// Global damping `alpha` does not move it.
+pub fn mode_limit(omega: f64, beta: f64) -> f64 {
+    lagged_dashpot_limit(omega, 0.5 * beta * omega)
 }
 
 /// The limit of a network and the mode that binds.
@@ -76,7 +76,7 @@ pub fn network_limit(network: &Network, beta: f64, alpha: f64) -> NetworkLimit {
             (
                 w,
                 if w.is_finite() {
-                    mode_limit(w, beta, alpha)
+                    mode_limit(w, beta)
                 } else {
                     0.0
                 },
@@ -305,5 +305,46 @@ fn describe(link: Link) -> String {
     match link.j {
         Some(j) => format!("contact particles[{}]-particles[{j}]", link.i),
         None => format!("contact of particles[{}] with a wall", link.i),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dem_oracles::discrete::LinearRecurrence;
+
+    fn oracle(omega: f64, beta: f64) -> f64 {
+        let omega2 = omega * omega;
+        LinearRecurrence {
+            omega2,
+            c_over_m: beta * omega2,
+            alpha: 0.0,
+            f_over_m: 0.0,
+            dt: 1.0,
+        }
+        .max_stable_dt()
+    }
+
+    #[test]
+    fn mode_limit_is_the_oracle_limit_and_stays_positive_when_over_damped() {
+        let omega = 210.26;
+        for beta in [0.0, 1e-3, 0.15, 10.0] {
+            let (a, b) = (mode_limit(omega, beta), oracle(omega, beta));
+            assert!((a - b).abs() <= 1e-14 * b, "beta {beta}: {a} vs {b}");
+        }
+        // zeta = 1e9: the limit is 1/(zeta omega) to 1e-9 relative (the cancelling form
+        // sqrt(1 + zeta^2) - zeta gives 0 here).
+        let zeta = 1e9;
+        let dt = mode_limit(omega, 2.0 * zeta / omega);
+        assert!((dt * zeta * omega - 1.0).abs() < 1e-9, "{dt}");
+        assert_eq!(2.0 * ((1.0f64 + zeta * zeta).sqrt() - zeta), 0.0);
+        // beta omega^2 overflows f64: the oracle's form gives 0, the limit is still positive.
+        let beta = 1e300;
+        assert_eq!(oracle(omega, beta), 0.0);
+        let dt = mode_limit(omega, beta);
+        assert!(
+            dt > 0.0 && (dt * 0.5 * beta * omega * omega - 1.0).abs() < 1e-9,
+            "{dt}"
+        );
     }
 }
