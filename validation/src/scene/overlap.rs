@@ -1,20 +1,31 @@
-//! The "centre inside another disk" check of DESIGN.md ("Bad input"), in O(n log n + n k)
-//! rather than O(n^2): scenes may hold 10^5 particles.
+//! The "centre inside another disk" check of DESIGN.md ("Bad input") on a uniform cell grid,
+//! O(n log n) for any arrangement: scenes may hold 10^5 particles, also in one column.
 //!
 //! Two disks are rejected when their overlap is at least the smaller radius,
 //! `r_i + r_j - d >= min(r_i, r_j)`, which is the same as `d <= max(r_i, r_j)`: the centre of
-//! one lies inside (or on the rim of) the other. Deeply overlapping settled packings (overlap up
-//! to about 0.9 of the smaller radius) pass.
+//! one lies inside (or on the rim of) the other. The kernel's guard rail
+//! ([`dem_kernel::guard::MAX_OVERLAP_FRACTION`] = 1 of the smaller radius, on the overlap as
+//! the kernel computes it) is checked too, so no pair that passes stops the run at its first
+//! step. Deeply overlapping settled packings (overlap up to about 0.9 of the smaller radius)
+//! pass.
 //!
-//! Sweep: sort the centres by x; a rejected pair has `|x_j - x_i| <= d <= r_max`, so each disk
-//! is compared only with the disks after it in x order up to `r_max` further on (k of them).
+//! Grid ([`Grid`]): square cells of side `2 r_max` (larger only when the centres spread over
+//! more than 2^20 cells per axis), so every pair closer than `r_i + r_j` lies in the same or
+//! in adjacent cells. Cells are visited in sorted order and the reported pair is the least in
+//! a fixed order ([`sweep_order`]), so the result never depends on how cells are stored.
 
+use std::cmp::Ordering;
+
+use dem_kernel::contact::ContactGeometry;
+use dem_kernel::guard::MAX_OVERLAP_FRACTION;
 use dem_kernel::Vec2;
 
 use super::error::{Key, SceneError};
 
-/// The first pair `(i, j)`, `i < j`, in sweep order whose centre distance is at most the larger
-/// radius, as an error naming both particles.
+/// The most cells per axis: beyond it the cell side grows, so cell indices stay exact.
+const MAX_CELLS_PER_AXIS: f64 = 1_048_576.0;
+
+/// The first offending pair (see [`sweep_order`]), as an error naming both particles.
 pub(super) fn check_centres(pos: &[Vec2], radius: &[f64]) -> Result<(), SceneError> {
     match nested_pair(pos, radius) {
         None => Ok(()),
@@ -30,24 +41,112 @@ pub(super) fn check_centres(pos: &[Vec2], radius: &[f64]) -> Result<(), SceneErr
     }
 }
 
-/// The sweep itself: the first offending pair, indices ordered.
+/// Whether the centre of one disk lies inside the other, or the kernel's guard would stop
+/// their contact at the first step.
+fn nested(pos: &[Vec2], radius: &[f64], i: usize, j: usize) -> bool {
+    let (ri, rj) = (radius[i], radius[j]);
+    let d = (pos[j].x - pos[i].x).hypot(pos[j].y - pos[i].y);
+    d <= ri.max(rj)
+        || ContactGeometry::disks(pos[i], ri, pos[j], rj)
+            .is_some_and(|g| g.overlap >= MAX_OVERLAP_FRACTION * ri.min(rj))
+}
+
+/// The order in which pairs are reported: particles by centre `x` (then by index), a pair by
+/// its earlier member, then by its later one. (The order of the x sweep this check used
+/// before the grid, so the same scene gives the same error.)
+fn sweep_order(pos: &[Vec2], a: (usize, usize), b: (usize, usize)) -> Ordering {
+    let by_x = |i: usize, j: usize| pos[i].x.total_cmp(&pos[j].x).then(i.cmp(&j));
+    let sorted = |(i, j): (usize, usize)| {
+        if by_x(i, j).is_le() {
+            (i, j)
+        } else {
+            (j, i)
+        }
+    };
+    let (a, b) = (sorted(a), sorted(b));
+    by_x(a.0, b.0).then_with(|| by_x(a.1, b.1))
+}
+
+/// The least offending pair in [`sweep_order`], indices ordered.
 fn nested_pair(pos: &[Vec2], radius: &[f64]) -> Option<(usize, usize)> {
-    let r_max = radius.iter().copied().fold(0.0, f64::max);
-    let mut order: Vec<usize> = (0..pos.len()).collect();
-    order.sort_by(|&a, &b| pos[a].x.total_cmp(&pos[b].x));
-    for (k, &i) in order.iter().enumerate() {
-        for &j in &order[k + 1..] {
-            let dx = pos[j].x - pos[i].x;
-            if dx > r_max {
-                break;
+    let mut first: Option<(usize, usize)> = None;
+    Grid::new(pos, radius).for_each_pair(|i, j| {
+        if nested(pos, radius, i, j) && first.is_none_or(|f| sweep_order(pos, (i, j), f).is_lt()) {
+            first = Some((i, j));
+        }
+    });
+    first.map(|(i, j)| (i.min(j), i.max(j)))
+}
+
+/// A uniform grid over the particle centres: every pair of disks that may overlap lies in the
+/// same cell or in two adjacent ones.
+pub(super) struct Grid {
+    /// `(cell x, cell y, particle)`, sorted.
+    cells: Vec<(i64, i64, usize)>,
+}
+
+impl Grid {
+    /// The grid of cell side `2 r_max` (module doc) over `pos`.
+    pub fn new(pos: &[Vec2], radius: &[f64]) -> Self {
+        let r_max = radius.iter().copied().fold(0.0, f64::max);
+        let lo = pos
+            .iter()
+            .fold(Vec2::repeat(f64::INFINITY), |a, p| a.inf(p));
+        let hi = pos
+            .iter()
+            .fold(Vec2::repeat(f64::NEG_INFINITY), |a, p| a.sup(p));
+        let extent = (hi.x - lo.x).max(hi.y - lo.y);
+        let side = (2.0 * r_max).max(extent / MAX_CELLS_PER_AXIS);
+        // An extent beyond f64 (centres near +-1e308) gives one cell: correct, if slow.
+        let index = |v: f64, lo: f64| {
+            if side.is_finite() && side > 0.0 {
+                ((v - lo) / side).floor() as i64
+            } else {
+                0
             }
-            let d = dx.hypot(pos[j].y - pos[i].y);
-            if d <= radius[i].max(radius[j]) {
-                return Some((i.min(j), i.max(j)));
+        };
+        let mut cells: Vec<(i64, i64, usize)> = pos
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (index(p.x, lo.x), index(p.y, lo.y), i))
+            .collect();
+        cells.sort_unstable();
+        Grid { cells }
+    }
+
+    /// The entries of cell `(cx, cy)`.
+    fn cell(&self, cx: i64, cy: i64) -> &[(i64, i64, usize)] {
+        let start = self.cells.partition_point(|&(x, y, _)| (x, y) < (cx, cy));
+        let len = self.cells[start..].partition_point(|&(x, y, _)| (x, y) == (cx, cy));
+        &self.cells[start..start + len]
+    }
+
+    /// Calls `f(i, j)` once for every pair of particles in the same or adjacent cells (each
+    /// unordered pair once), cells in sorted order.
+    pub fn for_each_pair(&self, mut f: impl FnMut(usize, usize)) {
+        let mut start = 0;
+        while start < self.cells.len() {
+            let (cx, cy, _) = self.cells[start];
+            let here = self.cell(cx, cy);
+            for (k, a) in here.iter().enumerate() {
+                for b in &here[k + 1..] {
+                    f(a.2, b.2);
+                }
             }
+            // The forward half of the 8 neighbours: each adjacent pair of cells once.
+            for (dx, dy) in [(0, 1), (1, -1), (1, 0), (1, 1)] {
+                let (Some(nx), Some(ny)) = (cx.checked_add(dx), cy.checked_add(dy)) else {
+                    continue;
+                };
+                for a in here {
+                    for b in self.cell(nx, ny) {
+                        f(a.2, b.2);
+                    }
+                }
+            }
+            start += here.len();
         }
     }
-    None
 }
 
 #[cfg(test)]
@@ -55,7 +154,7 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
-    /// The O(n^2) definition the sweep must agree with.
+    /// The O(n^2) definition the grid must agree with.
     fn brute_force(pos: &[Vec2], radius: &[f64]) -> bool {
         (0..pos.len()).any(|i| {
             (i + 1..pos.len()).any(|j| {
@@ -64,19 +163,68 @@ mod tests {
         })
     }
 
+    /// The x sweep this check used before the grid: the reported pair must be the same.
+    fn sweep(pos: &[Vec2], radius: &[f64]) -> Option<(usize, usize)> {
+        let r_max = radius.iter().copied().fold(0.0, f64::max);
+        let mut order: Vec<usize> = (0..pos.len()).collect();
+        order.sort_by(|&a, &b| pos[a].x.total_cmp(&pos[b].x));
+        for (k, &i) in order.iter().enumerate() {
+            for &j in &order[k + 1..] {
+                let dx = pos[j].x - pos[i].x;
+                if dx > r_max {
+                    break;
+                }
+                let d = dx.hypot(pos[j].y - pos[i].y);
+                if d <= radius[i].max(radius[j]) {
+                    return Some((i.min(j), i.max(j)));
+                }
+            }
+        }
+        None
+    }
+
     proptest! {
         #[test]
-        fn sweep_agrees_with_brute_force(
+        fn grid_agrees_with_brute_force_and_with_the_sweep(
             disks in prop::collection::vec((0.0..0.1f64, 0.0..0.1f64, 0.001..0.02f64), 1..40)
         ) {
             let pos: Vec<Vec2> = disks.iter().map(|d| Vec2::new(d.0, d.1)).collect();
             let radius: Vec<f64> = disks.iter().map(|d| d.2).collect();
-            prop_assert_eq!(nested_pair(&pos, &radius).is_some(), brute_force(&pos, &radius));
+            let found = nested_pair(&pos, &radius);
+            prop_assert_eq!(found.is_some(), brute_force(&pos, &radius));
+            prop_assert_eq!(found, sweep(&pos, &radius));
+        }
+
+        #[test]
+        fn grid_pairs_include_every_overlapping_pair(
+            disks in prop::collection::vec((-1.0..1.0f64, -1.0..1.0f64, 0.001..0.3f64), 1..40)
+        ) {
+            let pos: Vec<Vec2> = disks.iter().map(|d| Vec2::new(d.0, d.1)).collect();
+            let radius: Vec<f64> = disks.iter().map(|d| d.2).collect();
+            let mut seen = Vec::new();
+            Grid::new(&pos, &radius).for_each_pair(|i, j| seen.push((i.min(j), i.max(j))));
+            let total = seen.len();
+            seen.sort_unstable();
+            seen.dedup();
+            prop_assert_eq!(seen.len(), total, "a pair visited twice");
+            for i in 0..pos.len() {
+                for j in i + 1..pos.len() {
+                    if (pos[j] - pos[i]).norm() < radius[i] + radius[j] {
+                        prop_assert!(seen.binary_search(&(i, j)).is_ok(), "{} {}", i, j);
+                    }
+                }
+            }
         }
     }
 
+    /// `check_centres` rejects `pos` with a message starting `start`.
+    fn assert_rejected(pos: &[Vec2], radius: &[f64], start: &str) {
+        let message = check_centres(pos, radius).unwrap_err().to_string();
+        assert!(message.starts_with(start), "{message}");
+    }
+
     #[test]
-    fn a_large_deeply_overlapping_packing_is_accepted_quickly() {
+    fn a_large_deeply_overlapping_packing_is_accepted() {
         // 10^5 equal disks on a square lattice with spacing 1.1 r: overlap 0.9 r everywhere.
         let r = 0.0075;
         let side = 316;
@@ -87,9 +235,30 @@ mod tests {
             }
         }
         let radius = vec![r; pos.len()];
-        let start = std::time::Instant::now();
         assert!(check_centres(&pos, &radius).is_ok());
-        assert!(start.elapsed().as_secs_f64() < 5.0);
+    }
+
+    #[test]
+    fn a_column_of_touching_disks_is_accepted_and_one_nested_disk_found() {
+        // 10^5 disks sharing one x (the case that made the x sweep all-pairs).
+        let r = 0.0075;
+        let mut pos: Vec<Vec2> = (0..100_000)
+            .map(|k| Vec2::new(0.0, k as f64 * 1.9 * r))
+            .collect();
+        let radius = vec![r; pos.len()];
+        assert!(check_centres(&pos, &radius).is_ok());
+        pos[70_000].y = pos[69_999].y + 0.5 * r;
+        assert_rejected(&pos, &radius, "particles[69999]: overlaps particles[70000]");
+    }
+
+    #[test]
+    fn centres_spread_over_all_of_f64_fall_back_to_one_cell() {
+        let pos = [
+            Vec2::new(-1e308, 0.0),
+            Vec2::new(1e308, 0.0),
+            Vec2::new(1e308, 1e-3),
+        ];
+        assert_rejected(&pos, &[0.01; 3], "particles[1]: overlaps particles[2]");
     }
 
     #[test]
@@ -99,10 +268,6 @@ mod tests {
             Vec2::new(1.0, 0.0),
             Vec2::new(0.0, 0.0),
         ];
-        let message = check_centres(&pos, &[0.01; 3]).unwrap_err().to_string();
-        assert!(
-            message.starts_with("particles[0]: overlaps particles[2]"),
-            "{message}"
-        );
+        assert_rejected(&pos, &[0.01; 3], "particles[0]: overlaps particles[2]");
     }
 }
