@@ -1,4 +1,5 @@
-//! The pair detector of the packing, slope and benchmark runs: Munjiza's NBS behind a Verlet
+//! Pair detection: which detector a run uses, chosen by the scene's size (not by the caller),
+//! and the detector of the packing, slope and benchmark runs — Munjiza's NBS behind a Verlet
 //! skin ([`dem_kernel::skin`]), whose results are bitwise those of NBS alone.
 //!
 //! On packing (j) in the slope study (dt = 1e-4 s) NBS every step was about 6 % of a step;
@@ -17,4 +18,64 @@ pub type Detector = Skin<Nbs>;
 /// A fresh detector.
 pub fn detector() -> Detector {
     Skin::new(Nbs::new(), SKIN)
+}
+
+/// Scenes with fewer particles than this test every pair each step; from this size on NBS
+/// behind the skin is used. Measured with `cargo bench --bench run_detection` (`dem run`'s own
+/// composition on the falling heap of [`crate::heap`], 2 shared cores, criterion medians,
+/// 2026-12-17): per step, all pairs / skinned NBS = 180 / 101 us (n = 2), 111 / 118 (3),
+/// 148 / 153 (4) per 500 steps, i.e. a tie within the noise up to n = 4; then 312 / 261 ns
+/// (8), 925 / 597 (16), 3933 / 742 (32), 7660 / 1450 (64), 30072 / 2773 (128) per step. All
+/// pairs is kept where the two tie (no skin bookkeeping, nothing to rebuild).
+pub const ALL_PAIRS_BELOW: usize = 8;
+
+/// The pair detection of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Detection {
+    /// One particle: no pair loop at all.
+    None,
+    /// Every pair each step, O(n^2): cheapest for a handful of particles.
+    AllPairs,
+    /// Munjiza-NBS cells behind the [`SKIN`] Verlet list, O(n).
+    NbsSkin,
+}
+
+impl Detection {
+    /// The detection for a scene of `particles` particles.
+    pub fn for_particles(particles: usize) -> Self {
+        match particles {
+            0 | 1 => Detection::None,
+            n if n < ALL_PAIRS_BELOW => Detection::AllPairs,
+            _ => Detection::NbsSkin,
+        }
+    }
+
+    /// Its name in `summary.json` (`pair_detection`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Detection::None => "none",
+            Detection::AllPairs => "all_pairs",
+            Detection::NbsSkin => "nbs_skin",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn detection_follows_the_particle_count() {
+        assert_eq!(Detection::for_particles(1), Detection::None);
+        assert_eq!(Detection::for_particles(2), Detection::AllPairs);
+        assert_eq!(
+            Detection::for_particles(ALL_PAIRS_BELOW - 1),
+            Detection::AllPairs
+        );
+        assert_eq!(
+            Detection::for_particles(ALL_PAIRS_BELOW),
+            Detection::NbsSkin
+        );
+        assert_eq!(Detection::for_particles(100_000).name(), "nbs_skin");
+    }
 }

@@ -5,6 +5,7 @@ pub mod cases;
 pub mod compare;
 pub mod detection;
 pub mod fit;
+pub mod heap;
 pub mod markdown;
 pub mod packing;
 pub mod plot;

@@ -1,5 +1,6 @@
 //! Running a validated [`Scene`] to the end: one dispatch to the kernel composition the scene
-//! needs, then the step loop, handing each output frame to a caller-supplied sink. No I/O here.
+//! needs (detection chosen by its size, [`Detection`]; the tangential law by its material),
+//! then the step loop, handing each output frame to a caller-supplied sink. No I/O here.
 //! Besides the kernel's guard rails, the loop stops a run whose mechanical energy grows
 //! ([`crate::stability::guard`], checked every 64 steps).
 //!
@@ -11,20 +12,38 @@
 use std::time::Instant;
 
 use dem_kernel::{
-    AllPairs, Coulomb, DissipativeCoulomb, Failure, Frictionless, Ledger, NoExternal, NoPairs,
-    PairDetector, Particles, Simulation, TangentialLaw, Vec2,
+    AllPairs, Coulomb, DissipativeCoulomb, EnergyLedger, ExternalForces, Failure, Frictionless,
+    Ledger, NoExternal, NoPairs, PairDetector, Particles, Simulation, TangentialLaw, Vec2,
 };
 
+use crate::detection::{detector, Detection};
 use crate::scene::Scene;
 use crate::stability::guard::EnergyGuard;
 use crate::stability::predict_scene;
+
+/// Steps between two calls of [`RunOptions::progress`].
+pub const PROGRESS_EVERY: u64 = 1024;
+
+/// How a run is carried out. Nothing here changes its results.
+#[derive(Clone, Copy, Default)]
+pub struct RunOptions<'a> {
+    /// Threads of the contact pass (0 and 1: the calling thread only). The results are bitwise
+    /// the same for any count ([`Simulation::with_threads`]).
+    pub threads: usize,
+    /// Called with the steps taken every [`PROGRESS_EVERY`] steps (for a progress bar).
+    pub progress: Option<&'a dyn Fn(u64)>,
+    /// The pair detection; `None` (the default, what `dem run` uses) chooses it by the
+    /// scene's size, [`Detection::for_particles`]. Any detection that tests every
+    /// overlapping pair gives bitwise the same results; the choice is one of speed.
+    pub detection: Option<Detection>,
+}
 
 /// The state of all particles at one output time, indexed by particle id (scene order).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Frame {
     /// The step number n of the frame.
     pub step: u64,
-    /// Its time, `n * dT`, s.
+    /// Its time, `n * dT` rounded to the decimals of dT ([`output_time`]), s.
     pub t: f64,
     /// Centre positions, m.
     pub pos: Vec<Vec2>,
@@ -34,17 +53,37 @@ pub struct Frame {
     pub theta: Vec<f64>,
     /// Time-synchronous angular velocities, rad/s.
     pub omega: Vec<f64>,
+    /// Per particle, the sum over its contacts (disks and walls) of the magnitude of the
+    /// contact spring force `sqrt(F_n^2 + F_t^2)` of the last step taken, N: the quantity that
+    /// draws force chains. Zero at t = 0 for contacts that start then.
+    pub contact_force: Vec<f64>,
 }
 
 impl Frame {
-    /// Copies positions, angles and the half-step velocities before the step at `step`.
-    fn capture(&mut self, p: &Particles, step: u64, dt: f64) {
+    /// Copies positions, angles, the half-step velocities before the step at `step` and the
+    /// contact spring forces of the step before.
+    fn capture<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
+        &mut self,
+        sim: &Simulation<D, T, E, L>,
+        step: u64,
+    ) {
+        let p = sim.particles();
         self.step = step;
-        self.t = step as f64 * dt;
+        self.t = output_time(step, sim.dt());
         self.pos.clone_from(&p.pos);
         self.theta.clone_from(&p.theta);
         self.vel.clone_from(&p.vel);
         self.omega.clone_from(&p.omega);
+        self.contact_force.clear();
+        self.contact_force.resize(p.len(), 0.0);
+        for (i, j, h) in sim.pair_contacts() {
+            let f = h.f_n.hypot(h.f_t);
+            self.contact_force[i] += f;
+            self.contact_force[j] += f;
+        }
+        for (_, i, h) in sim.wall_contact_list() {
+            self.contact_force[i] += h.f_n.hypot(h.f_t);
+        }
     }
 
     /// Averages the captured velocities with the half-step velocities after the step.
@@ -58,9 +97,32 @@ impl Frame {
     }
 }
 
+/// The time of step `step`, `step * dt` rounded to the decimal places of `dt`'s shortest text,
+/// s: with dt = 1e-3, step 30 is 0.03, not the product's 0.030000000000000002. The rounding
+/// moves the product by less than half a unit of dt's last decimal, far below dt, so distinct
+/// steps keep distinct, ordered times; a dt with more than 17 decimals is left as the product.
+pub fn output_time(step: u64, dt: f64) -> f64 {
+    let t = step as f64 * dt;
+    match decimals(dt) {
+        Some(d) => format!("{t:.d$}").parse().unwrap_or(t),
+        None => t,
+    }
+}
+
+/// The decimal places of the shortest text of `x` (`2.5e-5`: 6), or `None` beyond 17.
+fn decimals(x: f64) -> Option<usize> {
+    let text = format!("{x:e}");
+    let (mantissa, exponent) = text.split_once('e')?;
+    let fraction = mantissa.split_once('.').map_or(0, |(_, f)| f.len()) as i64;
+    let places = fraction - exponent.parse::<i64>().ok()?;
+    (places <= 17).then_some(places.max(0) as usize)
+}
+
 /// How a run ended.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outcome {
+    /// The pair detection the run used.
+    pub detection: Detection,
     /// Contacts present at t = 0 (started at `F_n = k_n overlap` compression, `F_t = 0`).
     pub initial_contacts: usize,
     /// Steps the kernel completed, including the extra step of the last frame.
@@ -85,34 +147,64 @@ fn is_output_step(scene: &Scene, n: u64) -> bool {
     n.is_multiple_of(scene.output_steps()) || n == scene.steps()
 }
 
+/// Runs `scene` to `t_end` on the calling thread: [`run_with`] and default options.
+pub fn run<E>(scene: &Scene, sink: impl FnMut(&Frame) -> Result<(), E>) -> Result<Outcome, E> {
+    run_with(scene, RunOptions::default(), sink)
+}
+
 /// Runs `scene` to `t_end`, handing each output frame to `sink` in time order. A sink error
 /// stops the run and is returned; a kernel [`Failure`] stops it and is reported in the
 /// [`Outcome`].
-pub fn run<E>(scene: &Scene, sink: impl FnMut(&Frame) -> Result<(), E>) -> Result<Outcome, E> {
+pub fn run_with<E>(
+    scene: &Scene,
+    options: RunOptions,
+    sink: impl FnMut(&Frame) -> Result<(), E>,
+) -> Result<Outcome, E> {
     let c = scene.composition();
-    match (c.pairs, c.friction, c.dissipative) {
-        (false, false, _) => drive::<NoPairs, Frictionless, E>(scene, sink),
-        (false, true, false) => drive::<NoPairs, Coulomb, E>(scene, sink),
-        (false, true, true) => drive::<NoPairs, DissipativeCoulomb, E>(scene, sink),
-        (true, false, _) => drive::<AllPairs, Frictionless, E>(scene, sink),
-        (true, true, false) => drive::<AllPairs, Coulomb, E>(scene, sink),
-        (true, true, true) => drive::<AllPairs, DissipativeCoulomb, E>(scene, sink),
+    let particles = scene.setup().particles.len();
+    let detection = match options.detection {
+        // A single particle has no pairs to test, whatever was asked for.
+        Some(d) if particles > 1 && d != Detection::None => d,
+        _ => Detection::for_particles(particles),
+    };
+    macro_rules! with_law {
+        ($detector:expr) => {
+            match (c.friction, c.dissipative) {
+                (false, _) => {
+                    drive::<_, Frictionless, E>(scene, ($detector, detection), options, sink)
+                }
+                (true, false) => {
+                    drive::<_, Coulomb, E>(scene, ($detector, detection), options, sink)
+                }
+                (true, true) => {
+                    drive::<_, DissipativeCoulomb, E>(scene, ($detector, detection), options, sink)
+                }
+            }
+        };
+    }
+    match detection {
+        Detection::None => with_law!(NoPairs),
+        Detection::AllPairs => with_law!(AllPairs),
+        Detection::NbsSkin => with_law!(detector()),
     }
 }
 
 /// The step loop for one composition.
-fn drive<D: PairDetector + Default, T: TangentialLaw, E>(
+fn drive<D: PairDetector, T: TangentialLaw, E>(
     scene: &Scene,
+    (detector, detection): (D, Detection),
+    options: RunOptions,
     mut sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
     let clock = Instant::now();
     let mut sim = Simulation::new(
         scene.setup().clone(),
-        D::default(),
+        detector,
         T::default(),
         NoExternal,
         Ledger::default(),
-    );
+    )
+    .with_threads(options.threads);
     if let Some(saved) = scene.saved_history() {
         // A packing file: resume from its contact history and half-step velocities.
         sim.load_history(0, saved.pairs.iter().copied(), saved.walls.iter().copied());
@@ -120,17 +212,16 @@ fn drive<D: PairDetector + Default, T: TangentialLaw, E>(
     // Energy growth in a run that can only lose energy (scenes have no external forces and
     // beta, alpha >= 0): see `stability::guard` for the tolerance and the cost.
     let mut guard = EnergyGuard::new(&sim, predict_scene(scene).limit.omega);
-    let dt = scene.dt();
     let mut frame = Frame::default();
     // t = 0: the kernel's velocities before the first step are the scene's v(0).
-    frame.capture(sim.particles(), 0, dt);
+    frame.capture(&sim, 0);
     sink(&frame)?;
     let mut frames = 1;
     let mut failure = None;
     for n in 0..=scene.steps() {
         let output = n > 0 && is_output_step(scene, n);
         if output {
-            frame.capture(sim.particles(), n, dt);
+            frame.capture(&sim, n);
         }
         if let Err(f) = sim.step() {
             failure = Some(f);
@@ -145,8 +236,14 @@ fn drive<D: PairDetector + Default, T: TangentialLaw, E>(
             sink(&frame)?;
             frames += 1;
         }
+        if let Some(progress) = options.progress {
+            if sim.steps_done().is_multiple_of(PROGRESS_EVERY) {
+                progress(sim.steps_done());
+            }
+        }
     }
     Ok(Outcome {
+        detection,
         initial_contacts: sim.initial_contacts(),
         steps_taken: sim.steps_done(),
         frames,
@@ -171,6 +268,101 @@ mod tests {
         (frames, outcome)
     }
 
+    fn heap(n: usize) -> String {
+        crate::heap::heap_scene(n, 2e-5, 0.1, 0.025)
+    }
+
+    #[test]
+    fn every_detection_and_thread_count_gives_the_same_frames() {
+        let scene = Scene::from_toml_str(&heap(60)).unwrap();
+        let frames = |options: RunOptions| {
+            let mut frames = Vec::new();
+            let outcome = run_with(&scene, options, |f| {
+                frames.push(f.clone());
+                Ok::<_, Infallible>(())
+            })
+            .unwrap();
+            assert!(outcome.stable(), "{:?}", outcome.failure);
+            (frames, outcome.detection)
+        };
+        let (chosen, detection) = frames(RunOptions::default());
+        assert_eq!(detection, Detection::NbsSkin);
+        // The heap really collides: many contacts at the end.
+        assert!(
+            chosen
+                .last()
+                .unwrap()
+                .contact_force
+                .iter()
+                .filter(|&&f| f > 0.0)
+                .count()
+                > 50
+        );
+        for options in [
+            RunOptions {
+                detection: Some(Detection::AllPairs),
+                ..RunOptions::default()
+            },
+            RunOptions {
+                threads: 2,
+                ..RunOptions::default()
+            },
+            RunOptions {
+                threads: 2,
+                detection: Some(Detection::AllPairs),
+                ..RunOptions::default()
+            },
+        ] {
+            let (other, _) = frames(options);
+            for (a, b) in other.iter().zip(&chosen) {
+                assert!(
+                    a == b,
+                    "threads {}, {:?}: step {} differs",
+                    options.threads,
+                    options.detection,
+                    a.step
+                );
+            }
+            assert_eq!(other.len(), chosen.len());
+        }
+    }
+
+    #[test]
+    fn progress_is_reported_every_so_many_steps() {
+        let scene = Scene::from_toml_str(&heap(2)).unwrap();
+        let seen = std::cell::RefCell::new(Vec::new());
+        let progress = |steps: u64| seen.borrow_mut().push(steps);
+        let options = RunOptions {
+            progress: Some(&progress),
+            ..RunOptions::default()
+        };
+        run_with(&scene, options, |_| Ok::<_, Infallible>(())).unwrap();
+        let expected: Vec<u64> = (1..=5001 / PROGRESS_EVERY)
+            .map(|k| k * PROGRESS_EVERY)
+            .collect();
+        assert_eq!(*seen.borrow(), expected);
+    }
+
+    #[test]
+    fn output_times_are_rounded_to_the_decimals_of_dt() {
+        assert_eq!(3.0 * 0.1, 0.30000000000000004);
+        assert_eq!(output_time(3, 0.1), 0.3);
+        assert_eq!(output_time(50_000, 1e-6), 0.05);
+        assert_eq!(output_time(3, 2.5e-5), 7.5e-5);
+        assert_eq!(output_time(7, 0.5), 3.5);
+        assert_eq!(output_time(0, 1e-6), 0.0);
+        // Every step keeps its own time, in order, within a hair of n dt.
+        let dt = 1e-5;
+        let times: Vec<f64> = (0..20_000).map(|n| output_time(n, dt)).collect();
+        assert!(times.windows(2).all(|w| w[0] < w[1]));
+        for (n, t) in times.iter().enumerate() {
+            assert!((t - n as f64 * dt).abs() <= 1e-9 * dt, "{n}: {t}");
+        }
+        // A dt of more than 17 decimals is left alone.
+        assert_eq!(decimals(1e-20), None);
+        assert_eq!(output_time(3, 1e-20), 3.0 * 1e-20);
+    }
+
     #[test]
     fn frames_at_zero_every_interval_and_the_end_with_synchronous_velocities() {
         // Free fall with the second-order start: the synchronous velocity is exact.
@@ -184,7 +376,7 @@ mod tests {
         assert_eq!(outcome.frames, 4);
         assert!(outcome.stable());
         for f in &frames {
-            assert_eq!(f.t, f.step as f64 * 0.001);
+            assert_eq!(f.t, output_time(f.step, 0.001));
             assert!((f.vel[0].y + 9.81 * f.t).abs() < 1e-14, "{f:?}");
             assert_eq!(f.vel[0].x, 0.5);
         }
