@@ -50,11 +50,21 @@ fn number(g: &mut Lcg, scale: f64) -> String {
     }
 }
 
+/// Now and then a third element for a 2-vector (an error naming the key).
+fn extra_element(g: &mut Lcg) -> &'static str {
+    if g.chance(0.03) {
+        [", 0.0", ", \"x\"", ", nan"][g.below(3)]
+    } else {
+        ""
+    }
+}
+
 /// A generated scene text (tiny: at most 6 particles, at most 2000 steps when valid).
 fn scene_text(g: &mut Lcg) -> String {
     let mut s = String::new();
     if g.chance(0.5) {
-        s += &format!("gravity = [{}, {}]\n", number(g, 1.0), number(g, -10.0));
+        let (gx, gy) = (number(g, 1.0), number(g, -10.0));
+        s += &format!("gravity = [{gx}, {gy}{}]\n", extra_element(g));
     }
     if g.chance(0.8) {
         s += "[material]\n";
@@ -128,8 +138,10 @@ fn scene_text(g: &mut Lcg) -> String {
             (number(g, 1.0), number(g, 1.0))
         };
         s += &format!(
-            "[[walls]]\npoint = [0.0, {}]\nnormal = [{nx}, {ny}]\n",
-            -0.01 * g.unit()
+            "[[walls]]\npoint = [0.0, {}{}]\nnormal = [{nx}, {ny}{}]\n",
+            -0.01 * g.unit(),
+            extra_element(g),
+            extra_element(g)
         );
     }
     let n = if g.chance(0.03) { 0 } else { 1 + g.below(6) };

@@ -7,11 +7,15 @@ mod error;
 mod file;
 mod material;
 mod overlap;
+mod placement;
 mod saved;
 mod stability;
 #[cfg(test)]
+mod strict_tests;
+#[cfg(test)]
 mod tests;
 mod time;
+mod wall_load;
 
 use dem_kernel::{SchemeOptions, Setup};
 
@@ -49,22 +53,44 @@ pub struct Composition {
 }
 
 impl Scene {
+    /// Parses and validates the bytes of a scene file: UTF-8 text (an invalid byte is a
+    /// [`SceneError::Syntax`] naming its line and column), then [`Scene::from_toml_str`].
+    pub fn from_toml_bytes(bytes: &[u8]) -> Result<Self, SceneError> {
+        let text = std::str::from_utf8(bytes).map_err(|e| {
+            let (line, column) = error::line_column(bytes, e.valid_up_to());
+            let byte = bytes[e.valid_up_to()];
+            SceneError::Syntax(format!(
+                "not UTF-8 text: invalid byte 0x{byte:02x} at line {line}, column {column}"
+            ))
+        })?;
+        Self::from_toml_str(text)
+    }
+
     /// Parses and validates the text of a scene file.
     pub fn from_toml_str(text: &str) -> Result<Self, SceneError> {
-        let file: file::SceneFile =
-            toml::from_str(text).map_err(|e| SceneError::Syntax(e.to_string().trim().into()))?;
+        let file: file::SceneFile = toml::from_str(text).map_err(|e| {
+            placement::misplaced_key(text, &e)
+                .unwrap_or_else(|| SceneError::Syntax(e.to_string().trim().into()))
+        })?;
+        let is_saved = saved::is_saved_state(&file)?;
         let mut warnings = Vec::new();
         let material = material::material(&file.material, &mut warnings)?;
         let timing = time::timing(&file.time)?;
-        let gravity = error::Key::top("gravity").vector(file.gravity.unwrap_or([0.0, -9.81]))?;
+        let gravity = match &file.gravity {
+            Some(g) => error::Key::top("gravity").vector(g)?,
+            None => dem_kernel::Vec2::new(0.0, -9.81),
+        };
         let walls = bodies::walls(&file.walls)?;
         let particles = bodies::particles(&file.particles, &material, &walls)?;
-        let saved = saved::saved_history(
-            file.format_version,
-            &file.contacts,
-            particles.len(),
-            walls.len(),
-        )?;
+        let saved = is_saved
+            .then(|| saved::saved_history(&file.contacts, particles.len(), walls.len()))
+            .transpose()?;
+        if saved.is_none() {
+            let (kn, g) = (material.kn, gravity);
+            warnings.extend(wall_load::unexplained_wall_overlaps(
+                &particles, &walls, kn, g,
+            ));
+        }
         Ok(Scene {
             setup: Setup {
                 particles,
@@ -150,7 +176,8 @@ impl Scene {
         self.saved.as_ref()
     }
 
-    /// Notes about keys that were accepted but have no effect.
+    /// Notes about keys that were accepted but have no effect, and about particles that start
+    /// deeper in a wall than their load explains (see `wall_load`).
     pub fn warnings(&self) -> &[String] {
         &self.warnings
     }

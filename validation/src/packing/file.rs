@@ -1,5 +1,6 @@
-//! Packing files: a saved [`PackingState`] as a scene file (TOML) with `format_version = 1`
-//! and a `[[contacts]]` table, so `dem run packing.toml` and [`load`] both resume it exactly.
+//! Packing files: a saved [`PackingState`] as a scene file (TOML) with `format_version = 2`,
+//! the counts `particle_count` and `contact_count` (a file cut short is refused) and a
+//! `[[contacts]]` table, so `dem run packing.toml` and [`from_toml`] both resume it exactly.
 //! Every key is documented in the README ("Packing files").
 //!
 //! Numbers are written with Rust's shortest round-trip formatting, so reading a file back
@@ -40,6 +41,9 @@ pub fn to_toml(state: &PackingState, comment: &str) -> String {
     }
     let m = &state.material;
     let _ = writeln!(s, "format_version = {FORMAT_VERSION}");
+    let _ = writeln!(s, "particle_count = {}", state.particles.len());
+    let contacts = state.pairs.len() + state.wall_contacts.len();
+    let _ = writeln!(s, "contact_count = {contacts}");
     let _ = writeln!(s, "gravity = {}\n", pair(state.gravity));
     let _ = writeln!(s, "[material]");
     for (k, v) in [

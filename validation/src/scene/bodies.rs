@@ -1,6 +1,9 @@
 //! `[[walls]]` and `[[particles]]`: finite values, positive radii and masses, a non-zero wall
-//! normal, and no particle starting with its centre inside another disk or behind a wall.
+//! normal, and no particle starting with its centre inside another disk or behind a wall (nor
+//! so close to a wall that the kernel's guard rail stops the run at its first step).
 
+use dem_kernel::contact::ContactGeometry;
+use dem_kernel::guard::MAX_OVERLAP_FRACTION;
 use dem_kernel::{Material, Particles, Vec2, Wall};
 
 use super::error::{Key, SceneError};
@@ -13,9 +16,9 @@ pub(super) fn walls(files: &[WallFile]) -> Result<Vec<Wall>, SceneError> {
         .iter()
         .enumerate()
         .map(|(w, file)| {
-            let point = Key::entry("walls", w, "point").vector(file.point)?;
+            let point = Key::entry("walls", w, "point").vector(&file.point)?;
             let key = Key::entry("walls", w, "normal");
-            let normal = key.vector(file.normal)?;
+            let normal = key.vector(&file.normal)?;
             Wall::new(point, normal).ok_or_else(|| {
                 key.error(format!(
                     "must be a non-zero vector of finite length, got [{}, {}]",
@@ -24,6 +27,33 @@ pub(super) fn walls(files: &[WallFile]) -> Result<Vec<Wall>, SceneError> {
             })
         })
         .collect()
+}
+
+/// A centre on or behind `wall` (index `w`), or so close to it that the overlap the kernel
+/// computes reaches its guard rail ([`MAX_OVERLAP_FRACTION`] of `r`) and the run would stop at
+/// its first step, is an error naming the particle (`key`) and the wall.
+fn check_wall(key: Key, pos: Vec2, r: f64, wall: &Wall, w: usize) -> Result<(), SceneError> {
+    let distance = wall.distance(pos);
+    if distance.is_nan() || distance <= 0.0 {
+        return Err(key.error(format!(
+            "centre ({}, {}) is on or behind walls[{w}] (signed distance {distance} m); it must \
+             start on the free side",
+            pos.x, pos.y
+        )));
+    }
+    match ContactGeometry::wall(pos, r, wall) {
+        Some(g) if g.overlap >= MAX_OVERLAP_FRACTION * r => Err(key.error(format!(
+            "centre ({:?}, {:?}) is only {distance:?} m from walls[{w}]: its overlap r - d = {:?} \
+             m reaches {MAX_OVERLAP_FRACTION:?} x r = {:?} m in floating point, where the \
+             kernel's guard rail stops the run at the first step; it must start clearly on the \
+             free side",
+            pos.x,
+            pos.y,
+            g.overlap,
+            MAX_OVERLAP_FRACTION * r
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// The validated particles with masses from `material`, checked against each other and against
@@ -44,14 +74,7 @@ pub(super) fn particles(
         let omega = key("omega").finite(file.omega)?;
         let r = key("r").positive(file.r)?;
         for (w, wall) in walls.iter().enumerate() {
-            let distance = wall.distance(pos);
-            if distance.is_nan() || distance <= 0.0 {
-                return Err(key("").error(format!(
-                    "centre ({}, {}) is on or behind walls[{w}] (signed distance {distance} m); \
-                     it must start on the free side",
-                    pos.x, pos.y
-                )));
-            }
+            check_wall(key(""), pos, r, wall, w)?;
         }
         particles.push(pos, vel, omega, r, material.density, material.mass_model);
         particles.theta[i] = key("theta").finite(file.theta)?;

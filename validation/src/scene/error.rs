@@ -4,6 +4,8 @@ use std::fmt;
 
 use dem_kernel::Vec2;
 
+use super::file::Pair;
+
 /// A rejected scene file. The message names the key (`material.kn`) or the particle
 /// (`particles[3].r`) concerned.
 #[derive(Clone, Debug, PartialEq)]
@@ -104,13 +106,72 @@ impl<'a> Key<'a> {
         }
     }
 
-    /// `v` as a vector if both components are finite.
-    pub fn vector(self, v: [f64; 2]) -> Result<Vec2, SceneError> {
-        if v.iter().all(|c| c.is_finite()) {
-            Ok(Vec2::new(v[0], v[1]))
-        } else {
-            Err(self.error(format!("must be finite, got [{}, {}]", v[0], v[1])))
+    /// The vector written as `v` if it is exactly two finite numbers (integers accepted).
+    pub fn vector(self, v: &Pair) -> Result<Vec2, SceneError> {
+        let values = &v.0;
+        let written = || {
+            let items: Vec<String> = values.iter().map(shown).collect();
+            format!("[{}]", items.join(", "))
+        };
+        if values.len() != 2 {
+            return Err(self.error(format!(
+                "expected 2 numbers, got {}: {}",
+                values.len(),
+                written()
+            )));
         }
+        let mut xy = [0.0; 2];
+        for (c, value) in xy.iter_mut().zip(values) {
+            *c = number(value).ok_or_else(|| {
+                self.error(format!(
+                    "expected 2 numbers, got {} ({} is a {})",
+                    written(),
+                    shown(value),
+                    value.type_str()
+                ))
+            })?;
+        }
+        if xy.iter().all(|c| c.is_finite()) {
+            Ok(Vec2::new(xy[0], xy[1]))
+        } else {
+            Err(self.error(format!("must be finite, got {}", written())))
+        }
+    }
+}
+
+/// The 1-based line and column (in characters) of byte `offset` of `bytes`; the bytes before
+/// `offset` on its line are read as UTF-8, an invalid byte counting as one column.
+pub(super) fn line_column(bytes: &[u8], offset: usize) -> (usize, usize) {
+    let before = &bytes[..offset.min(bytes.len())];
+    let line_start = before
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |p| p + 1);
+    let line = 1 + before.iter().filter(|&&b| b == b'\n').count();
+    let column = 1 + String::from_utf8_lossy(&before[line_start..])
+        .chars()
+        .count();
+    (line, column)
+}
+
+/// `value` as written in TOML, floats in Rust's shortest round-trip form (`1e308`).
+fn shown(value: &toml::Value) -> String {
+    match value {
+        toml::Value::Float(x) if x.is_nan() => "nan".to_string(),
+        toml::Value::Float(x) if x.is_infinite() => {
+            format!("{}inf", if *x < 0.0 { "-" } else { "" })
+        }
+        toml::Value::Float(x) => format!("{x:?}"),
+        other => other.to_string(),
+    }
+}
+
+/// A TOML number as f64 (an integer converted), `None` for any other value.
+fn number(value: &toml::Value) -> Option<f64> {
+    match value {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
     }
 }
 

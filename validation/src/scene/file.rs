@@ -10,7 +10,9 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub(super) struct SceneFile {
     pub format_version: Option<i64>,
-    pub gravity: Option<[f64; 2]>,
+    pub particle_count: Option<i64>,
+    pub contact_count: Option<i64>,
+    pub gravity: Option<Pair>,
     #[serde(default)]
     pub material: MaterialFile,
     #[serde(default)]
@@ -58,8 +60,8 @@ pub(super) struct TimeFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct WallFile {
-    pub point: [f64; 2],
-    pub normal: [f64; 2],
+    pub point: Pair,
+    pub normal: Pair,
 }
 
 /// One `[[particles]]` entry.
@@ -89,8 +91,15 @@ pub(super) struct ContactFile {
     pub wall: Option<usize>,
     pub f_n: f64,
     pub f_t: f64,
-    pub n: [f64; 2],
+    pub n: Pair,
 }
+
+/// A 2-vector as written: the TOML array's values, unchecked, so that the validator
+/// ([`super::error::Key::vector`]) can name the key when the length or an element is wrong.
+/// (Serde's `[f64; 2]` reads the first two elements and silently drops the rest.)
+#[derive(Debug, Deserialize)]
+#[serde(transparent)]
+pub(super) struct Pair(pub Vec<toml::Value>);
 
 /// `material.mass_model`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize)]

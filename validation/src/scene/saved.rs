@@ -1,7 +1,7 @@
 //! `format_version` and `[[contacts]]`: the saved contact history that makes a packing file a
 //! scene which resumes exactly (README, "Packing files").
 //!
-//! A file with `format_version = 1` is a saved state: its particle velocities are the
+//! A file with `format_version = 2` is a saved state: its particle velocities are the
 //! half-step values `V^{-dT/2}` of the next step, and its contacts are the spring history of
 //! the last step taken (thesis sign: force on `i`, compression `f_n < 0`), loaded with
 //! [`dem_kernel::Simulation::load_history`] instead of being restarted from the overlaps.
@@ -10,10 +10,11 @@ use dem_kernel::contact::SpringHistory;
 use dem_kernel::Vec2;
 
 use super::error::{Key, SceneError};
-use super::file::ContactFile;
+use super::file::{ContactFile, SceneFile};
 
-/// The packing-file format version this build reads and writes.
-pub const FORMAT_VERSION: i64 = 1;
+/// The packing-file format version this build reads and writes. Version 2 added the
+/// required `particle_count` and `contact_count`; version 1 files (without them) are refused.
+pub const FORMAT_VERSION: i64 = 2;
 
 /// A saved contact history, each list sorted by its key without duplicates.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -24,34 +25,88 @@ pub struct SavedHistory {
     pub walls: Vec<(usize, usize, SpringHistory)>,
 }
 
-/// Validates `format_version` and the contacts: `Some` for a packing file (version 1), `None`
-/// for a plain scene (no version, no contacts).
+/// Whether `file` is a saved state: `format_version` is [`FORMAT_VERSION`] and its counts match
+/// the entries the file holds (checked before anything else, so a file cut short is reported
+/// as such). A plain scene (no version) may not carry contacts or counts.
+pub(super) fn is_saved_state(file: &SceneFile) -> Result<bool, SceneError> {
+    let version = match file.format_version {
+        None => return plain_scene(file).map(|()| false),
+        Some(v) => v,
+    };
+    let key = Key::top("format_version");
+    if version < FORMAT_VERSION && version > 0 {
+        return Err(key.error(format!(
+            "{version} is an older packing format without particle_count and contact_count, \
+             so a file cut short cannot be told from a whole one; regenerate the file (`dem \
+             slopes --packings-only` for packings/), or add both counts and set \
+             format_version = {FORMAT_VERSION}"
+        )));
+    }
+    if version != FORMAT_VERSION {
+        return Err(key.error(format!(
+            "this build reads format_version = {FORMAT_VERSION}, got {version}"
+        )));
+    }
+    count(
+        "particle_count",
+        file.particle_count,
+        file.particles.len(),
+        "particles",
+    )?;
+    count(
+        "contact_count",
+        file.contact_count,
+        file.contacts.len(),
+        "contacts",
+    )?;
+    Ok(true)
+}
+
+/// A file without `format_version`: no saved-state key may be given.
+fn plain_scene(file: &SceneFile) -> Result<(), SceneError> {
+    let given = [
+        ("contacts", !file.contacts.is_empty()),
+        ("particle_count", file.particle_count.is_some()),
+        ("contact_count", file.contact_count.is_some()),
+    ];
+    match given.iter().find(|(_, given)| *given) {
+        None => Ok(()),
+        Some((name, _)) => Err(Key::top(name).error(format!(
+            "belongs to a saved state, which needs format_version = {FORMAT_VERSION} at the \
+             top of the file"
+        ))),
+    }
+}
+
+/// `given` (the `name` key) against the `actual` number of `[[table]]` entries.
+fn count(name: &str, given: Option<i64>, actual: usize, table: &str) -> Result<(), SceneError> {
+    let key = Key::top(name);
+    match given {
+        None => Err(key.error(format!(
+            "is required with format_version = {FORMAT_VERSION}: the number of [[{table}]] \
+             entries, so that a file cut short is refused"
+        ))),
+        Some(n) if usize::try_from(n) == Ok(actual) => Ok(()),
+        Some(n) => Err(key.error(format!(
+            "the file says {n} [[{table}]] entries but holds {actual}: it was cut short or \
+             edited; regenerate it, or correct the count if the edit was deliberate"
+        ))),
+    }
+}
+
+/// The saved contacts of a saved state (see [`is_saved_state`]), validated against the
+/// particle and wall counts.
 pub(super) fn saved_history(
-    version: Option<i64>,
     contacts: &[ContactFile],
     particles: usize,
     walls: usize,
-) -> Result<Option<SavedHistory>, SceneError> {
-    match version {
-        None if contacts.is_empty() => return Ok(None),
-        None => {
-            return Err(Key::top("contacts").error(format!(
-                "a contact history needs format_version = {FORMAT_VERSION} at the top of the file"
-            )))
-        }
-        Some(FORMAT_VERSION) => {}
-        Some(v) => {
-            return Err(Key::top("format_version").error(format!(
-                "this build reads format_version = {FORMAT_VERSION}, got {v}"
-            )))
-        }
-    }
+) -> Result<SavedHistory, SceneError> {
     let mut saved = SavedHistory::default();
     for (k, c) in contacts.iter().enumerate() {
         let key = |name| Key::entry("contacts", k, name);
         let f_n = key("f_n").finite(c.f_n)?;
         let f_t = key("f_t").finite(c.f_t)?;
-        let n = key("n").vector(c.n)?;
+        let n = key("n").vector(&c.n)?;
         if (n.norm() - 1.0).abs() > 1e-9 {
             return Err(key("n").error(format!("must be a unit vector, has length {}", n.norm())));
         }
@@ -88,5 +143,5 @@ pub(super) fn saved_history(
                 .error(format!("contact ({}, {}) is listed twice", w[0].0, w[0].1)));
         }
     }
-    Ok(Some(saved))
+    Ok(saved)
 }

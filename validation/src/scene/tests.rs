@@ -186,7 +186,10 @@ fn bad_inputs_name_the_key_or_particle() {
         ),
         ("[time]\nscheme = \"rk4\"", "unknown variant `rk4`"),
         ("[time]\nstart = \"late\"", "unknown variant `late`"),
-        ("gravity = [0.0]", "invalid length 1"),
+        (
+            "gravity = [0.0]",
+            "gravity: expected 2 numbers, got 1: [0.0]",
+        ),
         ("gravity = [0.0, inf]", "gravity: must be finite"),
         (
             "[[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 0.0]",
