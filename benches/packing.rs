@@ -1,5 +1,5 @@
 //! Cost of one time step on dense settled packings (issue 6): the settled 10^4-disk Table 4-1
-//! packing of `../shared/lammps/`, cropped to 350 disks and tiled side by side to 10^5 and
+//! packing of `bench-data/`, cropped to 350 disks and tiled side by side to 10^5 and
 //! 10^6, stepped with NBS behind a 1 mm Verlet skin, Coulomb friction, no ledger, on one
 //! thread and on two (bitwise-identical results). Throughput is in particles, so criterion's
 //! "elem/s" is particle-steps per second. `cargo run --release -- bench` prints the split into
@@ -15,13 +15,7 @@ const SIZES: [usize; 4] = [350, 10_000, 100_000, 1_000_000];
 
 fn packing(c: &mut Criterion) {
     let dir = bench::shared_dir(Path::new(env!("CARGO_MANIFEST_DIR")));
-    let base = match Base::load(&dir) {
-        Ok(b) => b,
-        Err(e) => {
-            eprintln!("benches/packing: skipped, the settled packing is not available ({e})");
-            return;
-        }
-    };
+    let base = Base::load(&dir).expect("the committed settled packing of bench-data/");
     let mut g = c.benchmark_group("dense packing step");
     for &n in &SIZES {
         g.throughput(Throughput::Elements(n as u64));

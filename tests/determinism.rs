@@ -6,7 +6,7 @@
 //! left the results bitwise unchanged.
 //!
 //! Scenes: a 300-disk polydisperse lattice dropped into a box (contacts form, slide and end;
-//! the skin rebuilds), and, where `../shared/lammps/settled_10000.data` is present, the 400
+//! the skin rebuilds), and, `bench-data/settled_10000.data` (committed), the 400
 //! disks of the settled Table 4-1 packing nearest its left wall.
 
 use std::path::Path;
@@ -141,13 +141,7 @@ fn dropped_lattice_is_bitwise_the_same_for_every_detector_and_thread_count() {
 #[test]
 fn settled_packing_is_bitwise_the_same_for_every_detector_and_thread_count() {
     let dir = bench::shared_dir(Path::new(env!("CARGO_MANIFEST_DIR")));
-    let base = match Base::load(&dir) {
-        Ok(b) => b,
-        Err(e) => {
-            eprintln!("skipped: the shared settled packing is not available ({e})");
-            return;
-        }
-    };
+    let base = Base::load(&dir).expect("the committed settled packing of bench-data/");
     let (disks, width) = base.packing(400);
     check(
         "settled packing",

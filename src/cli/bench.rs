@@ -26,7 +26,7 @@ pub struct Args {
     #[arg(long, value_name = "K", default_value_t = 7)]
     samples: usize,
     /// Directory with settled_10000.data, W_10000.txt and in.dem2d.
-    #[arg(long, value_name = "DIR", default_value = "../shared/lammps")]
+    #[arg(long, value_name = "DIR", default_value = "bench-data")]
     data: PathBuf,
     /// Skip LAMMPS even where `lmp` is installed.
     #[arg(long)]

@@ -1,5 +1,5 @@
 //! LAMMPS side of the timing study: reading and writing `atom_style sphere` data files (the
-//! settled packing in `../shared/lammps/`), tiling a packing side by side as
+//! settled packing in `bench-data/`), tiling a packing side by side as
 //! `gen_packing.py replicate` does, and running `lmp` on the same packing when it is installed.
 
 use std::fmt::Write as _;

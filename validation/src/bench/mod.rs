@@ -1,5 +1,5 @@
 //! The timing study of `dem bench` and `benches/packing.rs`: dense settled packings of Table 4-1
-//! disks (the settled 10^4-disk packing of `../shared/lammps/`, cropped for smaller n and tiled
+//! disks (the settled 10^4-disk packing of `bench-data/`, cropped for smaller n and tiled
 //! side by side for larger n), the cost of one step split into contact detection, contact forces
 //! and integration, peak memory per particle, the speed-up from threads, and the same packing run
 //! by LAMMPS when `lmp` is installed.
@@ -30,9 +30,10 @@ pub const DT: f64 = 1e-5;
 /// neighbouring copies (overlaps up to a radius) do not overlap each other.
 pub const TILE_GAP: f64 = 0.02;
 
-/// Where the shared LAMMPS inputs live, relative to the workspace root.
+/// Where the settled packing and the LAMMPS input live, relative to the workspace root:
+/// `bench-data/`, committed (its README gives the recipe).
 pub fn shared_dir(root: &Path) -> PathBuf {
-    root.join("../shared/lammps")
+    root.join("bench-data")
 }
 
 /// The settled packing and its width.

@@ -259,7 +259,7 @@ pub fn page(res: &Results, prov: &crate::report::Provenance) -> Page {
     s.push(&format!(
         "Medians of repeated batches of about 2·10^6 particle-steps each, on this machine \
          ({} cores; load average at the start {}: the cores are shared, so the figures are \
-         noisy). Scene: the settled 10^4-disk Table 4-1 packing of `../shared/lammps/` \
+         noisy). Scene: the settled 10^4-disk Table 4-1 packing of `bench-data/` \
          (radii 5-10 mm, sphere mass, K_n = 200 N/m, K_t = 20 N/m, phi = 35 deg, beta = 0.15 s, \
          alpha = 3 /s, dt = {} s, floor and two side walls, gravity), cropped to the disks \
          nearest the left wall for n < 10^4 and tiled side by side {} m apart for n > 10^4. \
@@ -276,7 +276,7 @@ pub fn page(res: &Results, prov: &crate::report::Provenance) -> Page {
         s.push("LAMMPS (`lmp`) was not installed: its column is skipped.");
     } else {
         s.push(
-            "LAMMPS: `in.dem2d` of `../shared/lammps/` on the same packing written out by our \
+            "LAMMPS: `in.dem2d` of `bench-data/` on the same packing written out by our \
              code (`pair_style gran/hooke/history`, `dimension 2`, one rank, same dt, masses and \
              springs, neighbour skin 1 mm, no global damping), timed by its own \"Loop time\" \
              after 5 warm-up steps, in the same run.",
