@@ -32,7 +32,11 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let result = match Cli::parse().command {
+    let cli = Cli::parse();
+    if let Err(e) = cli::staged_dir::clean_up_on_signals() {
+        eprintln!("dem: warning: no SIGINT/SIGTERM clean-up of output directories: {e}");
+    }
+    let result = match cli.command {
         Command::Run(args) => cli::run::main(args),
         Command::Check(args) => cli::check::main(args),
         Command::Report(args) => cli::report::main(args),

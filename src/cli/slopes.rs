@@ -1,10 +1,12 @@
 //! `dem slopes --packings-only [--quick] [--stiff] [--seed N] [--threads N] [--out DIR]
-//! [--reports DIR]`: makes the twelve packings of thesis section 4.1 (DESIGN.md, "Command line
-//! contract"), writes them as packing files to `DIR` (default `packings/`, replaced whole) with
-//! a VTK series of packing (j)'s settling under `DIR/vtk/`, and writes the packings page
-//! `packings.md` and its figures to `reports/` (`packings_stiff.md` with `--stiff`; with
-//! `--quick` the page goes to `DIR/report/` instead, so a smoke run never touches `reports/`).
-//! Same bytes for the same seed at any thread count (timings are printed, not written).
+//! [--force] [--reports DIR]`: makes the twelve packings of thesis section 4.1 (DESIGN.md,
+//! "Command line contract"), writes them as packing files to `DIR` (default `packings/`,
+//! replaced whole if dem wrote it; any other existing `DIR` is refused before the settling
+//! runs unless `--force`) with a VTK series of packing (j)'s settling under `DIR/vtk/`, and
+//! writes the packings page `packings.md` and its figures to `reports/` (`packings_stiff.md`
+//! with `--stiff`; with `--quick` the page goes to `DIR/report/` instead, so a smoke run never
+//! touches `reports/`). Same bytes for the same seed at any thread count (timings are printed,
+//! not written).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -36,9 +38,13 @@ pub struct Args {
     /// Worker threads (default: all cores). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
-    /// Where the packing files go (replaced whole).
+    /// Where the packing files go (replaced whole if dem wrote it; see --force).
     #[arg(long, value_name = "DIR", default_value = "packings")]
     out: PathBuf,
+    /// Replace --out even if it is not a directory dem wrote (without it such a directory is
+    /// refused, exit 2, nothing written).
+    #[arg(long)]
+    force: bool,
     /// Where the packings page goes (ignored with --quick).
     #[arg(long, value_name = "DIR", default_value = "reports")]
     reports: PathBuf,
@@ -140,6 +146,7 @@ fn args_clone(a: &Args) -> Args {
         seed: a.seed,
         threads: a.threads,
         out: a.out.clone(),
+        force: a.force,
         reports: a.reports.clone(),
         shard: a.shard,
         merge: a.merge.clone(),
@@ -174,6 +181,8 @@ fn packings(args: Args) -> Result<(), CliError> {
         command,
         revision: revision(),
     };
+    // Before the settling runs: a refused --out costs nothing.
+    let staged = StagedDir::create_with(&args.out, args.force)?;
     let clock = Instant::now();
     let options = Options {
         seed: args.seed,
@@ -187,7 +196,6 @@ fn packings(args: Args) -> Result<(), CliError> {
         )
     })
     .map_err(|e| CliError::unstable(format!("slopes: {e}")))?;
-    let staged = StagedDir::create(&args.out)?;
     for p in &study.packings {
         let comment = format!(
             "Packing {} made by `{}` (seed {}): {} disks, surface slope {:.2} deg, settled \

@@ -1,15 +1,42 @@
 //! An output directory that appears whole or not at all (DESIGN.md: "Output is written to a
-//! temporary directory and renamed into place, so DIR never holds half a result; an existing
-//! DIR is replaced").
+//! temporary directory and renamed into place, so DIR never holds half a result"), and that
+//! never replaces a directory of the user's.
 //!
 //! The files go into `DIR.tmp-<pid>` beside `DIR`; [`StagedDir::commit`] removes an existing
-//! `DIR` and renames the temporary directory into place. Dropped uncommitted (an error on the
-//! way), the temporary directory is removed.
+//! `DIR` and renames the temporary directory into place. Every directory made here holds a
+//! marker file, [`MARKER`], so an existing `DIR` is replaced only when this program wrote it
+//! (or it is empty); any other `DIR` is refused as bad input before anything is written, unless
+//! the caller forces it ([`StagedDir::create_with`]).
+//!
+//! The staging directory is removed when the [`StagedDir`] is dropped uncommitted (an error on
+//! the way), when the process gets SIGINT or SIGTERM ([`clean_up_on_signals`]), and, for a
+//! process that died without either (SIGKILL, power loss), by the next
+//! [`StagedDir::create_with`] for the same `DIR`, which removes marked `DIR.tmp-<pid>` siblings
+//! whose process is gone.
 
 use std::fs;
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 use super::error::CliError;
+
+/// The marker file in every directory this program writes: its presence is what allows the
+/// directory to be replaced.
+pub const MARKER: &str = ".dem-output";
+
+/// What [`MARKER`] says to a person who finds it.
+const MARKER_TEXT: &str = "Written by dem. dem replaces a directory holding this file (and \
+                           only such a directory) when given it as an output directory.\n";
+
+/// The staging directories of this process not yet committed or removed: what the signal
+/// handler removes. Held while a staging directory is made, committed or removed, so the
+/// handler never races a commit.
+static LIVE: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn live() -> MutexGuard<'static, Vec<PathBuf>> {
+    // A panic while holding the lock leaves the list itself consistent.
+    LIVE.lock().unwrap_or_else(PoisonError::into_inner)
+}
 
 /// A temporary directory that becomes `target` on [`StagedDir::commit`].
 #[derive(Debug)]
@@ -19,10 +46,32 @@ pub struct StagedDir {
     committed: bool,
 }
 
+/// Whether `dir` was written by this program (it holds [`MARKER`]).
+pub fn is_dem_output(dir: &Path) -> bool {
+    dir.join(MARKER).is_file()
+}
+
+/// Whether the existing `target` may be replaced without `--force`: a directory this program
+/// wrote, or an empty one.
+fn replaceable(target: &Path) -> bool {
+    target.is_dir()
+        && (is_dem_output(target)
+            || fs::read_dir(target).is_ok_and(|mut entries| entries.next().is_none()))
+}
+
 impl StagedDir {
-    /// Creates the empty staging directory for `target`. A target that names no directory
-    /// (`/`, `..`) is bad input; a failure to create it is an I/O error.
+    /// [`Self::create_with`] without forcing: an existing `target` that this program did not
+    /// write is refused.
     pub fn create(target: &Path) -> Result<Self, CliError> {
+        Self::create_with(target, false)
+    }
+
+    /// Creates the empty staging directory for `target` (with its [`MARKER`]), after removing
+    /// stale staging directories of dead processes beside it. A target that names no
+    /// directory (`/`, `..`) is bad input, and so is an existing `target` that is not a
+    /// directory this program wrote (nor an empty one) unless `force`, with nothing written;
+    /// a failure to create the directory is an I/O error.
+    pub fn create_with(target: &Path, force: bool) -> Result<Self, CliError> {
         let target: PathBuf = target.components().collect();
         let Some(name) = target.file_name() else {
             return Err(CliError::bad_input(format!(
@@ -30,19 +79,34 @@ impl StagedDir {
                 target.display()
             )));
         };
-        let mut staged_name = name.to_owned();
-        staged_name.push(format!(".tmp-{}", std::process::id()));
-        let staging = target.with_file_name(staged_name);
-        if staging.exists() {
-            fs::remove_dir_all(&staging)
-                .map_err(|e| CliError::io("removing stale", &staging, e))?;
+        if target.exists() && !force && !replaceable(&target) {
+            return Err(CliError::bad_input(format!(
+                "--out {}: exists and was not written by dem (it has no {MARKER}); refusing \
+                 to replace it: name another directory, remove it, or give --force",
+                target.display()
+            )));
         }
-        fs::create_dir_all(&staging).map_err(|e| CliError::io("creating", &staging, e))?;
-        Ok(StagedDir {
+        let prefix = format!("{}.tmp-", name.to_string_lossy());
+        remove_stale_siblings(&target, &prefix);
+        let staging = target.with_file_name(format!("{prefix}{}", std::process::id()));
+        {
+            let mut live = live();
+            if staging.exists() {
+                fs::remove_dir_all(&staging)
+                    .map_err(|e| CliError::io("removing stale", &staging, e))?;
+            }
+            fs::create_dir_all(&staging).map_err(|e| CliError::io("creating", &staging, e))?;
+            live.push(staging.clone());
+        }
+        // From here on a failure drops `staged`, which removes the directory again.
+        let staged = StagedDir {
             staging,
             target,
             committed: false,
-        })
+        };
+        let marker = staged.staging.join(MARKER);
+        fs::write(&marker, MARKER_TEXT).map_err(|e| CliError::io("writing", &marker, e))?;
+        Ok(staged)
     }
 
     /// The staging directory to write into.
@@ -52,12 +116,18 @@ impl StagedDir {
 
     /// Replaces `target` with the staging directory.
     pub fn commit(mut self) -> Result<(), CliError> {
-        if self.target.exists() {
+        let mut live = live();
+        if self.target.is_dir() {
             fs::remove_dir_all(&self.target)
+                .map_err(|e| CliError::io("replacing", &self.target, e))?;
+        } else if self.target.exists() {
+            // Only with `force`: a file where the directory goes.
+            fs::remove_file(&self.target)
                 .map_err(|e| CliError::io("replacing", &self.target, e))?;
         }
         fs::rename(&self.staging, &self.target)
             .map_err(|e| CliError::io("moving into place", &self.staging, e))?;
+        live.retain(|d| *d != self.staging);
         self.committed = true;
         Ok(())
     }
@@ -66,8 +136,153 @@ impl StagedDir {
 impl Drop for StagedDir {
     fn drop(&mut self) {
         if !self.committed {
+            let mut live = live();
             // Best effort: the error being reported matters more than the leftover.
             let _ = fs::remove_dir_all(&self.staging);
+            live.retain(|d| *d != self.staging);
         }
+    }
+}
+
+/// Whether process `pid` is alive, where the system can tell (`/proc`); `true` where it
+/// cannot, so that nothing is removed on a guess.
+fn alive(pid: u32) -> bool {
+    let proc = Path::new("/proc");
+    !proc.join("self").exists() || proc.join(pid.to_string()).exists()
+}
+
+/// Removes the siblings of `target` named `<prefix><pid>` (`DIR.tmp-<pid>`) that hold
+/// [`MARKER`] and whose process is gone: staging directories of a run killed without a chance
+/// to clean up. Best effort: what cannot be read or removed is left alone.
+fn remove_stale_siblings(target: &Path, prefix: &str) {
+    let parent = match target.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let Ok(entries) = fs::read_dir(parent) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let pid = name
+            .to_str()
+            .and_then(|n| n.strip_prefix(prefix))
+            .and_then(|p| p.parse::<u32>().ok());
+        let path = entry.path();
+        if pid.is_some_and(|p| p != std::process::id() && !alive(p)) && is_dem_output(&path) {
+            let _ = fs::remove_dir_all(&path);
+        }
+    }
+}
+
+/// Starts a thread that, on SIGINT or SIGTERM, removes this process's uncommitted staging
+/// directories and exits with status 128 + the signal's number (130, 143). Call it once, at
+/// start-up; an error means the handler could not be installed (the signals then keep their
+/// default action).
+pub fn clean_up_on_signals() -> std::io::Result<()> {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM])?;
+    std::thread::Builder::new()
+        .name("signals".into())
+        .spawn(move || {
+            if let Some(signal) = signals.forever().next() {
+                // Held until exit: no staging directory is committed or made after this.
+                let live = live();
+                for dir in live.iter() {
+                    let _ = fs::remove_dir_all(dir);
+                }
+                std::process::exit(128 + signal);
+            }
+        })?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fresh directory for one test.
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir()
+            .join(format!("dem_staged_dir_{}", std::process::id()))
+            .join(name);
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    fn staging_of(target: &Path) -> PathBuf {
+        let name = target.file_name().unwrap().to_string_lossy();
+        target.with_file_name(format!("{name}.tmp-{}", std::process::id()))
+    }
+
+    #[test]
+    fn a_user_directory_is_refused_unless_forced() {
+        let dir = scratch("refuse");
+        let out = dir.join("out");
+        fs::create_dir_all(&out).unwrap();
+        fs::write(out.join("mine.txt"), "keep").unwrap();
+        let e = StagedDir::create(&out).unwrap_err();
+        assert_eq!(e.status, super::super::error::Status::BadInput);
+        assert!(e.message.contains("--force"), "{}", e.message);
+        assert!(!staging_of(&out).exists());
+        assert_eq!(fs::read_to_string(out.join("mine.txt")).unwrap(), "keep");
+
+        let staged = StagedDir::create_with(&out, true).unwrap();
+        fs::write(staged.path().join("new.txt"), "new").unwrap();
+        staged.commit().unwrap();
+        assert!(!out.join("mine.txt").exists());
+        assert!(is_dem_output(&out) && out.join("new.txt").is_file());
+    }
+
+    #[test]
+    fn own_and_empty_directories_and_forced_files_are_replaced() {
+        let dir = scratch("replace");
+        let out = dir.join("out");
+        fs::create_dir_all(&out).unwrap();
+        StagedDir::create(&out).unwrap().commit().unwrap();
+        fs::write(out.join("old.txt"), "old").unwrap();
+        StagedDir::create(&out).unwrap().commit().unwrap();
+        assert!(is_dem_output(&out) && !out.join("old.txt").exists());
+
+        let file = dir.join("file");
+        fs::write(&file, "a file").unwrap();
+        assert!(StagedDir::create(&file).is_err());
+        StagedDir::create_with(&file, true)
+            .unwrap()
+            .commit()
+            .unwrap();
+        assert!(is_dem_output(&file));
+    }
+
+    #[test]
+    fn a_dropped_stage_is_removed_and_unregistered() {
+        let dir = scratch("drop");
+        let out = dir.join("out");
+        let staged = StagedDir::create(&out).unwrap();
+        let staging = staged.path().to_path_buf();
+        assert!(live().contains(&staging));
+        drop(staged);
+        assert!(!staging.exists() && !out.exists());
+        assert!(!live().contains(&staging));
+    }
+
+    #[test]
+    fn stale_stages_of_dead_processes_are_removed() {
+        let dir = scratch("stale");
+        let out = dir.join("out");
+        // No pid reaches u32::MAX - 1 (Linux caps them at 2^22).
+        let dead = dir.join(format!("out.tmp-{}", u32::MAX - 1));
+        let parent = dir.join(format!("out.tmp-{}", std::os::unix::process::parent_id()));
+        let users = dir.join("out.tmp-12345678x");
+        for d in [&dead, &parent, &users] {
+            fs::create_dir_all(d).unwrap();
+            fs::write(d.join(MARKER), MARKER_TEXT).unwrap();
+        }
+        let unmarked = dir.join(format!("out.tmp-{}", u32::MAX - 2));
+        fs::create_dir_all(&unmarked).unwrap();
+        drop(StagedDir::create(&out).unwrap());
+        assert!(!dead.exists(), "the dead process's stage is left");
+        assert!(parent.exists() && users.exists() && unmarked.exists());
     }
 }

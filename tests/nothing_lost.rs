@@ -1,0 +1,234 @@
+//! Nothing of the user's is lost (command line): an output directory is replaced only when dem
+//! wrote it (its `.dem-output` marker) or it is empty, otherwise refused with exit 2 and left
+//! as it was; SIGINT and SIGTERM remove the staging directory of the interrupted run and leave
+//! the previous output untouched; a staging directory left by a killed process is removed by
+//! the next run.
+
+use std::collections::BTreeMap;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// A fresh, empty directory for one test.
+fn workdir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("nothing_lost")
+        .join(name);
+    if dir.exists() {
+        fs::remove_dir_all(&dir).unwrap();
+    }
+    fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn dem() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_dem"))
+}
+
+fn dem_run(scene: &Path, out: &Path) -> Output {
+    dem()
+        .arg("run")
+        .arg(scene)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples")
+        .join(name)
+}
+
+/// Every file under `dir` with its bytes, by path relative to `dir`.
+fn contents(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    let mut todo = vec![dir.to_path_buf()];
+    while let Some(d) = todo.pop() {
+        for e in fs::read_dir(&d).unwrap() {
+            let path = e.unwrap().path();
+            if path.is_dir() {
+                todo.push(path);
+            } else {
+                let rel = path.strip_prefix(dir).unwrap().to_path_buf();
+                out.insert(rel, fs::read(&path).unwrap());
+            }
+        }
+    }
+    out
+}
+
+/// The names in `dir`.
+fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// A fresh directory for one test holding `out/`, the output of a `dem run`.
+fn with_output(name: &str) -> (PathBuf, PathBuf) {
+    let dir = workdir(name);
+    let out = dir.join("out");
+    let run = dem_run(&example("wall_settling.toml"), &out);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    (dir, out)
+}
+
+/// A user's directory: their own file and the scene file itself.
+fn users_directory(dir: &Path) -> PathBuf {
+    let out = dir.join("mine");
+    fs::create_dir_all(out.join("notes")).unwrap();
+    fs::write(out.join("notes/thesis.txt"), "months of work").unwrap();
+    fs::copy(example("wall_settling.toml"), out.join("scene.toml")).unwrap();
+    out
+}
+
+/// The command was refused as bad input, naming the way out, and `dir` holds the user's
+/// directory as it was (`before`) and nothing else.
+fn assert_refused(output: &Output, dir: &Path, before: &BTreeMap<PathBuf, Vec<u8>>) {
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("not written by dem") && stderr.contains("--force"),
+        "{stderr}"
+    );
+    assert_eq!(contents(&dir.join("mine")), *before);
+    assert_eq!(names(dir), ["mine"]);
+}
+
+#[test]
+fn run_refuses_a_directory_it_did_not_write_and_touches_nothing() {
+    let dir = workdir("run_refuses");
+    let out = users_directory(&dir);
+    let before = contents(&out);
+    let output = dem_run(&out.join("scene.toml"), &out);
+    assert_refused(&output, &dir, &before);
+}
+
+#[test]
+fn run_replaces_its_own_output_and_an_empty_directory() {
+    let dir = workdir("run_replaces");
+    let out = dir.join("out");
+    fs::create_dir_all(&out).unwrap();
+    assert!(dem_run(&example("wall_settling.toml"), &out)
+        .status
+        .success());
+    assert!(out.join(".dem-output").is_file() && out.join("trajectory.csv").is_file());
+    fs::write(out.join("stale.txt"), "old").unwrap();
+    assert!(dem_run(&example("two_disk_collision.toml"), &out)
+        .status
+        .success());
+    assert!(!out.join("stale.txt").exists());
+    assert_eq!(names(&dir), ["out"]);
+}
+
+#[test]
+fn packings_refuse_a_directory_they_did_not_write_before_settling() {
+    let dir = workdir("packings_refuse");
+    let out = users_directory(&dir);
+    let before = contents(&out);
+    let reports = dir.join("reports");
+    let clock = Instant::now();
+    let output = dem()
+        .args(["slopes", "--packings-only", "--quick", "--out"])
+        .arg(&out)
+        .arg("--reports")
+        .arg(&reports)
+        .output()
+        .unwrap();
+    assert!(clock.elapsed() < Duration::from_secs(5), "settled first");
+    assert_refused(&output, &dir, &before);
+}
+
+/// The committed packings carry the marker, byte for byte what dem writes, so
+/// `dem slopes --packings-only` replaces them on a clean clone without `--force` and leaves
+/// the marker unchanged.
+#[test]
+fn the_committed_packings_are_marked_as_dem_output() {
+    let (_, out) = with_output("marker");
+    let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/.dem-output");
+    assert_eq!(
+        fs::read(committed).unwrap(),
+        fs::read(out.join(".dem-output")).unwrap()
+    );
+}
+
+/// A single disk on a floor for 10^4 s at dt = 1e-6 s: far longer than any test waits.
+fn long_scene(dir: &Path) -> PathBuf {
+    let path = dir.join("long.toml");
+    let text = "[time]\ndt = 1e-6\nt_end = 10000.0\noutput_every = 1.0\n\
+                [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\
+                [[particles]]\nx = 0.0\ny = 0.0075\nr = 0.0075\n";
+    fs::write(&path, text).unwrap();
+    path
+}
+
+/// Waits until `path` exists (the child has started writing).
+fn wait_for(child: &mut Child, path: &Path) {
+    let clock = Instant::now();
+    while !path.exists() {
+        assert!(child.try_wait().unwrap().is_none(), "dem ended early");
+        assert!(
+            clock.elapsed() < Duration::from_secs(60),
+            "{path:?} never appeared"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn a_signal_removes_the_staging_directory_and_leaves_the_old_output() {
+    let (dir, out) = with_output("signal");
+    let before = contents(&out);
+    let scene = long_scene(&dir);
+    for (signal, status) in [("INT", 130), ("TERM", 143)] {
+        let mut child = dem()
+            .arg("run")
+            .arg(&scene)
+            .arg("--out")
+            .arg(&out)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let staging = dir.join(format!("out.tmp-{}", child.id()));
+        wait_for(&mut child, &staging.join("trajectory.csv"));
+        let kill = Command::new("kill")
+            .arg(format!("-{signal}"))
+            .arg(child.id().to_string())
+            .status()
+            .unwrap();
+        assert!(kill.success());
+        let code = child.wait().unwrap().code();
+        assert_eq!(code, Some(status), "SIG{signal}");
+        assert_eq!(names(&dir), ["long.toml", "out"], "SIG{signal}");
+        assert_eq!(contents(&out), before, "SIG{signal}");
+    }
+}
+
+#[test]
+fn a_staging_directory_of_a_dead_process_is_removed_by_the_next_run() {
+    let (dir, out) = with_output("stale");
+    // What a SIGKILL leaves: a marked staging directory of a process that is gone.
+    let stale = dir.join(format!("out.tmp-{}", u32::MAX - 1));
+    fs::create_dir_all(&stale).unwrap();
+    fs::copy(out.join(".dem-output"), stale.join(".dem-output")).unwrap();
+    fs::write(stale.join("trajectory.csv"), "t,id\n").unwrap();
+    // Not dem's: no marker.
+    let users = dir.join(format!("out.tmp-{}", u32::MAX - 2));
+    fs::create_dir_all(&users).unwrap();
+    assert!(dem_run(&example("wall_settling.toml"), &out)
+        .status
+        .success());
+    assert!(!stale.exists());
+    assert!(users.exists());
+}
