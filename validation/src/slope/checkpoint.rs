@@ -1,11 +1,12 @@
 //! Checkpoints of a running slope run: everything needed to continue it bit for bit —
 //! particle state (positions, half-step velocities, angles), the contact history of the last
-//! step, the surface set, the springs' states, and the accumulated measurements and energy
-//! ledger. Floats are stored as their IEEE-754 bit patterns (JSON integers), so a resumed run
-//! is identical to an uninterrupted one.
+//! step, the surface set, the springs' states, the accumulated measurements, and the energy
+//! ledger's running sums, which the resumed run goes on adding to ([`ContinuedLedger`]).
+//! Floats are stored as their IEEE-754 bit patterns (JSON integers), so a resumed run is
+//! identical to an uninterrupted one, every figure of its result included.
 
-use dem_kernel::contact::SpringHistory;
-use dem_kernel::{LedgerTotals, Particles, Vec2};
+use dem_kernel::contact::{ContactForces, ContactGeometry, SpringHistory};
+use dem_kernel::{EnergyLedger, Ledger, LedgerTotals, Particles, Vec2};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::springs::{Spring, Springs};
@@ -57,8 +58,6 @@ pub struct Tally {
     pub drag_work: f64,
     /// `(t, Delta-S, n)` samples so far.
     pub series: Vec<[f64; 3]>,
-    /// Ledger totals of earlier legs of the run (before the last resume).
-    pub ledger: LedgerTotals,
     /// Contact spring energy at t = 0, J.
     pub contact_energy_initial: f64,
 }
@@ -110,10 +109,12 @@ pub struct Restored {
     pub broken_energy: f64,
     /// Measurements.
     pub tally: Tally,
+    /// The ledger's running sums.
+    pub ledger: LedgerTotals,
 }
 
 impl Checkpoint {
-    /// Captures a state.
+    /// Captures a state; `ledger` holds the ledger's running sums.
     #[allow(clippy::too_many_arguments)]
     pub fn capture<'a>(
         key: u64,
@@ -219,37 +220,192 @@ impl Checkpoint {
                     .iter()
                     .map(|s| [s[0].0, s[1].0, s[2].0])
                     .collect(),
-                ledger: LedgerTotals {
-                    kinetic: l[0],
-                    kinetic_initial: l[1],
-                    work_body: l[2],
-                    work_external: l[3],
-                    work_spring: l[4],
-                    dissipated_dashpot: l[5],
-                    dissipated_global: l[6],
-                    dissipated_friction: l[7],
-                    carried: l[8],
-                },
+            },
+            ledger: LedgerTotals {
+                kinetic: l[0],
+                kinetic_initial: l[1],
+                work_body: l[2],
+                work_external: l[3],
+                work_spring: l[4],
+                dissipated_dashpot: l[5],
+                dissipated_global: l[6],
+                dissipated_friction: l[7],
+                carried: l[8],
             },
         }
     }
 }
 
-/// Sums the ledger of an earlier leg and the current one (kinetic energy from the current
-/// leg, initial kinetic energy from the first).
-pub fn combine(earlier: &LedgerTotals, now: &LedgerTotals, resumed: bool) -> LedgerTotals {
-    if !resumed {
-        return *now;
+/// The kernel's [`Ledger`], with running sums that may start from a checkpoint's.
+///
+/// Each step is booked by a fresh kernel ledger, whose totals after the step are then exactly
+/// that step's terms (`0 + x = x`), and those terms are added to the running sums in the
+/// kernel's own order: the per-contact slip losses and carried energies one by one as the
+/// kernel reports them, the work terms once per step. The sums are therefore bit for bit
+/// those of one kernel ledger over the whole run, whether it ran in one piece or was resumed
+/// from [`Self::resume`] any number of times (the old way, adding the partial sums of two legs,
+/// differed in the last bits).
+#[derive(Clone, Debug, Default)]
+pub struct ContinuedLedger {
+    totals: LedgerTotals,
+    started: bool,
+    step: Ledger,
+}
+
+impl ContinuedLedger {
+    /// A ledger that continues from the running sums `totals` (a checkpoint's).
+    pub fn resume(totals: LedgerTotals) -> Self {
+        ContinuedLedger {
+            totals,
+            started: true,
+            step: Ledger::default(),
+        }
     }
-    LedgerTotals {
-        kinetic: now.kinetic,
-        kinetic_initial: earlier.kinetic_initial,
-        work_body: earlier.work_body + now.work_body,
-        work_external: earlier.work_external + now.work_external,
-        work_spring: earlier.work_spring + now.work_spring,
-        dissipated_dashpot: earlier.dissipated_dashpot + now.dissipated_dashpot,
-        dissipated_global: earlier.dissipated_global + now.dissipated_global,
-        dissipated_friction: earlier.dissipated_friction + now.dissipated_friction,
-        carried: earlier.carried + now.carried,
+}
+
+impl EnergyLedger for ContinuedLedger {
+    const ACTIVE: bool = true;
+
+    fn begin_step(&mut self, particles: &Particles) {
+        self.step = Ledger::default();
+        self.step.begin_step(particles);
+        if !std::mem::replace(&mut self.started, true) {
+            self.totals.kinetic_initial = self.step.totals().kinetic_initial;
+        }
+    }
+
+    fn pair(
+        &mut self,
+        i: usize,
+        j: usize,
+        geo: &ContactGeometry,
+        f: &ContactForces,
+        ri: f64,
+        rj: f64,
+    ) {
+        self.step.pair(i, j, geo, f, ri, rj);
+        self.totals.dissipated_friction += f.slip_loss;
+    }
+
+    fn wall(&mut self, i: usize, geo: &ContactGeometry, f: &ContactForces, ri: f64) {
+        self.step.wall(i, geo, f, ri);
+        self.totals.dissipated_friction += f.slip_loss;
+    }
+
+    fn carried(&mut self, energy: f64) {
+        self.totals.carried += energy;
+    }
+
+    fn end_step(
+        &mut self,
+        particles: &Particles,
+        external: &[Vec2],
+        gravity: Vec2,
+        alpha: f64,
+        h: f64,
+    ) {
+        self.step.end_step(particles, external, gravity, alpha, h);
+        // Every field named: a new ledger term must be booked here too.
+        let LedgerTotals {
+            kinetic,
+            kinetic_initial: _,
+            work_body,
+            work_external,
+            work_spring,
+            dissipated_dashpot,
+            dissipated_global,
+            dissipated_friction: _,
+            carried: _,
+        } = self.step.totals();
+        let t = &mut self.totals;
+        t.kinetic = kinetic;
+        t.work_body += work_body;
+        t.work_external += work_external;
+        t.work_spring += work_spring;
+        // The step's `0 - w`, so `s + (0 - w)` is the kernel's `s - w`.
+        t.dissipated_dashpot += dissipated_dashpot;
+        t.dissipated_global += dissipated_global;
+    }
+
+    fn totals(&self) -> LedgerTotals {
+        self.totals
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::detection::{detector, Detector};
+    use crate::packing::PackingState;
+    use crate::slope::synthetic;
+    use dem_kernel::{DissipativeCoulomb, NoExternal, SchemeOptions, Setup, Simulation};
+
+    fn bits(t: LedgerTotals) -> [u64; 9] {
+        [
+            t.kinetic,
+            t.kinetic_initial,
+            t.work_body,
+            t.work_external,
+            t.work_spring,
+            t.dissipated_dashpot,
+            t.dissipated_global,
+            t.dissipated_friction,
+            t.carried,
+        ]
+        .map(f64::to_bits)
+    }
+
+    /// A run of `steps` steps from `state` (a fresh start when `resumed` is `None`, else the
+    /// history loaded after `resumed.0` steps), booked by `ledger`.
+    fn steps<L: EnergyLedger>(
+        state: &PackingState,
+        (options, dt): (SchemeOptions, f64),
+        ledger: L,
+        resumed: Option<u64>,
+        steps: u64,
+    ) -> Simulation<Detector, DissipativeCoulomb, NoExternal, L> {
+        let setup = Setup {
+            particles: state.particles.clone(),
+            walls: state.walls.clone(),
+            material: state.material,
+            gravity: state.gravity,
+            dt,
+            options,
+        };
+        let mut sim = Simulation::new(setup, detector(), DissipativeCoulomb, NoExternal, ledger);
+        if let Some(done) = resumed {
+            sim.load_history(done, state.pairs.clone(), state.wall_contacts.clone());
+        }
+        for _ in 0..steps {
+            sim.step().expect("the heap stays stable");
+        }
+        sim
+    }
+
+    /// The continued ledger books exactly what the kernel's ledger books, and a run resumed
+    /// from its sums ends with the sums of the run in one piece, bit for bit.
+    #[test]
+    fn a_continued_ledger_is_the_kernel_ledger_and_resumes_bit_for_bit() {
+        let mut heap = synthetic::heap(170, 9.0, 5, 0.2).expect("synthetic heap");
+        // Shaken, so that contacts slide, open and close.
+        for (k, v) in heap.particles.vel.iter_mut().enumerate() {
+            *v += Vec2::new(0.05 * (k % 3) as f64, -0.04 * (k % 2) as f64);
+        }
+        // Each scheme at a step it is stable at (the thesis's lagged dashpots need 1e-5 s).
+        for options in [
+            (SchemeOptions::thesis(), 1e-5),
+            (SchemeOptions::second_order(), 1e-4),
+        ] {
+            let kernel = steps(&heap, options, Ledger::default(), Some(0), 400);
+            let whole = steps(&heap, options, ContinuedLedger::default(), Some(0), 400);
+            assert_eq!(bits(whole.ledger()), bits(kernel.ledger()));
+            assert!(whole.ledger().dissipated_friction > 0.0);
+            let first = steps(&heap, options, ContinuedLedger::default(), Some(0), 150);
+            let mid = PackingState::capture(&first, heap.gravity);
+            let resumed = ContinuedLedger::resume(first.ledger());
+            let rest = steps(&mid, options, resumed, Some(150), 250);
+            assert_eq!(rest.particles().pos, whole.particles().pos, "{options:?}");
+            assert_eq!(bits(rest.ledger()), bits(whole.ledger()));
+        }
     }
 }

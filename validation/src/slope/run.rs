@@ -9,7 +9,8 @@
 //! from the start.
 //!
 //! Composition: NBS detection, the tangential law the spec's `sliding` names (default
-//! [`DissipativeCoulomb`]), [`SlopeForces`], the kernel's [`Ledger`].
+//! [`DissipativeCoulomb`]), [`SlopeForces`], the kernel's ledger as a [`ContinuedLedger`] (its
+//! sums go on from a checkpoint's).
 //! The packing's contact history is loaded (`load_history`), so the first step continues the
 //! settled packing and the velocity step is `h = dT` throughout.
 
@@ -18,11 +19,11 @@ use std::path::Path;
 use std::time::Instant;
 
 use crate::scene::SlidingSplit;
-use dem_kernel::{Coulomb, DissipativeCoulomb, Ledger, Setup, Simulation, TangentialLaw};
+use dem_kernel::{Coulomb, DissipativeCoulomb, Setup, Simulation, TangentialLaw};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
-use super::checkpoint::{combine, Checkpoint, Tally};
+use super::checkpoint::{Checkpoint, ContinuedLedger, Tally};
 use super::drag::Drag;
 use super::forces::SlopeForces;
 use super::pattern::Pattern;
@@ -33,7 +34,7 @@ use crate::packing::measure::{regression, surface_particles};
 use crate::packing::PackingState;
 
 /// The simulation type of a slope run.
-pub type SlopeSim<T = DissipativeCoulomb> = Simulation<Detector, T, SlopeForces, Ledger>;
+pub type SlopeSim<T = DissipativeCoulomb> = Simulation<Detector, T, SlopeForces, ContinuedLedger>;
 
 /// Interval of the recorded Delta-S samples, s.
 pub const SAMPLE_EVERY: f64 = 0.01;
@@ -136,6 +137,7 @@ fn build<T: TangentialLaw>(
     let (mut pairs, mut walls) = (state.pairs.clone(), state.wall_contacts.clone());
     let mut surface = surface;
     let mut tally = Tally::default();
+    let mut ledger = ContinuedLedger::default();
     let mut steps = 0;
     if let Some(c) = ck {
         let r = c.restore();
@@ -149,6 +151,7 @@ fn build<T: TangentialLaw>(
         springs.list = r.springs;
         springs.broken_energy = r.broken_energy;
         tally = r.tally;
+        ledger = ContinuedLedger::resume(r.ledger);
         steps = r.steps;
     }
     let forces = SlopeForces::new(
@@ -167,7 +170,7 @@ fn build<T: TangentialLaw>(
         dt: spec.dt,
         options: spec.scheme.options(),
     };
-    let mut sim = Simulation::new(setup, detector(), T::default(), forces, Ledger::default());
+    let mut sim = Simulation::new(setup, detector(), T::default(), forces, ledger);
     sim.load_history(steps, pairs, walls);
     if ck.is_none() {
         tally.contact_energy_initial = sim.stored_spring_energy();
@@ -216,7 +219,6 @@ fn run_with<T: TangentialLaw>(
     let state = initial(spec, packing);
     let key = spec.key(packing);
     let saved = ck.path.and_then(|p| load(p, key));
-    let resumed = saved.is_some();
     let (mut sim, mut tally, start) = build::<T>(spec, &state, saved.as_ref());
     let n_steps = spec.steps();
     let dt = spec.dt;
@@ -259,7 +261,7 @@ fn run_with<T: TangentialLaw>(
                     &forces.surface,
                     &forces.springs,
                     &tally,
-                    combine(&tally.ledger, &sim.ledger(), resumed),
+                    sim.ledger(),
                 );
                 save(path, &c)?;
             }
@@ -270,7 +272,7 @@ fn run_with<T: TangentialLaw>(
     }
     Ok(RunResult {
         key,
-        ..finish(spec, &state, &sim, &tally, resumed, failure, clock)
+        ..finish(spec, &state, &sim, &tally, failure, clock)
     })
 }
 
@@ -279,12 +281,11 @@ fn finish<T: TangentialLaw>(
     state: &PackingState,
     sim: &SlopeSim<T>,
     tally: &Tally,
-    resumed: bool,
     failure: Option<String>,
     clock: Instant,
 ) -> RunResult {
     let forces = sim.external();
-    let l = combine(&tally.ledger, &sim.ledger(), resumed);
+    let l = sim.ledger();
     let reinforcement_stored = forces.springs.stored_energy(&sim.particles().pos);
     let energy = EnergyBook {
         drag_work: tally.drag_work,
