@@ -1,6 +1,9 @@
-//! Resumed slope runs are bit for bit the uninterrupted ones (library level, on a small
-//! synthetic heap): a run stopped twice and resumed from its checkpoints gives a result
-//! identical in every field, energy ledger included, to the run in one piece.
+//! Nothing of a slope study is lost and resumed runs are bit for bit the uninterrupted ones
+//! (library level, on a small synthetic heap):
+//! - a run stopped twice and resumed from its checkpoints gives a result identical in every
+//!   field, energy ledger included, to the run in one piece;
+//! - a checkpoint that parses but does not fit the run (particle count, contact keys, order,
+//!   surface set, a NaN) is not used: the run starts over instead of panicking.
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -93,4 +96,75 @@ fn a_twice_resumed_run_is_the_uninterrupted_run_in_every_field() {
         page::csv(std::slice::from_ref(&resumed)),
         page::csv(std::slice::from_ref(&whole))
     );
+}
+
+/// A change to a checkpoint's JSON.
+type Doctor = dyn Fn(&mut serde_json::Value);
+
+/// Rewrites the checkpoint file's JSON with `doctor`.
+fn doctored(path: &Path, good: &str, doctor: impl Fn(&mut serde_json::Value)) {
+    let mut v: serde_json::Value = serde_json::from_str(good).unwrap();
+    doctor(&mut v);
+    std::fs::write(path, serde_json::to_string(&v).unwrap()).unwrap();
+}
+
+#[test]
+fn an_inconsistent_checkpoint_restarts_the_run_instead_of_crashing_it() {
+    let dir = Scratch::new("doctored");
+    let ck = dir.0.join("ck.json");
+    let mut s = spec(Pattern::Net);
+    s.t_end = 0.2;
+    let fresh = fields(&run(&s, heap(), Checkpointing::none()).unwrap());
+    assert!(run(&s, heap(), checkpointing(&ck, Some(1500))).is_err());
+    let good = std::fs::read_to_string(&ck).unwrap();
+    let cases: [(&str, Box<Doctor>); 9] = [
+        (
+            "a particle fewer",
+            Box::new(|v| {
+                for k in ["pos", "vel", "theta", "omega"] {
+                    v[k].as_array_mut().unwrap().pop();
+                }
+            }),
+        ),
+        (
+            "a pair key out of range",
+            Box::new(|v| v["pairs"][0][1] = 100_000.into()),
+        ),
+        (
+            "unsorted pairs",
+            Box::new(|v| v["pairs"].as_array_mut().unwrap().swap(0, 1)),
+        ),
+        (
+            "i >= j",
+            Box::new(|v| v["pairs"][0][0] = v["pairs"][0][1].clone()),
+        ),
+        (
+            "a wall out of range",
+            Box::new(|v| v["walls"][0][0] = 7.into()),
+        ),
+        (
+            "a surface particle out of range",
+            Box::new(|v| v["surface"].as_array_mut().unwrap().push(100_000.into())),
+        ),
+        (
+            "a spring fewer",
+            Box::new(|v| {
+                v["springs"].as_array_mut().unwrap().pop();
+            }),
+        ),
+        (
+            "a NaN position",
+            Box::new(|v| v["pos"][3][0] = f64::NAN.to_bits().into()),
+        ),
+        ("past the end", Box::new(|v| v["steps"] = 5000.into())),
+    ];
+    for (what, doctor) in cases {
+        doctored(&ck, &good, doctor);
+        let r = run(&s, heap(), checkpointing(&ck, None)).unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert_eq!(fields(&r), fresh, "{what}: not run from t = 0");
+    }
+    // The good checkpoint is still taken (and gives the same run).
+    std::fs::write(&ck, &good).unwrap();
+    let r = run(&s, heap(), checkpointing(&ck, None)).unwrap();
+    assert_eq!(fields(&r), fresh);
 }

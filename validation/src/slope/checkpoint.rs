@@ -4,6 +4,10 @@
 //! ledger's running sums, which the resumed run goes on adding to ([`ContinuedLedger`]).
 //! Floats are stored as their IEEE-754 bit patterns (JSON integers), so a resumed run is
 //! identical to an uninterrupted one, every figure of its result included.
+//!
+//! A checkpoint is read only after [`Checkpoint::check`] has found it consistent with the run
+//! it is to continue (particle and wall counts, contact keys in range and sorted, finite
+//! state), so a damaged or foreign file restarts the run instead of crashing it.
 
 use dem_kernel::contact::{ContactForces, ContactGeometry, SpringHistory};
 use dem_kernel::{EnergyLedger, Ledger, LedgerTotals, Particles, Vec2};
@@ -234,6 +238,103 @@ impl Checkpoint {
             },
         }
     }
+
+    /// Whether the checkpoint can continue a run of `steps` steps on `particles` disks and
+    /// `walls` walls with `springs` reinforcement springs: a state of that size taken after a
+    /// step before the last, every contact key in range and the contact lists strictly sorted
+    /// (as the kernel's contact store needs them), the surface set sorted and in range, and
+    /// every quantity of the state finite (a spring's `broke_at` is NaN while it is intact).
+    /// The error says what is wrong.
+    pub fn check(
+        &self,
+        particles: usize,
+        walls: usize,
+        springs: usize,
+        steps: u64,
+    ) -> Result<(), String> {
+        if self.steps == 0 || self.steps >= steps {
+            return Err(format!(
+                "taken after step {} of a run of {steps} steps",
+                self.steps
+            ));
+        }
+        for (what, len) in [
+            ("positions", self.pos.len()),
+            ("velocities", self.vel.len()),
+            ("angles", self.theta.len()),
+            ("angular velocities", self.omega.len()),
+        ] {
+            if len != particles {
+                return Err(format!("{len} {what} for {particles} particles"));
+            }
+        }
+        if self.springs.len() != springs {
+            return Err(format!(
+                "{} reinforcement springs, the run has {springs}",
+                self.springs.len()
+            ));
+        }
+        contacts("pair", &self.pairs, particles, particles)?;
+        contacts("wall", &self.walls, walls, particles)?;
+        if let Some(pair) = self.pairs.iter().find(|(i, j, _)| i >= j) {
+            return Err(format!("pair contact {pair:?} has i >= j"));
+        }
+        if !strictly_sorted(self.surface.iter()) || self.surface.last() >= Some(&particles) {
+            return Err("surface set unsorted or out of range".into());
+        }
+        if let Some(s) = self
+            .springs
+            .iter()
+            .find(|(i, j, _, _)| *i >= particles || *j >= particles || i == j)
+        {
+            return Err(format!("spring {s:?} out of range"));
+        }
+        let finite = self
+            .pos
+            .iter()
+            .chain(&self.vel)
+            .flatten()
+            .chain(&self.theta)
+            .chain(&self.omega)
+            .chain(self.pairs.iter().chain(&self.walls).flat_map(|c| &c.2))
+            .chain(self.springs.iter().flat_map(|s| [&s.3[0], &s.3[2]]))
+            .chain([&self.broken_energy])
+            .chain(&self.tally)
+            .chain(self.series.iter().flatten())
+            .chain(&self.ledger)
+            .all(|b| b.0.is_finite());
+        if !finite {
+            return Err("a non-finite number in the state".into());
+        }
+        Ok(())
+    }
+}
+
+/// Whether the items are in strictly increasing order.
+fn strictly_sorted<T: PartialOrd>(items: impl Iterator<Item = T>) -> bool {
+    let mut items = items.peekable();
+    while let Some(a) = items.next() {
+        if items.peek().is_some_and(|b| a >= *b) {
+            return false;
+        }
+    }
+    true
+}
+
+/// Checks a contact list `(a, b, history)`: `a < a_count`, `b < b_count`, strictly sorted.
+fn contacts(
+    what: &str,
+    list: &[(usize, usize, [Bits; 4])],
+    a_count: usize,
+    b_count: usize,
+) -> Result<(), String> {
+    if let Some(c) = list.iter().find(|c| c.0 >= a_count || c.1 >= b_count) {
+        return Err(format!("{what} contact ({}, {}) out of range", c.0, c.1));
+    }
+    if !strictly_sorted(list.iter().map(|c| (c.0, c.1))) {
+        return Err(format!("{what} contacts unsorted or repeated"));
+    }
+    Ok(())
 }
 
 /// The kernel's [`Ledger`], with running sums that may start from a checkpoint's.

@@ -42,7 +42,8 @@ pub const SAMPLE_EVERY: f64 = 0.01;
 /// How a run saves checkpoints.
 #[derive(Clone, Copy, Debug)]
 pub struct Checkpointing<'a> {
-    /// Checkpoint file (read at start if present, rewritten every `every`).
+    /// Checkpoint file (read at start if present and valid for the run, rewritten every
+    /// `every`; one that is not is reported on stderr and the run starts from t = 0).
     pub path: Option<&'a Path>,
     /// Interval between checkpoints, s of simulated time.
     pub every: f64,
@@ -192,10 +193,31 @@ fn save(path: &Path, c: &Checkpoint) -> Result<(), RunError> {
         .map_err(|e| RunError::Other(format!("{}: {e}", path.display())))
 }
 
-fn load(path: &Path, key: u64) -> Option<Checkpoint> {
+/// The checkpoint at `path` if there is one and it continues this very run (`key`) on
+/// `state`: a file that does not parse, belongs to another run or fails
+/// [`Checkpoint::check`] is reported on stderr and ignored, so the run starts over.
+fn load(path: &Path, spec: &RunSpec, key: u64, state: &PackingState) -> Option<Checkpoint> {
     let text = std::fs::read_to_string(path).ok()?;
-    let c: Checkpoint = serde_json::from_str(&text).ok()?;
-    (c.key == key).then_some(c)
+    let checked = serde_json::from_str::<Checkpoint>(&text)
+        .map_err(|e| e.to_string())
+        .and_then(|c| {
+            if c.key != key {
+                return Err("saved by another spec or packing".into());
+            }
+            let springs = reinforcement(spec, state).1.list.len();
+            let (particles, walls) = (state.particles.len(), state.walls.len());
+            c.check(particles, walls, springs, spec.steps())?;
+            Ok(c)
+        });
+    checked
+        .map_err(|e| {
+            eprintln!(
+                "slope run {}: checkpoint {} not used ({e}); running from t = 0",
+                spec.id,
+                path.display()
+            )
+        })
+        .ok()
 }
 
 /// Runs (or resumes) one run, with the tangential law its `sliding` names.
@@ -218,7 +240,7 @@ fn run_with<T: TangentialLaw>(
     let clock = Instant::now();
     let state = initial(spec, packing);
     let key = spec.key(packing);
-    let saved = ck.path.and_then(|p| load(p, key));
+    let saved = ck.path.and_then(|p| load(p, spec, key, &state));
     let (mut sim, mut tally, start) = build::<T>(spec, &state, saved.as_ref());
     let n_steps = spec.steps();
     let dt = spec.dt;
