@@ -3,13 +3,17 @@
 //! - a run stopped twice and resumed from its checkpoints gives a result identical in every
 //!   field, energy ledger included, to the run in one piece;
 //! - a checkpoint that parses but does not fit the run (particle count, contact keys, order,
-//!   surface set, a NaN) is not used: the run starts over instead of panicking.
+//!   surface set, a NaN) is not used: the run starts over instead of panicking;
+//! - a run that fails with non-finite figures is recorded as a failed result, read back, not
+//!   recomputed, and shown on the page.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use dem_validation::packing::PackingState;
-use dem_validation::slope::study;
+use dem_validation::report::Provenance;
+use dem_validation::slope::study::{self, checkpoint_path, result_path};
 use dem_validation::slope::*;
 
 fn heap() -> &'static PackingState {
@@ -167,4 +171,59 @@ fn an_inconsistent_checkpoint_restarts_the_run_instead_of_crashing_it() {
     std::fs::write(&ck, &good).unwrap();
     let r = run(&s, heap(), checkpointing(&ck, None)).unwrap();
     assert_eq!(fields(&r), fresh);
+}
+
+#[test]
+fn a_run_with_non_finite_figures_is_a_failed_result_that_reads_back() {
+    let dir = Scratch::new("unstable");
+    // Springs of 1e300 K_n blow the run up at once; their stored energy overflows to inf.
+    let s = RunSpec {
+        id: "lost_unstable".into(),
+        kr_over_kn: 1e300,
+        t_end: 0.05,
+        ..spec(Pattern::Net)
+    };
+    let packings = BTreeMap::from([("synthetic".to_string(), heap().clone())]);
+    let specs = std::slice::from_ref(&s);
+    assert_eq!(
+        study::execute(specs, &packings, &dir.0, &|_| {}).unwrap(),
+        1
+    );
+    let dirs = std::slice::from_ref(&dir.0);
+    let read = study::collect(specs, &packings, dirs).expect("the failed run reads back");
+    let r = &read[0];
+    let reason = r.failure.clone().expect("recorded as failed");
+    assert!(r.energy.reinforcement_stored.is_infinite(), "{r:?}");
+    let text = std::fs::read_to_string(result_path(&dir.0, &s.id)).unwrap();
+    let file: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(file["energy"]["reinforcement_stored"], "inf", "{text}");
+    assert!(!checkpoint_path(&dir.0, &s.id).exists());
+    assert_eq!(
+        study::execute(specs, &packings, &dir.0, &|_| {}).unwrap(),
+        0
+    );
+    // The page lists it with its reason.
+    let prov = Provenance {
+        command: "test".into(),
+        revision: "test".into(),
+    };
+    let md = page::page(&read, &packings, &prov, true).markdown;
+    assert!(md.contains(&reason) && md.contains("inf"), "{md}");
+    assert!(page::csv(&read).contains(&reason));
+
+    // NaN and -inf anywhere among the figures read back too; finite figures keep the
+    // number text serde_json writes for an f64.
+    let mut odd = r.clone();
+    odd.energy.kinetic_change = f64::NAN;
+    odd.series[0][1] = f64::NEG_INFINITY;
+    odd.ds_end = 0.1 + 0.2;
+    let json = serde_json::to_string(&odd).unwrap();
+    assert!(json.contains(&format!(
+        "\"ds_end\":{}",
+        serde_json::to_string(&odd.ds_end).unwrap()
+    )));
+    let back: RunResult = serde_json::from_str(&json).unwrap();
+    assert!(back.energy.kinetic_change.is_nan());
+    assert_eq!(back.series[0][1], f64::NEG_INFINITY);
+    assert_eq!(back.ds_end.to_bits(), odd.ds_end.to_bits());
 }

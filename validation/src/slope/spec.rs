@@ -102,29 +102,41 @@ impl RunSpec {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EnergyBook {
     /// Work of the drag.
+    #[serde(with = "real")]
     pub drag_work: f64,
     /// Work of gravity (potential energy released).
+    #[serde(with = "real")]
     pub gravity_work: f64,
     /// Work of the reinforcement springs on the particles.
+    #[serde(with = "real")]
     pub reinforcement_work: f64,
     /// Work of the contact springs on the particles.
+    #[serde(with = "real")]
     pub contact_spring_work: f64,
     /// Dissipated by the contact dashpots.
+    #[serde(with = "real")]
     pub dashpot: f64,
     /// Dissipated by Coulomb sliding.
+    #[serde(with = "real")]
     pub friction: f64,
     /// Dissipated by global damping.
+    #[serde(with = "real")]
     pub global: f64,
     /// Elastic energy of reinforcement springs lost when they broke.
+    #[serde(with = "real")]
     pub broken_springs: f64,
     /// Kinetic energy at the end minus at the start.
+    #[serde(with = "real")]
     pub kinetic_change: f64,
     /// Elastic energy in the contact springs at the end minus at the start.
+    #[serde(with = "real")]
     pub contact_stored_change: f64,
     /// Elastic energy in the intact reinforcement springs at the end.
+    #[serde(with = "real")]
     pub reinforcement_stored: f64,
     /// Stored energy the contact springs gained by carrying their history onto turned normals
     /// (kernel `LedgerTotals::carried`; part of `-W_contact - dE_contact`, worked by no force).
+    #[serde(with = "real")]
     pub carried: f64,
 }
 
@@ -144,7 +156,8 @@ impl EnergyBook {
     }
 }
 
-/// The outcome of one run.
+/// The outcome of one run: a finished run, or one that stopped early (`failure`) with its
+/// figures as they stood then, any of which may be non-finite.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunResult {
     /// What was run.
@@ -154,6 +167,7 @@ pub struct RunResult {
     pub key: u64,
     /// Surface slope of the packing at t = 0 (regression of the linear-rule surface centres,
     /// thesis 4.1), degrees.
+    #[serde(with = "real")]
     pub slope_deg: f64,
     /// Particle count.
     pub particles: usize,
@@ -164,12 +178,16 @@ pub struct RunResult {
     /// Springs broken by the end.
     pub broken: usize,
     /// Delta-S at the end of the run, m.
+    #[serde(with = "real")]
     pub ds_end: f64,
     /// Time average of Delta-S(t) over [0, t_end] (trapezoidal rule over the steps), m.
+    #[serde(with = "real")]
     pub ds_time_avg: f64,
     /// Largest tension in any reinforcement spring, N.
+    #[serde(with = "real")]
     pub max_tension: f64,
     /// `(t, Delta-S, surface count)` every 0.01 s, from t = 0.
+    #[serde(with = "real::series")]
     pub series: Vec<[f64; 3]>,
     /// The energy ledger.
     pub energy: EnergyBook,
@@ -179,4 +197,88 @@ pub struct RunResult {
     pub failure: Option<String>,
     /// Wall-clock time of the run, s (timing only: not in the report's tables).
     pub wall_s: f64,
+}
+
+/// (De)serialises the figures of a [`RunResult`], which a run that failed can leave infinite
+/// or NaN: finite numbers as JSON numbers (the text serde_json writes for an `f64`, so result
+/// files of finite runs are unchanged), the others as the strings `"inf"`, `"-inf"` and
+/// `"NaN"` (plain serde_json writes `null`, which does not read back as a number).
+mod real {
+    use serde::de::{self, Deserializer, Visitor};
+    use serde::ser::{SerializeSeq, Serializer};
+    use serde::{Deserialize, Serialize};
+
+    /// One figure.
+    struct Real(f64);
+
+    impl Serialize for Real {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            match self.0 {
+                x if x.is_finite() => s.serialize_f64(x),
+                x if x.is_nan() => s.serialize_str("NaN"),
+                x if x > 0.0 => s.serialize_str("inf"),
+                _ => s.serialize_str("-inf"),
+            }
+        }
+    }
+
+    impl<'de> Deserialize<'de> for Real {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct Figure;
+            impl Visitor<'_> for Figure {
+                type Value = f64;
+                fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                    f.write_str("a number, \"inf\", \"-inf\" or \"NaN\"")
+                }
+                fn visit_f64<E: de::Error>(self, x: f64) -> Result<f64, E> {
+                    Ok(x)
+                }
+                fn visit_u64<E: de::Error>(self, x: u64) -> Result<f64, E> {
+                    Ok(x as f64)
+                }
+                fn visit_i64<E: de::Error>(self, x: i64) -> Result<f64, E> {
+                    Ok(x as f64)
+                }
+                fn visit_str<E: de::Error>(self, t: &str) -> Result<f64, E> {
+                    match t {
+                        "inf" => Ok(f64::INFINITY),
+                        "-inf" => Ok(f64::NEG_INFINITY),
+                        "NaN" => Ok(f64::NAN),
+                        _ => Err(E::invalid_value(de::Unexpected::Str(t), &self)),
+                    }
+                }
+            }
+            d.deserialize_any(Figure).map(Real)
+        }
+    }
+
+    /// Writes one figure.
+    pub fn serialize<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
+        Real(*x).serialize(s)
+    }
+
+    /// Reads one figure.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        Real::deserialize(d).map(|r| r.0)
+    }
+
+    /// The same for the `(t, Delta-S, n)` samples.
+    pub mod series {
+        use super::*;
+
+        /// Writes the samples.
+        pub fn serialize<S: Serializer>(v: &[[f64; 3]], s: S) -> Result<S::Ok, S::Error> {
+            let mut seq = s.serialize_seq(Some(v.len()))?;
+            for x in v {
+                seq.serialize_element(&x.map(Real))?;
+            }
+            seq.end()
+        }
+
+        /// Reads the samples.
+        pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[f64; 3]>, D::Error> {
+            Vec::<[Real; 3]>::deserialize(d)
+                .map(|v| v.into_iter().map(|x| x.map(|r| r.0)).collect())
+        }
+    }
 }
