@@ -2,7 +2,9 @@
 //! wrote it (its `.dem-output` marker) or it is empty, otherwise refused with exit 2 and left
 //! as it was; SIGINT and SIGTERM remove the staging directory of the interrupted run and leave
 //! the previous output untouched; a staging directory left by a killed process is removed by
-//! the next run.
+//! the next run; the example scripts of "Running the study on several machines" parse; and
+//! (opt-in) the quick study run as two shards and merged gives the unsharded report byte for
+//! byte.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -231,4 +233,86 @@ fn a_staging_directory_of_a_dead_process_is_removed_by_the_next_run() {
         .success());
     assert!(!stale.exists());
     assert!(users.exists());
+}
+
+#[test]
+fn the_multi_machine_scripts_parse() {
+    for script in ["slurm_study.sh", "parallel_study.sh"] {
+        let path = example(script);
+        let text = fs::read_to_string(&path).unwrap();
+        assert!(
+            text.contains("--shard") && text.contains("--merge"),
+            "{script}"
+        );
+        let check = Command::new("bash").arg("-n").arg(&path).output().unwrap();
+        assert!(
+            check.status.success(),
+            "{script}: {}",
+            String::from_utf8_lossy(&check.stderr)
+        );
+    }
+}
+
+/// `dem slopes ARGS` with the packings of `packings`, the study directory `study`.
+fn slopes(packings: &Path, study: &Path, args: &[&str]) {
+    let output = dem()
+        .args(["slopes", "--quick", "--out"])
+        .arg(packings)
+        .arg("--study-out")
+        .arg(study)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "slopes {args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// The quick study end to end (about 3 min on 2 cores): made in one piece, and as shards 1/2
+/// and 2/2 in their own study directories merged with `--merge`, the report files are the
+/// same bytes. Opt-in (`cargo test --release -- --ignored`); the default tier checks the same
+/// on shortened runs (`tests/nothing_lost_runs.rs`).
+#[test]
+#[ignore]
+fn the_quick_study_in_two_shards_merges_to_the_unsharded_report() {
+    let dir = workdir("shards");
+    let packings = dir.join("packings");
+    let output = dem()
+        .args(["slopes", "--packings-only", "--quick", "--out"])
+        .arg(&packings)
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let (whole, one, two, merged) = (
+        dir.join("whole"),
+        dir.join("s1"),
+        dir.join("s2"),
+        dir.join("merged"),
+    );
+    slopes(&packings, &whole, &[]);
+    slopes(&packings, &one, &["--shard", "1/2"]);
+    slopes(&packings, &two, &["--shard", "2/2"]);
+    assert!(!one.join("report").exists());
+    let mut merge = vec!["--merge", one.to_str().unwrap(), two.to_str().unwrap()];
+    slopes(&packings, &merged, &merge);
+    let report = contents(&whole.join("report"));
+    assert!(
+        report.contains_key(Path::new("slopes.csv")),
+        "{:?}",
+        report.keys()
+    );
+    assert_eq!(report, contents(&merged.join("report")));
+    // One shard alone is not the study.
+    merge.truncate(2);
+    let output = dem()
+        .args(["slopes", "--quick", "--out"])
+        .arg(&packings)
+        .arg("--study-out")
+        .arg(dir.join("partial"))
+        .args(&merge)
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
 }

@@ -5,7 +5,8 @@
 //! - a checkpoint that parses but does not fit the run (particle count, contact keys, order,
 //!   surface set, a NaN) is not used: the run starts over instead of panicking;
 //! - a run that fails with non-finite figures is recorded as a failed result, read back, not
-//!   recomputed, and shown on the page.
+//!   recomputed, and shown on the page;
+//! - two shards merged give the report of the unsharded study, byte for byte.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -226,4 +227,59 @@ fn a_run_with_non_finite_figures_is_a_failed_result_that_reads_back() {
     assert!(back.energy.kinetic_change.is_nan());
     assert_eq!(back.series[0][1], f64::NEG_INFINITY);
     assert_eq!(back.ds_end.to_bits(), odd.ds_end.to_bits());
+}
+
+/// The quick study's runs, shortened to 0.03 s, on the synthetic heap standing in for every
+/// packing they name.
+fn short_quick_study() -> (Vec<RunSpec>, BTreeMap<String, PackingState>) {
+    let specs: Vec<RunSpec> = study::runs(true)
+        .into_iter()
+        .map(|s| RunSpec { t_end: 0.03, ..s })
+        .collect();
+    let packings = study::needed_packings(&specs)
+        .into_iter()
+        .map(|n| (n, heap().clone()))
+        .collect();
+    (specs, packings)
+}
+
+/// Every file of the quick page (Markdown, figures, CSV) by name.
+fn report(
+    results: &[RunResult],
+    packings: &BTreeMap<String, PackingState>,
+) -> BTreeMap<String, String> {
+    let prov = Provenance {
+        command: "cargo run --release -- slopes --quick".into(),
+        revision: "test".into(),
+    };
+    let page = page::page(results, packings, &prov, true);
+    let mut files: BTreeMap<String, String> =
+        page.figures.into_iter().map(|f| (f.file, f.svg)).collect();
+    files.insert(page.file, page.markdown);
+    files
+}
+
+#[test]
+fn two_shards_merged_give_the_unsharded_report_byte_for_byte() {
+    let (specs, packings) = short_quick_study();
+    let dir = Scratch::new("shards");
+    let (whole, one, two) = (dir.0.join("whole"), dir.0.join("s1"), dir.0.join("s2"));
+    study::execute(&specs, &packings, &whole, &|_| {}).unwrap();
+    for (k, d) in [(1, &one), (2, &two)] {
+        let mine = study::shard(specs.clone(), Some((k, 2)));
+        study::execute(&mine, &packings, d, &|_| {}).unwrap();
+    }
+    assert!(study::collect(&specs, &packings, std::slice::from_ref(&one)).is_err());
+    let unsharded = study::collect(&specs, &packings, &[whole]).unwrap();
+    let merged = study::collect(&specs, &packings, &[one, two]).unwrap();
+    let (a, b) = (report(&unsharded, &packings), report(&merged, &packings));
+    assert!(
+        a.len() > 2 && a.contains_key("slopes.csv"),
+        "{:?}",
+        a.keys()
+    );
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    for (name, text) in &a {
+        assert!(*text == b[name], "{name} differs");
+    }
 }
