@@ -270,7 +270,7 @@ fn slopes(packings: &Path, study: &Path, args: &[&str]) {
     );
 }
 
-/// The quick study end to end (about 3 min on 2 cores): made in one piece, and as shards 1/2
+/// The quick study end to end (1.5 min on 2 cores): made in one piece, and as shards 1/2
 /// and 2/2 in their own study directories merged with `--merge`, the report files are the
 /// same bytes. Opt-in (`cargo test --release -- --ignored`); the default tier checks the same
 /// on shortened runs (`tests/nothing_lost_runs.rs`).
