@@ -91,9 +91,16 @@ impl StagedDir {
         let staging = target.with_file_name(format!("{prefix}{}", std::process::id()));
         {
             let mut live = live();
-            if staging.exists() {
+            if is_dem_output(&staging) {
+                // Left by an earlier process with this pid.
                 fs::remove_dir_all(&staging)
                     .map_err(|e| CliError::io("removing stale", &staging, e))?;
+            } else if staging.exists() {
+                return Err(CliError::bad_input(format!(
+                    "--out {}: {} is in the way and was not written by dem",
+                    target.display(),
+                    staging.display()
+                )));
             }
             fs::create_dir_all(&staging).map_err(|e| CliError::io("creating", &staging, e))?;
             live.push(staging.clone());
@@ -284,5 +291,14 @@ mod tests {
         drop(StagedDir::create(&out).unwrap());
         assert!(!dead.exists(), "the dead process's stage is left");
         assert!(parent.exists() && users.exists() && unmarked.exists());
+        // A directory under this process's own staging name is reused only if dem wrote it.
+        let own = staging_of(&out);
+        fs::create_dir_all(&own).unwrap();
+        fs::write(own.join("mine.txt"), "keep").unwrap();
+        assert!(StagedDir::create(&out).is_err());
+        assert!(own.join("mine.txt").exists());
+        fs::write(own.join(MARKER), MARKER_TEXT).unwrap();
+        drop(StagedDir::create(&out).unwrap());
+        assert!(!own.exists());
     }
 }
