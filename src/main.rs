@@ -19,7 +19,8 @@ struct Cli {
 /// The subcommands.
 #[derive(Subcommand)]
 enum Command {
-    /// Runs one scene and writes DIR/trajectory.csv and DIR/summary.json.
+    /// Runs one scene and writes DIR/trajectory.csv and DIR/summary.json (--vtk: a ParaView
+    /// series; --plot: pictures of the last frame and of the kinetic energy).
     Run(cli::run::Args),
     /// Prints the predicted stable dt of a scene and warns when its dt exceeds it.
     Check(cli::check::Args),
@@ -27,7 +28,10 @@ enum Command {
     Report(cli::report::Args),
     /// Times one step on dense packings (and LAMMPS where installed); --write-report for reports/scaling.md.
     Bench(cli::bench::Args),
-    /// Makes the packings of thesis 4.1 (with --packings-only) and writes reports/packings.md.
+    /// The slope study of thesis 4.1 and 5.2: the twelve packings (--packings-only: only them,
+    /// reports/packings.md), then the 122 runs of the parametric study of flow-generated
+    /// displacement on reinforced slopes (reports/slopes.md, reports/slopes.csv; resumable,
+    /// shardable with --shard/--merge), or the ensemble check (--ensemble-check).
     Slopes(cli::slopes::Args),
 }
 

@@ -43,6 +43,11 @@ fn untimed_summary(dir: &Path) -> String {
         .join("\n")
 }
 
+/// Digits after the decimal point of a number printed without an exponent.
+fn decimals(text: &str) -> usize {
+    text.split_once('.').map_or(0, |(_, f)| f.len())
+}
+
 /// Checks the trajectory of an example: header, row count, order, `t` as step x dt.
 fn check_trajectory(dir: &Path, particles: usize, dt: f64, steps: u64, every: u64) {
     let text = fs::read_to_string(dir.join("trajectory.csv")).unwrap();
@@ -57,7 +62,14 @@ fn check_trajectory(dir: &Path, particles: usize, dt: f64, steps: u64, every: u6
     for (k, row) in rows.iter().enumerate() {
         assert_eq!(row.len(), 8, "{row:?}");
         let (step, id) = (times[k / particles], k % particles);
-        assert_eq!(row[0], format!("{}", step as f64 * dt), "row {k}");
+        // `t` is step x dt, printed to no more decimals than dt has (not as the product's
+        // 0.030000000000000002).
+        let t: f64 = row[0].parse().unwrap();
+        assert!((t - step as f64 * dt).abs() <= 1e-9 * dt, "row {k}: {t}");
+        assert!(
+            decimals(row[0]) <= decimals(&format!("{dt}")),
+            "row {k}: {t}"
+        );
         assert_eq!(row[1], id.to_string(), "row {k}");
         for value in &row[2..] {
             assert!(
@@ -104,10 +116,13 @@ fn examples_run_deterministically() {
 }
 
 #[test]
-fn an_existing_output_directory_is_replaced() {
+fn an_existing_output_directory_of_dem_is_replaced() {
     let dir = workdir("replace");
     let out = dir.join("out");
-    fs::create_dir_all(&out).unwrap();
+    // A directory dem wrote (tests/nothing_lost.rs: any other is refused).
+    assert!(dem_run(&example("wall_settling.toml"), &out)
+        .status
+        .success());
     fs::write(out.join("stale.txt"), "old").unwrap();
     assert!(dem_run(&example("wall_settling.toml"), &out)
         .status

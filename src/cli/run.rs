@@ -1,23 +1,31 @@
-//! `dem run SCENE.toml --out DIR [--threads N]`: runs one scene and writes `DIR/trajectory.csv`
-//! and `DIR/summary.json` (DESIGN.md, "Command line contract").
+//! `dem run SCENE.toml --out DIR [--threads N] [--vtk]`: runs one scene and writes
+//! `DIR/trajectory.csv` and `DIR/summary.json` (DESIGN.md, "Command line contract"), with
+//! `--vtk` also a ParaView series in `DIR/vtk/`.
 //!
 //! Bad input (status 2) is detected before anything is written. A run that goes unstable
 //! (status 3) leaves `summary.json` with `stable = false` and its `failure`, and the rows before
-//! the failure as `trajectory.partial.csv`, but no `trajectory.csv`.
+//! the failure as `trajectory.partial.csv`, but no `trajectory.csv`. On a terminal a progress
+//! bar runs on stderr; a closing line on stdout says where the output went and how fast.
 
+mod plot;
 mod summary;
 mod trajectory;
+mod vtk;
 
 use std::fs;
+use std::io;
 use std::path::PathBuf;
 
-use dem_validation::run::run;
+use dem_validation::run::{run_with, Frame, RunOptions};
+use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
 use super::scene_file;
 use super::staged_dir::StagedDir;
+use plot::RunPlots;
 use summary::Summary;
 use trajectory::TrajectoryWriter;
+use vtk::VtkSeries;
 
 /// Arguments of `dem run`.
 #[derive(clap::Args)]
@@ -29,22 +37,66 @@ use trajectory::TrajectoryWriter;
 pub struct Args {
     /// The scene file (TOML; see README.md, "Scene files").
     scene: PathBuf,
-    /// The output directory; replaced if it exists.
+    /// The output directory. An existing one is replaced only when dem wrote it (it holds
+    /// the `.dem-output` marker) or it is empty; any other is refused (exit 2) unless --force.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
-    /// Worker threads. Accepted for a uniform command line; the kernel step is single-threaded
-    /// for now, and results never depend on this value.
+    /// Replace --out even when it is not a directory dem wrote.
+    #[arg(long)]
+    force: bool,
+    /// Threads of the contact force pass; results are bitwise the same for any value.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
+    /// Also write a ParaView series: DIR/vtk/run.pvd and one .vtp file per output time.
+    #[arg(long)]
+    vtk: bool,
+    /// Also draw DIR/last_frame.svg (the last output time) and DIR/kinetic_energy.svg.
+    #[arg(long)]
+    plot: bool,
+}
+
+/// Where the frames of a run go.
+struct Sinks {
+    csv: TrajectoryWriter,
+    vtk: Option<VtkSeries>,
+    plots: Option<RunPlots>,
+}
+
+impl Sinks {
+    fn frame(&mut self, f: &Frame) -> io::Result<()> {
+        self.csv.frame(f)?;
+        if let Some(v) = &mut self.vtk {
+            v.frame(f)?;
+        }
+        if let Some(p) = &mut self.plots {
+            p.frame(f);
+        }
+        Ok(())
+    }
+}
+
+/// A progress bar on stderr (hidden when stderr is not a terminal): steps, simulated time, ETA.
+fn progress_bar(steps: u64) -> ProgressBar {
+    let bar = ProgressBar::new(steps);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{bar:30} {pos}/{len} steps, t = {msg} s, {elapsed} elapsed, ETA {eta}",
+        )
+        .expect("a valid template"),
+    );
+    bar.set_message("0");
+    bar
 }
 
 /// Runs the subcommand.
 pub fn main(args: Args) -> Result<(), CliError> {
-    // The kernel step is single-threaded: `--threads` has nothing to configure yet.
     let Args {
         scene,
         out,
-        threads: _,
+        threads,
+        vtk,
+        plot,
+        force,
     } = args;
     let path = scene;
     let scene = scene_file::load(&path)?;
@@ -52,15 +104,52 @@ pub fn main(args: Args) -> Result<(), CliError> {
     if let Some(w) = dem_validation::stability::predict_scene(&scene).warning(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", path.display());
     }
-    let staged = StagedDir::create(&out)?;
+    let staged = StagedDir::create_with(&out, force)?;
     let csv = staged.path().join("trajectory.csv");
-    let mut writer =
-        TrajectoryWriter::create(&csv).map_err(|e| CliError::io("creating", &csv, e))?;
-    let outcome =
-        run(&scene, |frame| writer.frame(frame)).map_err(|e| CliError::io("writing", &csv, e))?;
-    writer
+    let vtk_dir = staged.path().join("vtk");
+    let mut sinks = Sinks {
+        csv: TrajectoryWriter::create(&csv).map_err(|e| CliError::io("creating", &csv, e))?,
+        vtk: if vtk {
+            let setup = scene.setup();
+            Some(
+                VtkSeries::create(&vtk_dir, &setup.particles.radius, &setup.walls)
+                    .map_err(|e| CliError::io("creating", &vtk_dir, e))?,
+            )
+        } else {
+            None
+        },
+        plots: plot.then(|| RunPlots::new(&scene.setup().particles)),
+    };
+    let dt = scene.dt();
+    let bar = progress_bar(scene.steps() + 1);
+    let show = |steps: u64| {
+        bar.set_position(steps);
+        bar.set_message(format!("{:.4}", steps as f64 * dt));
+    };
+    let options = RunOptions {
+        threads: threads.map_or(1, |t| t as usize),
+        progress: Some(&show),
+        detection: None,
+    };
+    let outcome = run_with(&scene, options, |frame| sinks.frame(frame))
+        .map_err(|e| CliError::io("writing to", staged.path(), e))?;
+    bar.finish_and_clear();
+    sinks
+        .csv
         .finish()
         .map_err(|e| CliError::io("writing", &csv, e))?;
+    if let Some(v) = sinks.vtk {
+        v.finish()
+            .map_err(|e| CliError::io("writing", &vtk_dir, e))?;
+    }
+    if let Some(p) = &sinks.plots {
+        let setup = scene.setup();
+        let (frame, energy) = p.render(&setup.particles.radius, &setup.walls);
+        for (name, text) in [("last_frame.svg", frame), ("kinetic_energy.svg", energy)] {
+            let file = staged.path().join(name);
+            fs::write(&file, text).map_err(|e| CliError::io("writing", &file, e))?;
+        }
+    }
     if !outcome.stable() {
         let partial = staged.path().join("trajectory.partial.csv");
         fs::rename(&csv, &partial).map_err(|e| CliError::io("renaming", &csv, e))?;
@@ -69,6 +158,16 @@ pub fn main(args: Args) -> Result<(), CliError> {
     fs::write(&summary_path, Summary::new(&scene, &outcome).to_json())
         .map_err(|e| CliError::io("writing", &summary_path, e))?;
     staged.commit()?;
+    let particle_steps = outcome.steps_taken as f64 * scene.setup().particles.len() as f64;
+    println!(
+        "dem run: {}: {} steps of {} particles in {:.3} s wall ({:.3e} particle-steps/s){}",
+        out.display(),
+        outcome.steps_taken,
+        scene.setup().particles.len(),
+        outcome.wall_clock_s,
+        particle_steps / outcome.wall_clock_s.max(1e-9),
+        if outcome.stable() { "" } else { ", unstable" }
+    );
     match outcome.failure {
         None => Ok(()),
         Some(failure) => Err(CliError::unstable(format!(

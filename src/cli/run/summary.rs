@@ -2,7 +2,7 @@
 //! is the same from run to run and for any `--threads`.
 
 use dem_kernel::{Failure, MassModel};
-use dem_validation::run::Outcome;
+use dem_validation::run::{output_time, Outcome};
 use dem_validation::scene::{
     DampingName, OnsetName, Scene, Scheme, SlidingSplit, Start, TangentialHistory,
 };
@@ -68,8 +68,8 @@ impl<'a> Summary<'a> {
             sliding: scene.sliding(),
             dt: scene.dt(),
             steps: scene.steps(),
-            t_end: scene.steps() as f64 * scene.dt(),
-            output_every: scene.output_steps() as f64 * scene.dt(),
+            t_end: output_time(scene.steps(), scene.dt()),
+            output_every: output_time(scene.output_steps(), scene.dt()),
             mass_model: model.name(),
             thickness: match model {
                 MassModel::Disk { thickness } => Some(thickness),
@@ -77,11 +77,7 @@ impl<'a> Summary<'a> {
             },
             particles: setup.particles.len(),
             walls: setup.walls.len(),
-            pair_detection: if composition.pairs {
-                "all_pairs"
-            } else {
-                "none"
-            },
+            pair_detection: outcome.detection.name(),
             tangential_law: match (composition.friction, composition.dissipative) {
                 (false, _) => "frictionless",
                 (true, false) => "coulomb",
