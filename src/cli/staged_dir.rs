@@ -60,12 +60,6 @@ fn replaceable(target: &Path) -> bool {
 }
 
 impl StagedDir {
-    /// [`Self::create_with`] without forcing: an existing `target` that this program did not
-    /// write is refused.
-    pub fn create(target: &Path) -> Result<Self, CliError> {
-        Self::create_with(target, false)
-    }
-
     /// Creates the empty staging directory for `target` (with its [`MARKER`]), after removing
     /// stale staging directories of dead processes beside it. A target that names no
     /// directory (`/`, `..`) is bad input, and so is an existing `target` that is not a
@@ -229,7 +223,7 @@ mod tests {
         let out = dir.join("out");
         fs::create_dir_all(&out).unwrap();
         fs::write(out.join("mine.txt"), "keep").unwrap();
-        let e = StagedDir::create(&out).unwrap_err();
+        let e = StagedDir::create_with(&out, false).unwrap_err();
         assert_eq!(e.status, super::super::error::Status::BadInput);
         assert!(e.message.contains("--force"), "{}", e.message);
         assert!(!staging_of(&out).exists());
@@ -247,14 +241,20 @@ mod tests {
         let dir = scratch("replace");
         let out = dir.join("out");
         fs::create_dir_all(&out).unwrap();
-        StagedDir::create(&out).unwrap().commit().unwrap();
+        StagedDir::create_with(&out, false)
+            .unwrap()
+            .commit()
+            .unwrap();
         fs::write(out.join("old.txt"), "old").unwrap();
-        StagedDir::create(&out).unwrap().commit().unwrap();
+        StagedDir::create_with(&out, false)
+            .unwrap()
+            .commit()
+            .unwrap();
         assert!(is_dem_output(&out) && !out.join("old.txt").exists());
 
         let file = dir.join("file");
         fs::write(&file, "a file").unwrap();
-        assert!(StagedDir::create(&file).is_err());
+        assert!(StagedDir::create_with(&file, false).is_err());
         StagedDir::create_with(&file, true)
             .unwrap()
             .commit()
@@ -266,7 +266,7 @@ mod tests {
     fn a_dropped_stage_is_removed_and_unregistered() {
         let dir = scratch("drop");
         let out = dir.join("out");
-        let staged = StagedDir::create(&out).unwrap();
+        let staged = StagedDir::create_with(&out, false).unwrap();
         let staging = staged.path().to_path_buf();
         assert!(live().contains(&staging));
         drop(staged);
@@ -288,17 +288,17 @@ mod tests {
         }
         let unmarked = dir.join(format!("out.tmp-{}", u32::MAX - 2));
         fs::create_dir_all(&unmarked).unwrap();
-        drop(StagedDir::create(&out).unwrap());
+        drop(StagedDir::create_with(&out, false).unwrap());
         assert!(!dead.exists(), "the dead process's stage is left");
         assert!(parent.exists() && users.exists() && unmarked.exists());
         // A directory under this process's own staging name is reused only if dem wrote it.
         let own = staging_of(&out);
         fs::create_dir_all(&own).unwrap();
         fs::write(own.join("mine.txt"), "keep").unwrap();
-        assert!(StagedDir::create(&out).is_err());
+        assert!(StagedDir::create_with(&out, false).is_err());
         assert!(own.join("mine.txt").exists());
         fs::write(own.join(MARKER), MARKER_TEXT).unwrap();
-        drop(StagedDir::create(&out).unwrap());
+        drop(StagedDir::create_with(&out, false).unwrap());
         assert!(!own.exists());
     }
 }
