@@ -199,7 +199,7 @@ fn packings(args: Args) -> Result<(), CliError> {
     for p in &study.packings {
         let comment = format!(
             "Packing {} made by `{}` (seed {}): {} disks, surface slope {:.2} deg, settled \
-             at t = {:.2} s.\nA saved state (format_version 1, README \"Packing files\"): velocities \
+             at t = {:.2} s.\nA saved state (format_version 2, README \"Packing files\"): velocities \
              are half-step values, contacts the spring history of the last step.",
             p.label,
             prov.command,
