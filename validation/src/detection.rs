@@ -23,10 +23,11 @@ pub fn detector() -> Detector {
 /// Scenes with fewer particles than this test every pair each step; from this size on NBS
 /// behind the skin is used. Measured with `cargo bench --bench run_detection` (`dem run`'s own
 /// composition on the falling heap of [`crate::heap`], 2 shared cores, criterion medians,
-/// 2026-12-17): per step, all pairs / skinned NBS = 180 / 101 us (n = 2), 111 / 118 (3),
-/// 148 / 153 (4) per 500 steps, i.e. a tie within the noise up to n = 4; then 312 / 261 ns
-/// (8), 925 / 597 (16), 3933 / 742 (32), 7660 / 1450 (64), 30072 / 2773 (128) per step. All
-/// pairs is kept where the two tie (no skin bookkeeping, nothing to rebuild).
+/// 2026-12-17), ns per step, all pairs / skinned NBS: 360 / 201 (n = 2), 222 / 235 (3),
+/// 296 / 306 (4); then 312 / 261 (8), 925 / 597 (16), 3933 / 742 (32), 7660 / 1450 (64),
+/// 30072 / 2773 (128). Up to n = 4 the two are within this machine's noise of each other (the
+/// n = 2 pair ran while other builds shared the cores); from 8 on NBS is faster and the gap
+/// grows as n^2 / n. Below 8, all pairs is kept: no skin bookkeeping, nothing to rebuild.
 pub const ALL_PAIRS_BELOW: usize = 8;
 
 /// The pair detection of a run.
