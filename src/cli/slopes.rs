@@ -8,7 +8,7 @@
 //! touches `reports/`). Same bytes for the same seed at any thread count (timings are printed,
 //! not written).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use dem_validation::packing::study::{self, Options};
@@ -38,9 +38,16 @@ pub struct Args {
     /// Worker threads (default: all cores). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
-    /// Where the packing files go (replaced whole if dem wrote it; see --force).
-    #[arg(long, value_name = "DIR", default_value = "packings")]
-    out: PathBuf,
+    /// Where the packing files go (default `packings`; replaced whole if dem wrote it; see
+    /// --force). With --scene: the scene file to write.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Write the scene file of one study run (ID from the `id` column of reports/slopes.csv,
+    /// e.g. random_packing_j_none_H4.0) to --out FILE, read from the packings of `packings/`;
+    /// `dem run FILE --out DIR` reproduces the run. No run is made.
+    #[arg(long, value_name = "ID", requires = "out",
+          conflicts_with_all = ["packings_only", "shard", "merge", "ensemble_check"])]
+    scene: Option<String>,
     /// Replace --out even if it is not a directory dem wrote (without it such a directory is
     /// refused, exit 2, nothing written).
     #[arg(long)]
@@ -76,12 +83,54 @@ pub struct Args {
     amplitude: Option<f64>,
 }
 
+impl Args {
+    /// The packing directory: `--out`, default `packings`.
+    fn packing_dir(&self) -> PathBuf {
+        self.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("packings"))
+    }
+}
+
+/// `--scene ID --out FILE`: the scene file of one run of the study (of the quick study with
+/// `--quick`), its packing read from `packings/`. An existing FILE is replaced only with
+/// `--force`; the file is written whole or not at all.
+fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError> {
+    let specs = dem_validation::slope::study::runs(quick);
+    let Some(spec) = specs.iter().find(|s| s.id == id) else {
+        return Err(CliError::bad_input(format!(
+            "--scene {id}: no such run in the {}study (ids are the `id` column of \
+             reports/slopes.csv, e.g. {})",
+            if quick { "quick " } else { "" },
+            specs[0].id
+        )));
+    };
+    if file.exists() && !force {
+        return Err(CliError::bad_input(format!(
+            "--out {}: exists; give --force to replace it",
+            file.display()
+        )));
+    }
+    let packings = super::slopes_study::load_packings(
+        Path::new("packings"),
+        std::slice::from_ref(&spec.packing),
+    )?;
+    let text = dem_validation::slope::scene::scene_text(spec, &packings[&spec.packing]);
+    write_atomically(file, &text)?;
+    println!("dem slopes: wrote the scene of {id} to {}", file.display());
+    Ok(())
+}
+
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
     dem_validation::slope::study::parse_shard(s)
 }
 
 /// Runs the subcommand: the packings (made first if their files are missing), then the study.
 pub fn main(args: Args) -> Result<(), CliError> {
+    if let Some(id) = &args.scene {
+        let file = args.out.as_deref().expect("clap: --scene requires --out");
+        return scene(id, args.quick, file, args.force);
+    }
     if args.packings_only {
         return packings(args);
     }
@@ -104,17 +153,19 @@ pub fn main(args: Args) -> Result<(), CliError> {
         };
         return super::slopes_study::ensemble(
             &options,
-            &args.out,
+            &args.packing_dir(),
             &args
                 .study_out
                 .unwrap_or_else(|| PathBuf::from(if quick { "slopes-quick" } else { "slopes" })),
             &args.reports,
         );
     }
-    if args.merge.is_empty() && !super::slopes_study::packings_present(&args.out, args.quick) {
+    if args.merge.is_empty()
+        && !super::slopes_study::packings_present(&args.packing_dir(), args.quick)
+    {
         eprintln!(
             "slopes: packing files missing in {}; making them first",
-            args.out.display()
+            args.packing_dir().display()
         );
         packings(Args {
             packings_only: true,
@@ -126,11 +177,12 @@ pub fn main(args: Args) -> Result<(), CliError> {
         })?;
     }
     let quick = args.quick;
+    let packings = args.packing_dir();
     super::slopes_study::main(super::slopes_study::StudyArgs {
         quick,
         shard: args.shard,
         merge: args.merge,
-        packings: args.out,
+        packings,
         out: args
             .study_out
             .unwrap_or_else(|| PathBuf::from(if quick { "slopes-quick" } else { "slopes" })),
@@ -147,6 +199,7 @@ fn args_clone(a: &Args) -> Args {
         threads: a.threads,
         out: a.out.clone(),
         force: a.force,
+        scene: a.scene.clone(),
         reports: a.reports.clone(),
         shard: a.shard,
         merge: a.merge.clone(),
@@ -182,7 +235,8 @@ fn packings(args: Args) -> Result<(), CliError> {
         revision: revision(),
     };
     // Before the settling runs: a refused --out costs nothing.
-    let staged = StagedDir::create_with(&args.out, args.force)?;
+    let out = args.packing_dir();
+    let staged = StagedDir::create_with(&out, args.force)?;
     let clock = Instant::now();
     let options = Options {
         seed: args.seed,
@@ -237,9 +291,9 @@ fn packings(args: Args) -> Result<(), CliError> {
     println!(
         "wrote {} packings to {} and {} ({:.1} s)",
         study.packings.len(),
-        args.out.display(),
+        out.display(),
         if args.quick {
-            args.out.join("report").join(file)
+            out.join("report").join(file)
         } else {
             reports.join(file)
         }

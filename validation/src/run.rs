@@ -18,6 +18,9 @@ use dem_kernel::{
 
 use crate::detection::{detector, Detection};
 use crate::scene::Scene;
+use crate::slope::run::{run_observed, SlopeSim, StepObserver};
+use crate::slope::scene::spec_of;
+use crate::slope::{Checkpointing, RunResult};
 use crate::stability::guard::EnergyGuard;
 use crate::stability::predict_scene;
 
@@ -133,6 +136,8 @@ pub struct Outcome {
     pub wall_clock_s: f64,
     /// `Some` when the kernel stopped the run; the frames before it were delivered.
     pub failure: Option<Failure>,
+    /// The study's figures of a `[slope]` scene (Delta-S and the rest of a study result).
+    pub slope: Option<Box<RunResult>>,
 }
 
 impl Outcome {
@@ -140,11 +145,6 @@ impl Outcome {
     pub fn stable(&self) -> bool {
         self.failure.is_none()
     }
-}
-
-/// Whether step `n` of `scene` is an output time.
-fn is_output_step(scene: &Scene, n: u64) -> bool {
-    n.is_multiple_of(scene.output_steps()) || n == scene.steps()
 }
 
 /// Runs `scene` to `t_end` on the calling thread: [`run_with`] and default options.
@@ -182,10 +182,115 @@ pub fn run_with<E>(
             }
         };
     }
+    if scene.slope().is_some() {
+        return drive_slope(scene, options, sink);
+    }
     match detection {
         Detection::None => with_law!(NoPairs),
         Detection::AllPairs => with_law!(AllPairs),
         Detection::NbsSkin => with_law!(detector()),
+    }
+}
+
+/// Turns the states of a run, observed before the first step and after every step, into
+/// output frames handed to a sink: the frame of output step n is captured before step n + 1
+/// and synchronised after it (module doc). The first sink error stops the emission and is kept.
+struct FrameRecorder<'a, S, E> {
+    steps: u64,
+    output_steps: u64,
+    progress: Option<&'a dyn Fn(u64)>,
+    sink: S,
+    frame: Frame,
+    pending: bool,
+    frames: u64,
+    steps_taken: u64,
+    initial_contacts: usize,
+    failure: Option<Failure>,
+    error: Option<E>,
+}
+
+impl<'a, S: FnMut(&Frame) -> Result<(), E>, E> FrameRecorder<'a, S, E> {
+    fn new(scene: &Scene, options: RunOptions<'a>, sink: S) -> Self {
+        FrameRecorder {
+            steps: scene.steps(),
+            output_steps: scene.output_steps(),
+            progress: options.progress,
+            sink,
+            frame: Frame::default(),
+            pending: false,
+            frames: 0,
+            steps_taken: 0,
+            initial_contacts: 0,
+            failure: None,
+            error: None,
+        }
+    }
+
+    fn emit(&mut self) {
+        if self.error.is_none() {
+            match (self.sink)(&self.frame) {
+                Ok(()) => self.frames += 1,
+                Err(e) => self.error = Some(e),
+            }
+        }
+    }
+
+    /// Takes the state after `sim.steps_done()` steps.
+    fn observe<D: PairDetector, T: TangentialLaw, X: ExternalForces, L: EnergyLedger>(
+        &mut self,
+        sim: &Simulation<D, T, X, L>,
+    ) {
+        let k = sim.steps_done();
+        self.steps_taken = k;
+        self.initial_contacts = sim.initial_contacts();
+        if k == 0 {
+            // t = 0: the kernel's velocities before the first step are the scene's v(0).
+            self.frame.capture(sim, 0);
+            self.emit();
+        } else if self.pending {
+            self.frame.synchronise(sim.particles());
+            self.pending = false;
+            self.emit();
+        }
+        if k > 0 && (k.is_multiple_of(self.output_steps) || k == self.steps) {
+            self.frame.capture(sim, k);
+            self.pending = true;
+        }
+        if let Some(progress) = self.progress {
+            if k > 0 && k.is_multiple_of(PROGRESS_EVERY) {
+                progress(k);
+            }
+        }
+    }
+
+    /// The outcome of the run, or the sink's error.
+    fn finish(self, detection: Detection, clock: Instant) -> Result<Outcome, E> {
+        if let Some(e) = self.error {
+            return Err(e);
+        }
+        Ok(Outcome {
+            detection,
+            initial_contacts: self.initial_contacts,
+            steps_taken: self.steps_taken,
+            frames: self.frames,
+            wall_clock_s: clock.elapsed().as_secs_f64(),
+            failure: self.failure,
+            slope: None,
+        })
+    }
+}
+
+impl<S: FnMut(&Frame) -> Result<(), E>, E> StepObserver for FrameRecorder<'_, S, E> {
+    fn observe<T: TangentialLaw>(&mut self, sim: &SlopeSim<T>) {
+        FrameRecorder::observe(self, sim);
+    }
+
+    fn failed(&mut self, failure: &Failure) {
+        self.failure = Some(failure.clone());
+    }
+
+    fn extra_steps(&self) -> u64 {
+        1
     }
 }
 
@@ -194,7 +299,7 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
     scene: &Scene,
     (detector, detection): (D, Detection),
     options: RunOptions,
-    mut sink: impl FnMut(&Frame) -> Result<(), E>,
+    sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
     let clock = Instant::now();
     let mut sim = Simulation::new(
@@ -212,44 +317,40 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
     // Energy growth in a run that can only lose energy (scenes have no external forces and
     // beta, alpha >= 0): see `stability::guard` for the tolerance and the cost.
     let mut guard = EnergyGuard::new(&sim, predict_scene(scene).limit.omega);
-    let mut frame = Frame::default();
-    // t = 0: the kernel's velocities before the first step are the scene's v(0).
-    frame.capture(&sim, 0);
-    sink(&frame)?;
-    let mut frames = 1;
-    let mut failure = None;
-    for n in 0..=scene.steps() {
-        let output = n > 0 && is_output_step(scene, n);
-        if output {
-            frame.capture(&sim, n);
-        }
-        if let Err(f) = sim.step() {
-            failure = Some(f);
+    let mut recorder = FrameRecorder::new(scene, options, sink);
+    recorder.observe(&sim);
+    // One step past the last output time, for its synchronous velocities.
+    for _ in 0..=scene.steps() {
+        let stepped = sim
+            .step()
+            .and_then(|()| guard.check(&sim).map_or(Ok(()), Err));
+        if let Err(f) = stepped {
+            recorder.failure = Some(f);
             break;
         }
-        if let Some(f) = guard.check(&sim) {
-            failure = Some(f);
+        recorder.observe(&sim);
+        if recorder.error.is_some() {
             break;
-        }
-        if output {
-            frame.synchronise(sim.particles());
-            sink(&frame)?;
-            frames += 1;
-        }
-        if let Some(progress) = options.progress {
-            if sim.steps_done().is_multiple_of(PROGRESS_EVERY) {
-                progress(sim.steps_done());
-            }
         }
     }
-    Ok(Outcome {
-        detection,
-        initial_contacts: sim.initial_contacts(),
-        steps_taken: sim.steps_done(),
-        frames,
-        wall_clock_s: clock.elapsed().as_secs_f64(),
-        failure,
-    })
+    recorder.finish(detection, clock)
+}
+
+/// A `[slope]` scene: the study's own run loop ([`crate::slope::run`]) with the recorder
+/// watching every step; the outcome carries the run's figures.
+fn drive_slope<E>(
+    scene: &Scene,
+    options: RunOptions,
+    sink: impl FnMut(&Frame) -> Result<(), E>,
+) -> Result<Outcome, E> {
+    let clock = Instant::now();
+    let (spec, packing) = spec_of(scene).expect("a [slope] scene is a saved state");
+    let mut recorder = FrameRecorder::new(scene, options, sink);
+    let result = run_observed(&spec, &packing, Checkpointing::none(), &mut recorder)
+        .expect("a run without checkpoints returns its result");
+    let mut outcome = recorder.finish(Detection::NbsSkin, clock)?;
+    outcome.slope = Some(Box::new(result));
+    Ok(outcome)
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ mod material;
 mod overlap;
 mod placement;
 mod saved;
+mod slope_table;
 mod stability;
 #[cfg(test)]
 mod strict_tests;
@@ -22,6 +23,7 @@ use dem_kernel::{SchemeOptions, Setup};
 pub use error::SceneError;
 pub use file::{DampingName, OnsetName, Scheme, SlidingSplit, Start, TangentialHistory};
 pub use saved::{SavedHistory, FORMAT_VERSION};
+pub use slope_table::{PatternName, SlopeTable, SurfaceRuleName};
 
 /// A validated scene: everything a run needs, in SI units.
 #[derive(Clone, Debug)]
@@ -36,6 +38,7 @@ pub struct Scene {
     damping: DampingName,
     sliding: SlidingSplit,
     saved: Option<SavedHistory>,
+    slope: Option<SlopeTable>,
     warnings: Vec<String>,
 }
 
@@ -76,6 +79,11 @@ impl Scene {
         let mut warnings = Vec::new();
         let material = material::material(&file.material, &mut warnings)?;
         let timing = time::timing(&file.time)?;
+        let slope = file
+            .slope
+            .as_ref()
+            .map(|t| slope_table::slope_table(t, is_saved, &file.time))
+            .transpose()?;
         let gravity = match &file.gravity {
             Some(g) => error::Key::top("gravity").vector(g)?,
             None => dem_kernel::Vec2::new(0.0, -9.81),
@@ -114,6 +122,7 @@ impl Scene {
             damping: timing.damping,
             sliding: file.material.sliding.unwrap_or_default(),
             saved,
+            slope,
             warnings,
         })
     }
@@ -174,6 +183,12 @@ impl Scene {
     /// plain scene, whose initial contacts start from their overlaps.
     pub fn saved_history(&self) -> Option<&SavedHistory> {
         self.saved.as_ref()
+    }
+
+    /// The `[slope]` table: this scene is a run of the slope study (see
+    /// [`crate::slope::scene`]); `None` for a plain scene.
+    pub fn slope(&self) -> Option<&SlopeTable> {
+        self.slope.as_ref()
     }
 
     /// Notes about keys that were accepted but have no effect, and about particles that start

@@ -40,6 +40,12 @@ pub struct Summary<'a> {
     steps_taken: u64,
     output_times: u64,
     warnings: &'a [String],
+    /// A `[slope]` scene's time-averaged Delta-S, m (`slopes.csv` column of the same name).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ds_time_avg_m: Option<f64>,
+    /// A `[slope]` scene's Delta-S at `t_end`, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ds_end_m: Option<f64>,
     wall_clock_s: f64,
 }
 
@@ -96,6 +102,8 @@ impl<'a> Summary<'a> {
             steps_taken: outcome.steps_taken,
             output_times: outcome.frames,
             warnings: scene.warnings(),
+            ds_time_avg_m: outcome.slope.as_ref().map(|r| r.ds_time_avg),
+            ds_end_m: outcome.slope.as_ref().map(|r| r.ds_end),
             wall_clock_s: outcome.wall_clock_s,
         }
     }

@@ -32,9 +32,44 @@ fn whole(target: f64, dt: f64) -> f64 {
     (target / dt).round().max(1.0) * dt
 }
 
+/// What a scene file written from a packing state says beyond the state itself: the run of its
+/// `[time]` table and its scheme, the sliding split, and tables appended after the contacts.
+#[derive(Clone, Copy, Debug)]
+pub struct SceneExtras<'a> {
+    /// `time.t_end`, s (a whole number of the state's dt).
+    pub t_end: f64,
+    /// `time.output_every`, s (a whole number of the state's dt).
+    pub output_every: f64,
+    /// `time.scheme`, written when given.
+    pub scheme: Option<&'a str>,
+    /// `material.sliding`, written when given.
+    pub sliding: Option<&'a str>,
+    /// Text appended after the last contact (e.g. a `[slope]` table).
+    pub tail: &'a str,
+}
+
+impl SceneExtras<'_> {
+    /// A packing file's: 1 s run, output every 0.01 s (both rounded to whole steps), the
+    /// scene defaults otherwise, nothing appended.
+    pub fn packing(dt: f64) -> Self {
+        SceneExtras {
+            t_end: whole(1.0, dt),
+            output_every: whole(0.01, dt),
+            scheme: None,
+            sliding: None,
+            tail: "",
+        }
+    }
+}
+
 /// Writes the packing file. `comment` lines (what the packing is, how it was made) go at the
 /// top as TOML comments.
 pub fn to_toml(state: &PackingState, comment: &str) -> String {
+    to_toml_with(state, comment, &SceneExtras::packing(state.dt))
+}
+
+/// Writes the state as a scene file with the given extras ([`to_toml`] for a packing file).
+pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -> String {
     let mut s = String::new();
     for line in comment.lines() {
         let _ = writeln!(s, "# {line}");
@@ -65,13 +100,19 @@ pub fn to_toml(state: &PackingState, comment: &str) -> String {
             let _ = writeln!(s, "mass_model = \"disk\"\nthickness = {}", num(thickness));
         }
     }
+    if let Some(sliding) = extras.sliding {
+        let _ = writeln!(s, "sliding = \"{sliding}\"");
+    }
     let _ = writeln!(
         s,
         "\n[time]\ndt = {}\nt_end = {}\noutput_every = {}",
         num(state.dt),
-        num(whole(1.0, state.dt)),
-        num(whole(0.01, state.dt))
+        num(extras.t_end),
+        num(extras.output_every)
     );
+    if let Some(scheme) = extras.scheme {
+        let _ = writeln!(s, "scheme = \"{scheme}\"");
+    }
     for w in &state.walls {
         let _ = writeln!(
             s,
@@ -109,6 +150,7 @@ pub fn to_toml(state: &PackingState, comment: &str) -> String {
     for (w, i, h) in &state.wall_contacts {
         contact(&mut s, &format!("i = {i}\nwall = {w}"), h);
     }
+    s.push_str(extras.tail);
     s
 }
 
@@ -116,12 +158,17 @@ pub fn to_toml(state: &PackingState, comment: &str) -> String {
 /// a packing file and is rejected.
 pub fn from_toml(text: &str) -> Result<PackingState, SceneError> {
     let scene = Scene::from_toml_str(text)?;
-    let saved = scene.saved_history().ok_or_else(|| SceneError::Invalid {
+    saved_state(&scene).ok_or_else(|| SceneError::Invalid {
         key: "format_version".into(),
         problem: format!("missing: a packing file starts with format_version = {FORMAT_VERSION}"),
-    })?;
+    })
+}
+
+/// The saved state of a scene read from a packing file (`None` for a plain scene).
+pub fn saved_state(scene: &Scene) -> Option<PackingState> {
+    let saved = scene.saved_history()?;
     let setup = scene.setup();
-    Ok(PackingState {
+    Some(PackingState {
         particles: setup.particles.clone(),
         walls: setup.walls.clone(),
         material: setup.material,

@@ -22,6 +22,7 @@ pub(super) struct SceneFile {
     pub particles: Vec<ParticleFile>,
     #[serde(default)]
     pub contacts: Vec<ContactFile>,
+    pub slope: Option<super::slope_table::SlopeFile>,
 }
 
 /// `[material]`.

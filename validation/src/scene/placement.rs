@@ -9,6 +9,7 @@ use serde::de::{self, Deserialize, Deserializer, Visitor};
 
 use super::error::{line_column, SceneError};
 use super::file::{ContactFile, MaterialFile, ParticleFile, SceneFile, TimeFile, WallFile};
+use super::slope_table::SlopeFile;
 
 /// A table of the scene file and the keys it accepts.
 pub(super) struct Place {
@@ -32,7 +33,7 @@ impl Place {
 }
 
 /// Every table of the scene file, in the order of the README.
-pub(super) fn places() -> [Place; 6] {
+pub(super) fn places() -> [Place; 7] {
     let place = |name, array, keys| Place { name, array, keys };
     [
         place("", false, fields_of::<SceneFile>()),
@@ -41,6 +42,7 @@ pub(super) fn places() -> [Place; 6] {
         place("walls", true, fields_of::<WallFile>()),
         place("particles", true, fields_of::<ParticleFile>()),
         place("contacts", true, fields_of::<ContactFile>()),
+        place("slope", false, fields_of::<SlopeFile>()),
     ]
 }
 

@@ -18,6 +18,7 @@ pub mod forces;
 pub mod page;
 pub mod pattern;
 pub mod run;
+pub mod scene;
 pub mod spec;
 pub mod springs;
 pub mod study;

@@ -19,7 +19,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use crate::scene::SlidingSplit;
-use dem_kernel::{Coulomb, DissipativeCoulomb, Setup, Simulation, TangentialLaw};
+use dem_kernel::{Coulomb, DissipativeCoulomb, Failure, Setup, Simulation, TangentialLaw};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -220,22 +220,56 @@ fn load(path: &Path, spec: &RunSpec, key: u64, state: &PackingState) -> Option<C
         .ok()
 }
 
+/// What watches a run step by step (`dem run`'s frames of a `[slope]` scene). Nothing it does
+/// changes the run's figures.
+pub trait StepObserver {
+    /// Called with the simulation before the first step and after every step.
+    fn observe<T: TangentialLaw>(&mut self, sim: &SlopeSim<T>);
+    /// Called when a step fails (the run stops there).
+    fn failed(&mut self, failure: &Failure);
+    /// Steps to take past `t_end` after the figures are measured (for a time-synchronous
+    /// last frame); observed, not measured.
+    fn extra_steps(&self) -> u64;
+}
+
+/// The observer of the study's own runs: none.
+struct Unobserved;
+
+impl StepObserver for Unobserved {
+    fn observe<T: TangentialLaw>(&mut self, _: &SlopeSim<T>) {}
+    fn failed(&mut self, _: &Failure) {}
+    fn extra_steps(&self) -> u64 {
+        0
+    }
+}
+
 /// Runs (or resumes) one run, with the tangential law its `sliding` names.
 pub fn run(
     spec: &RunSpec,
     packing: &PackingState,
     ck: Checkpointing,
 ) -> Result<RunResult, RunError> {
-    match spec.sliding {
-        SlidingSplit::Spring => run_with::<Coulomb>(spec, packing, ck),
-        SlidingSplit::Dissipative => run_with::<DissipativeCoulomb>(spec, packing, ck),
-    }
+    run_observed(spec, packing, ck, &mut Unobserved)
 }
 
-fn run_with<T: TangentialLaw>(
+/// [`run`], with an observer of every step.
+pub fn run_observed<O: StepObserver>(
     spec: &RunSpec,
     packing: &PackingState,
     ck: Checkpointing,
+    observer: &mut O,
+) -> Result<RunResult, RunError> {
+    match spec.sliding {
+        SlidingSplit::Spring => run_with::<Coulomb, O>(spec, packing, ck, observer),
+        SlidingSplit::Dissipative => run_with::<DissipativeCoulomb, O>(spec, packing, ck, observer),
+    }
+}
+
+fn run_with<T: TangentialLaw, O: StepObserver>(
+    spec: &RunSpec,
+    packing: &PackingState,
+    ck: Checkpointing,
+    observer: &mut O,
 ) -> Result<RunResult, RunError> {
     let clock = Instant::now();
     let state = initial(spec, packing);
@@ -251,8 +285,10 @@ fn run_with<T: TangentialLaw>(
         u64::MAX
     };
     let mut failure = None;
+    observer.observe(&sim);
     for k in start + 1..=n_steps {
         if let Err(f) = sim.step() {
+            observer.failed(&f);
             failure = Some(format!(
                 "{} at t = {} s (particle {}, {})",
                 f.reason, f.t, f.particle, f.quantity
@@ -291,11 +327,22 @@ fn run_with<T: TangentialLaw>(
         if ck.stop_after == Some(k) {
             return Err(RunError::Stopped(k));
         }
+        observer.observe(&sim);
     }
-    Ok(RunResult {
+    let result = RunResult {
         key,
         ..finish(spec, &state, &sim, &tally, failure, clock)
-    })
+    };
+    if result.failure.is_none() {
+        for _ in 0..observer.extra_steps() {
+            if let Err(f) = sim.step() {
+                observer.failed(&f);
+                break;
+            }
+            observer.observe(&sim);
+        }
+    }
+    Ok(result)
 }
 
 fn finish<T: TangentialLaw>(

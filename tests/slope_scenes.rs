@@ -1,0 +1,150 @@
+//! The study is made of scenes: `dem slopes --scene ID --out FILE` writes the scene of one run
+//! of the study and `dem run FILE` reproduces it, with `ds_time_avg_m` and `ds_end_m` in
+//! `summary.json` equal to the study's `reports/slopes.csv` values to the last digit (the
+//! run goes through the study's own loop). Two runs: the unreinforced packing (j), and a net
+//! of breakable springs on packing (a) whose springs all break.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn dem(args: &[&str]) -> std::process::Output {
+    let output = Command::new(env!("CARGO_BIN_EXE_dem"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(output.status.success(), "dem {args:?}: {output:?}");
+    output
+}
+
+/// The committed study's row of `id`: (`ds_end_m`, `ds_time_avg_m`, `springs`, `broken`) as
+/// written.
+fn study_row(id: &str) -> [String; 4] {
+    let csv = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("reports/slopes.csv"))
+        .unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let row: Vec<&str> = lines
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .find(|r| r[0] == id)
+        .unwrap_or_else(|| panic!("{id} not in reports/slopes.csv"));
+    ["ds_end_m", "ds_time_avg_m", "springs", "broken"].map(|c| row[column(c)].to_string())
+}
+
+/// `"key": value` of a summary, as written.
+fn summary_value(summary: &str, key: &str) -> String {
+    let needle = format!("\"{key}\": ");
+    let at = summary
+        .find(&needle)
+        .unwrap_or_else(|| panic!("{key}: {summary}"))
+        + needle.len();
+    summary[at..].split([',', '\n']).next().unwrap().to_string()
+}
+
+/// Exports `id`, runs it, and checks both Delta-S figures against the study's row bit for bit;
+/// returns the summary, the output directory and the row.
+fn reproduce(id: &str) -> (String, PathBuf, [String; 4]) {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("slope_scenes")
+        .join(id);
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("scene.toml");
+    let out = dir.join("out");
+    dem(&["slopes", "--scene", id, "--out", scene.to_str().unwrap()]);
+    let text = fs::read_to_string(&scene).unwrap();
+    assert!(text.contains("\n[slope]\n") && text.contains(&format!("id = \"{id}\"")));
+    let (scene, out) = (scene.to_str().unwrap(), out.to_str().unwrap());
+    dem(&["run", scene, "--out", out]);
+    let out = PathBuf::from(out);
+    let summary = fs::read_to_string(out.join("summary.json")).unwrap();
+    let row = study_row(id);
+    for (key, study) in [("ds_end_m", &row[0]), ("ds_time_avg_m", &row[1])] {
+        let ours = summary_value(&summary, key);
+        assert!(
+            same_number(&ours, study),
+            "{key}: {ours} vs the study's {study}"
+        );
+    }
+    (summary, out, row)
+}
+
+/// f64 values as the CSV writes them (`{}`) and as the JSON writes them, compared as numbers
+/// bit for bit.
+fn same_number(a: &str, b: &str) -> bool {
+    a.parse::<f64>().unwrap().to_bits() == b.parse::<f64>().unwrap().to_bits()
+}
+
+#[test]
+fn an_unreinforced_study_run_is_reproduced_to_the_last_digit() {
+    let (summary, out, _) = reproduce("random_packing_j_none_H4.0");
+    assert_eq!(summary_value(&summary, "stable"), "true");
+    // Frames every 0.05 s of the 3 s run, time-synchronous like any run.
+    assert_eq!(summary_value(&summary, "output_times"), "61");
+    let csv = fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 61 * 350);
+    assert!(csv.lines().last().unwrap().starts_with("3,349,"));
+}
+
+#[test]
+fn a_run_with_breakable_springs_is_reproduced_to_the_last_digit() {
+    let (_, _, [_, _, springs, broken]) = reproduce("random_packing_a_net_H4.0");
+    assert!(
+        springs.parse::<u32>().unwrap() > 0 && broken == springs,
+        "{springs} {broken}"
+    );
+}
+
+#[test]
+fn an_unknown_study_id_is_bad_input() {
+    let output = Command::new(env!("CARGO_BIN_EXE_dem"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["slopes", "--scene", "no_such_run", "--out"])
+        .arg(std::env::temp_dir().join("dem_no_such_scene.toml"))
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&output.stderr).contains("no_such_run"));
+}
+
+#[test]
+fn a_slope_table_is_validated_with_the_key_named() {
+    use dem_validation::scene::{Scene, SceneError};
+    let packing =
+        fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/packing_a.toml"))
+            .unwrap();
+    let table = "\n[slope]\nsurface_rule = \"envelope\"\npattern = \"net\"\nkr_over_kn = 100.0\n\
+                 breakable = false\nresists_compression = true\ndrag_h = 4.0\n";
+    let scene = Scene::from_toml_str(&format!("{packing}{table}")).unwrap();
+    let slope = scene.slope().unwrap();
+    assert_eq!(
+        (slope.kr_over_kn, slope.drag_h, slope.perturbation),
+        (100.0, 4.0, None)
+    );
+    let error = |text: String| match Scene::from_toml_str(&text) {
+        Err(SceneError::Invalid { key, problem }) => format!("{key}: {problem}"),
+        other => panic!("{other:?}"),
+    };
+    // Not in a plain scene: a slope run continues a settled packing.
+    let plain = "[[particles]]\nx = 0.0\ny = 0.0\nr = 0.01\n";
+    assert!(error(format!("{plain}{table}")).starts_with("slope: a slope run continues"));
+    assert!(error(format!(
+        "{packing}{}",
+        table.replace("drag_h = 4.0", "drag_h = -1.0")
+    ))
+    .starts_with("slope.drag_h: must be >= 0"));
+    assert!(error(format!("{packing}{table}perturbation_seed = 3\n"))
+        .starts_with("slope.perturbation_amplitude: required"));
+    let with_onset = packing.replace("[time]\n", "[time]\nonset = \"overlap\"\n");
+    assert!(error(format!("{with_onset}{table}")).starts_with("time.onset: a slope run uses"));
+    // An unknown pattern name is a parse error that names the accepted ones.
+    match Scene::from_toml_str(&format!(
+        "{packing}{}",
+        table.replace("\"net\"", "\"grid\"")
+    )) {
+        Err(e) => assert!(e.to_string().contains("25s"), "{e}"),
+        Ok(_) => panic!("accepted"),
+    }
+}
