@@ -45,7 +45,7 @@ fn summary_value(summary: &str, key: &str) -> String {
 
 /// Exports `id`, runs it, and checks both Delta-S figures against the study's row bit for bit;
 /// returns the summary, the output directory and the row.
-fn reproduce(id: &str) -> (String, PathBuf, [String; 4]) {
+fn reproduce(id: &str, extra: &[&str]) -> (String, PathBuf, [String; 4]) {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join("slope_scenes")
         .join(id);
@@ -57,7 +57,7 @@ fn reproduce(id: &str) -> (String, PathBuf, [String; 4]) {
     let text = fs::read_to_string(&scene).unwrap();
     assert!(text.contains("\n[slope]\n") && text.contains(&format!("id = \"{id}\"")));
     let (scene, out) = (scene.to_str().unwrap(), out.to_str().unwrap());
-    dem(&["run", scene, "--out", out]);
+    dem(&[&["run", scene, "--out", out], extra].concat());
     let out = PathBuf::from(out);
     let summary = fs::read_to_string(out.join("summary.json")).unwrap();
     let row = study_row(id);
@@ -79,7 +79,7 @@ fn same_number(a: &str, b: &str) -> bool {
 
 #[test]
 fn an_unreinforced_study_run_is_reproduced_to_the_last_digit() {
-    let (summary, out, _) = reproduce("random_packing_j_none_H4.0");
+    let (summary, out, _) = reproduce("random_packing_j_none_H4.0", &[]);
     assert_eq!(summary_value(&summary, "stable"), "true");
     // Frames every 0.05 s of the 3 s run, time-synchronous like any run.
     assert_eq!(summary_value(&summary, "output_times"), "61");
@@ -90,11 +90,26 @@ fn an_unreinforced_study_run_is_reproduced_to_the_last_digit() {
 
 #[test]
 fn a_run_with_breakable_springs_is_reproduced_to_the_last_digit() {
-    let (_, _, [_, _, springs, broken]) = reproduce("random_packing_a_net_H4.0");
+    let (_, out, [_, _, springs, broken]) = reproduce("random_packing_a_net_H4.0", &["--vtk"]);
     assert!(
         springs.parse::<u32>().unwrap() > 0 && broken == springs,
         "{springs} {broken}"
     );
+    // The ParaView frames draw the intact springs as lines besides the three walls: all of
+    // them at t = 0, none once they have all broken.
+    let lines = |k: usize| {
+        let frame = fs::read_to_string(out.join(format!("vtk/run_{k:06}.vtp"))).unwrap();
+        let at = frame.find("NumberOfLines=\"").unwrap() + "NumberOfLines=\"".len();
+        frame[at..]
+            .split('"')
+            .next()
+            .unwrap()
+            .parse::<usize>()
+            .unwrap()
+    };
+    let springs: usize = springs.parse().unwrap();
+    assert_eq!(lines(0), 3 + springs);
+    assert_eq!(lines(60), 3);
 }
 
 #[test]

@@ -20,7 +20,7 @@ use crate::detection::{detector, Detection};
 use crate::scene::Scene;
 use crate::slope::run::{run_observed, SlopeSim, StepObserver};
 use crate::slope::scene::spec_of;
-use crate::slope::{Checkpointing, RunResult};
+use crate::slope::{Checkpointing, RunResult, SlopeForces};
 use crate::stability::guard::EnergyGuard;
 use crate::stability::predict_scene;
 
@@ -60,17 +60,46 @@ pub struct Frame {
     /// contact spring force `sqrt(F_n^2 + F_t^2)` of the last step taken, N: the quantity that
     /// draws force chains. Zero at t = 0 for contacts that start then.
     pub contact_force: Vec<f64>,
+    /// The intact reinforcement springs `(i, j)` of a `[slope]` scene; empty otherwise.
+    pub springs: Vec<(usize, usize)>,
+}
+
+/// Particle pairs tied by something other than contacts (drawn by the run's outputs): the
+/// intact reinforcement springs of a slope run, none for a plain scene.
+pub trait Bonds {
+    /// Fills `out` with the tied pairs, in a defined order.
+    fn bonds(&self, out: &mut Vec<(usize, usize)>);
+}
+
+impl Bonds for NoExternal {
+    fn bonds(&self, out: &mut Vec<(usize, usize)>) {
+        out.clear();
+    }
+}
+
+impl Bonds for SlopeForces {
+    fn bonds(&self, out: &mut Vec<(usize, usize)>) {
+        out.clear();
+        out.extend(
+            self.springs
+                .list
+                .iter()
+                .filter(|s| !s.broken)
+                .map(|s| (s.i, s.j)),
+        );
+    }
 }
 
 impl Frame {
     /// Copies positions, angles, the half-step velocities before the step at `step` and the
     /// contact spring forces of the step before.
-    fn capture<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
+    fn capture<D: PairDetector, T: TangentialLaw, E: ExternalForces + Bonds, L: EnergyLedger>(
         &mut self,
         sim: &Simulation<D, T, E, L>,
         step: u64,
     ) {
         let p = sim.particles();
+        sim.external().bonds(&mut self.springs);
         self.step = step;
         self.t = output_time(step, sim.dt());
         self.pos.clone_from(&p.pos);
@@ -236,7 +265,7 @@ impl<'a, S: FnMut(&Frame) -> Result<(), E>, E> FrameRecorder<'a, S, E> {
     }
 
     /// Takes the state after `sim.steps_done()` steps.
-    fn observe<D: PairDetector, T: TangentialLaw, X: ExternalForces, L: EnergyLedger>(
+    fn observe<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, L: EnergyLedger>(
         &mut self,
         sim: &Simulation<D, T, X, L>,
     ) {

@@ -141,6 +141,7 @@ mod tests {
             theta: vec![0.0],
             omega: vec![2.0],
             contact_force: vec![0.0],
+            springs: Vec::new(),
         };
         plots.frame(&f);
         f.t = 0.5;

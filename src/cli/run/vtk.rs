@@ -3,7 +3,8 @@
 //!
 //! Each frame holds the particles as vertices with point data `radius` (m), `velocity` (m/s,
 //! z = 0), `omega` (rad/s) and `contact_force` (N, the sum of the contact spring force
-//! magnitudes on the particle: force chains), and the walls as lines: each wall drawn as the
+//! magnitudes on the particle: force chains), the intact reinforcement springs of a `[slope]`
+//! scene as lines between their particles, and the walls as lines: each wall drawn as the
 //! segment of its surface line that spans the particles' bounding box of that frame, grown by
 //! its diagonal. In ParaView: open `run.pvd`, then Filters > Glyph, glyph type Sphere, scale
 //! array `radius`, scale factor 2 (a glyph's size is its diameter).
@@ -112,19 +113,20 @@ fn index_array(s: &mut String, name: &str, values: impl Iterator<Item = usize>) 
     s.push_str("\n        </DataArray>\n");
 }
 
-/// One frame as an XML PolyData document: the particles as vertices (points 0..n) and the
-/// walls as lines (two more points each).
+/// One frame as an XML PolyData document: the particles as vertices (points 0..n), the walls
+/// as lines (two more points each), then the intact reinforcement springs as lines between
+/// their particles; cell data `kind` is 0 for a particle, 1 for a wall, 2 for a spring.
 fn polydata(f: &Frame, radius: &[f64], walls: &[Wall]) -> String {
     let n = f.pos.len();
     let segments = wall_segments(&f.pos, walls);
     let points = n + 2 * segments.len();
+    let lines = segments.len() + f.springs.len();
     let mut s = String::from(
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <PolyData>\n",
     );
     let _ = writeln!(
         s,
-        "    <Piece NumberOfPoints=\"{points}\" NumberOfVerts=\"{n}\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">",
-        segments.len()
+        "    <Piece NumberOfPoints=\"{points}\" NumberOfVerts=\"{n}\" NumberOfLines=\"{lines}\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">"
     );
     s.push_str("      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n");
     // Wall points carry zeros (radius 0 draws no glyph).
@@ -152,7 +154,12 @@ fn polydata(f: &Frame, radius: &[f64], walls: &[Wall]) -> String {
         1,
         pad(&f.contact_force).into_iter(),
     );
-    s.push_str("      </PointData>\n      <Points>\n");
+    s.push_str("      </PointData>\n      <CellData Scalars=\"kind\">\n");
+    let kinds = std::iter::repeat_n(0.0, n)
+        .chain(std::iter::repeat_n(1.0, segments.len()))
+        .chain(std::iter::repeat_n(2.0, f.springs.len()));
+    data_array(&mut s, "kind", 1, kinds);
+    s.push_str("      </CellData>\n      <Points>\n");
     data_array(
         &mut s,
         "Points",
@@ -167,8 +174,12 @@ fn polydata(f: &Frame, radius: &[f64], walls: &[Wall]) -> String {
     index_array(&mut s, "connectivity", 0..n);
     index_array(&mut s, "offsets", 1..=n);
     s.push_str("      </Verts>\n      <Lines>\n");
-    index_array(&mut s, "connectivity", n..points);
-    index_array(&mut s, "offsets", (1..=segments.len()).map(|k| 2 * k));
+    index_array(
+        &mut s,
+        "connectivity",
+        (n..points).chain(f.springs.iter().flat_map(|&(i, j)| [i, j])),
+    );
+    index_array(&mut s, "offsets", (1..=lines).map(|k| 2 * k));
     s.push_str("      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n");
     s
 }
@@ -186,19 +197,25 @@ mod tests {
             theta: vec![0.0; 2],
             omega: vec![3.0, 0.0],
             contact_force: vec![0.5, 0.25],
+            springs: vec![(0, 1)],
         }
     }
 
     #[test]
-    fn a_frame_has_particles_as_vertices_and_walls_as_lines() {
+    fn a_frame_has_particles_as_vertices_walls_and_springs_as_lines() {
         let floor = Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap();
         let s = polydata(&frame(), &[0.01, 0.005], &[floor]);
-        assert!(s.contains("NumberOfPoints=\"4\" NumberOfVerts=\"2\" NumberOfLines=\"1\""));
+        assert!(s.contains("NumberOfPoints=\"4\" NumberOfVerts=\"2\" NumberOfLines=\"2\""));
         assert!(s.contains("Name=\"radius\" NumberOfComponents=\"1\" format=\"ascii\">\n          0.01 0.005 0 0\n"));
         assert!(s.contains("Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n          1 -2 0 0 0 0 0 0 0 0 0 0\n"));
         assert!(s.contains("Name=\"contact_force\" NumberOfComponents=\"1\" format=\"ascii\">\n          0.5 0.25 0 0\n"));
         assert!(s.contains("Name=\"offsets\" format=\"ascii\">\n          1 2\n"));
-        assert!(s.contains("Name=\"connectivity\" format=\"ascii\">\n          2 3\n"));
+        // The floor's two points, then the spring between particles 0 and 1.
+        assert!(s.contains("Name=\"connectivity\" format=\"ascii\">\n          2 3 0 1\n"));
+        assert!(s.contains("Name=\"offsets\" format=\"ascii\">\n          2 4\n"));
+        assert!(s.contains(
+            "Name=\"kind\" NumberOfComponents=\"1\" format=\"ascii\">\n          0 0 1 2\n"
+        ));
         // The floor's segment lies on y = 0 and spans the particles.
         let (a, b) = wall_segments(&frame().pos, &[floor])[0];
         assert_eq!((a.y, b.y), (0.0, 0.0));
