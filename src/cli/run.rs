@@ -80,7 +80,7 @@ fn progress_bar(steps: u64) -> ProgressBar {
     let bar = ProgressBar::new(steps);
     bar.set_style(
         ProgressStyle::with_template(
-            "{bar:30} {pos}/{len} steps, t = {msg} s, {elapsed} elapsed, ETA {eta}",
+            "{bar:20} {pos}/{len} steps, t = {msg} s, {elapsed}, ETA {eta}",
         )
         .expect("a valid template"),
     );
@@ -123,8 +123,9 @@ pub fn main(args: Args) -> Result<(), CliError> {
     let dt = scene.dt();
     let bar = progress_bar(scene.steps() + 1);
     let show = |steps: u64| {
-        bar.set_position(steps);
+        // The message first: set_position redraws the line once, with both.
         bar.set_message(format!("{:.4}", steps as f64 * dt));
+        bar.set_position(steps);
     };
     let options = RunOptions {
         threads: threads.map_or(1, |t| t as usize),
