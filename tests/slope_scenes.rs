@@ -135,7 +135,7 @@ fn a_slope_table_is_validated_with_the_key_named() {
     let scene = Scene::from_toml_str(&format!("{packing}{table}")).unwrap();
     let slope = scene.slope().unwrap();
     assert_eq!(
-        (slope.kr_over_kn, slope.drag_h, slope.perturbation),
+        (slope.kr_over_kn, slope.drag_h, slope.perturbation()),
         (100.0, 4.0, None)
     );
     let error = |text: String| match Scene::from_toml_str(&text) {

@@ -151,6 +151,19 @@ pub struct Ledger {
     wbar: Vec<f64>,
 }
 
+impl Ledger {
+    /// A ledger that goes on from the running sums `totals` of an earlier leg of a run (a
+    /// checkpoint's): every term is added to them exactly as it would have been without the
+    /// interruption, so a resumed run's totals are bit for bit those of the run in one piece.
+    pub fn resume(totals: LedgerTotals) -> Self {
+        Ledger {
+            totals,
+            started: true,
+            ..Ledger::default()
+        }
+    }
+}
+
 fn kinetic(p: &Particles) -> f64 {
     let mut k = 0.0;
     for i in 0..p.len() {

@@ -22,7 +22,7 @@ pub(super) struct SceneFile {
     pub particles: Vec<ParticleFile>,
     #[serde(default)]
     pub contacts: Vec<ContactFile>,
-    pub slope: Option<super::slope_table::SlopeFile>,
+    pub slope: Option<super::slope_table::SlopeTable>,
 }
 
 /// `[material]`.

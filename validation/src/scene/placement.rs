@@ -9,7 +9,7 @@ use serde::de::{self, Deserialize, Deserializer, Visitor};
 
 use super::error::{line_column, SceneError};
 use super::file::{ContactFile, MaterialFile, ParticleFile, SceneFile, TimeFile, WallFile};
-use super::slope_table::SlopeFile;
+use super::slope_table::SlopeTable;
 
 /// A table of the scene file and the keys it accepts.
 pub(super) struct Place {
@@ -42,7 +42,7 @@ pub(super) fn places() -> [Place; 7] {
         place("walls", true, fields_of::<WallFile>()),
         place("particles", true, fields_of::<ParticleFile>()),
         place("contacts", true, fields_of::<ContactFile>()),
-        place("slope", false, fields_of::<SlopeFile>()),
+        place("slope", false, fields_of::<SlopeTable>()),
     ]
 }
 

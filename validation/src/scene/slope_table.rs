@@ -5,28 +5,13 @@
 //! study's dt, run length, scheme and sliding split. `dem slopes --scene ID --out FILE` writes
 //! the scene of one study run; `dem run FILE` reproduces it.
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 
 use super::error::{Key, SceneError};
 use super::file::TimeFile;
 
-/// `[slope]` as written.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(super) struct SlopeFile {
-    pub id: Option<String>,
-    pub surface_rule: SurfaceRuleName,
-    pub pattern: PatternName,
-    pub kr_over_kn: f64,
-    pub breakable: bool,
-    pub resists_compression: bool,
-    pub drag_h: f64,
-    pub perturbation_seed: Option<u64>,
-    pub perturbation_amplitude: Option<f64>,
-}
-
 /// `slope.surface_rule`: how the surface particles that feel the drag are chosen (thesis 5.2.2).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 pub enum SurfaceRuleName {
     /// The linear rule at t = 0, kept fixed.
     #[serde(rename = "linear-fixed")]
@@ -40,7 +25,7 @@ pub enum SurfaceRuleName {
 }
 
 /// `slope.pattern`: the reinforcing pattern (thesis 5.2.3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 pub enum PatternName {
     /// No springs.
     #[serde(rename = "none")]
@@ -59,8 +44,9 @@ pub enum PatternName {
     Shallow50,
 }
 
-/// A validated `[slope]` table.
-#[derive(Clone, Debug, PartialEq)]
+/// `[slope]`, as written and, once [`slope_table`] has accepted it, validated.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SlopeTable {
     /// The study's run id, if the scene was exported from the study (informational).
     pub id: Option<String>,
@@ -76,15 +62,24 @@ pub struct SlopeTable {
     pub resists_compression: bool,
     /// Drag coefficient H, N/m: the drag on a surface particle of radius r is H r.
     pub drag_h: f64,
-    /// `(seed, amplitude)` of a perturbation of the initial centres, if any.
-    pub perturbation: Option<(u64, f64)>,
+    /// Seed of a perturbation of the initial centres (with `perturbation_amplitude`).
+    pub perturbation_seed: Option<u64>,
+    /// Largest displacement per coordinate of that perturbation, m.
+    pub perturbation_amplitude: Option<f64>,
+}
+
+impl SlopeTable {
+    /// `(seed, amplitude)` of the perturbation, if the table asks for one.
+    pub fn perturbation(&self) -> Option<(u64, f64)> {
+        self.perturbation_seed.zip(self.perturbation_amplitude)
+    }
 }
 
 /// Validates `[slope]`: only in a saved state (the study continues a settled packing), with
 /// the plain scheme of `[time]` (no per-ingredient overrides), finite non-negative numbers and
 /// both perturbation keys or neither.
 pub(super) fn slope_table(
-    file: &SlopeFile,
+    file: &SlopeTable,
     is_saved: bool,
     time: &TimeFile,
 ) -> Result<SlopeTable, SceneError> {
@@ -106,12 +101,7 @@ pub(super) fn slope_table(
              per-ingredient overrides",
         ));
     }
-    let perturbation = match (file.perturbation_seed, file.perturbation_amplitude) {
-        (None, None) => None,
-        (Some(seed), Some(a)) => Some((
-            seed,
-            Key::of("slope", "perturbation_amplitude").non_negative(a)?,
-        )),
+    match (file.perturbation_seed, file.perturbation_amplitude) {
         (Some(_), None) => {
             return Err(Key::of("slope", "perturbation_amplitude")
                 .error("required with slope.perturbation_seed"))
@@ -120,15 +110,12 @@ pub(super) fn slope_table(
             return Err(Key::of("slope", "perturbation_seed")
                 .error("required with slope.perturbation_amplitude"))
         }
-    };
-    Ok(SlopeTable {
-        id: file.id.clone(),
-        surface_rule: file.surface_rule,
-        pattern: file.pattern,
-        kr_over_kn: Key::of("slope", "kr_over_kn").non_negative(file.kr_over_kn)?,
-        breakable: file.breakable,
-        resists_compression: file.resists_compression,
-        drag_h: Key::of("slope", "drag_h").non_negative(file.drag_h)?,
-        perturbation,
-    })
+        (_, Some(a)) => {
+            Key::of("slope", "perturbation_amplitude").non_negative(a)?;
+        }
+        (None, None) => {}
+    }
+    Key::of("slope", "kr_over_kn").non_negative(file.kr_over_kn)?;
+    Key::of("slope", "drag_h").non_negative(file.drag_h)?;
+    Ok(file.clone())
 }

@@ -1,7 +1,8 @@
 //! Checkpoints of a running slope run: everything needed to continue it bit for bit —
 //! particle state (positions, half-step velocities, angles), the contact history of the last
 //! step, the surface set, the springs' states, the accumulated measurements, and the energy
-//! ledger's running sums, which the resumed run goes on adding to ([`ContinuedLedger`]).
+//! ledger's running sums, which the resumed run goes on adding to
+//! ([`dem_kernel::Ledger::resume`]).
 //! Floats are stored as their IEEE-754 bit patterns (JSON integers), so a resumed run is
 //! identical to an uninterrupted one, every figure of its result included.
 //!
@@ -9,8 +10,8 @@
 //! it is to continue (particle and wall counts, contact keys in range and sorted, finite
 //! state), so a damaged or foreign file restarts the run instead of crashing it.
 
-use dem_kernel::contact::{ContactForces, ContactGeometry, SpringHistory};
-use dem_kernel::{EnergyLedger, Ledger, LedgerTotals, Particles, Vec2};
+use dem_kernel::contact::SpringHistory;
+use dem_kernel::{LedgerTotals, Particles, Vec2};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::springs::{Spring, Springs};
@@ -337,109 +338,15 @@ fn contacts(
     Ok(())
 }
 
-/// The kernel's [`Ledger`], with running sums that may start from a checkpoint's.
-///
-/// Each step is booked by a fresh kernel ledger, whose totals after the step are then exactly
-/// that step's terms (`0 + x = x`), and those terms are added to the running sums in the
-/// kernel's own order: the per-contact slip losses and carried energies one by one as the
-/// kernel reports them, the work terms once per step. The sums are therefore bit for bit
-/// those of one kernel ledger over the whole run, whether it ran in one piece or was resumed
-/// from [`Self::resume`] any number of times (the old way, adding the partial sums of two legs,
-/// differed in the last bits).
-#[derive(Clone, Debug, Default)]
-pub struct ContinuedLedger {
-    totals: LedgerTotals,
-    started: bool,
-    step: Ledger,
-}
-
-impl ContinuedLedger {
-    /// A ledger that continues from the running sums `totals` (a checkpoint's).
-    pub fn resume(totals: LedgerTotals) -> Self {
-        ContinuedLedger {
-            totals,
-            started: true,
-            step: Ledger::default(),
-        }
-    }
-}
-
-impl EnergyLedger for ContinuedLedger {
-    const ACTIVE: bool = true;
-
-    fn begin_step(&mut self, particles: &Particles) {
-        self.step = Ledger::default();
-        self.step.begin_step(particles);
-        if !std::mem::replace(&mut self.started, true) {
-            self.totals.kinetic_initial = self.step.totals().kinetic_initial;
-        }
-    }
-
-    fn pair(
-        &mut self,
-        i: usize,
-        j: usize,
-        geo: &ContactGeometry,
-        f: &ContactForces,
-        ri: f64,
-        rj: f64,
-    ) {
-        self.step.pair(i, j, geo, f, ri, rj);
-        self.totals.dissipated_friction += f.slip_loss;
-    }
-
-    fn wall(&mut self, i: usize, geo: &ContactGeometry, f: &ContactForces, ri: f64) {
-        self.step.wall(i, geo, f, ri);
-        self.totals.dissipated_friction += f.slip_loss;
-    }
-
-    fn carried(&mut self, energy: f64) {
-        self.totals.carried += energy;
-    }
-
-    fn end_step(
-        &mut self,
-        particles: &Particles,
-        external: &[Vec2],
-        gravity: Vec2,
-        alpha: f64,
-        h: f64,
-    ) {
-        self.step.end_step(particles, external, gravity, alpha, h);
-        // Every field named: a new ledger term must be booked here too.
-        let LedgerTotals {
-            kinetic,
-            kinetic_initial: _,
-            work_body,
-            work_external,
-            work_spring,
-            dissipated_dashpot,
-            dissipated_global,
-            dissipated_friction: _,
-            carried: _,
-        } = self.step.totals();
-        let t = &mut self.totals;
-        t.kinetic = kinetic;
-        t.work_body += work_body;
-        t.work_external += work_external;
-        t.work_spring += work_spring;
-        // The step's `0 - w`, so `s + (0 - w)` is the kernel's `s - w`.
-        t.dissipated_dashpot += dissipated_dashpot;
-        t.dissipated_global += dissipated_global;
-    }
-
-    fn totals(&self) -> LedgerTotals {
-        self.totals
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::detection::{detector, Detector};
     use crate::packing::PackingState;
     use crate::slope::synthetic;
-    use dem_kernel::{DissipativeCoulomb, NoExternal, SchemeOptions, Setup, Simulation};
+    use dem_kernel::{
+        DissipativeCoulomb, EnergyLedger, Ledger, NoExternal, SchemeOptions, Setup, Simulation,
+    };
 
     fn bits(t: LedgerTotals) -> [u64; 9] {
         [
@@ -483,10 +390,10 @@ mod tests {
         sim
     }
 
-    /// The continued ledger books exactly what the kernel's ledger books, and a run resumed
-    /// from its sums ends with the sums of the run in one piece, bit for bit.
+    /// A run whose ledger is resumed from the running sums of its first leg ends with the
+    /// sums of the run in one piece, bit for bit.
     #[test]
-    fn a_continued_ledger_is_the_kernel_ledger_and_resumes_bit_for_bit() {
+    fn a_resumed_ledger_ends_with_the_sums_of_the_run_in_one_piece() {
         let mut heap = synthetic::heap(170, 9.0, 5, 0.2).expect("synthetic heap");
         // Shaken, so that contacts slide, open and close.
         for (k, v) in heap.particles.vel.iter_mut().enumerate() {
@@ -497,13 +404,11 @@ mod tests {
             (SchemeOptions::thesis(), 1e-5),
             (SchemeOptions::second_order(), 1e-4),
         ] {
-            let kernel = steps(&heap, options, Ledger::default(), Some(0), 400);
-            let whole = steps(&heap, options, ContinuedLedger::default(), Some(0), 400);
-            assert_eq!(bits(whole.ledger()), bits(kernel.ledger()));
+            let whole = steps(&heap, options, Ledger::default(), Some(0), 400);
             assert!(whole.ledger().dissipated_friction > 0.0);
-            let first = steps(&heap, options, ContinuedLedger::default(), Some(0), 150);
+            let first = steps(&heap, options, Ledger::default(), Some(0), 150);
             let mid = PackingState::capture(&first, heap.gravity);
-            let resumed = ContinuedLedger::resume(first.ledger());
+            let resumed = Ledger::resume(first.ledger());
             let rest = steps(&mid, options, resumed, Some(150), 250);
             assert_eq!(rest.particles().pos, whole.particles().pos, "{options:?}");
             assert_eq!(bits(rest.ledger()), bits(whole.ledger()));

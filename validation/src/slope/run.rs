@@ -9,8 +9,8 @@
 //! from the start.
 //!
 //! Composition: NBS detection, the tangential law the spec's `sliding` names (default
-//! [`DissipativeCoulomb`]), [`SlopeForces`], the kernel's ledger as a [`ContinuedLedger`] (its
-//! sums go on from a checkpoint's).
+//! [`DissipativeCoulomb`]), [`SlopeForces`], the kernel's [`Ledger`] (resumed from
+//! a checkpoint's running sums with [`Ledger::resume`]).
 //! The packing's contact history is loaded (`load_history`), so the first step continues the
 //! settled packing and the velocity step is `h = dT` throughout.
 
@@ -19,11 +19,11 @@ use std::path::Path;
 use std::time::Instant;
 
 use crate::scene::SlidingSplit;
-use dem_kernel::{Coulomb, DissipativeCoulomb, Failure, Setup, Simulation, TangentialLaw};
+use dem_kernel::{Coulomb, DissipativeCoulomb, Failure, Ledger, Setup, Simulation, TangentialLaw};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
-use super::checkpoint::{Checkpoint, ContinuedLedger, Tally};
+use super::checkpoint::{Checkpoint, Tally};
 use super::drag::Drag;
 use super::forces::SlopeForces;
 use super::pattern::Pattern;
@@ -34,7 +34,7 @@ use crate::packing::measure::{regression, surface_particles};
 use crate::packing::PackingState;
 
 /// The simulation type of a slope run.
-pub type SlopeSim<T = DissipativeCoulomb> = Simulation<Detector, T, SlopeForces, ContinuedLedger>;
+pub type SlopeSim<T = DissipativeCoulomb> = Simulation<Detector, T, SlopeForces, Ledger>;
 
 /// Interval of the recorded Delta-S samples, s.
 pub const SAMPLE_EVERY: f64 = 0.01;
@@ -138,7 +138,7 @@ fn build<T: TangentialLaw>(
     let (mut pairs, mut walls) = (state.pairs.clone(), state.wall_contacts.clone());
     let mut surface = surface;
     let mut tally = Tally::default();
-    let mut ledger = ContinuedLedger::default();
+    let mut ledger = Ledger::default();
     let mut steps = 0;
     if let Some(c) = ck {
         let r = c.restore();
@@ -152,7 +152,7 @@ fn build<T: TangentialLaw>(
         springs.list = r.springs;
         springs.broken_energy = r.broken_energy;
         tally = r.tally;
-        ledger = ContinuedLedger::resume(r.ledger);
+        ledger = Ledger::resume(r.ledger);
         steps = r.steps;
     }
     let forces = SlopeForces::new(

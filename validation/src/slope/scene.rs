@@ -94,7 +94,7 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState)> {
             scene::Scheme::SecondOrder => Scheme::SecondOrder,
         },
         perturbation: table
-            .perturbation
+            .perturbation()
             .map(|(seed, amplitude)| Perturbation { seed, amplitude }),
         sliding: scene.sliding(),
     };
