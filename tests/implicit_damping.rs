@@ -1,63 +1,90 @@
 //! The second-order scheme (`SchemeOptions::second_order`: half-step start, onset at the overlap
-//! force with the dashpot acting from the estimated touch time, dashpots solved implicitly at
-//! the mean velocity) removes the thesis scheme's first-order errors and the dashpot's bound
-//! on the time step.
+//! force with the dashpot acting from the estimated touch time, dashpots solved implicitly by
+//! the L-stable method, or by the trapezoidal rule under `damping`) removes the thesis scheme's
+//! first-order errors and the dashpot's bound on the time step.
 
-use dem_kernel::{Frictionless, Ledger, NoExternal, NoPairs, SchemeOptions, Simulation};
+use dem_kernel::{Damping, Frictionless, Ledger, NoExternal, NoPairs, SchemeOptions, Simulation};
 use dem_validation::cases::{wall, CaseOptions};
 use dem_validation::compare;
 use dem_validation::fit::observed_order;
 
 fn second_order(dt: f64, beta: f64, alpha: f64) -> CaseOptions {
+    with_damping(Damping::LStable, dt, beta, alpha)
+}
+
+fn with_damping(damping: Damping, dt: f64, beta: f64, alpha: f64) -> CaseOptions {
     CaseOptions {
-        scheme: SchemeOptions::second_order(),
+        scheme: SchemeOptions {
+            damping,
+            ..SchemeOptions::second_order()
+        },
         ..CaseOptions::thesis(dt, beta, alpha)
     }
 }
+
+/// Both implicit dashpot methods.
+const IMPLICIT: [Damping; 2] = [Damping::Trapezoidal, Damping::LStable];
 
 fn dts() -> Vec<f64> {
     (0..6).map(|k| 1e-4 / 2f64.powi(k)).collect()
 }
 
 /// Wall settling: every ingredient is now centred, so the leapfrog's order 2 holds with contact
-/// and global damping. Tolerance +-0.15 on the fitted slope, as for the thesis scheme; the
-/// strongly damped beta = 0.1 s (zeta = 10.5) is pre-asymptotic at the coarse end, so its fit
-/// uses the finer four steps.
+/// and global damping, for both implicit methods. Tolerance +-0.15 on the fitted slope, as for
+/// the thesis scheme; the strongly damped beta = 0.1 s (zeta = 10.5) is pre-asymptotic at the
+/// coarse end, so its fit uses the finer four steps.
 #[test]
 fn wall_is_second_order_with_damping() {
-    for (beta, alpha) in [(0.01, 0.0), (0.1, 0.0), (0.01, 3.0)] {
-        let errors: Vec<f64> = dts()
-            .iter()
-            .map(|&dt| compare::wall::run_errors(&second_order(dt, beta, alpha), 0.1).overlap)
-            .collect();
-        let skip = if beta >= 0.1 { 2 } else { 0 };
-        let fit = observed_order(&dts()[skip..], &errors[skip..]).unwrap();
-        assert!(
-            (fit.order - 2.0).abs() <= 0.15,
-            "beta {beta} alpha {alpha}: {fit:?} {errors:?}"
-        );
+    for damping in IMPLICIT {
+        for (beta, alpha) in [(0.01, 0.0), (0.1, 0.0), (0.01, 3.0)] {
+            let errors: Vec<f64> = dts()
+                .iter()
+                .map(|&dt| {
+                    compare::wall::run_errors(&with_damping(damping, dt, beta, alpha), 0.1).overlap
+                })
+                .collect();
+            let skip = if beta >= 0.1 { 2 } else { 0 };
+            let fit = observed_order(&dts()[skip..], &errors[skip..]).unwrap();
+            assert!(
+                (fit.order - 2.0).abs() <= 0.15,
+                "{damping:?} beta {beta} alpha {alpha}: {fit:?} {errors:?}"
+            );
+        }
     }
 }
 
-/// The target: for beta = 0.001 s, sphere mass, the restitution error against the
-/// no-tension oracle is at most 1e-6 relative at dt = 1e-5 s (the thesis scheme: 3.6e-4). At
-/// beta = 0.001 s the error still oscillates with the phase of the end of contact within the
-/// step (measured 8.2e-6, 2.5e-6, 2.3e-7 at dt = 2.5e-5, 1.25e-5, 6.25e-6), so the order is
-/// fitted at beta = 0.01 s, where the decay is clean, with the same +-0.15 as elsewhere.
+/// The target of the first second-order work: for beta = 0.001 s, sphere mass, the restitution
+/// error against the no-tension oracle is at most 1e-6 relative at dt = 1e-5 s (the thesis
+/// scheme: 3.6e-4). The trapezoidal rule meets it; the L-stable method, whose third-order
+/// error constant is 16 times the trapezoidal rule's (1.37 against 1/12, crate::implicit),
+/// errs by 1.15e-6 there and meets it at
+/// dt = 5e-6 s. At beta = 0.001 s the error still oscillates with the phase of the end of
+/// contact within the step, so the order is fitted at beta = 0.01 s, where the decay is clean,
+/// with the same +-0.15 as elsewhere, for both methods.
 #[test]
 fn collision_restitution_meets_the_target_and_is_second_order() {
-    let r = compare::collision::measure(&second_order(1e-5, 0.001, 0.0), 0.03);
-    let rel = ((r.restitution - r.restitution_oracle) / r.restitution_oracle).abs();
-    assert!(rel <= 1e-6, "relative restitution error {rel:e}");
-    let errors: Vec<f64> = dts()
-        .iter()
-        .map(|&dt| {
-            let r = compare::collision::measure(&second_order(dt, 0.01, 0.0), 0.03);
-            ((r.restitution - r.restitution_oracle) / r.restitution_oracle).abs()
-        })
-        .collect();
-    let fit = observed_order(&dts(), &errors).unwrap();
-    assert!((fit.order - 2.0).abs() <= 0.15, "{fit:?} {errors:?}");
+    let relative = |opt: &CaseOptions| {
+        let r = compare::collision::measure(opt, 0.03);
+        ((r.restitution - r.restitution_oracle) / r.restitution_oracle).abs()
+    };
+    for (damping, dt) in [(Damping::Trapezoidal, 1e-5), (Damping::LStable, 5e-6)] {
+        let rel = relative(&with_damping(damping, dt, 0.001, 0.0));
+        assert!(
+            rel <= 1e-6,
+            "{damping:?}: relative restitution error {rel:e}"
+        );
+    }
+    for damping in IMPLICIT {
+        let errors: Vec<f64> = dts()
+            .iter()
+            .map(|&dt| relative(&with_damping(damping, dt, 0.01, 0.0)))
+            .collect();
+        let fit = observed_order(&dts(), &errors).unwrap();
+        assert!(
+            (fit.order - 2.0).abs() <= 0.15,
+            "{damping:?}: {fit:?} {errors:?}"
+        );
+    }
 }
 
 /// Stability for beta up to 10 s at a dt chosen for the spring alone: dt = 1/omega, half the

@@ -1,26 +1,63 @@
-//! Implicit centred damping: the contact dashpots act at the mean velocity of the step, like
-//! the thesis's global damping, which removes both the half-step lag (first order) and the
-//! dashpot's bound on the stable time step.
+//! Implicit dashpots: the contact dashpots and the global damping are solved over the contact
+//! graph each step, which removes both the thesis scheme's half-step lag (first order) and the
+//! dashpot's bound on the time step.
 //!
 //! With generalised velocities q = (v, omega) per disk, the dashpots of the active contacts
 //! give a force `-C q` with C symmetric positive semi-definite (a contact with relative velocity
-//! `dV_n`, `dV_t` dissipates `c_n dV_n^2 + c_t dV_t^2 >= 0`). The centred update over a velocity
-//! step h,
+//! `dV_n`, `dV_t` dissipates `c_n dV_n^2 + c_t dV_t^2 >= 0`); with the global damping the
+//! damping matrix is `K = C + alpha M`. Over a velocity step h the springs, gravity and external
+//! forces F are held at the step's midpoint (the leapfrog), so the velocity obeys the linear
+//! system `M q' = F - K q`. Two one-step methods for it are offered ([`Damping`]):
 //!
-//! `M (q+ - q-) = h (F - alpha M qbar - C qbar)`, `qbar = (q- + q+)/2`,
+//! - **Trapezoidal** (`Damping::Trapezoidal`): `M (q+ - q-) = h (F - K qbar)`,
+//!   `qbar = (q- + q+)/2`, i.e. `(M + h/2 K) q+ = (M - h/2 K) q- + h F`. Second order and
+//!   A-stable, but per mode of `z = h lambda` (`lambda` an eigenvalue of `M^-1 K`) its factor
+//!   `(1 - z/2)/(1 + z/2)` tends to -1: a strongly damped relative velocity flips sign every
+//!   step instead of dying out (a head-on collision at beta = 10 s restitutes 0.74 at
+//!   dt = 1e-5 s where the exact value is ~1e-7).
+//! - **L-stable** (`Damping::LStable`, the second-order scheme's default): the two-stage,
+//!   stiffly accurate SDIRK method with the repeated diagonal `gamma = 1 + 1/sqrt(2)`:
 //!
-//! is the linear system `(M (1 + alpha h/2) + h/2 C) q+ = M (1 - alpha h/2) q- - h/2 C q- + h F`,
-//! symmetric positive definite, solved here by conjugate gradients with a Jacobi
-//! preconditioner, matrix-free over the contact list (deterministic: fixed order, fixed
-//! tolerance). F holds the springs, gravity and external forces.
+//!   `(M + gamma h K) Y1 = M q- + gamma h F`,
+//!   `(M + gamma h K) Y2 = M q- + h F - (1 - gamma) h K Y1`, `q+ = Y2`,
 //!
-//! The no-tension clamp and the Coulomb limit depend on the dashpot force and so on q+: the
-//! statuses (clamped, sliding) are first predicted with the lagged velocity, then corrected from
-//! the solution and the system re-solved until they no longer change (an active-set iteration,
-//! at most [`MAX_STATUS_ROUNDS`] rounds).
+//!   so that `M (q+ - q-) = h (F - K qeff)` with `qeff = (1 - gamma) Y1 + gamma Y2`, the
+//!   velocity the dashpots and the global damping act at over the step. Both stages solve
+//!   with the same symmetric positive definite matrix. Per mode of `z = h lambda >= 0`
+//!   (`lambda >= 0` an eigenvalue of `M^-1 K`, real because K is symmetric and M positive)
+//!   the velocity factor is
+//!
+//!   `R(z) = (1 + (2 gamma - 1) z)/(1 + gamma z)^2 = 1 - z + z^2/2 + (2 gamma^3 - 3 gamma^2) z^3 + ...`
+//!
+//!   (second order against `e^-z = 1 - z + z^2/2 - z^3/6 + ...`), with `0 < R(z) <= 1` for
+//!   every `z >= 0` and `R -> 0` as `z -> infinity` (L-stable). Of the two-stage methods with
+//!   one repeated diagonal whose factor vanishes at infinity, exactly two are second order,
+//!   `gamma = 1 -+ 1/sqrt(2)`; only the larger keeps `R >= 0`. The smaller (TR-BDF2's stability function, error constant 0.04 against 1.37
+//!   here) has `R < 0` beyond `z = 2.41`, down to -0.21: the relative velocity of a contact
+//!   still overshoots to separating within the step, and a no-tension contact lets go with it
+//!   (head-on at beta = 10 s, dt = 1e-5 s, z = 8.8: restitution 0.19 where the exact value is
+//!   ~1e-7; with `gamma = 1 + 1/sqrt(2)`, 9.5e-7 away from it). The price is the larger
+//!   error constant where the damping is resolved (reports/validation.md, restitution map).
+//!   With F held constant over the step the stage times play no part: the step is exactly
+//!   `q+ = q* + R(h M^-1 K) (q- - q*)` about the terminal velocity `K q* = F`.
+//!
+//! Each solve is conjugate gradients with a Jacobi preconditioner, matrix-free over the contact
+//! list (deterministic: fixed order, fixed tolerance).
+//!
+//! The no-tension clamp and the Coulomb limit depend on the dashpot force and so on the
+//! solution: the statuses (clamped, sliding) are first predicted with the lagged velocity, then
+//! corrected from the dashpots at `qeff` (`qbar` for the trapezoidal rule) and the system
+//! re-solved until they no longer change (an active-set iteration, at most
+//! [`MAX_STATUS_ROUNDS`] rounds).
 
 use crate::contact::ContactForces;
 use crate::math::Vec2;
+use crate::Damping;
+
+/// The SDIRK parameter `gamma = 1 + 1/sqrt(2)` of [`Damping::LStable`] (module doc): of the
+/// two values for which the two-stage method with a repeated diagonal is second order and
+/// L-stable, the one whose per-mode factor never turns negative.
+pub const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 
 /// Marks a wall as body j of a contact.
 pub const WALL: u32 = u32::MAX;
@@ -75,19 +112,20 @@ pub struct DampedContact {
 }
 
 impl DampedContact {
-    /// Relative velocity (normal, tangential) of j with respect to i for velocities `v`, `w`.
+    /// Relative velocity (normal, tangential) of j with respect to i for generalised
+    /// velocities `q` (as [`ImplicitDamping::effective`] holds them).
     #[inline(always)]
-    pub fn relative(&self, v: &[Vec2], w: &[f64]) -> (f64, f64) {
-        let i = self.i as usize;
-        let (vj, wj) = if self.j == WALL {
-            (Vec2::zeros(), 0.0)
+    pub fn relative(&self, q: &[[f64; 3]]) -> (f64, f64) {
+        let qi = q[self.i as usize];
+        let qj = if self.j == WALL {
+            [0.0; 3]
         } else {
-            (v[self.j as usize], w[self.j as usize])
+            q[self.j as usize]
         };
-        let dv = vj - v[i];
+        let (dx, dy) = (qj[0] - qi[0], qj[1] - qi[1]);
         (
-            dv.dot(&self.n),
-            dv.dot(&self.t) + w[i] * self.ri + wj * self.rj,
+            dx * self.n.x + dy * self.n.y,
+            dx * self.t.x + dy * self.t.y + qi[2] * self.ri + qj[2] * self.rj,
         )
     }
 }
@@ -106,23 +144,7 @@ pub fn onset_weight(overlap: f64, dv_n: f64, dt: f64) -> f64 {
     (0.5 + overlap / (-dv_n * dt)).clamp(0.5, 1.5)
 }
 
-/// Conjugate-gradient workspace, reused between steps.
-#[derive(Clone, Debug, Default)]
-pub struct ImplicitDamping {
-    /// The contacts of the current step.
-    pub contacts: Vec<DampedContact>,
-    links: Vec<Link>,
-    q0: Vec<[f64; 3]>,
-    b: Vec<[f64; 3]>,
-    x: Vec<[f64; 3]>,
-    /// Reciprocal of A's diagonal (the Jacobi preconditioner).
-    diag: Vec<[f64; 3]>,
-    r: Vec<[f64; 3]>,
-    p: Vec<[f64; 3]>,
-    ap: Vec<[f64; 3]>,
-}
-
-/// One active dashpot of a solve, with its coefficients already weighted and scaled by h/2:
+/// One active dashpot of a solve, with its coefficients already weighted and scaled by the stage's `a h`:
 /// the compact form the conjugate-gradient loop reads (72 bytes, half a [`DampedContact`], and
 /// no status branches). With the fused passes, the start and the stopping rule below it took a
 /// 3 s packing (j) run at dT = 1e-4 s from 13-15 s to 9 s wall (same background load).
@@ -134,17 +156,18 @@ struct Link {
     t: Vec2,
     ri: f64,
     rj: f64,
-    /// `h/2 c_n` (0 while clamped).
+    /// `a h c_n` (0 while clamped), `a` the stage's implicit weight.
     cn: f64,
-    /// `h/2 c_t` (0 while sliding).
+    /// `a h c_t` (0 while sliding).
     ct: f64,
 }
 
 impl Link {
-    /// The link of `c` with its statuses, or `None` when neither dashpot acts.
-    fn of(c: &DampedContact, half_h: f64, cn: f64, ct: f64) -> Option<Self> {
-        let cn = if c.forces.clamped { 0.0 } else { cn * c.weight } * half_h;
-        let ct = if c.forces.sliding { 0.0 } else { ct * c.weight } * half_h;
+    /// The link of `c` with its statuses, its coefficients times `scale`, or `None` when
+    /// neither dashpot acts.
+    fn of(c: &DampedContact, scale: f64, cn: f64, ct: f64) -> Option<Self> {
+        let cn = if c.forces.clamped { 0.0 } else { cn * c.weight } * scale;
+        let ct = if c.forces.sliding { 0.0 } else { ct * c.weight } * scale;
         (cn != 0.0 || ct != 0.0).then_some(Link {
             i: c.i,
             j: c.j,
@@ -158,7 +181,7 @@ impl Link {
     }
 }
 
-/// `out += (h/2) C q` over the links.
+/// `out += a h C q` over the links (scaled by `a h`).
 ///
 /// The dashpot force on i is `D = c_n dV_n n + c_t dV_t t` with torque `-c_t dV_t r_i`
 /// (thesis 3.5, relative velocity of j with respect to i); `C q` is minus that force on i and
@@ -197,7 +220,7 @@ fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
         .sum()
 }
 
-/// The operator `A = M' + h/2 C` of the module doc, `M' = M (1 + alpha h/2)`.
+/// The operator `A = M (1 + a alpha h) + a h C` of a stage.
 struct Operator<'a> {
     links: &'a [Link],
     mass: &'a [f64],
@@ -248,7 +271,7 @@ impl Operator<'_> {
     }
 }
 
-/// The data of one centred solve.
+/// The data of one step's velocity solve.
 pub struct Solve<'a> {
     /// Masses.
     pub mass: &'a [f64],
@@ -272,119 +295,258 @@ pub struct Solve<'a> {
     pub ct: f64,
 }
 
+/// One linear solve of a method (module doc):
+/// `(M + a h K) y = M q- + s h F - w h K y_w`, with `y_w` the previous stage's solution
+/// (`q-` for the first).
+#[derive(Clone, Copy, Debug)]
+struct Stage {
+    /// `a`: the implicit weight.
+    implicit: f64,
+    /// `s`: the share of the step's forces.
+    force: f64,
+    /// `w`: the explicit weight of the damping at `y_w`.
+    explicit: f64,
+}
+
+impl Stage {
+    const TRAPEZOIDAL: Stage = Stage {
+        implicit: 0.5,
+        force: 1.0,
+        explicit: 0.5,
+    };
+    const SDIRK_FIRST: Stage = Stage {
+        implicit: GAMMA,
+        force: GAMMA,
+        explicit: 0.0,
+    };
+    const SDIRK_SECOND: Stage = Stage {
+        implicit: GAMMA,
+        force: 1.0,
+        explicit: 1.0 - GAMMA,
+    };
+}
+
+/// The conjugate-gradient vectors of one solve.
+#[derive(Clone, Debug, Default)]
+struct Workspace {
+    b: Vec<[f64; 3]>,
+    /// Reciprocal of A's diagonal (the Jacobi preconditioner).
+    diag: Vec<[f64; 3]>,
+    r: Vec<[f64; 3]>,
+    p: Vec<[f64; 3]>,
+    ap: Vec<[f64; 3]>,
+}
+
+/// The implicit solve's state, reused between steps.
+#[derive(Clone, Debug, Default)]
+pub struct ImplicitDamping {
+    /// The contacts of the current step.
+    pub contacts: Vec<DampedContact>,
+    links: Vec<Link>,
+    q0: Vec<[f64; 3]>,
+    /// The first stage's solution `Y1` ([`Damping::LStable`]).
+    stage1: Vec<[f64; 3]>,
+    /// The solution `q+`.
+    next: Vec<[f64; 3]>,
+    /// The velocity the damping acted at: `qeff` or `qbar` (module doc).
+    effective: Vec<[f64; 3]>,
+    work: Workspace,
+}
+
 impl ImplicitDamping {
-    /// Solves for `q+` with the contacts' current statuses; writes it into `vel_out`,
-    /// `omega_out`. Returns the number of conjugate-gradient iterations. With `again`, the
-    /// statuses of a few contacts changed since the last solve of the same step, whose
-    /// solution is then the starting guess.
-    pub fn solve(
-        &mut self,
-        s: &Solve,
-        again: bool,
-        vel_out: &mut [Vec2],
-        omega_out: &mut [f64],
-    ) -> usize {
+    /// Solves for `q+` with the contacts' current statuses by the method `damping`
+    /// ([`Damping::Trapezoidal`] or [`Damping::LStable`]); the solution is then in
+    /// [`Self::next`] and the velocity the damping acted at in [`Self::effective`]. Returns the
+    /// number of conjugate-gradient iterations. With `again`, the statuses of a few contacts
+    /// changed since the last solve of the same step, whose solution is then the starting
+    /// guess.
+    pub fn solve(&mut self, s: &Solve, damping: Damping, again: bool) -> usize {
         let n = s.mass.len();
-        let half_h = 0.5 * s.h;
+        self.q0.clear();
+        self.q0
+            .extend((0..n).map(|k| [s.vel[k].x, s.vel[k].y, s.omega[k]]));
+        let warm = again && self.next.len() == n;
+        let iterations = match damping {
+            Damping::LStable => {
+                self.links_for(s, GAMMA);
+                let warm = warm && self.stage1.len() == n;
+                let first = solve_stage(
+                    &mut self.work,
+                    &self.links,
+                    s,
+                    Stage::SDIRK_FIRST,
+                    &self.q0,
+                    &self.q0,
+                    warm,
+                    &mut self.stage1,
+                );
+                first
+                    + solve_stage(
+                        &mut self.work,
+                        &self.links,
+                        s,
+                        Stage::SDIRK_SECOND,
+                        &self.q0,
+                        &self.stage1,
+                        warm,
+                        &mut self.next,
+                    )
+            }
+            _ => {
+                self.links_for(s, 0.5);
+                solve_stage(
+                    &mut self.work,
+                    &self.links,
+                    s,
+                    Stage::TRAPEZOIDAL,
+                    &self.q0,
+                    &self.q0,
+                    warm,
+                    &mut self.next,
+                )
+            }
+        };
+        let (from, weight) = match damping {
+            Damping::LStable => (&self.stage1, GAMMA),
+            _ => (&self.q0, 0.5),
+        };
+        self.effective.clear();
+        self.effective.extend(
+            from.iter()
+                .zip(&self.next)
+                .map(|(a, b)| [0, 1, 2].map(|c| (1.0 - weight) * a[c] + weight * b[c])),
+        );
+        iterations
+    }
+
+    /// The solution `q+` of the last [`Self::solve`], `(v_x, v_y, omega)` per disk.
+    pub fn next(&self) -> &[[f64; 3]] {
+        &self.next
+    }
+
+    /// The velocity the dashpots and the global damping acted at in the last solve (module
+    /// doc), `(v_x, v_y, omega)` per disk: `M (q+ - q-) = h (F - K effective)`.
+    pub fn effective(&self) -> &[[f64; 3]] {
+        &self.effective
+    }
+
+    /// The contacts (to correct their statuses) and [`Self::effective`].
+    pub fn contacts_and_effective(&mut self) -> (&mut [DampedContact], &[[f64; 3]]) {
+        (&mut self.contacts, &self.effective)
+    }
+
+    /// The links of the active dashpots, scaled by `a h`.
+    fn links_for(&mut self, s: &Solve, a: f64) {
+        let scale = a * s.h;
         self.links.clear();
         self.links.extend(
             self.contacts
                 .iter()
-                .filter_map(|c| Link::of(c, half_h, s.cn, s.ct)),
+                .filter_map(|c| Link::of(c, scale, s.cn, s.ct)),
         );
-        let op = Operator {
-            links: &self.links,
-            mass: s.mass,
-            inertia: s.inertia,
-            scale: 1.0 + 0.5 * s.alpha * s.h,
-        };
-        let keep = 1.0 - 0.5 * s.alpha * s.h;
-        // b = M (1 - alpha h/2) q- - h/2 C q- + h F.
-        self.q0.clear();
-        self.q0
-            .extend((0..n).map(|k| [s.vel[k].x, s.vel[k].y, s.omega[k]]));
-        let q0 = &self.q0;
-        self.b.clear();
-        self.b.resize(n, [0.0; 3]);
-        add_damping(&self.links, q0, &mut self.b);
-        for (k, bk) in self.b.iter_mut().enumerate() {
-            let (m, i) = (s.mass[k], s.inertia[k]);
-            *bk = [
-                m * keep * q0[k][0] - bk[0] + s.h * s.force[k].x,
-                m * keep * q0[k][1] - bk[1] + s.h * s.force[k].y,
-                i * keep * q0[k][2] - bk[2] + s.h * s.torque[k],
-            ];
-        }
-        op.diagonal(&mut self.diag);
-        // The preconditioner as reciprocals: the loop below multiplies instead of dividing.
-        for d in &mut self.diag {
-            *d = d.map(|v| 1.0 / v);
-        }
-        // Start from q- plus the Jacobi estimate of the increment (A (q+ - q-) = b - A q-,
-        // whose right side holds only the step's forces): a fifth fewer iterations on
-        // packing (j) than starting from D^-1 b. A re-solve after status changes starts from
-        // the last solution instead.
-        self.ap.resize(n, [0.0; 3]);
-        op.apply(q0, &mut self.ap);
-        let impulse = self
-            .b
-            .iter()
-            .zip(&self.ap)
+    }
+}
+
+/// One stage (see [`Stage`]): `x` holds the solution on return, and on entry the starting
+/// guess when `warm`; otherwise the solve starts from `y_w` plus the Jacobi estimate of the
+/// increment. `links` are scaled by `stage.implicit h`.
+#[allow(clippy::too_many_arguments)]
+fn solve_stage(
+    ws: &mut Workspace,
+    links: &[Link],
+    s: &Solve,
+    stage: Stage,
+    q0: &[[f64; 3]],
+    y_w: &[[f64; 3]],
+    warm: bool,
+    x: &mut Vec<[f64; 3]>,
+) -> usize {
+    let n = q0.len();
+    let op = Operator {
+        links,
+        mass: s.mass,
+        inertia: s.inertia,
+        scale: 1.0 + stage.implicit * s.alpha * s.h,
+    };
+    // b = M q- + s h F - w h alpha M y_w - w h C y_w, the last term as (w/a) times the links.
+    let global = stage.explicit * s.alpha * s.h;
+    let ratio = stage.explicit / stage.implicit;
+    let impulse = stage.force * s.h;
+    ws.b.clear();
+    ws.b.resize(n, [0.0; 3]);
+    if stage.explicit != 0.0 {
+        add_damping(links, y_w, &mut ws.b);
+    }
+    for (k, bk) in ws.b.iter_mut().enumerate() {
+        let (m, i) = (s.mass[k], s.inertia[k]);
+        let (q, y) = (q0[k], y_w[k]);
+        *bk = [
+            m * (q[0] - global * y[0]) - ratio * bk[0] + impulse * s.force[k].x,
+            m * (q[1] - global * y[1]) - ratio * bk[1] + impulse * s.force[k].y,
+            i * (q[2] - global * y[2]) - ratio * bk[2] + impulse * s.torque[k],
+        ];
+    }
+    op.diagonal(&mut ws.diag);
+    // The preconditioner as reciprocals: the loop below multiplies instead of dividing.
+    for d in &mut ws.diag {
+        *d = d.map(|v| 1.0 / v);
+    }
+    // The stage's increment from y_w: A (y - y_w) = b - A y_w, whose right side holds only the
+    // stage's forces (the stopping rule's scale). A cold start adds its Jacobi estimate to
+    // y_w: a fifth fewer iterations on packing (j) than starting from D^-1 b.
+    ws.ap.resize(n, [0.0; 3]);
+    op.apply(y_w, &mut ws.ap);
+    let increment =
+        ws.b.iter()
+            .zip(&ws.ap)
             .map(|(b, a)| (0..3).map(|c| (b[c] - a[c]).powi(2)).sum::<f64>())
             .sum::<f64>();
-        if !(again && self.x.len() == n) {
-            self.x.clear();
-            self.x.extend((0..n).map(|k| {
-                [0, 1, 2].map(|c| q0[k][c] + (self.b[k][c] - self.ap[k][c]) * self.diag[k][c])
-            }));
-        }
-        op.apply(&self.x, &mut self.ap);
-        self.r.clear();
-        self.r
-            .extend((0..n).map(|k| [0, 1, 2].map(|c| self.b[k][c] - self.ap[k][c])));
-        self.p.clear();
-        self.p
-            .extend((0..n).map(|k| [0, 1, 2].map(|c| self.r[k][c] * self.diag[k][c])));
-        let target = (INCREMENT_TOLERANCE * INCREMENT_TOLERANCE * impulse)
-            .max(TOLERANCE * TOLERANCE * dot(&self.b, &self.b));
-        let mut rz = dot(&self.r, &self.p);
-        let mut rr = dot(&self.r, &self.r);
-        let mut iterations = 0;
-        while rr > target && iterations < 10 * (3 * n + 1) {
-            let step = rz / op.apply(&self.p, &mut self.ap);
-            // One pass: x += step p, r -= step A p, and the new r.z and r.r (z = D^-1 r is
-            // formed on the fly and folded into p below).
-            let (mut rz_next, mut rr_next) = (0.0, 0.0);
-            // Zipped slices, not indexing through `self`: the loop then keeps its pointers in
-            // registers and drops the bounds checks (the solve's own time about halved: 36 % of a step
-            // before, 24 % after, a 1.5 s run 5.2 -> 4.1 s).
-            for (((x, r), p), (ap, d)) in self
-                .x
-                .iter_mut()
-                .zip(self.r.iter_mut())
-                .zip(&self.p)
-                .zip(self.ap.iter().zip(&self.diag))
-            {
-                for c in 0..3 {
-                    x[c] += step * p[c];
-                    r[c] -= step * ap[c];
-                    rz_next += r[c] * r[c] * d[c];
-                    rr_next += r[c] * r[c];
-                }
-            }
-            let ratio = rz_next / rz;
-            (rz, rr) = (rz_next, rr_next);
-            for ((p, r), d) in self.p.iter_mut().zip(&self.r).zip(&self.diag) {
-                for c in 0..3 {
-                    p[c] = r[c] * d[c] + ratio * p[c];
-                }
-            }
-            iterations += 1;
-        }
-        for ((v, w), q) in vel_out.iter_mut().zip(omega_out.iter_mut()).zip(&self.x) {
-            *v = Vec2::new(q[0], q[1]);
-            *w = q[2];
-        }
-        iterations
+    if !(warm && x.len() == n) {
+        x.clear();
+        x.extend(
+            (0..n)
+                .map(|k| [0, 1, 2].map(|c| y_w[k][c] + (ws.b[k][c] - ws.ap[k][c]) * ws.diag[k][c])),
+        );
     }
+    op.apply(x, &mut ws.ap);
+    ws.r.clear();
+    ws.r.extend((0..n).map(|k| [0, 1, 2].map(|c| ws.b[k][c] - ws.ap[k][c])));
+    ws.p.clear();
+    ws.p.extend((0..n).map(|k| [0, 1, 2].map(|c| ws.r[k][c] * ws.diag[k][c])));
+    let target = (INCREMENT_TOLERANCE * INCREMENT_TOLERANCE * increment)
+        .max(TOLERANCE * TOLERANCE * dot(&ws.b, &ws.b));
+    let mut rz = dot(&ws.r, &ws.p);
+    let mut rr = dot(&ws.r, &ws.r);
+    let mut iterations = 0;
+    while rr > target && iterations < 10 * (3 * n + 1) {
+        let step = rz / op.apply(&ws.p, &mut ws.ap);
+        // One pass: x += step p, r -= step A p, and the new r.z and r.r (z = D^-1 r is
+        // formed on the fly and folded into p below).
+        let (mut rz_next, mut rr_next) = (0.0, 0.0);
+        // Zipped slices, not indexing: the loop then keeps its pointers in registers and
+        // drops the bounds checks (the solve's own time about halved: 36 % of a step before,
+        // 24 % after, a 1.5 s run 5.2 -> 4.1 s).
+        for (((x, r), p), (ap, d)) in x
+            .iter_mut()
+            .zip(ws.r.iter_mut())
+            .zip(&ws.p)
+            .zip(ws.ap.iter().zip(&ws.diag))
+        {
+            for c in 0..3 {
+                x[c] += step * p[c];
+                r[c] -= step * ap[c];
+                rz_next += r[c] * r[c] * d[c];
+                rr_next += r[c] * r[c];
+            }
+        }
+        let ratio = rz_next / rz;
+        (rz, rr) = (rz_next, rr_next);
+        for ((p, r), d) in ws.p.iter_mut().zip(&ws.r).zip(&ws.diag) {
+            for c in 0..3 {
+                p[c] = r[c] * d[c] + ratio * p[c];
+            }
+        }
+        iterations += 1;
+    }
+    iterations
 }

@@ -84,11 +84,22 @@ pub trait EnergyLedger: Send {
         particles: &Particles,
         external: &[Vec2],
         gravity: Vec2,
-        alpha: f64,
+        global: GlobalDamping,
         h: f64,
     );
     /// The totals so far.
     fn totals(&self) -> LedgerTotals;
+}
+
+/// The global damping of a step: `-alpha M q` acting at the mean of the two half-step
+/// velocities, or at the velocities `at` (`(v_x, v_y, omega)` per disk) where the implicit
+/// solve says so ([`crate::implicit`]).
+#[derive(Clone, Copy, Debug)]
+pub struct GlobalDamping<'a> {
+    /// alpha, 1/s.
+    pub alpha: f64,
+    /// The velocities the damping acted at, when not the mean.
+    pub at: Option<&'a [[f64; 3]]>,
 }
 
 /// The ledger that records nothing and costs nothing.
@@ -107,7 +118,7 @@ impl EnergyLedger for NoLedger {
     #[inline(always)]
     fn carried(&mut self, _: f64) {}
     #[inline(always)]
-    fn end_step(&mut self, _: &Particles, _: &[Vec2], _: Vec2, _: f64, _: f64) {}
+    fn end_step(&mut self, _: &Particles, _: &[Vec2], _: Vec2, _: GlobalDamping, _: f64) {}
     fn totals(&self) -> LedgerTotals {
         LedgerTotals::default()
     }
@@ -223,7 +234,15 @@ impl EnergyLedger for Ledger {
         self.totals.carried += energy;
     }
 
-    fn end_step(&mut self, p: &Particles, external: &[Vec2], gravity: Vec2, alpha: f64, h: f64) {
+    fn end_step(
+        &mut self,
+        p: &Particles,
+        external: &[Vec2],
+        gravity: Vec2,
+        global_damping: GlobalDamping,
+        h: f64,
+    ) {
+        let alpha = global_damping.alpha;
         let n = p.len();
         self.vbar.clear();
         self.wbar.clear();
@@ -241,8 +260,11 @@ impl EnergyLedger for Ledger {
             if let Some(fe) = external.get(i) {
                 ext += fe.dot(&vb);
             }
-            global += alpha
-                * (p.mass[i] * vb.norm_squared() + p.inertia[i] * self.wbar[i] * self.wbar[i]);
+            let (va, wa) = match global_damping.at {
+                Some(q) => (Vec2::new(q[i][0], q[i][1]), q[i][2]),
+                None => (vb, self.wbar[i]),
+            };
+            global += alpha * (p.mass[i] * va.dot(&vb) + p.inertia[i] * wa * self.wbar[i]);
         }
         t.work_body += h * body;
         t.work_external += h * ext;

@@ -35,17 +35,31 @@ pub enum Onset {
     Overlap,
 }
 
-/// Where the contact dashpots read the velocity.
+/// How the contact dashpots (and the global damping) act over a step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Damping {
     /// Thesis reading: the dashpots use the latest half-step velocity `V^{T - dT/2}`, lagged by
-    /// half a step. Explicit; first order; the dashpot bounds the stable step.
+    /// half a step; the global damping acts at the mean of the two half-step velocities.
+    /// Explicit; first order; the dashpot bounds the stable step.
     #[default]
     Lagged,
-    /// The dashpots (and global damping, as in the thesis) act at the mean
-    /// `(V^{T-dT/2} + V^{T+dT/2})/2`, solved implicitly over the contact graph each step
-    /// (`(M (1 + alpha dT/2) + dT/2 C) V+ = ...`). Second order; stable for any beta.
-    Implicit,
+    /// The dashpots and the global damping act at the mean `(V^{T-dT/2} + V^{T+dT/2})/2`,
+    /// solved implicitly over the contact graph each step
+    /// (`(M (1 + alpha dT/2) + dT/2 C) V+ = ...`). Second order and A-stable but not L-stable:
+    /// where the dashpot is not resolved (`c dT / m >> 1`) the relative velocity flips sign
+    /// every step instead of dying out ([`crate::implicit`]).
+    Trapezoidal,
+    /// The two-stage L-stable SDIRK method over the contact graph ([`crate::implicit`]):
+    /// second order where the damping is resolved, and a strongly damped relative velocity
+    /// dies out within the step where it is not. Two solves of the same system per step.
+    LStable,
+}
+
+impl Damping {
+    /// Whether the dashpots are solved over the contact graph (every reading but the lagged).
+    pub fn is_implicit(self) -> bool {
+        self != Damping::Lagged
+    }
 }
 
 /// Options of the central-difference scheme.
@@ -68,13 +82,13 @@ impl SchemeOptions {
     }
 
     /// Every first-order ingredient removed: half-step start, onset at the overlap force,
-    /// implicit centred damping.
+    /// L-stable implicit damping.
     pub fn second_order() -> Self {
         SchemeOptions {
             start: StartVelocity::HalfStep,
             history: HistoryUpdate::Project,
             onset: Onset::Overlap,
-            damping: Damping::Implicit,
+            damping: Damping::LStable,
         }
     }
 }

@@ -17,11 +17,11 @@ use crate::implicit::{
     onset_weight, DampedContact, ImplicitDamping, Solve, MAX_STATUS_ROUNDS, WALL,
 };
 use crate::integrate::DampedUpdate;
-use crate::ledger::{EnergyLedger, LedgerTotals};
+use crate::ledger::{EnergyLedger, GlobalDamping, LedgerTotals};
 use crate::material::{ContactPhysics, Material};
 use crate::math::Vec2;
 use crate::particles::Particles;
-use crate::scheme::{Damping, Onset, SchemeOptions, StartVelocity};
+use crate::scheme::{Onset, SchemeOptions, StartVelocity};
 use crate::wall::Wall;
 use rayon::prelude::*;
 
@@ -85,8 +85,6 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
     torque: Vec<f64>,
     external_force: Vec<Vec2>,
     implicit: ImplicitDamping,
-    next_vel: Vec<Vec2>,
-    next_omega: Vec<f64>,
     /// The damped update's factors for a full step, formed once (two divisions per step saved;
     /// with the skipped 0 / I below, a one-disk step went from 471 to 452 instructions).
     full_step: DampedUpdate,
@@ -188,8 +186,6 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 Vec::new()
             },
             implicit: ImplicitDamping::default(),
-            next_vel: Vec::new(),
-            next_omega: Vec::new(),
             full_step: DampedUpdate::new(setup.material.alpha, setup.dt),
             threads: 1,
             pool: None,
@@ -290,7 +286,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         if T::ACTIVE {
             self.torque.fill(0.0);
         }
-        let implicit = self.options.damping == Damping::Implicit;
+        let implicit = self.options.damping.is_implicit();
         let mut detection = Duration::ZERO;
         // 1. + 2. Contact detection and contact forces (with implicit damping: the springs and
         // the predicted statuses; the dashpots are solved in 4.).
@@ -322,7 +318,10 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             &self.particles,
             &self.external_force,
             self.gravity,
-            self.material.alpha,
+            GlobalDamping {
+                alpha: self.material.alpha,
+                at: implicit.then(|| self.implicit.effective()),
+            },
             h,
         );
         self.steps_done += 1;
@@ -623,11 +622,9 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         }
     }
 
-    /// The centred update with implicit dashpots (see [`crate::implicit`]).
+    /// The update with implicit dashpots and global damping (see [`crate::implicit`]).
     fn implicit_velocities(&mut self, h: f64) {
         let n = self.particles.len();
-        self.next_vel.resize(n, Vec2::zeros());
-        self.next_omega.resize(n, 0.0);
         self.torque.resize(n, 0.0);
         for round in 0..MAX_STATUS_ROUNDS {
             // Non-dashpot forces with the current statuses' springs.
@@ -672,16 +669,13 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 cn: self.physics.cn,
                 ct: if T::ACTIVE { self.physics.ct } else { 0.0 },
             };
-            self.implicit
-                .solve(&solve, round > 0, &mut self.next_vel, &mut self.next_omega);
-            // Correct the statuses from the dashpots at the mean velocity (the relative
-            // velocity is linear in the velocities: the mean of the two ends').
+            self.implicit.solve(&solve, self.options.damping, round > 0);
+            // Correct the statuses from the dashpots at the velocity they acted at.
             let last = round + 1 == MAX_STATUS_ROUNDS;
             let mut changed = false;
-            for c in &mut self.implicit.contacts {
-                let (n0, t0) = c.relative(&p.vel, &p.omega);
-                let (n1, t1) = c.relative(&self.next_vel, &self.next_omega);
-                let (normal, tangential) = (0.5 * (n0 + n1), 0.5 * (t0 + t1));
+            let (contacts, effective) = self.implicit.contacts_and_effective();
+            for c in contacts {
+                let (normal, tangential) = c.relative(effective);
                 let dv = RelativeVelocity { normal, tangential };
                 let mut f = limits::<T>(&self.physics, c.f_n, c.f_t, dv);
                 if last || (f.clamped == c.forces.clamped && f.sliding == c.forces.sliding) {
@@ -738,8 +732,11 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                     .pair(c.i as usize, c.j as usize, &geo, &c.forces, c.ri, c.rj);
             }
         }
-        self.particles.vel.copy_from_slice(&self.next_vel);
-        self.particles.omega.copy_from_slice(&self.next_omega);
+        let p = &mut self.particles;
+        for ((v, w), q) in p.vel.iter_mut().zip(&mut p.omega).zip(self.implicit.next()) {
+            *v = Vec2::new(q[0], q[1]);
+            *w = q[2];
+        }
     }
 
     /// `P += V dT`, `theta += omega dT`, and the guard rails on the new state.

@@ -166,21 +166,27 @@ impl From<OnsetName> for Onset {
     }
 }
 
-/// `time.damping`: where the dashpots read the velocity (kernel [`Damping`]).
+/// `time.damping`: how the dashpots and the global damping act over a step (kernel
+/// [`Damping`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum DampingName {
     /// At the lagged half-step velocity, explicitly (the thesis reading).
     Lagged,
-    /// At the mean velocity of the step, solved implicitly.
-    Implicit,
+    /// At the mean velocity of the step, solved implicitly (A-stable, not L-stable). `implicit`,
+    /// its name before the L-stable method existed, is still read.
+    #[serde(alias = "implicit")]
+    Trapezoidal,
+    /// The two-stage L-stable SDIRK method, solved implicitly (the second-order scheme's).
+    LStable,
 }
 
 impl From<DampingName> for Damping {
     fn from(d: DampingName) -> Self {
         match d {
             DampingName::Lagged => Damping::Lagged,
-            DampingName::Implicit => Damping::Implicit,
+            DampingName::Trapezoidal => Damping::Trapezoidal,
+            DampingName::LStable => Damping::LStable,
         }
     }
 }

@@ -30,7 +30,7 @@ pub(super) fn timing(file: &TimeFile) -> Result<Timing, SceneError> {
     let scheme = file.scheme.unwrap_or_default();
     let (start, onset, damping) = match scheme {
         Scheme::Thesis => (Start::Thesis, OnsetName::Increment, DampingName::Lagged),
-        Scheme::SecondOrder => (Start::HalfStep, OnsetName::Overlap, DampingName::Implicit),
+        Scheme::SecondOrder => (Start::HalfStep, OnsetName::Overlap, DampingName::LStable),
     };
     Ok(Timing {
         dt,

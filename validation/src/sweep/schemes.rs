@@ -29,7 +29,8 @@ pub fn start_name(s: StartVelocity) -> &'static str {
 pub fn damping_name(d: Damping) -> &'static str {
     match d {
         Damping::Lagged => "lagged",
-        Damping::Implicit => "implicit",
+        Damping::Trapezoidal => "trapezoidal",
+        Damping::LStable => "l_stable",
     }
 }
 
@@ -52,7 +53,7 @@ pub fn history_name(h: HistoryUpdate) -> &'static str {
 /// Every start convention.
 pub const STARTS: [StartVelocity; 2] = [StartVelocity::Thesis, StartVelocity::HalfStep];
 /// Every dashpot reading.
-pub const DAMPINGS: [Damping; 2] = [Damping::Lagged, Damping::Implicit];
+pub const DAMPINGS: [Damping; 3] = [Damping::Lagged, Damping::Trapezoidal, Damping::LStable];
 /// Every onset rule.
 pub const ONSETS: [Onset; 2] = [Onset::Increment, Onset::Overlap];
 /// Every history update.
