@@ -55,12 +55,12 @@ fn wall_is_second_order_with_damping() {
 
 /// The target of the first second-order work: for beta = 0.001 s, sphere mass, the restitution
 /// error against the no-tension oracle is at most 1e-6 relative at dt = 1e-5 s (the thesis
-/// scheme: 3.6e-4). The trapezoidal rule meets it; the L-stable method, whose third-order
-/// error constant is 16 times the trapezoidal rule's (1.37 against 1/12, crate::implicit),
-/// errs by 1.15e-6 there and meets it at
-/// dt = 5e-6 s. At beta = 0.001 s the error still oscillates with the phase of the end of
-/// contact within the step, so the order is fitted at beta = 0.01 s, where the decay is clean,
-/// with the same +-0.15 as elsewhere, for both methods.
+/// scheme: 3.6e-4). The trapezoidal rule meets it (9.3e-7); the L-stable method, whose
+/// third-order error constant is 4.3 times the trapezoidal rule's (0.359 against 1/12,
+/// crate::implicit), is at its edge there (1.0e-6) and held to it at dt = 5e-6 s. At
+/// beta = 0.001 s the error still oscillates with the phase of the end of contact within the
+/// step, so the order is fitted at beta = 0.01 s, where the decay is clean, with the same
+/// +-0.15 as elsewhere, for both methods.
 #[test]
 fn collision_restitution_meets_the_target_and_is_second_order() {
     let relative = |opt: &CaseOptions| {

@@ -15,29 +15,37 @@
 //!   `(1 - z/2)/(1 + z/2)` tends to -1: a strongly damped relative velocity flips sign every
 //!   step instead of dying out (a head-on collision at beta = 10 s restitutes 0.74 at
 //!   dt = 1e-5 s where the exact value is ~1e-7).
-//! - **L-stable** (`Damping::LStable`, the second-order scheme's default): the two-stage,
-//!   stiffly accurate SDIRK method with the repeated diagonal `gamma = 1 + 1/sqrt(2)`:
+//! - **L-stable** (`Damping::LStable`, the second-order scheme's default): a three-stage,
+//!   stiffly accurate SDIRK method with the repeated diagonal `gamma = (3 + sqrt 3)/6`,
 //!
-//!   `(M + gamma h K) Y1 = M q- + gamma h F`,
-//!   `(M + gamma h K) Y2 = M q- + h F - (1 - gamma) h K Y1`, `q+ = Y2`,
+//!   `(M + gamma h K) Y_i = M q- + h sum_{j<i} a_ij (F - K Y_j) + gamma h F`, `q+ = Y3`,
 //!
-//!   so that `M (q+ - q-) = h (F - K qeff)` with `qeff = (1 - gamma) Y1 + gamma Y2`, the
-//!   velocity the dashpots and the global damping act at over the step. Both stages solve
-//!   with the same symmetric positive definite matrix. Per mode of `z = h lambda >= 0`
+//!   `a_21 = -gamma`, `a_31 = (1 - sqrt 3)/2`, `a_32 = 1/sqrt 3` (so `a_3j` and `gamma` sum
+//!   to 1), and `M (q+ - q-) = h (F - K qeff)` with `qeff = a_31 Y1 + a_32 Y2 + gamma Y3`,
+//!   the velocity the dashpots and the global damping act at over the step. Every stage
+//!   solves with the same symmetric positive definite matrix. Per mode of `z = h lambda >= 0`
 //!   (`lambda >= 0` an eigenvalue of `M^-1 K`, real because K is symmetric and M positive)
 //!   the velocity factor is
 //!
-//!   `R(z) = (1 + (2 gamma - 1) z)/(1 + gamma z)^2 = 1 - z + z^2/2 + (2 gamma^3 - 3 gamma^2) z^3 + ...`
+//!   `R(z) = (1 + (3 gamma - 1) z)/(1 + gamma z)^3 = 1 - z + z^2/2 + 0.192 z^3 + ...`
 //!
 //!   (second order against `e^-z = 1 - z + z^2/2 - z^3/6 + ...`), with `0 < R(z) <= 1` for
-//!   every `z >= 0` and `R -> 0` as `z -> infinity` (L-stable). Of the two-stage methods with
-//!   one repeated diagonal whose factor vanishes at infinity, exactly two are second order,
-//!   `gamma = 1 -+ 1/sqrt(2)`; only the larger keeps `R >= 0`. The smaller (TR-BDF2's stability function, error constant 0.04 against 1.37
-//!   here) has `R < 0` beyond `z = 2.41`, down to -0.21: the relative velocity of a contact
-//!   still overshoots to separating within the step, and a no-tension contact lets go with it
-//!   (head-on at beta = 10 s, dt = 1e-5 s, z = 8.8: restitution 0.19 where the exact value is
-//!   ~1e-7; with `gamma = 1 + 1/sqrt(2)`, 9.5e-7 away from it). The price is the larger
-//!   error constant where the damping is resolved (reports/validation.md, restitution map).
+//!   every `z >= 0` and `R -> 0` as `z -> infinity` (L-stable), so a strongly damped
+//!   relative velocity decays monotonically, as the exact one does. Why this method:
+//!   * a factor that turns negative lets a no-tension contact go: the relative velocity
+//!     overshoots to separating within the step and the clamp releases it. The two-stage
+//!     L-stable SDIRK of TR-BDF2's stability function (`gamma = 1 - 1/sqrt 2`) dips to
+//!     `R = -0.21`: head-on at beta = 10 s, dt = 1e-5 s (z = 8.8) it restitutes 0.19 where
+//!     the exact value is ~1e-7;
+//!   * of the stiffly accurate SDIRK methods of second order with one repeated diagonal, the
+//!     two-stage ones are L-stable for `gamma = 1 -+ 1/sqrt 2` only, and only the larger keeps
+//!     `R >= 0`, with the error constant 1.37 (the trapezoidal rule's is 1/12). With three
+//!     stages, `R = (1 + (3 gamma - 1) z + (3 gamma^2 - 3 gamma + 1/2) z^2)/(1 + gamma z)^3`;
+//!     `R >= 0` needs `gamma >= (3 + sqrt 3)/6`, where the `z^2` coefficient vanishes and the
+//!     error constant `|1/6 - 3 gamma/2 + 3 gamma^2 - gamma^3|` = 0.359 is smallest. Its
+//!     matrix is stiffer than the trapezoidal rule's by `gamma/(1/2)` = 1.58 (the two-stage
+//!     method's by 3.41), so three solves cost about what the two-stage method's two did.
+//!
 //!   With F held constant over the step the stage times play no part: the step is exactly
 //!   `q+ = q* + R(h M^-1 K) (q- - q*)` about the terminal velocity `K q* = F`.
 //!
@@ -54,10 +62,9 @@ use crate::contact::ContactForces;
 use crate::math::Vec2;
 use crate::Damping;
 
-/// The SDIRK parameter `gamma = 1 + 1/sqrt(2)` of [`Damping::LStable`] (module doc): of the
-/// two values for which the two-stage method with a repeated diagonal is second order and
-/// L-stable, the one whose per-mode factor never turns negative.
-pub const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+/// The SDIRK diagonal `gamma = (3 + sqrt 3)/6` of [`Damping::LStable`] (module doc): the
+/// smallest for which the three-stage second-order L-stable factor never turns negative.
+pub const GAMMA: f64 = 0.5 + SQRT_3 / 6.0;
 
 /// Marks a wall as body j of a contact.
 pub const WALL: u32 = u32::MAX;
@@ -295,36 +302,26 @@ pub struct Solve<'a> {
     pub ct: f64,
 }
 
-/// One linear solve of a method (module doc):
-/// `(M + a h K) y = M q- + s h F - w h K y_w`, with `y_w` the previous stage's solution
-/// (`q-` for the first).
+/// One linear solve of a method (module doc): `(M + a h K) y = M q- + s h F - h K e`, with
+/// `e` a combination of the earlier stages' solutions (`q-/2` for the trapezoidal rule).
 #[derive(Clone, Copy, Debug)]
 struct Stage {
     /// `a`: the implicit weight.
     implicit: f64,
     /// `s`: the share of the step's forces.
     force: f64,
-    /// `w`: the explicit weight of the damping at `y_w`.
-    explicit: f64,
 }
 
-impl Stage {
-    const TRAPEZOIDAL: Stage = Stage {
-        implicit: 0.5,
-        force: 1.0,
-        explicit: 0.5,
-    };
-    const SDIRK_FIRST: Stage = Stage {
-        implicit: GAMMA,
-        force: GAMMA,
-        explicit: 0.0,
-    };
-    const SDIRK_SECOND: Stage = Stage {
-        implicit: GAMMA,
-        force: 1.0,
-        explicit: 1.0 - GAMMA,
-    };
-}
+/// `sqrt(3)`, to the last bit (checked in the tests).
+const SQRT_3: f64 = 1.732_050_807_568_877_2;
+
+/// The L-stable method's lower Butcher coefficients `a_ij`, `j < i` (module doc):
+/// `a_21 = -gamma`, `a_31 = (1 - sqrt 3)/2`, `a_32 = 1/sqrt 3`.
+const SDIRK_LOWER: [[f64; 2]; 3] = [
+    [0.0, 0.0],
+    [-GAMMA, 0.0],
+    [0.5 * (1.0 - SQRT_3), 1.0 / SQRT_3],
+];
 
 /// The conjugate-gradient vectors of one solve.
 #[derive(Clone, Debug, Default)]
@@ -344,13 +341,22 @@ pub struct ImplicitDamping {
     pub contacts: Vec<DampedContact>,
     links: Vec<Link>,
     q0: Vec<[f64; 3]>,
-    /// The first stage's solution `Y1` ([`Damping::LStable`]).
-    stage1: Vec<[f64; 3]>,
-    /// The solution `q+`.
-    next: Vec<[f64; 3]>,
+    /// The stages' solutions `Y_i` ([`Damping::LStable`]; the last is `q+`), or `q+` alone.
+    stages: [Vec<[f64; 3]>; 3],
+    /// The earlier stages' combination `e` of the current stage.
+    explicit: Vec<[f64; 3]>,
     /// The velocity the damping acted at: `qeff` or `qbar` (module doc).
     effective: Vec<[f64; 3]>,
     work: Workspace,
+}
+
+/// `out = sum_j w_j y_j` over the given vectors.
+fn combine(out: &mut Vec<[f64; 3]>, terms: &[(f64, &[[f64; 3]])]) {
+    let n = terms[0].1.len();
+    out.clear();
+    out.extend(
+        (0..n).map(|k| [0, 1, 2].map(|c| terms.iter().map(|(w, y)| w * y[k][c]).sum::<f64>())),
+    );
 }
 
 impl ImplicitDamping {
@@ -358,70 +364,77 @@ impl ImplicitDamping {
     /// ([`Damping::Trapezoidal`] or [`Damping::LStable`]); the solution is then in
     /// [`Self::next`] and the velocity the damping acted at in [`Self::effective`]. Returns the
     /// number of conjugate-gradient iterations. With `again`, the statuses of a few contacts
-    /// changed since the last solve of the same step, whose solution is then the starting
-    /// guess.
+    /// changed since the last solve of the same step, whose solutions are then the starting
+    /// guesses.
     pub fn solve(&mut self, s: &Solve, damping: Damping, again: bool) -> usize {
         let n = s.mass.len();
         self.q0.clear();
         self.q0
             .extend((0..n).map(|k| [s.vel[k].x, s.vel[k].y, s.omega[k]]));
-        let warm = again && self.next.len() == n;
-        let iterations = match damping {
-            Damping::LStable => {
-                self.links_for(s, GAMMA);
-                let warm = warm && self.stage1.len() == n;
-                let first = solve_stage(
+        let mut iterations = 0;
+        if damping == Damping::LStable {
+            self.links_for(s, GAMMA);
+            for (i, lower) in SDIRK_LOWER.into_iter().enumerate() {
+                let (done, rest) = self.stages.split_at_mut(i);
+                let terms: Vec<(f64, &[[f64; 3]])> = done
+                    .iter()
+                    .zip(lower)
+                    .map(|(y, a)| (a, y.as_slice()))
+                    .collect();
+                let stage = Stage {
+                    implicit: GAMMA,
+                    force: GAMMA + lower.iter().take(i).sum::<f64>(),
+                };
+                let explicit = if terms.is_empty() {
+                    None
+                } else {
+                    combine(&mut self.explicit, &terms);
+                    Some(self.explicit.as_slice())
+                };
+                let start = done.last().map_or(self.q0.as_slice(), |y| y.as_slice());
+                iterations += solve_stage(
                     &mut self.work,
                     &self.links,
                     s,
-                    Stage::SDIRK_FIRST,
+                    stage,
                     &self.q0,
-                    &self.q0,
-                    warm,
-                    &mut self.stage1,
+                    explicit,
+                    start,
+                    again,
+                    &mut rest[0],
                 );
-                first
-                    + solve_stage(
-                        &mut self.work,
-                        &self.links,
-                        s,
-                        Stage::SDIRK_SECOND,
-                        &self.q0,
-                        &self.stage1,
-                        warm,
-                        &mut self.next,
-                    )
             }
-            _ => {
-                self.links_for(s, 0.5);
-                solve_stage(
-                    &mut self.work,
-                    &self.links,
-                    s,
-                    Stage::TRAPEZOIDAL,
-                    &self.q0,
-                    &self.q0,
-                    warm,
-                    &mut self.next,
-                )
-            }
-        };
-        let (from, weight) = match damping {
-            Damping::LStable => (&self.stage1, GAMMA),
-            _ => (&self.q0, 0.5),
-        };
-        self.effective.clear();
-        self.effective.extend(
-            from.iter()
-                .zip(&self.next)
-                .map(|(a, b)| [0, 1, 2].map(|c| (1.0 - weight) * a[c] + weight * b[c])),
-        );
+            // qeff = sum_j b_j Y_j with b the last row (stiffly accurate).
+            let [y1, y2, y3] = &self.stages;
+            let b = SDIRK_LOWER[2];
+            combine(&mut self.effective, &[(b[0], y1), (b[1], y2), (GAMMA, y3)]);
+        } else {
+            self.links_for(s, 0.5);
+            combine(&mut self.explicit, &[(0.5, &self.q0)]);
+            let stage = Stage {
+                implicit: 0.5,
+                force: 1.0,
+            };
+            let [.., next] = &mut self.stages;
+            iterations += solve_stage(
+                &mut self.work,
+                &self.links,
+                s,
+                stage,
+                &self.q0,
+                Some(&self.explicit),
+                &self.q0,
+                again,
+                next,
+            );
+            combine(&mut self.effective, &[(0.5, &self.q0), (0.5, next)]);
+        }
         iterations
     }
 
     /// The solution `q+` of the last [`Self::solve`], `(v_x, v_y, omega)` per disk.
     pub fn next(&self) -> &[[f64; 3]] {
-        &self.next
+        &self.stages[2]
     }
 
     /// The velocity the dashpots and the global damping acted at in the last solve (module
@@ -447,8 +460,9 @@ impl ImplicitDamping {
     }
 }
 
-/// One stage (see [`Stage`]): `x` holds the solution on return, and on entry the starting
-/// guess when `warm`; otherwise the solve starts from `y_w` plus the Jacobi estimate of the
+/// One stage (see [`Stage`]), `explicit` its `e` (none: 0): `x` holds the solution on return,
+/// and on entry the starting guess when `warm` (and of the right length); otherwise the solve
+/// starts from `start` (the previous stage's solution, or `q-`) plus the Jacobi estimate of the
 /// increment. `links` are scaled by `stage.implicit h`.
 #[allow(clippy::too_many_arguments)]
 fn solve_stage(
@@ -457,7 +471,8 @@ fn solve_stage(
     s: &Solve,
     stage: Stage,
     q0: &[[f64; 3]],
-    y_w: &[[f64; 3]],
+    explicit: Option<&[[f64; 3]]>,
+    start: &[[f64; 3]],
     warm: bool,
     x: &mut Vec<[f64; 3]>,
 ) -> usize {
@@ -468,34 +483,43 @@ fn solve_stage(
         inertia: s.inertia,
         scale: 1.0 + stage.implicit * s.alpha * s.h,
     };
-    // b = M q- + s h F - w h alpha M y_w - w h C y_w, the last term as (w/a) times the links.
-    let global = stage.explicit * s.alpha * s.h;
-    let ratio = stage.explicit / stage.implicit;
+    // b = M q- + s h F - h alpha M e - h C e, the last term as (1/a) times the links.
+    let global = s.alpha * s.h;
+    let ratio = 1.0 / stage.implicit;
     let impulse = stage.force * s.h;
     ws.b.clear();
     ws.b.resize(n, [0.0; 3]);
-    if stage.explicit != 0.0 {
-        add_damping(links, y_w, &mut ws.b);
-    }
-    for (k, bk) in ws.b.iter_mut().enumerate() {
-        let (m, i) = (s.mass[k], s.inertia[k]);
-        let (q, y) = (q0[k], y_w[k]);
-        *bk = [
-            m * (q[0] - global * y[0]) - ratio * bk[0] + impulse * s.force[k].x,
-            m * (q[1] - global * y[1]) - ratio * bk[1] + impulse * s.force[k].y,
-            i * (q[2] - global * y[2]) - ratio * bk[2] + impulse * s.torque[k],
-        ];
+    if let Some(e) = explicit {
+        add_damping(links, e, &mut ws.b);
+        for (k, bk) in ws.b.iter_mut().enumerate() {
+            let (m, i) = (s.mass[k], s.inertia[k]);
+            let (q, e) = (q0[k], e[k]);
+            *bk = [
+                m * (q[0] - global * e[0]) - ratio * bk[0] + impulse * s.force[k].x,
+                m * (q[1] - global * e[1]) - ratio * bk[1] + impulse * s.force[k].y,
+                i * (q[2] - global * e[2]) - ratio * bk[2] + impulse * s.torque[k],
+            ];
+        }
+    } else {
+        for (k, bk) in ws.b.iter_mut().enumerate() {
+            let (m, i, q) = (s.mass[k], s.inertia[k], q0[k]);
+            *bk = [
+                m * q[0] + impulse * s.force[k].x,
+                m * q[1] + impulse * s.force[k].y,
+                i * q[2] + impulse * s.torque[k],
+            ];
+        }
     }
     op.diagonal(&mut ws.diag);
     // The preconditioner as reciprocals: the loop below multiplies instead of dividing.
     for d in &mut ws.diag {
         *d = d.map(|v| 1.0 / v);
     }
-    // The stage's increment from y_w: A (y - y_w) = b - A y_w, whose right side holds only the
-    // stage's forces (the stopping rule's scale). A cold start adds its Jacobi estimate to
-    // y_w: a fifth fewer iterations on packing (j) than starting from D^-1 b.
+    // The stage's increment from its start: A (y - start) = b - A start, whose right side
+    // holds only the stage's forces (the stopping rule's scale). A cold start adds its Jacobi
+    // estimate to the start: a fifth fewer iterations on packing (j) than from D^-1 b.
     ws.ap.resize(n, [0.0; 3]);
-    op.apply(y_w, &mut ws.ap);
+    op.apply(start, &mut ws.ap);
     let increment =
         ws.b.iter()
             .zip(&ws.ap)
@@ -504,8 +528,9 @@ fn solve_stage(
     if !(warm && x.len() == n) {
         x.clear();
         x.extend(
-            (0..n)
-                .map(|k| [0, 1, 2].map(|c| y_w[k][c] + (ws.b[k][c] - ws.ap[k][c]) * ws.diag[k][c])),
+            (0..n).map(|k| {
+                [0, 1, 2].map(|c| start[k][c] + (ws.b[k][c] - ws.ap[k][c]) * ws.diag[k][c])
+            }),
         );
     }
     op.apply(x, &mut ws.ap);
@@ -549,4 +574,20 @@ fn solve_stage(
         iterations += 1;
     }
     iterations
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tableau's constants: `sqrt 3` correctly rounded (IEEE sqrt is), `gamma = (3 + sqrt 3)/6`, and the last row
+    /// sums to 1 with `gamma` (stiffly accurate, consistent).
+    #[test]
+    fn tableau_constants() {
+        assert_eq!(SQRT_3, 3f64.sqrt());
+        assert!((GAMMA - (3.0 + 3f64.sqrt()) / 6.0).abs() <= f64::EPSILON);
+        let [a31, a32] = SDIRK_LOWER[2];
+        assert!((a31 + a32 + GAMMA - 1.0).abs() <= 2.0 * f64::EPSILON);
+        assert_eq!(SDIRK_LOWER[1][0], -GAMMA);
+    }
 }

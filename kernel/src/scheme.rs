@@ -49,9 +49,9 @@ pub enum Damping {
     /// where the dashpot is not resolved (`c dT / m >> 1`) the relative velocity flips sign
     /// every step instead of dying out ([`crate::implicit`]).
     Trapezoidal,
-    /// The two-stage L-stable SDIRK method over the contact graph ([`crate::implicit`]):
+    /// The three-stage L-stable SDIRK method over the contact graph ([`crate::implicit`]):
     /// second order where the damping is resolved, and a strongly damped relative velocity
-    /// dies out within the step where it is not. Two solves of the same system per step.
+    /// dies out within the step where it is not. Three solves of the same system per step.
     LStable,
 }
 

@@ -10,6 +10,8 @@
 //! * [`wall`]: a particle settling on a rigid wall (section 5.1.1).
 //! * [`collision`]: the head-on two-disk collision (section 5.1.2), with the
 //!   thesis's pulling dashpot and the no-tension model.
+//! * [`amplification`]: the per-mode factors of the kernel's three dashpot methods
+//!   against the exact flow.
 //! * [`derived`]: frequencies, damping ratio, critical damping, `dt` limit.
 //! * [`discrete`]: the exact solution of the kernel's discrete cycle for the
 //!   same linear problems, and its exact stability limit.
@@ -72,6 +74,7 @@
 
 #![warn(missing_docs)]
 
+pub mod amplification;
 pub mod collision;
 pub mod damped;
 pub mod derived;

@@ -98,11 +98,17 @@ fn second_order_table() -> String {
         );
         ((r.restitution - r.restitution_oracle) / r.restitution_oracle).abs()
     };
+    let trapezoidal = SchemeOptions {
+        damping: dem_kernel::Damping::Trapezoidal,
+        ..SchemeOptions::second_order()
+    };
     let at_target = rel(SchemeOptions::second_order(), 1e-5);
+    let trapezoidal_at_target = rel(trapezoidal, 1e-5);
     let mut t = Table::new(&[
         "dt (s)",
         "thesis scheme",
-        "second-order scheme",
+        "second-order scheme (l_stable)",
+        "second order, damping = trapezoidal",
         "LAMMPS gran/hooke/history (quoted)",
     ]);
     for (dt, lammps) in LAMMPS_RESTITUTION_ERROR {
@@ -110,17 +116,24 @@ fn second_order_table() -> String {
             sig(dt, 1),
             sig(rel(SchemeOptions::thesis(), dt), 2),
             sig(rel(SchemeOptions::second_order(), dt), 2),
+            sig(rel(trapezoidal, dt), 2),
             sig(lammps, 2),
         ]);
     }
+    let verdict = |e: f64| if e <= 1e-6 { "met" } else { "not met" };
     format!(
         "Relative restitution error `|e - e_oracle| / e_oracle` against the no-tension oracle, \
          beta = 0.001 s, sphere mass. The thesis scheme and LAMMPS are first order; the \
          second-order scheme (`scheme = \"second_order\"`: half-step start, onset at the overlap \
-         force with the dashpot acting from the estimated touch, dashpots implicit at the mean \
-         velocity) reaches {} at dt = 1e-5 s: the target of 1e-6 is {}.\n\n{}",
+         force with the dashpot acting from the estimated touch, L-stable implicit dashpots) \
+         reaches {} at dt = 1e-5 s, so the first second-order work's target of 1e-6 is {} \
+         (the trapezoidal dashpot, {}: {}). The L-stable method's third-order error constant is \
+         4.3 times the trapezoidal rule's (0.359 against 1/12, see \"Per-mode amplification\" \
+         below): the price of a dashpot that is right for every beta (\"Restitution map\").\n\n{}",
         sig(at_target, 2),
-        if at_target <= 1e-6 { "met" } else { "not met" },
+        verdict(at_target),
+        sig(trapezoidal_at_target, 2),
+        verdict(trapezoidal_at_target),
         t.render()
     )
 }

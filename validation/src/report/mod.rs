@@ -2,11 +2,13 @@
 //! number in them is computed here, except quotations, which come from
 //! [`dem_oracles::thesis_quotes`] and are labelled as quotes.
 
+pub mod amplification;
 pub mod collision;
 pub mod convergence;
 pub mod discrete;
 pub mod errata;
 pub mod figures;
+pub mod restitution;
 pub mod work_precision;
 
 use rayon::prelude::*;
@@ -116,6 +118,8 @@ pub fn validation_sections() -> Vec<Box<dyn Fn() -> Section + Send + Sync>> {
         Box::new(discrete::section),
         Box::new(convergence::section),
         Box::new(collision::section),
+        Box::new(amplification::section),
+        Box::new(restitution::section),
         Box::new(figures::sweep_tables::section),
         Box::new(figures::settling::section),
         Box::new(figures::time_step::section),

@@ -177,7 +177,7 @@ pub enum DampingName {
     /// its name before the L-stable method existed, is still read.
     #[serde(alias = "implicit")]
     Trapezoidal,
-    /// The two-stage L-stable SDIRK method, solved implicitly (the second-order scheme's).
+    /// The three-stage L-stable SDIRK method, solved implicitly (the second-order scheme's).
     LStable,
 }
 

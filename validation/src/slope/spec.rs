@@ -13,7 +13,7 @@ use crate::scene::SlidingSplit;
 pub enum Scheme {
     /// The thesis's central-difference cycle (lagged dashpots; dt bound near 1e-5 s by beta).
     Thesis,
-    /// [`SchemeOptions::second_order`]: implicit centred dashpots, stable at larger dt.
+    /// [`SchemeOptions::second_order`]: L-stable implicit dashpots, stable at larger dt.
     SecondOrder,
 }
 
@@ -83,17 +83,25 @@ impl RunSpec {
     }
 
     /// What a saved result or checkpoint must match to be reused: a 64-bit FNV-1a digest of
-    /// this spec and of the packing's file text (so a regenerated packing, or a checkpoint
-    /// left by a run of another spec under the same id, is never taken for this run).
+    /// this spec, of the kernel options its scheme stands for and of the packing's file text
+    /// (so a regenerated packing, a checkpoint left by a run of another spec under the same
+    /// id, or a result of an earlier meaning of `second_order` is never taken for this run).
     pub fn key(&self, packing: &PackingState) -> u64 {
         let spec = serde_json::to_string(self).expect("a RunSpec serialises");
+        let options = format!("{:?}\n", self.scheme.options());
         let packing = file::to_toml(packing, "");
-        [RESULT_FORMAT, spec.as_bytes(), b"\n", packing.as_bytes()]
-            .iter()
-            .flat_map(|b| b.iter())
-            .fold(0xcbf2_9ce4_8422_2325, |h: u64, &b| {
-                (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
-            })
+        [
+            RESULT_FORMAT,
+            spec.as_bytes(),
+            b"\n",
+            options.as_bytes(),
+            packing.as_bytes(),
+        ]
+        .iter()
+        .flat_map(|b| b.iter())
+        .fold(0xcbf2_9ce4_8422_2325, |h: u64, &b| {
+            (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+        })
     }
 }
 

@@ -8,6 +8,7 @@
 pub mod collision;
 pub mod discrete;
 pub mod grid;
+pub mod restitution;
 pub mod runner;
 pub mod schemes;
 pub mod summary;
