@@ -90,7 +90,7 @@ fn single_contact_prediction_is_the_closed_form() {
 fn packing_prediction_is_the_top_mode() {
     let packing = Packing::settle(6, 4, 200.0);
     let net = packing.network();
-    let l = network_limit(&net, 0.15, 3.0);
+    let l = network_limit(&net, 0.15, 3.0, dem_kernel::Damping::Lagged);
     let top = *l.spectrum.omegas.last().unwrap();
     assert_eq!(l.omega, top);
     let m_min = packing

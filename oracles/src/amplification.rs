@@ -96,6 +96,43 @@ impl DashpotMethod {
         [[1.0 - phi * w2, h * r], [-phi * omega * omega * h, r]]
     }
 
+    /// The largest stable `omega h` of a mode with damping ratio `zeta >= 0` (derived here).
+    /// Jury's conditions for `A`: `|det A| = |R| < 1` (true for `z > 0` while the lagged
+    /// `z < 2`), `1 + det - trace = Phi (omega h)^2 > 0` (always), and
+    /// `1 + det + trace = 2 (1 + R(z)) - Phi(z) (omega h)^2 > 0`, `z = 2 zeta omega h`. Lagged:
+    /// `(omega h)^2 + 4 zeta omega h - 4 < 0`, i.e. `omega h < 2/(sqrt(1 + zeta^2) + zeta)`.
+    /// Trapezoidal: `2 (1 + R)/Phi = 4`, i.e. `omega h < 2` whatever the damping. L-stable: the
+    /// one root of the last condition, found by bisection (at `zeta = 0` it is 2, and it
+    /// grows to about `4 zeta` for large `zeta`: the damping never lowers the spring's limit).
+    pub fn max_stable_omega_dt(self, zeta: f64) -> f64 {
+        match self {
+            DashpotMethod::Lagged => 2.0 / ((1.0 + zeta * zeta).sqrt() + zeta),
+            DashpotMethod::Trapezoidal => 2.0,
+            DashpotMethod::LStable => {
+                let margin = |w: f64| {
+                    let z = 2.0 * zeta * w;
+                    2.0 * (1.0 + self.factor(z)) - self.phi(z) * w * w
+                };
+                let (mut lo, mut hi) = (0.0, 2.0);
+                while margin(hi) > 0.0 {
+                    (lo, hi) = (hi, 2.0 * hi);
+                }
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if mid <= lo || mid >= hi {
+                        break;
+                    }
+                    if margin(mid) > 0.0 {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                lo
+            }
+        }
+    }
+
     /// The moduli of the two eigenvalues of [`Self::matrix`], larger first.
     pub fn moduli(self, omega: f64, zeta: f64, h: f64) -> (f64, f64) {
         moduli(&self.matrix(omega, zeta, h))
@@ -262,6 +299,41 @@ mod tests {
         for (a, b) in lagged.iter().flatten().zip(thesis.iter().flatten()) {
             assert!((a - b).abs() <= 1e-15 * (1.0 + b.abs()));
         }
+    }
+
+    /// At each method's stability limit the larger modulus of `A` crosses 1: just below it is
+    /// at most 1, just above it exceeds 1. The lagged limit is the thesis cycle's
+    /// ([`crate::discrete::LinearRecurrence::max_stable_dt`]); the trapezoidal one is 2 for
+    /// every zeta; the L-stable one is 2 undamped and never below it.
+    #[test]
+    fn stability_limits_are_where_a_modulus_reaches_one() {
+        let omega = 546.0;
+        for zeta in [0.0, 0.1, 1.0, 5.0, 41.0, 1e3] {
+            for m in METHODS {
+                let w = m.max_stable_omega_dt(zeta);
+                let (below, _) = m.moduli(omega, zeta, 0.999 * w / omega);
+                let (above, _) = m.moduli(omega, zeta, 1.001 * w / omega);
+                assert!(
+                    below <= 1.0 + 1e-12 && above > 1.0,
+                    "{m:?} zeta {zeta}: {w}"
+                );
+                if m == DashpotMethod::LStable {
+                    assert!(w >= 2.0 - 1e-12, "zeta {zeta}: {w}");
+                }
+            }
+            let thesis = crate::discrete::LinearRecurrence {
+                omega2: omega * omega,
+                c_over_m: 2.0 * zeta * omega,
+                alpha: 0.0,
+                f_over_m: 0.0,
+                dt: 1e-4,
+            }
+            .max_stable_dt();
+            let lagged = DashpotMethod::Lagged.max_stable_omega_dt(zeta) / omega;
+            assert!((lagged - thesis).abs() <= 1e-12 * thesis, "zeta {zeta}");
+            assert_eq!(DashpotMethod::Trapezoidal.max_stable_omega_dt(zeta), 2.0);
+        }
+        assert!((DashpotMethod::LStable.max_stable_omega_dt(0.0) - 2.0).abs() <= 1e-12);
     }
 
     /// The exact moduli are those of `e^{s h}` for the roots of `s^2 + 2 zeta omega s +

@@ -1,8 +1,9 @@
 //! `dem check SCENE.toml`: prints the predicted stable time step of the scene on its first line
 //! (`predicted_max_dt = <seconds>`), then human-readable detail (which mode or contact binds,
-//! omega, zeta, the rule of thumb, the global-damping accuracy limit), and a warning when the
-//! scene's dt exceeds the prediction (DESIGN.md, "Command line contract"). Bad input exits with
-//! status 2, as in `run`; a dt above the prediction is a warning, not an error (status 0).
+//! omega, zeta, the rule of thumb, the global-damping accuracy limit), and the warnings of
+//! its time step for its scheme: beyond the stable limit, or below it where the run stays
+//! bounded but leaves the exact behaviour (DESIGN.md, "Command line contract"). Bad input
+//! exits with status 2, as in `run`; a warning is not an error (status 0).
 
 use std::path::PathBuf;
 
@@ -28,7 +29,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     let prediction = predict_scene(&scene);
     println!("predicted_max_dt = {}", prediction.max_dt);
     print!("{}", prediction.detail(scene.dt()));
-    if let Some(w) = prediction.warning(scene.dt()) {
+    for w in prediction.warnings(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", args.scene.display());
     }
     Ok(())

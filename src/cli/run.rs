@@ -100,8 +100,8 @@ pub fn main(args: Args) -> Result<(), CliError> {
     } = args;
     let path = scene;
     let scene = scene_file::load(&path)?;
-    // The warning of `dem check`, repeated before the run.
-    if let Some(w) = dem_validation::stability::predict_scene(&scene).warning(scene.dt()) {
+    // The warnings of `dem check`, repeated before the run (and kept in summary.json).
+    for w in dem_validation::stability::predict_scene(&scene).warnings(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", path.display());
     }
     let staged = StagedDir::create_with(&out, force)?;

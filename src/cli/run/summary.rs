@@ -14,7 +14,7 @@ const INITIAL_CONTACTS_NOTE: &str =
 
 /// The summary of one run.
 #[derive(Serialize)]
-pub struct Summary<'a> {
+pub struct Summary {
     scheme: Scheme,
     start: Start,
     tangential_history: TangentialHistory,
@@ -39,7 +39,7 @@ pub struct Summary<'a> {
     initial_contacts_note: &'static str,
     steps_taken: u64,
     output_times: u64,
-    warnings: &'a [String],
+    warnings: Vec<String>,
     /// A `[slope]` scene's time-averaged Delta-S, m (`slopes.csv` column of the same name).
     #[serde(skip_serializing_if = "Option::is_none")]
     ds_time_avg_m: Option<f64>,
@@ -59,9 +59,9 @@ struct FailureSummary {
     suggested_dt: f64,
 }
 
-impl<'a> Summary<'a> {
+impl Summary {
     /// The summary of `scene` run to `outcome`.
-    pub fn new(scene: &'a Scene, outcome: &Outcome) -> Self {
+    pub fn new(scene: &Scene, outcome: &Outcome) -> Self {
         let setup = scene.setup();
         let model = setup.material.mass_model;
         let composition = scene.composition();
@@ -101,7 +101,7 @@ impl<'a> Summary<'a> {
             initial_contacts_note: INITIAL_CONTACTS_NOTE,
             steps_taken: outcome.steps_taken,
             output_times: outcome.frames,
-            warnings: scene.warnings(),
+            warnings: warnings(scene),
             ds_time_avg_m: outcome.slope.as_ref().map(|r| r.ds_time_avg),
             ds_end_m: outcome.slope.as_ref().map(|r| r.ds_end),
             wall_clock_s: outcome.wall_clock_s,
@@ -114,4 +114,12 @@ impl<'a> Summary<'a> {
         text.push('\n');
         text
     }
+}
+
+/// The scene's own warnings and those of its time step for its scheme (what `dem check`
+/// prints): every warning of a run, in `summary.json`.
+pub fn warnings(scene: &Scene) -> Vec<String> {
+    let mut all = scene.warnings().to_vec();
+    all.extend(dem_validation::stability::predict_scene(scene).warnings(scene.dt()));
+    all
 }

@@ -27,8 +27,8 @@
 //! factor-4 bracket).
 
 use dem_kernel::{
-    AllPairs, ExternalForces, Frictionless, Material, NoExternal, NoLedger, NoPairs, PairDetector,
-    Particles, SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
+    AllPairs, Damping, ExternalForces, Frictionless, Material, NoExternal, NoLedger, NoPairs,
+    PairDetector, Particles, SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
 };
 
 use super::closed_form::global_damping_factor;
@@ -169,7 +169,7 @@ impl Case for WallCase {
             n: Vec2::new(0.0, -1.0),
         };
         let net = Network::new(&s.particles, vec![link], s.material.kn, 0.0);
-        network_limit(&net, self.0.beta, self.0.alpha)
+        network_limit(&net, self.0.beta, self.0.alpha, Damping::Lagged)
     }
 
     fn bounded(&self, dt: f64, t_end: f64) -> bool {
@@ -217,7 +217,7 @@ impl Case for CollisionCase {
             n: Vec2::new(1.0, 0.0),
         };
         let net = Network::new(&s.particles, vec![link], s.material.kn, 0.0);
-        network_limit(&net, self.0.beta, self.0.alpha)
+        network_limit(&net, self.0.beta, self.0.alpha, Damping::Lagged)
     }
 
     fn bounded(&self, dt: f64, t_end: f64) -> bool {
@@ -251,7 +251,7 @@ pub struct PackingCase {
 impl Case for PackingCase {
     fn predicted(&self) -> NetworkLimit {
         let net = self.packing.network();
-        network_limit(&net, self.params.beta, self.params.alpha)
+        network_limit(&net, self.params.beta, self.params.alpha, Damping::Lagged)
     }
 
     fn bounded(&self, dt: f64, t_end: f64) -> bool {

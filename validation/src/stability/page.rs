@@ -201,8 +201,8 @@ fn thesis_section() -> Section {
     let (soft, _) = packings();
     let mut s = Section::new("Table 4-1's damping binds the step");
     let net = soft.network();
-    let l = super::predict::network_limit(&net, 0.15, 3.0);
-    let spring = super::predict::network_limit(&net, 0.0, 3.0);
+    let l = super::predict::network_limit(&net, 0.15, 3.0, dem_kernel::Damping::Lagged);
+    let spring = super::predict::network_limit(&net, 0.0, 3.0, dem_kernel::Damping::Lagged);
     let q = dem_oracles::thesis_quotes::TIME_STEP;
     s.push(&format!(
         "For the settled 100-disk packing with Table 4-1's K_n = 200 N/m, beta = 0.15 s, \

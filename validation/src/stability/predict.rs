@@ -21,7 +21,10 @@
 //! later (a falling packing) can be stiffer than any single contact — a disk pressed from several
 //! sides: see the safety factor of [`SAFETY_FACTOR`].
 
-use dem_kernel::{Nbs, PairDetector, Particles, Vec2};
+use dem_kernel::{Damping, Nbs, PairDetector, Particles, Vec2};
+use dem_oracles::amplification::DashpotMethod;
+
+use crate::markdown::sig;
 
 use super::closed_form::{global_damping_accuracy_limit, lagged_dashpot_limit};
 use super::network::{Link, Method, Network, Spectrum};
@@ -33,9 +36,9 @@ use crate::scene::Scene;
 /// 4-6 contacts of a 2D packing).
 pub const SAFETY_FACTOR: f64 = 0.5;
 
-/// The 1-DOF limit of one mode: `omega^2 = omega_k^2`, `gamma = beta omega_k^2`, i.e.
-/// `zeta = beta omega_k / 2`. Evaluated as [`lagged_dashpot_limit`],
-/// `(2/omega)/(sqrt(1 + zeta^2) + zeta)`: the oracle's
+/// The 1-DOF limit of one mode of the lagged (thesis) scheme: `omega^2 = omega_k^2`,
+/// `gamma = beta omega_k^2`, i.e. `zeta = beta omega_k / 2`. Evaluated as
+/// [`lagged_dashpot_limit`], `(2/omega)/(sqrt(1 + zeta^2) + zeta)`: the oracle's
 /// [`dem_oracles::discrete::LinearRecurrence::max_stable_dt`] (the closed form's tests hold the
 /// two together) in a form that neither cancels (as
 /// `sqrt(1 + zeta^2) - zeta` does for `zeta >> 1`) nor overflows (`gamma = beta omega^2` and
@@ -44,6 +47,44 @@ pub const SAFETY_FACTOR: f64 = 0.5;
 pub fn mode_limit(omega: f64, beta: f64) -> f64 {
     lagged_dashpot_limit(omega, 0.5 * beta * omega)
 }
+
+/// The 1-DOF limit of one mode under the dashpot method `damping`: [`mode_limit`] for the
+/// lagged dashpot; `2/omega`, the spring's own limit, for the implicit ones. Their damped limit
+/// ([`DashpotMethod::max_stable_omega_dt`] of the mode's total damping ratio, the global
+/// damping joining the dashpot matrix) is exactly 2 for the trapezoidal rule and never below 2
+/// for the L-stable method, growing to about `2 beta` when strongly damped; that growth is not
+/// counted on, since a contact that forms during a step feels its spring before its dashpot
+/// has acted, and a free disk has no dashpot at all.
+pub fn scheme_mode_limit(omega: f64, beta: f64, damping: Damping) -> f64 {
+    match damping {
+        Damping::Lagged => mode_limit(omega, beta),
+        Damping::Trapezoidal | Damping::LStable => 2.0 / omega,
+    }
+}
+
+/// The oracle's name for a kernel dashpot method.
+pub fn method(damping: Damping) -> DashpotMethod {
+    match damping {
+        Damping::Lagged => DashpotMethod::Lagged,
+        Damping::Trapezoidal => DashpotMethod::Trapezoidal,
+        Damping::LStable => DashpotMethod::LStable,
+    }
+}
+
+/// Where a method's dashpot factor per step `R(z)`, `z = c dT / m`, turns negative (the
+/// relative velocity overshoots and flips sign every step: bounded but wrong): `z = 1` lagged,
+/// `z = 2` trapezoidal, never for the L-stable method.
+pub fn overshoot_z(damping: Damping) -> f64 {
+    match damping {
+        Damping::Lagged => 1.0,
+        Damping::Trapezoidal => 2.0,
+        Damping::LStable => f64::INFINITY,
+    }
+}
+
+/// The largest `omega dT` at which the contact spring counts as resolved: the issue's
+/// `dt <= 0.1 x 2/omega`, about 16 steps per contact.
+pub const RESOLVED_OMEGA_DT: f64 = 0.2;
 
 /// The limit of a network and the mode that binds.
 #[derive(Clone, Debug, PartialEq)]
@@ -60,9 +101,9 @@ pub struct NetworkLimit {
     pub spectrum: Spectrum,
 }
 
-/// The limit of `network` with contact damping `beta` and global damping `alpha`: the minimum
-/// of [`mode_limit`] over its modes (module doc).
-pub fn network_limit(network: &Network, beta: f64, alpha: f64) -> NetworkLimit {
+/// The limit of `network` with contact damping `beta` and global damping `alpha` under the
+/// dashpot method `damping`: the minimum of [`scheme_mode_limit`] over its modes (module doc).
+pub fn network_limit(network: &Network, beta: f64, alpha: f64, damping: Damping) -> NetworkLimit {
     let spectrum = network.spectrum();
     let candidates: Vec<f64> = if spectrum.omegas.is_empty() {
         vec![spectrum.omega_max]
@@ -76,7 +117,7 @@ pub fn network_limit(network: &Network, beta: f64, alpha: f64) -> NetworkLimit {
             (
                 w,
                 if w.is_finite() {
-                    mode_limit(w, beta)
+                    scheme_mode_limit(w, beta, damping)
                 } else {
                     0.0
                 },
@@ -135,6 +176,8 @@ pub struct Prediction {
     pub beta: f64,
     /// Global damping, 1/s.
     pub alpha: f64,
+    /// The scene's dashpot method.
+    pub damping: Damping,
 }
 
 /// Contacts as index pairs: `(i, j)` for disks, `(wall, i)` for walls.
@@ -178,7 +221,8 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
     let (pairs, on_walls) = contacts_now(p, &setup.walls);
     let contacts = pairs.len() + on_walls.len();
     let network = Network::from_contacts(p, &setup.walls, pairs, on_walls, m.kn, kt);
-    let net = network_limit(&network, m.beta, m.alpha);
+    let damping = setup.options.damping;
+    let net = network_limit(&network, m.beta, m.alpha, damping);
     let mut order: Vec<usize> = (0..p.len()).collect();
     order.sort_by(|&a, &b| p.mass[a].total_cmp(&p.mass[b]).then(a.cmp(&b)));
     let mut singles = Vec::new();
@@ -205,7 +249,12 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
         },
     );
     for link in singles {
-        let single = network_limit(&Network::new(p, vec![link], m.kn, kt), m.beta, m.alpha);
+        let single = network_limit(
+            &Network::new(p, vec![link], m.kn, kt),
+            m.beta,
+            m.alpha,
+            damping,
+        );
         if single.max_dt < best.0.max_dt {
             best = (single, Binding::SingleContact(link));
         }
@@ -220,6 +269,7 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
         accuracy_limit: global_damping_accuracy_limit(m.alpha),
         beta: m.beta,
         alpha: m.alpha,
+        damping,
     }
 }
 
@@ -234,13 +284,73 @@ impl Prediction {
     pub fn warning(&self, dt: f64) -> Option<String> {
         (dt > self.max_dt).then(|| {
             format!(
-                "time.dt = {dt} s exceeds the predicted stable limit {} s ({:.3}x); the run \
-                 is expected to blow up (suggested dt = {} s)",
+                "time.dt = {dt} s exceeds the predicted stable limit {} s of its dashpot \
+                 method (damping = \"{}\") ({:.3}x); the run is expected to blow up \
+                 (suggested dt = {} s)",
                 self.max_dt,
+                method(self.damping).name(),
                 dt / self.max_dt,
                 self.suggested_dt()
             )
         })
+    }
+
+    /// `z = c dT / m` of the binding mode at `dt`: `(beta omega^2 + alpha) dT` for the implicit
+    /// methods, `beta omega^2 dT` for the lagged one (whose alpha is centred apart).
+    pub fn dashpot_z(&self, dt: f64) -> f64 {
+        let w = self.limit.omega;
+        let alpha = if self.damping == Damping::Lagged {
+            0.0
+        } else {
+            self.alpha
+        };
+        (self.beta * w * w + alpha) * dt
+    }
+
+    /// Every warning about `dt`: beyond the stable limit ([`Self::warning`]), and the accuracy
+    /// limits below it, where a run stays bounded but leaves the exact behaviour: the dashpot
+    /// factor negative ([`overshoot_z`]), the global damping's centred factor negative
+    /// (`alpha dT > 2`, lagged and trapezoidal), the spring under-resolved
+    /// ([`RESOLVED_OMEGA_DT`]). What `dem check` prints and `dem run` writes into
+    /// `summary.json`'s `warnings`.
+    pub fn warnings(&self, dt: f64) -> Vec<String> {
+        let mut out: Vec<String> = self.warning(dt).into_iter().collect();
+        let name = method(self.damping).name();
+        let z = self.dashpot_z(dt);
+        if z > overshoot_z(self.damping) {
+            let r = method(self.damping).factor(z);
+            out.push(format!(
+                "c dT / m = {} in the stiffest mode: the {name} dashpot's factor per step is \
+                 {} (exact e^-z = {}), so relative velocities flip sign every step instead of \
+                 dying out and a no-tension contact can let go early: bounded but wrong \
+                 (scheme = \"second_order\" keeps the factor positive; or dt <= {} s)",
+                sig(z, 3),
+                sig(r, 3),
+                sig((-z).exp(), 3),
+                sig(dt * overshoot_z(self.damping) / z, 3)
+            ));
+        }
+        if self.damping != Damping::LStable && dt > self.accuracy_limit {
+            out.push(format!(
+                "alpha dT = {} > 2: the centred global damping flips the velocity sign every \
+                 step (bounded but wrong; dt <= {} s)",
+                sig(self.alpha * dt, 3),
+                sig(self.accuracy_limit, 3)
+            ));
+        }
+        let w = self.limit.omega * dt;
+        if w > RESOLVED_OMEGA_DT {
+            out.push(format!(
+                "omega dT = {} > {RESOLVED_OMEGA_DT} in the stiffest mode: the contact spring \
+                 is resolved by fewer than {:.0} steps per contact, and restitution and \
+                 contact durations are off by several 1e-3 or more (reports/validation.md, \
+                 restitution map; dt <= {} s resolves it)",
+                sig(w, 3),
+                std::f64::consts::PI / RESOLVED_OMEGA_DT,
+                sig(RESOLVED_OMEGA_DT / self.limit.omega, 3)
+            ));
+        }
+        out
     }
 
     /// The human-readable detail printed by `dem check` after its first line.
@@ -275,11 +385,26 @@ impl Prediction {
             l.omega, l.zeta_dashpot, l.zeta_total
         );
         s += &format!(
-            "limit: dt < (2/omega)(sqrt(1 + zeta^2) - zeta) with the dashpot's zeta; global \
-             damping (centred) does not move it\nrule of thumb 2 sqrt(m_min/k_n) = {} s \
+            "limit ({}): {}\nrule of thumb 2 sqrt(m_min/k_n) = {} s \
              (prediction = {:.4} of it)\naccuracy limit of global damping 2/alpha = {} s \
              (alpha = {} 1/s; beyond it velocities flip sign every step)\nscene dt = {dt} s \
              = {:.4} of the prediction; suggested dt = {} s (safety factor {SAFETY_FACTOR})\n",
+            method(self.damping).name(),
+            match self.damping {
+                Damping::Lagged => {
+                    "dt < (2/omega)(sqrt(1 + zeta^2) - zeta) with the dashpot's zeta; global \
+                     damping (centred) does not move it"
+                }
+                Damping::Trapezoidal => {
+                    "dt < 2/omega, the spring's own limit, whatever the damping (implicit \
+                     dashpots and global damping)"
+                }
+                Damping::LStable => {
+                    "dt < 2/omega, the spring's own limit: the damped limit (the root of \
+                     2 (1 + R(z)) = Phi(z) (omega dT)^2, dem_oracles::amplification) is never \
+                     below it, and its growth with the damping is not counted on"
+                }
+            },
             self.rule_of_thumb,
             self.max_dt / self.rule_of_thumb,
             self.accuracy_limit,
@@ -287,14 +412,7 @@ impl Prediction {
             dt / self.max_dt,
             self.suggested_dt()
         );
-        if dt > self.accuracy_limit {
-            s += &format!(
-                "warning: alpha dt = {} > 2: global damping flips the velocity sign every step \
-                 (bounded but wrong)\n",
-                self.alpha * dt
-            );
-        }
-        if let Some(w) = self.warning(dt) {
+        for w in self.warnings(dt) {
             s += &format!("warning: {w}\n");
         }
         s

@@ -1,0 +1,136 @@
+//! `dem check` and `dem run` know the scheme (issue "Verified where the study runs", item 5):
+//! the predicted limit is that of the scene's dashpot method, the accuracy limits below it are
+//! warned about, and every warning also reaches `summary.json`'s `warnings`.
+//!
+//! The scene is the head-on collision of `examples/two_disk_collision.toml` with beta = 10 s at
+//! dt = 1e-5 s: c dT / m = 8.8 for the pair (mu = m/2), far beyond the lagged dashpot's limit
+//! (z < 2, here 4.4x over) and its overshoot bound (z < 1), beyond the trapezoidal rule's
+//! overshoot bound (z < 2), and harmless for the L-stable method.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn workdir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("scheme_aware_limits")
+        .join(name);
+    if dir.exists() {
+        fs::remove_dir_all(&dir).unwrap();
+    }
+    fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The collision scene at beta = 10 s, dt = 1e-5 s, with the given `[time]` scheme lines.
+fn scene(dir: &Path, scheme_lines: &str) -> PathBuf {
+    let base = fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two_disk_collision.toml"),
+    )
+    .unwrap();
+    let text: String = base
+        .lines()
+        .map(|l| {
+            if l.starts_with("beta =") {
+                "beta = 10.0".to_string()
+            } else if l.starts_with("dt =") {
+                format!("dt = 1e-5\n{scheme_lines}")
+            } else if l.starts_with("t_end =") {
+                "t_end = 0.01".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .map(|l| l + "\n")
+        .collect();
+    let path = dir.join("scene.toml");
+    fs::write(&path, text).unwrap();
+    path
+}
+
+fn dem(args: &[&std::ffi::OsStr]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_dem"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// `dem check`'s predicted limit (first line) and its stderr warnings.
+fn check(scene: &Path) -> (f64, String) {
+    let out = dem(&["check".as_ref(), scene.as_os_str()]);
+    assert!(out.status.success(), "{out:?}");
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let limit = stdout
+        .lines()
+        .next()
+        .and_then(|l| l.strip_prefix("predicted_max_dt = "))
+        .unwrap()
+        .parse()
+        .unwrap();
+    (limit, String::from_utf8(out.stderr).unwrap())
+}
+
+/// `summary.json`'s `warnings` after `dem run`.
+fn run_warnings(scene: &Path, out: &Path) -> Vec<String> {
+    let o = dem(&[
+        "run".as_ref(),
+        scene.as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{o:?}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    summary["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap().to_string())
+        .collect()
+}
+
+/// The collision's mode, omega = sqrt(k / mu) (sphere mass of a 7.5 mm disk, Table 4-1).
+fn spring_limit() -> f64 {
+    let m = 2560.0 * 4.0 / 3.0 * std::f64::consts::PI * 0.0075f64.powi(3);
+    2.0 / (200.0 / (0.5 * m)).sqrt()
+}
+
+#[test]
+fn the_l_stable_scheme_is_told_its_own_limit_and_no_warning() {
+    let dir = workdir("l_stable");
+    let path = scene(&dir, "scheme = \"second_order\"");
+    let (limit, stderr) = check(&path);
+    assert!((limit - spring_limit()).abs() <= 1e-9 * limit, "{limit}");
+    assert!(stderr.is_empty(), "{stderr}");
+    assert!(run_warnings(&path, &dir.join("out")).is_empty());
+}
+
+#[test]
+fn the_trapezoidal_dashpot_is_warned_bounded_but_wrong_in_the_summary_too() {
+    let dir = workdir("trapezoidal");
+    let path = scene(&dir, "scheme = \"second_order\"\ndamping = \"trapezoidal\"");
+    let (limit, stderr) = check(&path);
+    assert!((limit - spring_limit()).abs() <= 1e-9 * limit, "{limit}");
+    assert!(!stderr.contains("blow up"), "{stderr}");
+    assert!(stderr.contains("bounded but wrong"), "{stderr}");
+    let warnings = run_warnings(&path, &dir.join("out"));
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(warnings[0].contains("trapezoidal dashpot's factor per step is -6.31e-1"));
+}
+
+#[test]
+fn the_thesis_scheme_is_told_both_its_limit_and_the_overshoot() {
+    let dir = workdir("thesis");
+    let path = scene(&dir, "scheme = \"thesis\"");
+    let (limit, stderr) = check(&path);
+    // The lagged limit (2/omega)/(sqrt(1 + zeta^2) + zeta), zeta = beta omega / 2.
+    let omega = 2.0 / spring_limit();
+    let zeta = 5.0 * omega;
+    let lagged = (2.0 / omega) / ((1.0 + zeta * zeta).sqrt() + zeta);
+    assert!((limit - lagged).abs() <= 1e-9 * lagged, "{limit} {lagged}");
+    assert!(stderr.contains("expected to blow up"), "{stderr}");
+    assert!(
+        stderr.contains("lagged dashpot's factor per step"),
+        "{stderr}"
+    );
+}
