@@ -31,7 +31,10 @@ fn a_disk_driven_through_the_wall_is_stopped_at_its_centre() {
     // 10 m/s down, dt = 1e-4 s: 1 mm per step = 0.13 r, below the step limit. The soft spring
     // (200 N/m on 4.5 g) cannot stop it: the overlap passes r within a few steps.
     let f = run_until_failure(2.0 * wall::RADIUS, Vec2::new(0.0, -10.0), 1e-4, 100).expect("fails");
-    assert_eq!((f.reason, f.quantity), ("overlap", "overlap"));
+    assert_eq!(
+        (f.reason, f.quantity),
+        ("overlap", "contact depth (beyond the smaller radius)")
+    );
     // The overlap reaches MAX_OVERLAP_FRACTION r when the centre is at (1 - fraction) r above the
     // floor, about (2 - (1 - fraction)) r / (10 m/s) after the start (the spring slows it a
     // little): the failure is at most two 1e-4 s steps from there.

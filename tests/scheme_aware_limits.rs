@@ -134,3 +134,71 @@ fn the_thesis_scheme_is_told_both_its_limit_and_the_overshoot() {
         "{stderr}"
     );
 }
+
+/// A disk whose own weight compresses its floor contact beyond its radius (disk mass, 1 m
+/// thick: m g / k_n = 2.2e-2 m against r = 7.5e-3 m) stops on the overlap guard; the summary
+/// names the physical cause and suggests no dt (before, it suggested one 476x larger).
+#[test]
+fn a_physical_overlap_is_reported_as_such_with_no_dt_advice() {
+    let dir = workdir("soft");
+    let base = fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/wall_settling.toml"),
+    )
+    .unwrap();
+    let text = base.replace(
+        "mass_model = \"sphere\"",
+        "mass_model = \"disk\"\nthickness = 1.0",
+    );
+    assert_ne!(text, base);
+    let path = dir.join("scene.toml");
+    fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let o = dem(&[
+        "run".as_ref(),
+        path.as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert_eq!(o.status.code(), Some(3), "{o:?}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let failure = &summary["failure"];
+    assert_eq!(failure["reason"], "overlap");
+    assert!(failure["suggested_dt"].is_null(), "{failure}");
+    assert!(
+        failure["cause"]
+            .as_str()
+            .unwrap()
+            .contains("too soft for its mass"),
+        "{failure}"
+    );
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert!(stderr.contains("not a time-step problem"), "{stderr}");
+}
+
+/// An energy-growth stop under `sliding = "spring"` names the split, not the step; under the
+/// default split the same stop suggests a dt.
+#[test]
+fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
+    use dem_validation::scene::{advice, Scene};
+    let base = fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/wall_settling.toml"),
+    )
+    .unwrap();
+    let failure = dem_kernel::Failure {
+        reason: "energy_growth",
+        particle: 0,
+        t: 0.1,
+        quantity: "mechanical energy",
+    };
+    let spring =
+        Scene::from_toml_str(&base.replace("alpha = 0.0 ", "sliding = \"spring\"\nalpha = 0.0 "))
+            .unwrap();
+    let a = advice(&spring, &failure);
+    assert_eq!(a.suggested_dt, None);
+    assert!(a.cause.unwrap().contains("sliding = \"spring\""));
+    let dissipative = Scene::from_toml_str(&base).unwrap();
+    let a = advice(&dissipative, &failure);
+    assert_eq!(a.suggested_dt, Some(dissipative.suggested_dt()));
+    assert_eq!(a.cause, None);
+}

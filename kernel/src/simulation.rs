@@ -298,7 +298,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         };
         let forces_done = clock();
         if let Some(particle) = too_deep {
-            return Err(self.failure("overlap", particle, "overlap", self.steps_done));
+            return Err(self.failure(
+                "overlap",
+                particle,
+                "contact depth (beyond the smaller radius)",
+                self.steps_done,
+            ));
         }
         // 3. External forces (body force and damping enter the update below).
         if E::ACTIVE {

@@ -171,10 +171,17 @@ pub fn main(args: Args) -> Result<(), CliError> {
     );
     match outcome.failure {
         None => Ok(()),
-        Some(failure) => Err(CliError::unstable(format!(
-            "{failure}; summary in {} (suggested dt = {} s)",
-            out.display(),
-            scene.suggested_dt()
-        ))),
+        Some(failure) => {
+            let advice = dem_validation::scene::advice(&scene, &failure);
+            let what_to_do = match (advice.suggested_dt, advice.cause) {
+                (Some(dt), _) => format!("suggested dt = {dt} s"),
+                (None, Some(cause)) => cause,
+                (None, None) => "no suggestion".to_string(),
+            };
+            Err(CliError::unstable(format!(
+                "{failure}; summary in {} ({what_to_do})",
+                out.display()
+            )))
+        }
     }
 }

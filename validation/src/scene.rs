@@ -24,6 +24,7 @@ pub use error::SceneError;
 pub use file::{DampingName, OnsetName, Scheme, SlidingSplit, Start, TangentialHistory};
 pub use saved::{SavedHistory, FORMAT_VERSION};
 pub use slope_table::{PatternName, SlopeTable, SurfaceRuleName};
+pub use stability::{advice, Advice};
 
 /// A validated scene: everything a run needs, in SI units.
 #[derive(Clone, Debug)]

@@ -4,7 +4,7 @@
 use dem_kernel::{Failure, MassModel};
 use dem_validation::run::{output_time, Outcome};
 use dem_validation::scene::{
-    DampingName, OnsetName, Scene, Scheme, SlidingSplit, Start, TangentialHistory,
+    advice, DampingName, OnsetName, Scene, Scheme, SlidingSplit, Start, TangentialHistory,
 };
 use serde::Serialize;
 
@@ -49,14 +49,17 @@ pub struct Summary {
     wall_clock_s: f64,
 }
 
-/// Where and why a run stopped, with a time step to retry with.
+/// Where and why a run stopped, with a time step to retry with (`null` when the cause is not
+/// the time step, and `cause` says what it is: `dem_validation::scene::advice`).
 #[derive(Serialize)]
 struct FailureSummary {
     reason: &'static str,
     particle: usize,
     t: f64,
     quantity: &'static str,
-    suggested_dt: f64,
+    suggested_dt: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cause: Option<String>,
 }
 
 impl Summary {
@@ -90,12 +93,16 @@ impl Summary {
                 (true, true) => "dissipative_coulomb",
             },
             stable: outcome.stable(),
-            failure: outcome.failure.as_ref().map(|f: &Failure| FailureSummary {
-                reason: f.reason,
-                particle: f.particle,
-                t: f.t,
-                quantity: f.quantity,
-                suggested_dt: scene.suggested_dt(),
+            failure: outcome.failure.as_ref().map(|f: &Failure| {
+                let advice = advice(scene, f);
+                FailureSummary {
+                    reason: f.reason,
+                    particle: f.particle,
+                    t: f.t,
+                    quantity: f.quantity,
+                    suggested_dt: advice.suggested_dt,
+                    cause: advice.cause,
+                }
             }),
             initial_contacts: outcome.initial_contacts,
             initial_contacts_note: INITIAL_CONTACTS_NOTE,
