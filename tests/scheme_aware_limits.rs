@@ -202,3 +202,54 @@ fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
     assert_eq!(a.suggested_dt, Some(dissipative.suggested_dt()));
     assert_eq!(a.cause, None);
 }
+
+/// The dropped disk of the issue (7.5 mm, 1 cm above a floor, beta = 0): its impact at
+/// sqrt(2 g h) = 0.44 m/s bounds dt by r / (4 v) = 0.445 x the spring's limit 2/omega, which
+/// the linear limit alone did not see. `dem check` warns above the bound, and a run there stops
+/// on the step guard (too_fast); below it (0.4 x) the second-order run bounces for 2 s.
+#[test]
+fn the_impact_bound_is_warned_and_is_where_the_step_guard_trips() {
+    let m = 2560.0 * 4.0 / 3.0 * std::f64::consts::PI * 0.0075f64.powi(3);
+    let limit = 2.0 / (200.0 / m).sqrt();
+    let drop = |name: &str, f: f64| {
+        let dir = workdir(name);
+        let dt = f * limit;
+        let steps = (2.0 / dt).round();
+        let text = format!(
+            "gravity = [0.0, -9.81]\n[material]\ndensity = 2560.0\nkn = 200.0\n\
+             friction_angle_deg = 0.0\nbeta = 0.0\nalpha = 0.0\n[time]\ndt = {dt:?}\n\
+             t_end = {:?}\noutput_every = {:?}\nscheme = \"second_order\"\n[[walls]]\n\
+             point = [0.0, 0.0]\nnormal = [0.0, 1.0]\n[[particles]]\nx = 0.0\ny = 0.0175\n\
+             r = 0.0075\n",
+            steps * dt,
+            steps * dt
+        );
+        let path = dir.join("scene.toml");
+        fs::write(&path, text).unwrap();
+        let (_, stderr) = check(&path);
+        let out = dir.join("out");
+        let o = dem(&[
+            "run".as_ref(),
+            path.as_os_str(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ]);
+        let summary: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+        (
+            stderr.contains("the impact bound"),
+            o.status.code(),
+            summary,
+        )
+    };
+    let (warned, code, summary) = drop("above", 0.5);
+    assert!(warned);
+    assert_eq!(code, Some(3));
+    assert_eq!(summary["failure"]["reason"], "too_fast");
+    let suggested = summary["failure"]["suggested_dt"].as_f64().unwrap();
+    let (warned, code, _) = drop("below", 0.4);
+    assert!(!warned);
+    assert_eq!(code, Some(0));
+    // The suggestion after the failure is half the impact bound: below it.
+    assert!(suggested < 0.25 * limit, "{suggested} {limit}");
+}

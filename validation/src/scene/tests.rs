@@ -302,15 +302,24 @@ fn composition_follows_the_scene() {
 
 #[test]
 fn suggested_dt_is_the_halved_spring_limit_without_damping() {
-    // A disk that may touch a floor: the predicted limit is 2/omega of its normal contact
-    // (the rolling mode, 3.5 K_t/m, is softer), halved.
+    // A disk resting on a floor: the predicted limit is 2/omega of its normal contact (the
+    // rolling mode, 3.5 K_t/m, is softer), halved.
     let floor = "[[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n";
     let undamped = format!("[material]\nbeta = 0.0\nalpha = 0.0\n{floor}");
-    let scene = Scene::from_toml_str(&one_particle(&undamped)).unwrap();
+    let resting = one_particle(&undamped).replace("y = 0.01", "y = 0.0075");
+    let scene = Scene::from_toml_str(&resting).unwrap();
     let m = scene.setup().particles.mass[0];
     assert!((scene.suggested_dt() - (m / 200.0).sqrt()).abs() < 1e-15);
-    let damped = Scene::from_toml_str(&one_particle(floor)).unwrap();
+    let damped =
+        Scene::from_toml_str(&one_particle(floor).replace("y = 0.01", "y = 0.0075")).unwrap();
     assert!(damped.suggested_dt() < scene.suggested_dt());
+    // 2.5 mm above the floor it lands at v = sqrt(2 g 2.5e-3): the impact bound r/(4 v),
+    // halved, is below the spring's halved limit and binds.
+    let falling = Scene::from_toml_str(&one_particle(&undamped)).unwrap();
+    let v = (2.0f64 * 9.81 * 0.0025).sqrt();
+    let impact = 0.5 * 0.0075 / (4.0 * v);
+    assert!(impact < scene.suggested_dt());
+    assert!((falling.suggested_dt() - impact).abs() < 1e-12 * impact);
 }
 
 /// One random edit of a scene text.

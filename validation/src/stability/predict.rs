@@ -178,6 +178,34 @@ pub struct Prediction {
     pub alpha: f64,
     /// The scene's dashpot method.
     pub damping: Damping,
+    /// The kinematic bound of impacts, s ([`impact_dt`]).
+    pub impact_dt: f64,
+}
+
+/// The kinematic bound of impacts: the kernel's step guard stops a particle that moves more
+/// than [`dem_kernel::guard::MAX_STEP_FRACTION`] of its radius in one step, so a disk that
+/// falls onto a wall must arrive at `v dt <= r/4`. Estimated per particle from its initial
+/// speed plus free fall onto each wall facing against gravity, `v = |v0| + sqrt(2 |g.n| d)`,
+/// `d` its gap to that wall; the bound is the smallest `r/(4 v)` (infinite when nothing moves
+/// or falls). A dropped 7.5 mm disk 1 cm above a floor: 0.44 x the spring's limit, where the
+/// linear stability limit alone (1x) let such runs stop on the guard from 0.5x.
+pub fn impact_dt(p: &Particles, walls: &[dem_kernel::Wall], gravity: Vec2) -> f64 {
+    let mut best = f64::INFINITY;
+    for i in 0..p.len() {
+        let fall = walls
+            .iter()
+            .filter_map(|w| {
+                let towards = -gravity.dot(&w.normal);
+                let gap = (w.distance(p.pos[i]) - p.radius[i]).max(0.0);
+                (towards > 0.0).then(|| (2.0 * towards * gap).sqrt())
+            })
+            .fold(0.0, f64::max);
+        let v = p.vel[i].norm() + fall;
+        if v > 0.0 {
+            best = best.min(dem_kernel::guard::MAX_STEP_FRACTION * p.radius[i] / v);
+        }
+    }
+    best
 }
 
 /// Contacts as index pairs: `(i, j)` for disks, `(wall, i)` for walls.
@@ -270,14 +298,15 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
         beta: m.beta,
         alpha: m.alpha,
         damping,
+        impact_dt: impact_dt(p, &setup.walls, setup.gravity),
     }
 }
 
 impl Prediction {
     /// The time step to retry an unstable run with: [`SAFETY_FACTOR`] x the prediction, and
-    /// within the global-damping accuracy limit.
+    /// within the global-damping accuracy limit and the kinematic bound of impacts.
     pub fn suggested_dt(&self) -> f64 {
-        (SAFETY_FACTOR * self.max_dt).min(SAFETY_FACTOR * self.accuracy_limit)
+        SAFETY_FACTOR * self.max_dt.min(self.accuracy_limit).min(self.impact_dt)
     }
 
     /// The warning for a scene whose dt exceeds the prediction, if it does.
@@ -336,6 +365,14 @@ impl Prediction {
                  step (bounded but wrong; dt <= {} s)",
                 sig(self.alpha * dt, 3),
                 sig(self.accuracy_limit, 3)
+            ));
+        }
+        if dt > self.impact_dt {
+            out.push(format!(
+                "a particle falling onto a wall (or moving at its initial speed) would travel \
+                 more than a quarter of its radius per step, which the kernel's step guard \
+                 stops (too_fast): the impact bound is dt <= {} s",
+                sig(self.impact_dt, 3)
             ));
         }
         let w = self.limit.omega * dt;
