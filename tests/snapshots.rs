@@ -9,7 +9,7 @@
 use dem_kernel::{MassModel, SchemeOptions};
 use dem_validation::cases::CaseOptions;
 use dem_validation::fit::observed_order;
-use dem_validation::report::work_precision::{error_table, errors};
+use dem_validation::report::work_precision::{error_table, errors, BETA, STUDY_BETA};
 use dem_validation::sweep::grid::{dts, FIT_DT_MAX};
 use dem_validation::sweep::runner::Scene;
 use dem_validation::sweep::summary::{collision_table, wall_table};
@@ -133,7 +133,7 @@ fn collision_sweep() {
 #[test]
 fn work_precision_errors() {
     for (scene, name) in [(Scene::Wall, "wall"), (Scene::Collision, "collision")] {
-        let e = errors(scene);
+        let e = errors(scene, BETA);
         let thesis = &e[0].1;
         // The thesis reading is stable on the whole ladder for beta = 0.001 s and first order.
         let ladder = dts();
@@ -145,6 +145,12 @@ fn work_precision_errors() {
             .unzip();
         let order = observed_order(&d, &v).unwrap().order;
         assert!((0.9..1.1).contains(&order), "{name}: thesis order {order}");
-        insta::assert_snapshot!(format!("work_precision_{name}"), error_table(scene));
+        insta::assert_snapshot!(format!("work_precision_{name}"), error_table(scene, BETA));
+        // Table 4-1's beta: no order is asserted (the lagged dashpot is unstable on the coarse
+        // half of the ladder); the table is held as it is.
+        insta::assert_snapshot!(
+            format!("work_precision_{name}_beta{STUDY_BETA}"),
+            error_table(scene, STUDY_BETA)
+        );
     }
 }

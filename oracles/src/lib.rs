@@ -12,6 +12,8 @@
 //!   thesis's pulling dashpot and the no-tension model.
 //! * [`amplification`]: the per-mode factors of the kernel's three dashpot methods
 //!   against the exact flow.
+//! * [`column`]: a vertical column of disks of different radii on a floor: static
+//!   overlaps and heights, and the chain's frequencies (Sturm bisection).
 //! * [`derived`]: frequencies, damping ratio, critical damping, `dt` limit.
 //! * [`discrete`]: the exact solution of the kernel's discrete cycle for the
 //!   same linear problems, and its exact stability limit.
@@ -76,6 +78,7 @@
 
 pub mod amplification;
 pub mod collision;
+pub mod column;
 pub mod damped;
 pub mod derived;
 pub mod discrete;

@@ -82,7 +82,16 @@ pub fn section() -> Section {
     // Overlap orders by (scheme, beta, alpha), quoted in the explanation below.
     let mut wall_orders: Vec<(&str, f64, f64, f64)> = Vec::new();
     for (name, scheme) in schemes() {
-        for (beta, alpha) in [(0.0, 0.0), (0.01, 0.0), (0.1, 0.0), (0.0, 3.0), (0.01, 3.0)] {
+        // The last pair is Table 4-1's, the study's operating point (zeta = 15.8 on the wall).
+        let cases = [
+            (0.0, 0.0),
+            (0.01, 0.0),
+            (0.1, 0.0),
+            (0.0, 3.0),
+            (0.01, 3.0),
+            (0.15, 3.0),
+        ];
+        for (beta, alpha) in cases {
             let (mut eo, mut ev) = (Vec::new(), Vec::new());
             for &dt in &dts {
                 let opt = CaseOptions {
@@ -113,7 +122,7 @@ pub fn section() -> Section {
                     derived.into(),
                 ]);
             }
-            if alpha == 0.0 && beta != 0.1 {
+            if alpha == 0.0 && beta < 0.1 {
                 curves.push(Series {
                     label: format!("{name}, beta {beta}"),
                     points: dts.iter().copied().zip(eo).collect(),
@@ -121,30 +130,42 @@ pub fn section() -> Section {
             }
         }
     }
-    for beta in [0.0, 0.001, 0.01, 0.1] {
-        let e: Vec<f64> = dts
-            .iter()
-            .map(|&dt| collision::measure(&CaseOptions::thesis(dt, beta, 0.0), 0.03).velocity_error)
-            .collect();
-        let zeta = collision::oracle(
-            &CaseOptions::thesis(1e-4, beta, 0.0),
-            dem_oracles::collision::ContactModel::NoTension,
-        )
-        .zeta();
-        let (order, range) = fit_cells(observed_order(&dts, &e));
-        let derived = if beta > 0.0 { "1" } else { "2" };
-        t.row(vec![
-            "collision".into(),
-            beta.to_string(),
-            "0".into(),
-            format!("{zeta:.3}"),
-            "either".into(),
-            "v1".into(),
-            order,
-            range,
-            sig(e[0], 3),
-            derived.into(),
-        ]);
+    let collision_schemes = [
+        ("thesis", SchemeOptions::thesis()),
+        ("second order", SchemeOptions::second_order()),
+    ];
+    for (name, scheme) in collision_schemes {
+        for beta in [0.0, 0.001, 0.01, 0.1, 0.15] {
+            let e: Vec<f64> = dts
+                .iter()
+                .map(|&dt| {
+                    let opt = CaseOptions {
+                        scheme,
+                        ..CaseOptions::thesis(dt, beta, 0.0)
+                    };
+                    collision::measure(&opt, 0.03).velocity_error
+                })
+                .collect();
+            let zeta = collision::oracle(
+                &CaseOptions::thesis(1e-4, beta, 0.0),
+                dem_oracles::collision::ContactModel::NoTension,
+            )
+            .zeta();
+            let (order, range) = fit_cells(observed_order(&dts, &e));
+            let derived = if beta > 0.0 { "1" } else { "2" };
+            t.row(vec![
+                "collision".into(),
+                beta.to_string(),
+                "0".into(),
+                format!("{zeta:.3}"),
+                name.into(),
+                "v1".into(),
+                order,
+                range,
+                sig(e[0], 3),
+                derived.into(),
+            ]);
+        }
     }
     s.push(&t.render());
     let ord = |name: &str, beta: f64, alpha: f64| {
@@ -164,11 +185,13 @@ pub fn section() -> Section {
          (2) The dashpot reads the lagged half-step velocity `V^{{T - dT/2}}`: with the half-step \
          start and beta = 0.01 s the order is {}, so the lag alone costs the order. In the \
          collision the disks start touching and no force acts at n = 0, so the start convention \
-         does not matter and only the lag does. (3) The second-order scheme centres the dashpots \
-         (solved implicitly, like the thesis's global damping), starts new springs at the overlap \
+         does not matter and only the lag does. (3) The second-order scheme solves the dashpots \
+         and the global damping implicitly (the L-stable three-stage SDIRK method), starts new springs at the overlap \
          force and lets the dashpot act from the estimated moment of touch (the leapfrog impulse of \
          the first contact step is weighted by `1/2 + overlap/(|dV_n| dT)`): order {} on the wall \
-         with beta = 0.01 s and {} with alpha = 3 1/s added; the restitution orders are in the table. \
+         with beta = 0.01 s, {} with alpha = 3 1/s added, and {} at Table 4-1's beta = 0.15 s, \
+         alpha = 3 1/s (zeta = 15.8 on the wall: the study's operating point); the restitution \
+         orders are in the table. \
          Its collision v1 max-norm stays first order for beta > 0 for a measured reason: touching \
          at t = 0 is not contact (`d < r_i + r_j`), so the first half step `V^{{dT/2}} = v0` misses \
          the dashpot that acts from t = 0+ in the oracle, an O(c v0 dT / mu) error in that one \
@@ -180,6 +203,7 @@ pub fn section() -> Section {
         ord(half, 0.01, 0.0),
         ord(second, 0.01, 0.0),
         ord(second, 0.01, 3.0),
+        ord(second, 0.15, 3.0),
     ));
     s.figure(
         "figures/convergence_wall.svg",

@@ -4,6 +4,7 @@
 
 pub mod amplification;
 pub mod collision;
+pub mod column;
 pub mod convergence;
 pub mod discrete;
 pub mod errata;
@@ -118,6 +119,7 @@ pub fn validation_sections() -> Vec<Box<dyn Fn() -> Section + Send + Sync>> {
         Box::new(discrete::section),
         Box::new(convergence::section),
         Box::new(collision::section),
+        Box::new(column::section),
         Box::new(amplification::section),
         Box::new(restitution::section),
         Box::new(figures::sweep_tables::section),

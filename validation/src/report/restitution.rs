@@ -47,9 +47,9 @@ pub fn section() -> Section {
     ));
     let mut summary = Table::new(&[
         "scheme",
-        "largest dt with |error| <= 1e-3 for every beta (s)",
-        "worst |error| at dt = 1e-5 s",
-        "worst |error| at dt = 1e-4 s",
+        "largest dt with abs(error) <= 1e-3 for every beta (s)",
+        "worst abs(error) at dt = 1e-5 s",
+        "worst abs(error) at dt = 1e-4 s",
         "worst cell at dt = 1e-4 s",
     ]);
     let mut figures = Vec::new();

@@ -20,14 +20,18 @@ pub const REPEATS: usize = 5;
 /// Contact damping of both scenes, s: zeta = 0.105 on the wall and 0.149 in the collision
 /// (sphere mass), the under-damped regime, and the collision case of the issue's LAMMPS figures.
 pub const BETA: f64 = 0.001;
+/// Table 4-1's contact damping, the study's operating point: zeta = 15.8 on the wall and 22.3
+/// in the collision, where the lagged dashpot bounds the step and the trapezoidal one
+/// overshoots.
+pub const STUDY_BETA: f64 = 0.15;
 /// Target errors of the cheapest-dt table.
 pub const TARGETS: [f64; 5] = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6];
 
-/// The case of a scene at a dt under a scheme: sphere mass, beta = [`BETA`], alpha = 0.
-pub fn case(dt: f64, scheme: &Scheme) -> CaseOptions {
+/// The case of a scene at a dt under a scheme: sphere mass, contact damping `beta`, alpha = 0.
+pub fn case(dt: f64, scheme: &Scheme, beta: f64) -> CaseOptions {
     CaseOptions {
         scheme: scheme.options,
-        ..CaseOptions::thesis(dt, BETA, 0.0).with_mass_model(MassModel::Sphere)
+        ..CaseOptions::thesis(dt, beta, 0.0).with_mass_model(MassModel::Sphere)
     }
 }
 
@@ -52,15 +56,16 @@ pub fn error(scene: Scene, opt: &CaseOptions) -> Option<f64> {
     }
 }
 
-/// Errors of every scheme variant at every dt, in the order of [`variants`] and [`dts`].
-pub fn errors(scene: Scene) -> Vec<(Scheme, Vec<Option<f64>>)> {
+/// Errors of every scheme variant at every dt, in the order of [`variants`] and [`dts`], with
+/// contact damping `beta`.
+pub fn errors(scene: Scene, beta: f64) -> Vec<(Scheme, Vec<Option<f64>>)> {
     use rayon::prelude::*;
     variants()
         .into_iter()
         .map(|s| {
             let e = dts()
                 .par_iter()
-                .map(|&dt| error(scene, &case(dt, &s)))
+                .map(|&dt| error(scene, &case(dt, &s, beta)))
                 .collect();
             (s, e)
         })
@@ -75,8 +80,8 @@ fn scene_name(scene: Scene) -> &'static str {
 }
 
 /// The deterministic part: error per dt (rows) and scheme (columns), 3 significant digits.
-pub fn error_table(scene: Scene) -> String {
-    let e = errors(scene);
+pub fn error_table(scene: Scene, beta: f64) -> String {
+    let e = errors(scene, beta);
     let mut header = vec!["dt (s)".to_string(), "steps".to_string()];
     header.extend(e.iter().map(|(s, _)| s.name.clone()));
     let mut t = Table::new(&header);
@@ -99,14 +104,14 @@ struct Point {
     seconds: Option<f64>,
 }
 
-fn measure(scene: Scene, s: &Scheme, errs: &[Option<f64>]) -> Vec<Point> {
+fn measure(scene: Scene, s: &Scheme, beta: f64, errs: &[Option<f64>]) -> Vec<Point> {
     dts()
         .into_iter()
         .zip(errs)
         .map(|(dt, &error)| {
             let n = steps(scene, dt);
             let seconds = error.and_then(|_| {
-                median_time(scene, &case(dt, s), n, REPEATS)
+                median_time(scene, &case(dt, s, beta), n, REPEATS)
                     .ok()
                     .map(|d| d.as_secs_f64())
             });
@@ -120,9 +125,12 @@ fn measure(scene: Scene, s: &Scheme, errs: &[Option<f64>]) -> Vec<Point> {
         .collect()
 }
 
-fn plot(scene: Scene, x_label: &str, series: Vec<Series>) -> String {
+fn plot(scene: Scene, beta: f64, x_label: &str, series: Vec<Series>) -> String {
     LinePlot {
-        title: format!("Work-precision, {}: error vs {x_label}", scene_name(scene)),
+        title: format!(
+            "Work-precision, {}, beta = {beta} s: error vs {x_label}",
+            scene_name(scene)
+        ),
         x_label: x_label.into(),
         y_label: match scene {
             Scene::Wall => "max |overlap error| / (m g/k)".into(),
@@ -139,14 +147,20 @@ fn plot(scene: Scene, x_label: &str, series: Vec<Series>) -> String {
     })
 }
 
-fn scene_part(s: &mut Section, scene: Scene) {
+fn scene_part(s: &mut Section, scene: Scene, beta: f64) {
     let name = scene_name(scene);
+    // The file names of beta = BETA keep their names from before the study's beta was added.
+    let file = if beta == BETA {
+        name.to_string()
+    } else {
+        format!("{name}_beta{beta}")
+    };
     let mut header = vec!["scheme".to_string()];
     header.extend(TARGETS.iter().map(|t| format!("error <= {}", sig(*t, 1))));
     let mut cheapest = Table::new(&header);
     let (mut by_time, mut by_steps) = (Vec::new(), Vec::new());
-    for (scheme, errs) in errors(scene) {
-        let pts = measure(scene, &scheme, &errs);
+    for (scheme, errs) in errors(scene, beta) {
+        let pts = measure(scene, &scheme, beta, &errs);
         by_time.push(Series {
             label: scheme.name.clone(),
             points: pts
@@ -171,16 +185,19 @@ fn scene_part(s: &mut Section, scene: Scene) {
         }
         cheapest.row(row);
     }
-    s.push(&format!("### {name}"));
+    s.push(&format!("### {name}, beta = {beta} s"));
     s.figure(
-        &format!("figures/work_precision_{name}_time.svg"),
-        &format!("Work-precision, {name}: error against measured run time (median of {REPEATS})"),
-        plot(scene, "run time (s)", by_time),
+        &format!("figures/work_precision_{file}_time.svg"),
+        &format!(
+            "Work-precision, {name}, beta = {beta} s: error against measured run time (median \
+             of {REPEATS})"
+        ),
+        plot(scene, beta, "run time (s)", by_time),
     );
     s.figure(
-        &format!("figures/work_precision_{name}_steps.svg"),
-        &format!("Work-precision, {name}: error against step count"),
-        plot(scene, "steps", by_steps),
+        &format!("figures/work_precision_{file}_steps.svg"),
+        &format!("Work-precision, {name}, beta = {beta} s: error against step count"),
+        plot(scene, beta, "steps", by_steps),
     );
     s.push(&cheapest.render());
 }
@@ -192,7 +209,9 @@ pub fn section() -> Section {
         "Every scheme variant that acts on these scenes, named start/onset/damping: start \
          convention x onset rule x dashpot reading (the history update does not act here, the \
          contact normal never turns, which `sweep::schemes` tests bit for bit), sphere \
-         mass, beta = {BETA} s, alpha = 0, every dt of the sweep ladder. Error: the wall's max \
+         mass, beta = {BETA} s (under-damped) and Table 4-1's {STUDY_BETA} s (the study's \
+         operating point, zeta = 15.8 on the wall and 22.3 in the collision), alpha = 0, every \
+         dt of the sweep ladder. Error: the wall's max \
          overlap error over `m g / k`, the collision's max disk-1 velocity error over v0, over the \
          sweeps' run lengths. Time: median of {REPEATS} runs of the bare kernel loop (set-up and \
          steps, no recording), measured while the rest of the report ran in parallel, so the \
@@ -200,7 +219,9 @@ pub fn section() -> Section {
          on the y axis and take the leftmost curve that reaches it; the tables give the largest dt \
          of the ladder that meets each target (with its steps and median time)."
     ));
-    scene_part(&mut s, Scene::Wall);
-    scene_part(&mut s, Scene::Collision);
+    for beta in [BETA, STUDY_BETA] {
+        scene_part(&mut s, Scene::Wall, beta);
+        scene_part(&mut s, Scene::Collision, beta);
+    }
     s
 }
