@@ -30,57 +30,12 @@
 
 use std::time::Instant;
 
-use dem_kernel::{
-    AllPairs, Damping, Frictionless, Material, NoExternal, NoLedger, Particles, SchemeOptions,
-    Setup, Simulation, Vec2, Wall,
+use dem_kernel::{Damping, SchemeOptions};
+use dem_validation::cases::column::{
+    material, oracle, overlaps, simulation, thesis_limit, RADII, T_END,
 };
-use dem_oracles::column::Column;
-use dem_oracles::discrete::LinearRecurrence;
 
-/// Radii bottom to top, m.
-const RADII: [f64; 5] = [0.005, 0.0075, 0.006, 0.010, 0.0055];
-const G: f64 = 9.81;
-/// Settling time, s: the slowest mode decays as e^{-6.67 t}, so 5 s takes the initial
-/// displacement (about 1 mm) below 1e-17 m.
-const T_END: f64 = 5.0;
 const EPS: f64 = f64::EPSILON;
-
-fn material() -> Material {
-    Material {
-        friction_angle_deg: 0.0,
-        ..Material::table_4_1()
-    }
-}
-
-fn oracle() -> Column {
-    let m = material();
-    let masses = RADII
-        .iter()
-        .map(|&r| m.mass_model.mass(r, m.density))
-        .collect();
-    Column::new(RADII.to_vec(), masses, m.kn, G)
-}
-
-/// The thesis scheme's predicted stable step: the least over the chain's modes of the lagged
-/// limit `4/(sqrt(4 omega^2 + gamma^2) + gamma)`, `gamma = beta omega^2` the mode's dashpot
-/// (the global damping, centred, does not lower it).
-fn thesis_limit() -> f64 {
-    let beta = material().beta;
-    oracle()
-        .frequencies()
-        .into_iter()
-        .map(|w| {
-            LinearRecurrence {
-                omega2: w * w,
-                c_over_m: beta * w * w,
-                alpha: material().alpha,
-                f_over_m: 0.0,
-                dt: 1.0,
-            }
-            .max_stable_dt()
-        })
-        .fold(f64::INFINITY, f64::min)
-}
 
 /// The settled column as the kernel left it.
 struct Settled {
@@ -97,28 +52,7 @@ struct Settled {
 }
 
 fn settle(options: SchemeOptions, dt: f64) -> Settled {
-    let material = material();
-    let column = oracle();
-    let mut particles = Particles::new();
-    for (r, y) in RADII.iter().zip(column.touching_heights()) {
-        particles.push(
-            Vec2::new(0.0, y),
-            Vec2::zeros(),
-            0.0,
-            *r,
-            material.density,
-            material.mass_model,
-        );
-    }
-    let setup = Setup {
-        particles,
-        walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap()],
-        material,
-        gravity: Vec2::new(0.0, -G),
-        dt,
-        options,
-    };
-    let mut sim = Simulation::new(setup, AllPairs, Frictionless, NoExternal, NoLedger);
+    let mut sim = simulation(options, dt);
     let steps = (T_END / dt).round() as u64;
     let start = Instant::now();
     let mut formed = false;
@@ -142,10 +76,7 @@ fn settle(options: SchemeOptions, dt: f64) -> Settled {
             "disk {i} moved sideways"
         );
     }
-    let mut overlaps = vec![RADII[0] - p.pos[0].y];
-    for c in 1..RADII.len() {
-        overlaps.push(RADII[c - 1] + RADII[c] - (p.pos[c].y - p.pos[c - 1].y));
-    }
+    let overlaps = overlaps(p);
     let mut springs = vec![0.0; RADII.len()];
     for (_, i, h) in sim.wall_contact_list() {
         assert_eq!(i, 0, "only the bottom disk touches the floor");

@@ -2,6 +2,7 @@
 //! so that they can be held against the oracles.
 
 pub mod collision;
+pub mod column;
 pub mod wall;
 
 use dem_kernel::{Failure, MassModel, SchemeOptions};

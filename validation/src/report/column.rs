@@ -2,60 +2,9 @@
 //! against the chain's closed form ([`dem_oracles::column`]; issue 12, item 4(b)).
 
 use super::Section;
+use crate::cases::column::{material, oracle, overlaps, simulation, thesis_limit, RADII, T_END};
 use crate::markdown::{sig, Table};
-use dem_kernel::{
-    AllPairs, Damping, Frictionless, Material, NoExternal, NoLedger, Particles, SchemeOptions,
-    Setup, Simulation, Vec2, Wall,
-};
-use dem_oracles::column::Column;
-use dem_oracles::discrete::LinearRecurrence;
-
-/// Radii of the column, bottom to top, m.
-pub const RADII: [f64; 5] = [0.005, 0.0075, 0.006, 0.010, 0.0055];
-
-/// Gravitational acceleration, m/s^2.
-const G: f64 = 9.81;
-
-/// Settling time, s (the slowest mode decays as `e^{-6.67 t}`).
-pub const T_END: f64 = 5.0;
-
-/// Table 4-1 without friction (beta = 0.15 s, alpha = 3 1/s, sphere mass).
-pub fn material() -> Material {
-    Material {
-        friction_angle_deg: 0.0,
-        ..Material::table_4_1()
-    }
-}
-
-/// The closed form of the column.
-pub fn oracle() -> Column {
-    let m = material();
-    let masses = RADII
-        .iter()
-        .map(|&r| m.mass_model.mass(r, m.density))
-        .collect();
-    Column::new(RADII.to_vec(), masses, m.kn, G)
-}
-
-/// The thesis scheme's predicted stable step: the least over the chain's modes of the lagged
-/// dashpot's limit ([`LinearRecurrence::max_stable_dt`], `gamma = beta omega^2`).
-pub fn thesis_limit() -> f64 {
-    let m = material();
-    oracle()
-        .frequencies()
-        .into_iter()
-        .map(|w| {
-            LinearRecurrence {
-                omega2: w * w,
-                c_over_m: m.beta * w * w,
-                alpha: m.alpha,
-                f_over_m: 0.0,
-                dt: 1.0,
-            }
-            .max_stable_dt()
-        })
-        .fold(f64::INFINITY, f64::min)
-}
+use dem_kernel::{Damping, SchemeOptions};
 
 /// The schemes of the section with their steps: the study's (L-stable dashpots) and its
 /// trapezoidal variant at dt = 1e-4 s, the thesis scheme at half its predicted limit.
@@ -94,36 +43,13 @@ pub struct Settled {
 /// Settles the column from rest, each disk just touching the one below, or `None` if the
 /// kernel stopped the run.
 pub fn settle(options: SchemeOptions, dt: f64) -> Option<Settled> {
-    let material = material();
-    let mut particles = Particles::new();
-    for (r, y) in RADII.iter().zip(oracle().touching_heights()) {
-        particles.push(
-            Vec2::new(0.0, y),
-            Vec2::zeros(),
-            0.0,
-            *r,
-            material.density,
-            material.mass_model,
-        );
-    }
-    let setup = Setup {
-        particles,
-        walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0))?],
-        material,
-        gravity: Vec2::new(0.0, -G),
-        dt,
-        options,
-    };
-    let mut sim = Simulation::new(setup, AllPairs, Frictionless, NoExternal, NoLedger);
+    let mut sim = simulation(options, dt);
     let steps = (T_END / dt).round() as u64;
     for _ in 0..steps {
         sim.step().ok()?;
     }
     let p = sim.particles();
-    let mut overlaps = vec![RADII[0] - p.pos[0].y];
-    for c in 1..RADII.len() {
-        overlaps.push(RADII[c - 1] + RADII[c] - (p.pos[c].y - p.pos[c - 1].y));
-    }
+    let overlaps = overlaps(p);
     Some(Settled {
         overlaps,
         heights: p.pos.iter().map(|x| x.y).collect(),
