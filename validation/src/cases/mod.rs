@@ -3,6 +3,7 @@
 
 pub mod collision;
 pub mod column;
+pub mod friction;
 pub mod wall;
 
 use dem_kernel::{Failure, MassModel, SchemeOptions};

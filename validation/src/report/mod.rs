@@ -9,6 +9,7 @@ pub mod convergence;
 pub mod discrete;
 pub mod errata;
 pub mod figures;
+pub mod friction;
 pub mod restitution;
 pub mod work_precision;
 
@@ -122,6 +123,7 @@ pub fn validation_sections() -> Vec<Box<dyn Fn() -> Section + Send + Sync>> {
         Box::new(column::section),
         Box::new(amplification::section),
         Box::new(restitution::section),
+        Box::new(friction::section),
         Box::new(figures::sweep_tables::section),
         Box::new(figures::settling::section),
         Box::new(figures::time_step::section),

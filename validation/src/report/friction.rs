@@ -1,0 +1,138 @@
+//! Section: observed orders where friction acts ([`crate::cases::friction`]; issue 12, item 3).
+
+use super::Section;
+use crate::cases::friction::FrictionCase;
+use crate::fit::observed_order;
+use crate::markdown::{sig, Table};
+use dem_kernel::SchemeOptions;
+use rayon::prelude::*;
+
+/// The step ladder: 1e-4 s halved six times.
+pub fn ladder() -> Vec<f64> {
+    (0..7).map(|k| 1e-4 / 2f64.powi(k)).collect()
+}
+
+/// Self-convergence of one case under one scheme: the differences `|q(h) - q(h/2)|` of each
+/// quantity `(v_t, v_n, omega)` at the coarser step of each pair, or `None` if a run stopped.
+pub fn differences(case: FrictionCase, scheme: SchemeOptions) -> Option<Vec<[f64; 3]>> {
+    let runs: Vec<Option<[f64; 3]>> = ladder()
+        .par_iter()
+        .map(|&dt| case.run(scheme, dt))
+        .collect();
+    let runs: Vec<[f64; 3]> = runs.into_iter().collect::<Option<_>>()?;
+    Some(
+        runs.windows(2)
+            .map(|w| [0, 1, 2].map(|c| (w[0][c] - w[1][c]).abs()))
+            .collect(),
+    )
+}
+
+/// Builds the section.
+pub fn section() -> Section {
+    let mut s = Section::new("Friction: observed orders in sliding and stick-slip");
+    s.push(
+        "Where the tangential law acts there is no closed form with the kernel's incremental \
+         spring, so the order is observed by self-convergence: `e(h) = |q(h) - q(h/2)|` for the \
+         final tangential velocity `v_t`, normal velocity `v_n` and spin `omega`, fitted over \
+         h = 1e-4 s to 3.1e-6 s (the coarser step of each pair). Oblique impacts on a floor \
+         without gravity (normal speed 0.1 m/s; `v_t` = 2 m/s slides throughout the contact, \
+         0.05 m/s starts sliding and sticks within it, as the spin catches up with the \
+         rolling speed) and a disk released on an incline above (70 deg) and below (30 deg) \
+         the rolling limit `tan theta <= 3.5 tan phi` (67.8 deg): 7.5 mm, sphere mass, \
+         Table 4-1's K_t and phi, zeta = 0.1 on the wall, the default sliding split.",
+    );
+    let mut t = Table::new(&[
+        "case",
+        "scheme",
+        "order v_t",
+        "order v_n",
+        "order omega",
+        "e(1e-4 s) v_t (m/s)",
+        "e(1e-4 s) omega (1/s)",
+    ]);
+    let schemes = [
+        ("thesis", SchemeOptions::thesis()),
+        ("second_order", SchemeOptions::second_order()),
+    ];
+    let dts: Vec<f64> = ladder()[..ladder().len() - 1].to_vec();
+    for case in FrictionCase::all() {
+        for (name, scheme) in schemes {
+            let Some(d) = differences(case, scheme) else {
+                t.row(vec![
+                    case.name(),
+                    name.into(),
+                    "unstable".into(),
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                ]);
+                continue;
+            };
+            let order = |c: usize| {
+                let e: Vec<f64> = d.iter().map(|x| x[c]).collect();
+                observed_order(&dts, &e).map_or("-".into(), |f| format!("{:.2}", f.order))
+            };
+            // On the incline the disk never leaves its rest overlap: v_n differences are
+            // round-off, with no order to fit.
+            let v_n = match case {
+                FrictionCase::Incline { .. } => "- (at rest)".into(),
+                FrictionCase::Impact { .. } => order(1),
+            };
+            t.row(vec![
+                case.name(),
+                name.into(),
+                order(0),
+                v_n,
+                order(2),
+                sig(d[0][0], 2),
+                sig(d[0][2], 2),
+            ]);
+        }
+    }
+    s.push(&t.render());
+    s.push(
+        "Measured: the normal velocity of the impact is second order in the second-order \
+         scheme (first in the thesis scheme), but the tangential velocity and the spin are first \
+         order in both schemes, in gross sliding, on the sliding incline and also on the \
+         sticking one. Through the stick-slip transition (v_t = 0.05 m/s) the differences do not \
+         fall regularly at all (fitted slopes 0.2 and -0.5): the step in which the contact \
+         switches between sticking and sliding applies the new regime to the whole step \
+         instead of from the moment of the switch, an O(dt) impulse error whose size depends on \
+         where in the step the switch falls. Why the sticking incline is first order too is not \
+         yet found: the tangential spring's increment, the torque and the implicit tangential \
+         dashpot are all centred, so some ingredient of the tangential path (candidates: the \
+         DissipativeCoulomb split's predicted status, the rotation of the contact frame, the \
+         start of the tangential spring from zero at t = 0) is first order. Friction at second \
+         order is therefore not delivered: the study's Delta-S, which is dominated by sliding \
+         contacts, carries this first-order error (its size at dt = 1e-4 s is what the \
+         ensemble check against the thesis scheme at dt = 1e-6 s measures).",
+    );
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What the section claims, held: in gross sliding the second-order scheme's normal
+    /// velocity converges at order 2 and its tangential velocity at order 1 (the thesis
+    /// scheme: 1 and 1), to +-0.2.
+    #[test]
+    fn gross_sliding_orders() {
+        let dts: Vec<f64> = ladder()[..ladder().len() - 1].to_vec();
+        let case = FrictionCase::Impact { v_t: 2.0 };
+        for (scheme, normal) in [
+            (SchemeOptions::second_order(), 2.0),
+            (SchemeOptions::thesis(), 1.0),
+        ] {
+            let d = differences(case, scheme).expect("stable");
+            let order = |c: usize| {
+                let e: Vec<f64> = d.iter().map(|x| x[c]).collect();
+                observed_order(&dts, &e).unwrap().order
+            };
+            assert!((order(1) - normal).abs() <= 0.2, "v_n {}", order(1));
+            assert!((order(0) - 1.0).abs() <= 0.2, "v_t {}", order(0));
+        }
+    }
+}
