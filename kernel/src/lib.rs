@@ -38,7 +38,7 @@ pub use material::{ContactPhysics, MassModel, Material};
 pub use math::Vec2;
 pub use nbs::Nbs;
 pub use particles::Particles;
-pub use scheme::{Damping, HistoryUpdate, Onset, SchemeOptions, StartVelocity};
+pub use scheme::{Damping, HistoryUpdate, Onset, SchemeOptions, StartVelocity, NUMERICS};
 pub use simulation::{PhaseTimes, Setup, Simulation};
 pub use skin::Skin;
 pub use wall::Wall;

@@ -1,5 +1,12 @@
 //! Readings of the thesis's scheme where section 3.7 is silent (see DESIGN.md, Conventions).
 
+/// The revision of the kernel's arithmetic: changed by every commit that means to change
+/// results (a scheme's method, a law's formula), so that stored results keyed on it (the slope
+/// study's finished runs and checkpoints) are not taken for the new kernel's. A scheme's name
+/// alone did not do: `second_order` kept its name when its dashpots became L-stable.
+pub const NUMERICS: &str =
+    "2026-12-17: l_stable dashpots, three-stage SDIRK gamma = (3 + sqrt 3)/6";
+
 /// How the first half-step velocity is obtained from the scene's `v(0)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum StartVelocity {

@@ -83,12 +83,13 @@ impl RunSpec {
     }
 
     /// What a saved result or checkpoint must match to be reused: a 64-bit FNV-1a digest of
-    /// this spec, of the kernel options its scheme stands for and of the packing's file text
-    /// (so a regenerated packing, a checkpoint left by a run of another spec under the same
-    /// id, or a result of an earlier meaning of `second_order` is never taken for this run).
+    /// this spec, of the kernel options its scheme stands for, of the kernel's
+    /// [`dem_kernel::NUMERICS`] revision and of the packing's file text (so a regenerated
+    /// packing, a checkpoint left by a run of another spec under the same id, or a result of an
+    /// earlier kernel is never taken for this run).
     pub fn key(&self, packing: &PackingState) -> u64 {
         let spec = serde_json::to_string(self).expect("a RunSpec serialises");
-        let options = format!("{:?}\n", self.scheme.options());
+        let options = format!("{:?}\n{}\n", self.scheme.options(), dem_kernel::NUMERICS);
         let packing = file::to_toml(packing, "");
         [
             RESULT_FORMAT,
