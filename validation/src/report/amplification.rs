@@ -91,61 +91,65 @@ pub fn section() -> Section {
             ..Style::default()
         }),
     );
-    // The two moduli of the full one-step matrix at the study's omega dT.
+    // The fast (dashpot) mode of the full one-step matrix at the study's omega dT: the smaller
+    // modulus (the larger, the slow spring mode, is within 1e-3 of the exact one for every
+    // method where it is stable, so it is given in the text, not drawn over).
     let zetas: Vec<f64> = grid().iter().map(|x| x / (omega * dt)).collect();
-    let mut modes = vec![
-        Series {
-            label: "exact, larger".into(),
-            points: zetas
-                .iter()
-                .map(|&z| (z * omega * dt, exact_moduli(omega, z, dt).0))
-                .collect(),
-        },
-        Series {
-            label: "exact, smaller".into(),
-            points: zetas
-                .iter()
-                .map(|&z| (z * omega * dt, exact_moduli(omega, z, dt).1))
-                .collect(),
-        },
-    ];
+    let shown = |r: f64| (1e-8..=10.0).contains(&r);
+    let mut modes = vec![Series {
+        label: "exact".into(),
+        points: zetas
+            .iter()
+            .map(|&z| (z * omega * dt, exact_moduli(omega, z, dt).1))
+            .filter(|(_, r)| shown(*r))
+            .collect(),
+    }];
     for m in METHODS {
-        for (which, pick) in [("larger", 0), ("smaller", 1)] {
-            modes.push(Series {
-                label: format!("{}, {which}", label(m)),
-                points: zetas
-                    .iter()
-                    .map(|&z| {
-                        let (a, b) = m.moduli(omega, z, dt);
-                        (z * omega * dt, if pick == 0 { a } else { b })
-                    })
-                    .filter(|(_, r)| *r <= 10.0)
-                    .collect(),
-            });
-        }
+        modes.push(Series {
+            label: label(m),
+            points: zetas
+                .iter()
+                .map(|&z| (z * omega * dt, m.moduli(omega, z, dt).1))
+                .filter(|(_, r)| shown(*r))
+                .collect(),
+        });
     }
+    let slow_gap = METHODS
+        .iter()
+        .flat_map(|&m| {
+            zetas.iter().filter_map(move |&z| {
+                let (a, _) = m.moduli(omega, z, dt);
+                let exact = exact_moduli(omega, z, dt).0;
+                (a <= 1.0).then(|| (a - exact).abs())
+            })
+        })
+        .fold(0.0, f64::max);
     let plot = LinePlot {
         title: format!(
-            "Eigenvalue moduli of one step, omega dT = {}",
+            "Fast mode: smaller eigenvalue modulus per step, omega dT = {}",
             sig(omega * dt, 3)
         ),
         x_label: "zeta omega dT".into(),
-        y_label: "|eigenvalue|".into(),
+        y_label: "|smaller eigenvalue|".into(),
         x_scale: Scale::Log,
         y_scale: Scale::Log,
         series: modes,
     };
     s.figure(
         "figures/amplification_modes.svg",
-        "Both eigenvalue moduli of the one-step matrix of the study's contact mode (5 mm disks, \
-         dt = 1e-4 s) against the exact flow's, over the damping: where zeta > 1 the exact flow \
-         has a slow (spring) and a fast (dashpot) mode; every method follows the slow one, and \
-         only the L-stable method also kills the fast one (the trapezoidal's stays near 1 in \
-         modulus, alternating in sign; the lagged one leaves the plot where it turns unstable)",
+        &format!(
+            "The fast (dashpot) mode of the study's contact (5 mm disks, dt = 1e-4 s): the \
+             smaller eigenvalue modulus of the one-step matrix against the exact flow's, over \
+             the damping (drawn between 1e-8 and 10). The trapezoidal one stays near 1 \
+             (alternating in sign: the overshoot), the lagged one leaves the plot where it turns \
+             unstable, the L-stable one falls like the exact one, later. The larger modulus \
+             (the slow spring mode) is within {} of the exact one for every method wherever \
+             the method is stable",
+            sig(slow_gap, 2)
+        ),
         plot.to_svg_styled(&Style {
             legend: Legend::LowerLeft,
-            dashed: vec![1, 3, 5, 7],
-            colours: vec![9, 9, 0, 0, 1, 1, 2, 2],
+            colours: vec![9, 1, 2, 3],
             ..Style::default()
         }),
     );
