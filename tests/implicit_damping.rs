@@ -213,3 +213,25 @@ fn energy_books_balance_for_a_sliding_disk_with_implicit_damping() {
         t.work_body
     );
 }
+
+/// The restitution map's claim for the study's scheme (reports/validation.md): every beta from
+/// 1e-4 to 10 s within 1e-3 (absolute, in e) of the no-tension closed form at every dt of the
+/// map up to 1e-4 s; and the trapezoidal rule's failure it replaces, beta = 10 s at
+/// dt = 1e-5 s, off by more than 0.5.
+#[test]
+fn l_stable_restitution_is_within_1e_3_for_every_beta_up_to_1e_4_s() {
+    use dem_validation::sweep::restitution::{cell, BETAS, DTS};
+    for beta in BETAS {
+        for dt in DTS.into_iter().filter(|&dt| dt <= 1e-4) {
+            let c = cell(SchemeOptions::second_order(), beta, dt);
+            let e = c.error().expect("stable");
+            assert!(e.abs() <= 1e-3, "beta {beta} dt {dt}: {e}");
+        }
+    }
+    let trapezoidal = SchemeOptions {
+        damping: Damping::Trapezoidal,
+        ..SchemeOptions::second_order()
+    };
+    let e = cell(trapezoidal, 10.0, 1e-5).error().unwrap();
+    assert!(e > 0.5, "{e}");
+}

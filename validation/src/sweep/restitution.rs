@@ -18,8 +18,9 @@ pub const BETAS: [f64; 12] = [
     1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.15, 0.3, 1.0, 3.0, 10.0,
 ];
 
-/// The time steps of the map, s.
-pub const DTS: [f64; 8] = [1e-6, 3e-6, 1e-5, 3e-5, 1e-4, 3e-4, 6e-4, 1e-3];
+/// The time steps of the map, s. 2e-4 s puts this pair (7.5 mm) at omega dT = 0.059, about the
+/// study's contact (two 5 mm disks at dt = 1e-4 s: omega dT = 0.055).
+pub const DTS: [f64; 9] = [1e-6, 3e-6, 1e-5, 3e-5, 1e-4, 2e-4, 3e-4, 6e-4, 1e-3];
 
 /// The schemes of the map: the thesis reading and the second-order scheme with each implicit
 /// dashpot method (the L-stable one is `second_order`'s).
