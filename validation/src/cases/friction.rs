@@ -64,10 +64,15 @@ impl FrictionCase {
         }
     }
 
-    fn setup(&self, options: SchemeOptions, dt: f64) -> Setup {
+    /// The contact damping of the scenes: zeta = 0.1 on the wall.
+    pub fn beta() -> f64 {
+        let base = Material::table_4_1();
+        2.0 * 0.1 * (base.mass_model.mass(RADIUS, base.density) / base.kn).sqrt()
+    }
+
+    fn setup(&self, options: SchemeOptions, dt: f64, beta: f64) -> Setup {
         let base = Material::table_4_1();
         let m = base.mass_model.mass(RADIUS, base.density);
-        let beta = 2.0 * 0.1 * (m / base.kn).sqrt();
         let material = Material {
             beta,
             alpha: 0.0,
@@ -101,8 +106,9 @@ impl FrictionCase {
 
     /// The quantities at the end (or `None` if the run stopped): the velocity along and across
     /// the wall and the spin, `(v_t, v_n, omega)`; on the incline `v_t` is along the slope.
-    pub fn run(&self, options: SchemeOptions, dt: f64) -> Option<[f64; 3]> {
-        let setup = self.setup(options, dt);
+    /// Contact damping `beta` ([`Self::beta`] in the report's main table).
+    pub fn run(&self, options: SchemeOptions, dt: f64, beta: f64) -> Option<[f64; 3]> {
+        let setup = self.setup(options, dt, beta);
         let n = setup.walls[0].normal;
         let t = Vec2::new(n.y, -n.x);
         let mut sim = Simulation::new(setup, NoPairs, DissipativeCoulomb, NoExternal, NoLedger);

@@ -14,10 +14,10 @@ pub fn ladder() -> Vec<f64> {
 
 /// Self-convergence of one case under one scheme: the differences `|q(h) - q(h/2)|` of each
 /// quantity `(v_t, v_n, omega)` at the coarser step of each pair, or `None` if a run stopped.
-pub fn differences(case: FrictionCase, scheme: SchemeOptions) -> Option<Vec<[f64; 3]>> {
+pub fn differences(case: FrictionCase, scheme: SchemeOptions, beta: f64) -> Option<Vec<[f64; 3]>> {
     let runs: Vec<Option<[f64; 3]>> = ladder()
         .par_iter()
-        .map(|&dt| case.run(scheme, dt))
+        .map(|&dt| case.run(scheme, dt, beta))
         .collect();
     let runs: Vec<[f64; 3]> = runs.into_iter().collect::<Option<_>>()?;
     Some(
@@ -57,7 +57,7 @@ pub fn section() -> Section {
     let dts: Vec<f64> = ladder()[..ladder().len() - 1].to_vec();
     for case in FrictionCase::all() {
         for (name, scheme) in schemes {
-            let Some(d) = differences(case, scheme) else {
+            let Some(d) = differences(case, scheme, FrictionCase::beta()) else {
                 t.row(vec![
                     case.name(),
                     name.into(),
@@ -91,6 +91,7 @@ pub fn section() -> Section {
         }
     }
     s.push(&t.render());
+    s.push(&ingredients());
     s.push(
         "Measured: the normal velocity of the impact is second order in the second-order \
          scheme (first in the thesis scheme), but the tangential velocity and the spin are first \
@@ -99,11 +100,13 @@ pub fn section() -> Section {
          fall regularly at all (fitted slopes 0.2 and -0.5): the step in which the contact \
          switches between sticking and sliding applies the new regime to the whole step \
          instead of from the moment of the switch, an O(dt) impulse error whose size depends on \
-         where in the step the switch falls. Why the sticking incline is first order too is not \
-         yet found: the tangential spring's increment, the torque and the implicit tangential \
-         dashpot are all centred, so some ingredient of the tangential path (candidates: the \
-         DissipativeCoulomb split's predicted status, the rotation of the contact frame, the \
-         start of the tangential spring from zero at t = 0) is first order. Friction at second \
+         where in the step the switch falls. On the sticking incline the table above localises \
+         the first-order ingredient (measured at this commit: without damping the thesis \
+         scheme is order 2.00 there, and so is each ingredient alone but the half-step start, \
+         at 1.00): the half-step start, `V^{dT/2} = v(0) + a(0) dT/2`, acts on the tangential \
+         path at first order; what in it does (the first, fresh step adds no spring increment \
+         and takes h = dT/2 for both v and omega) is not yet found. \
+         Friction at second \
          order is therefore not delivered: the study's Delta-S, which is dominated by sliding \
          contacts, carries this first-order error (its size at dt = 1e-4 s is what the \
          ensemble check against the thesis scheme at dt = 1e-6 s measures).",
@@ -111,9 +114,99 @@ pub fn section() -> Section {
     s
 }
 
+/// Which ingredient of the second-order scheme makes the sticking incline first order: the
+/// thesis scheme with one ingredient switched at a time, without contact damping (beta = 0,
+/// where the lagged dashpot's own first order is absent), observed order of `v_t`.
+fn ingredients() -> String {
+    use dem_kernel::{Damping, Onset, StartVelocity};
+    let thesis = SchemeOptions::thesis();
+    let variants = [
+        ("thesis", thesis),
+        (
+            "thesis + half-step start",
+            SchemeOptions {
+                start: StartVelocity::HalfStep,
+                ..thesis
+            },
+        ),
+        (
+            "thesis + onset at the overlap force",
+            SchemeOptions {
+                onset: Onset::Overlap,
+                ..thesis
+            },
+        ),
+        (
+            "thesis + trapezoidal dashpots",
+            SchemeOptions {
+                damping: Damping::Trapezoidal,
+                ..thesis
+            },
+        ),
+        (
+            "thesis + l_stable dashpots",
+            SchemeOptions {
+                damping: Damping::LStable,
+                ..thesis
+            },
+        ),
+        ("second_order", SchemeOptions::second_order()),
+    ];
+    let dts: Vec<f64> = ladder()[..ladder().len() - 1].to_vec();
+    let mut t = Table::new(&[
+        "scheme (beta = 0)",
+        "order v_t",
+        "order omega",
+        "e(1e-4 s) v_t",
+    ]);
+    for (name, scheme) in variants {
+        let d = differences(FrictionCase::Incline { degrees: 30.0 }, scheme, 0.0);
+        let cells = match d {
+            None => vec!["unstable".into(), "-".into(), "-".into()],
+            Some(d) => {
+                let order = |c: usize| {
+                    let e: Vec<f64> = d.iter().map(|x| x[c]).collect();
+                    observed_order(&dts, &e).map_or("-".into(), |f| format!("{:.2}", f.order))
+                };
+                vec![order(0), order(2), sig(d[0][0], 2)]
+            }
+        };
+        let mut row = vec![name.to_string()];
+        row.extend(cells);
+        t.row(row);
+    }
+    format!(
+        "The sticking incline (30 deg) without contact damping, one ingredient of the \
+         second-order scheme at a time:\n\n{}",
+        t.render()
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The page's localisation, held (so a fix of the half-step start's tangential path shows
+    /// here, and the page's text is then rewritten): on the sticking incline without damping
+    /// the thesis scheme and each ingredient but the half-step start are second order in v_t,
+    /// the half-step start first order, to +-0.2.
+    #[test]
+    fn the_half_step_start_is_the_first_order_ingredient_on_the_sticking_incline() {
+        use dem_kernel::StartVelocity;
+        let dts: Vec<f64> = ladder()[..ladder().len() - 1].to_vec();
+        let order = |scheme| {
+            let d = differences(FrictionCase::Incline { degrees: 30.0 }, scheme, 0.0).unwrap();
+            let e: Vec<f64> = d.iter().map(|x| x[0]).collect();
+            observed_order(&dts, &e).unwrap().order
+        };
+        let thesis = SchemeOptions::thesis();
+        let half_step = SchemeOptions {
+            start: StartVelocity::HalfStep,
+            ..thesis
+        };
+        assert!((order(thesis) - 2.0).abs() <= 0.2);
+        assert!((order(half_step) - 1.0).abs() <= 0.2);
+    }
 
     /// What the section claims, held: in gross sliding the second-order scheme's normal
     /// velocity converges at order 2 and its tangential velocity at order 1 (the thesis
@@ -126,7 +219,7 @@ mod tests {
             (SchemeOptions::second_order(), 2.0),
             (SchemeOptions::thesis(), 1.0),
         ] {
-            let d = differences(case, scheme).expect("stable");
+            let d = differences(case, scheme, FrictionCase::beta()).expect("stable");
             let order = |c: usize| {
                 let e: Vec<f64> = d.iter().map(|x| x[c]).collect();
                 observed_order(&dts, &e).unwrap().order
