@@ -106,7 +106,9 @@ impl FrictionCase {
 
     /// The quantities at the end (or `None` if the run stopped): the velocity along and across
     /// the wall and the spin, `(v_t, v_n, omega)`; on the incline `v_t` is along the slope.
-    /// Contact damping `beta` ([`Self::beta`] in the report's main table).
+    /// Synchronous values at `t_N`, the mean of the half-step velocities either side (the
+    /// half-step velocity alone is `v(t_N - dT/2)`, a first-order reading of `v(t_N)` wherever
+    /// the disk accelerates). Contact damping `beta` ([`Self::beta`] in the report's main table).
     pub fn run(&self, options: SchemeOptions, dt: f64, beta: f64) -> Option<[f64; 3]> {
         let setup = self.setup(options, dt, beta);
         let n = setup.walls[0].normal;
@@ -116,7 +118,10 @@ impl FrictionCase {
         for _ in 0..steps {
             sim.step().ok()?;
         }
-        let p = sim.particles();
-        Some([p.vel[0].dot(&t), p.vel[0].dot(&n), p.omega[0]])
+        let read = |p: &Particles| [p.vel[0].dot(&t), p.vel[0].dot(&n), p.omega[0]];
+        let before = read(sim.particles());
+        sim.step().ok()?;
+        let after = read(sim.particles());
+        Some([0, 1, 2].map(|c| 0.5 * (before[c] + after[c])))
     }
 }

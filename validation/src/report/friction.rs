@@ -93,28 +93,28 @@ pub fn section() -> Section {
     s.push(&t.render());
     s.push(&ingredients());
     s.push(
-        "Measured: the normal velocity of the impact is second order in the second-order \
-         scheme (first in the thesis scheme), but the tangential velocity and the spin are first \
-         order in both schemes, in gross sliding, on the sliding incline and also on the \
-         sticking one. Through the stick-slip transition (v_t = 0.05 m/s) the differences do not \
-         fall regularly at all (fitted slopes 0.2 and -0.5): the step in which the contact \
-         switches between sticking and sliding applies the new regime to the whole step \
-         instead of from the moment of the switch, an O(dt) impulse error whose size depends on \
-         where in the step the switch falls. On the sticking incline the table above localises \
-         the first-order ingredient (measured at this commit: without damping the thesis \
-         scheme is order 2.00 there, and so is each ingredient alone but the half-step start, \
-         at 1.00): the half-step start, `V^{dT/2} = v(0) + a(0) dT/2`, acts on the tangential \
-         path at first order; what in it does (the first, fresh step adds no spring increment \
-         and takes h = dT/2 for both v and omega) is not yet found. \
-         Friction at second \
-         order is therefore not delivered: the study's Delta-S, which is dominated by sliding \
-         contacts, carries this first-order error (its size at dt = 1e-4 s is what the \
-         ensemble check against the thesis scheme at dt = 1e-6 s measures).",
+        "Measured (velocities are synchronous, the mean of the half-step velocities either side \
+         of the end time: the half-step velocity alone reads `v(t - dT/2)`, first order wherever \
+         the disk accelerates, which an earlier version of this page mistook for a first-order \
+         tangential law). Where the contact never switches regime the second-order scheme is \
+         second order: the sticking incline (v_t and omega) and the normal velocity of the \
+         impacts; the table without damping shows that the thesis start is what makes the \
+         thesis scheme first order there. Where friction slides from the first contact step, \
+         the order falls: gross sliding at the impact (v_t and omega first order in both \
+         schemes) and partly the sliding incline. Through the stick-slip transition \
+         (v_t = 0.05 m/s) the differences do not fall regularly at all. The cause in both: the \
+         Coulomb limit is a non-smooth switch evaluated once per step, so the step in which a \
+         contact starts sliding (at touch-down, within the step) or switches between sticking \
+         and sliding applies the new regime to the whole step instead of from the moment of \
+         the switch, an O(dt) impulse error whose size depends on where in the step the event \
+         falls. The onset weight that makes the normal dashpot second order at touch-down has \
+         no tangential counterpart yet: that is what second-order friction in gross sliding \
+         needs; a switch within the step cannot be made second order without locating it.",
     );
     s
 }
 
-/// Which ingredient of the second-order scheme makes the sticking incline first order: the
+/// Which ingredient of the second-order scheme makes the sticking incline second order: the
 /// thesis scheme with one ingredient switched at a time, without contact damping (beta = 0,
 /// where the lagged dashpot's own first order is absent), observed order of `v_t`.
 fn ingredients() -> String {
@@ -186,26 +186,28 @@ fn ingredients() -> String {
 mod tests {
     use super::*;
 
-    /// The page's localisation, held (so a fix of the half-step start's tangential path shows
-    /// here, and the page's text is then rewritten): on the sticking incline without damping
-    /// the thesis scheme and each ingredient but the half-step start are second order in v_t,
-    /// the half-step start first order, to +-0.2.
+    /// The page's claims for the sticking incline, held: the second-order scheme is second
+    /// order in v_t and omega (+-0.2), the thesis scheme first order; without damping the
+    /// half-step start alone makes the thesis scheme second order.
     #[test]
-    fn the_half_step_start_is_the_first_order_ingredient_on_the_sticking_incline() {
+    fn the_sticking_incline_is_second_order_with_the_half_step_start() {
         use dem_kernel::StartVelocity;
         let dts: Vec<f64> = ladder()[..ladder().len() - 1].to_vec();
-        let order = |scheme| {
-            let d = differences(FrictionCase::Incline { degrees: 30.0 }, scheme, 0.0).unwrap();
-            let e: Vec<f64> = d.iter().map(|x| x[0]).collect();
+        let order = |scheme, beta, c: usize| {
+            let d = differences(FrictionCase::Incline { degrees: 30.0 }, scheme, beta).unwrap();
+            let e: Vec<f64> = d.iter().map(|x| x[c]).collect();
             observed_order(&dts, &e).unwrap().order
         };
-        let thesis = SchemeOptions::thesis();
+        let beta = FrictionCase::beta();
+        for c in [0, 2] {
+            assert!((order(SchemeOptions::second_order(), beta, c) - 2.0).abs() <= 0.2);
+        }
+        assert!((order(SchemeOptions::thesis(), beta, 0) - 1.0).abs() <= 0.2);
         let half_step = SchemeOptions {
             start: StartVelocity::HalfStep,
-            ..thesis
+            ..SchemeOptions::thesis()
         };
-        assert!((order(thesis) - 2.0).abs() <= 0.2);
-        assert!((order(half_step) - 1.0).abs() <= 0.2);
+        assert!((order(half_step, 0.0, 0) - 2.0).abs() <= 0.2);
     }
 
     /// What the section claims, held: in gross sliding the second-order scheme's normal
