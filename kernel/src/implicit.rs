@@ -376,20 +376,21 @@ impl ImplicitDamping {
             self.links_for(s, GAMMA);
             for (i, lower) in SDIRK_LOWER.into_iter().enumerate() {
                 let (done, rest) = self.stages.split_at_mut(i);
-                let terms: Vec<(f64, &[[f64; 3]])> = done
-                    .iter()
-                    .zip(lower)
-                    .map(|(y, a)| (a, y.as_slice()))
-                    .collect();
                 let stage = Stage {
                     implicit: GAMMA,
                     force: GAMMA + lower.iter().take(i).sum::<f64>(),
                 };
-                let explicit = if terms.is_empty() {
-                    None
-                } else {
-                    combine(&mut self.explicit, &terms);
-                    Some(self.explicit.as_slice())
+                // e = sum_{j<i} a_ij Y_j (none for the first stage).
+                let explicit = match done {
+                    [] => None,
+                    [y1] => {
+                        combine(&mut self.explicit, &[(lower[0], y1)]);
+                        Some(self.explicit.as_slice())
+                    }
+                    [y1, y2, ..] => {
+                        combine(&mut self.explicit, &[(lower[0], y1), (lower[1], y2)]);
+                        Some(self.explicit.as_slice())
+                    }
                 };
                 let start = done.last().map_or(self.q0.as_slice(), |y| y.as_slice());
                 iterations += solve_stage(

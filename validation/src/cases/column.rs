@@ -7,7 +7,6 @@ use dem_kernel::{
     Simulation, Vec2, Wall,
 };
 use dem_oracles::column::Column;
-use dem_oracles::discrete::LinearRecurrence;
 
 /// Radii of the column, bottom to top, m.
 pub const RADII: [f64; 5] = [0.005, 0.0075, 0.006, 0.010, 0.0055];
@@ -37,22 +36,14 @@ pub fn oracle() -> Column {
 }
 
 /// The thesis scheme's predicted stable step: the least over the chain's modes of the lagged
-/// dashpot's limit ([`LinearRecurrence::max_stable_dt`], `gamma = beta omega^2`).
+/// dashpot's limit ([`crate::stability::predict::mode_limit`], `gamma = beta omega^2`; the
+/// centred global damping does not move it).
 pub fn thesis_limit() -> f64 {
-    let m = material();
+    let beta = material().beta;
     oracle()
         .frequencies()
         .into_iter()
-        .map(|w| {
-            LinearRecurrence {
-                omega2: w * w,
-                c_over_m: m.beta * w * w,
-                alpha: m.alpha,
-                f_over_m: 0.0,
-                dt: 1.0,
-            }
-            .max_stable_dt()
-        })
+        .map(|w| crate::stability::predict::mode_limit(w, beta))
         .fold(f64::INFINITY, f64::min)
 }
 

@@ -126,6 +126,7 @@ fn measure(scene: Scene, s: &Scheme, beta: f64, errs: &[Option<f64>]) -> Vec<Poi
 }
 
 fn plot(scene: Scene, beta: f64, x_label: &str, series: Vec<Series>) -> String {
+    let n = series.len();
     LinePlot {
         title: format!(
             "Work-precision, {}, beta = {beta} s: error vs {x_label}",
@@ -143,6 +144,8 @@ fn plot(scene: Scene, beta: f64, x_label: &str, series: Vec<Series>) -> String {
     .to_svg_styled(&Style {
         legend: Legend::UpperRight,
         markers: true,
+        // Twelve variants, ten colours: the last ones repeat a colour, so they are dashed.
+        dashed: (10..n).collect(),
         ..Style::default()
     })
 }
