@@ -5,7 +5,7 @@
 /// study's finished runs and checkpoints) are not taken for the new kernel's. A scheme's name
 /// alone did not do: `second_order` kept its name when its dashpots became L-stable.
 pub const NUMERICS: &str =
-    "2026-12-17: l_stable dashpots, three-stage SDIRK gamma = (3 + sqrt 3)/6";
+    "2026-12-17b: l_stable dashpots; sliding forces corrected once at the solved velocity";
 
 /// How the first half-step velocity is obtained from the scene's `v(0)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]

@@ -9,7 +9,9 @@ use std::time::{Duration, Instant};
 use crate::contact::law::{carried_energy, limits, resolve, Resolved};
 use crate::contact::store::{pair_key, unpack_key};
 use crate::contact::tangential::TangentialLaw;
-use crate::contact::{ContactGeometry, ContactStore, RelativeVelocity, SpringHistory};
+use crate::contact::{
+    ContactForces, ContactGeometry, ContactStore, RelativeVelocity, SpringHistory,
+};
 use crate::detect::PairDetector;
 use crate::external::ExternalForces;
 use crate::guard::{Failure, MAX_OVERLAP_FRACTION, MAX_STEP_FRACTION};
@@ -681,9 +683,16 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             let (contacts, effective) = self.implicit.contacts_and_effective();
             for c in contacts {
                 let (normal, tangential) = c.relative(effective);
-                let dv = RelativeVelocity { normal, tangential };
+                // The limits on the forces the step applies: the dashpots weighted as applied.
+                let dv = RelativeVelocity {
+                    normal: normal * c.weight,
+                    tangential: tangential * c.weight,
+                };
                 let mut f = limits::<T>(&self.physics, c.f_n, c.f_t, dv);
-                if last || (f.clamped == c.forces.clamped && f.sliding == c.forces.sliding) {
+                let kept = f.clamped == c.forces.clamped
+                    && f.sliding == c.forces.sliding
+                    && !(round == 0 && f.sliding && sliding_force_moved(&f, &c.forces));
+                if last || kept {
                     // Final: the forces the solve used (statuses and springs of this round).
                     f.clamped = c.forces.clamped;
                     f.sliding = c.forces.sliding;
@@ -919,6 +928,19 @@ fn pair_contact<T: TangentialLaw>(
         },
     };
     Some((geo, dv))
+}
+
+/// Whether a sliding contact's tangential force at the solved velocity differs from the one
+/// the solve held fixed, `predicted` (beyond [`crate::implicit::INCREMENT_TOLERANCE`] of it).
+///
+/// The Coulomb limit of a sliding contact is `|F_n + D_n| tan(phi) + c`, so its force moves
+/// with the normal dashpot, but the solve holds it fixed at the status prediction's lagged
+/// velocity `V^(n-1/2)`: an O(c_n dV_n' dT) force error on every sliding step, first order in
+/// dT (oblique impact in gross sliding: v_t and omega of order 1.0). One correction at the
+/// solved velocity, re-solved, leaves an O(dT^2) error: order 2.1 on the same impact.
+fn sliding_force_moved(corrected: &ContactForces, predicted: &ContactForces) -> bool {
+    let (new, old) = (corrected.tangential(), predicted.tangential());
+    (new - old).abs() > crate::implicit::INCREMENT_TOLERANCE * new.abs()
 }
 
 /// The smaller disk of a contact deeper than [`MAX_OVERLAP_FRACTION`] of its radius, if any.

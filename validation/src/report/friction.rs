@@ -96,20 +96,25 @@ pub fn section() -> Section {
         "Measured (velocities are synchronous, the mean of the half-step velocities either side \
          of the end time: the half-step velocity alone reads `v(t - dT/2)`, first order wherever \
          the disk accelerates, which an earlier version of this page mistook for a first-order \
-         tangential law). Where the contact never switches regime the second-order scheme is \
-         second order: the sticking incline (v_t and omega) and the normal velocity of the \
-         impacts; the table without damping shows that the thesis start is what makes the \
-         thesis scheme first order there. Where friction slides from the first contact step, \
-         the order falls: gross sliding at the impact (v_t and omega first order in both \
-         schemes) and partly the sliding incline. Through the stick-slip transition \
-         (v_t = 0.05 m/s) the differences do not fall regularly at all. The cause in both: the \
-         Coulomb limit is a non-smooth switch evaluated once per step, so the step in which a \
-         contact starts sliding (at touch-down, within the step) or switches between sticking \
-         and sliding applies the new regime to the whole step instead of from the moment of \
-         the switch, an O(dt) impulse error whose size depends on where in the step the event \
-         falls. The onset weight that makes the normal dashpot second order at touch-down has \
-         no tangential counterpart yet: that is what second-order friction in gross sliding \
-         needs; a switch within the step cannot be made second order without locating it.",
+         tangential law). Where the contact never switches between sticking and sliding \
+         within a step, the second-order scheme is second order: the sticking incline (v_t and \
+         omega), the normal velocity of the impacts, and gross sliding at the impact (v_t and \
+         omega). The last needs the sliding force at the solved velocity: the Coulomb limit \
+         `|F_n + D_n| tan(phi)` moves with the normal dashpot, and a solve that holds it at the \
+         status prediction's lagged velocity is first order there (order 1.02, e(1e-4 s) \
+         = 5.9e-5 m/s in v_t before the correction); the kernel corrects it once at the solved \
+         velocity and re-solves, which costs a second solve on steps where a contact slides. \
+         The table without damping shows that the thesis start is what makes the thesis scheme \
+         first order on the sticking incline. Where a contact switches regime within a step the \
+         order is lost: through the stick-slip transition (v_t = 0.05 m/s, the slip velocity \
+         reaches zero inside the contact) the differences do not fall at all, and the sliding \
+         incline (the spring builds up to the limit over the first steps, then slips) falls \
+         irregularly below 1e-8 m/s. The Coulomb limit is a non-smooth switch evaluated once \
+         per step, so the step in which it switches applies one regime to the whole step \
+         instead of from the moment of the switch: an impulse error of O(dT) whose size \
+         depends on where in the step the switch falls. That cannot be made second order \
+         without locating the switch within the step (an event-located sub-step), which the \
+         kernel does not do.",
     );
     s
 }
@@ -210,24 +215,26 @@ mod tests {
         assert!((order(half_step, 0.0, 0) - 2.0).abs() <= 0.2);
     }
 
-    /// What the section claims, held: in gross sliding the second-order scheme's normal
-    /// velocity converges at order 2 and its tangential velocity at order 1 (the thesis
-    /// scheme: 1 and 1), to +-0.2.
+    /// What the section claims, held: in gross sliding the second-order scheme converges at
+    /// order 2 in the normal velocity, the tangential velocity and the spin (the sliding force
+    /// corrected at the solved velocity), the thesis scheme at order 1 in all three, to +-0.2.
     #[test]
     fn gross_sliding_orders() {
         let dts: Vec<f64> = ladder()[..ladder().len() - 1].to_vec();
         let case = FrictionCase::Impact { v_t: 2.0 };
-        for (scheme, normal) in [
+        for (scheme, expected) in [
             (SchemeOptions::second_order(), 2.0),
             (SchemeOptions::thesis(), 1.0),
         ] {
             let d = differences(case, scheme, FrictionCase::beta()).expect("stable");
-            let order = |c: usize| {
+            for c in 0..3 {
                 let e: Vec<f64> = d.iter().map(|x| x[c]).collect();
-                observed_order(&dts, &e).unwrap().order
-            };
-            assert!((order(1) - normal).abs() <= 0.2, "v_n {}", order(1));
-            assert!((order(0) - 1.0).abs() <= 0.2, "v_t {}", order(0));
+                let order = observed_order(&dts, &e).unwrap().order;
+                assert!(
+                    (order - expected).abs() <= 0.2,
+                    "{scheme:?} quantity {c}: {order}"
+                );
+            }
         }
     }
 }
