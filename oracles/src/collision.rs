@@ -21,7 +21,8 @@
 //! satisfies `delta'(t_e) = -v0 e^{-zeta omega t_e}` (see
 //! [`ContactModel`]), so `e = exp(-zeta omega t_e)` and the energy change is
 //! `-(1 - e^2) mu v0^2 / 2`. The thesis prints these equations with errors
-//! (see the crate doc, errata 2–4).
+//! (`reports/errata.md`: the equations of motion, the initial rate and the
+//! under-damped velocity of 5.1.2).
 
 pub mod no_tension;
 
@@ -169,7 +170,7 @@ impl HeadOnCollision {
     }
 
     /// Velocity of disk 1, `v1 = v_cm + (m2/M) delta'` (derived in the
-    /// module doc; thesis 5.1.2's `x1-dot` with the erratum 2 corrected).
+    /// module doc; thesis 5.1.2's `x1-dot` without its spurious 1/2, see `reports/errata.md`).
     pub fn v1(&self, t: f64) -> f64 {
         self.centre_of_mass_velocity() + self.m2 / (self.m1 + self.m2) * self.overlap_rate(t)
     }

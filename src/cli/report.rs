@@ -1,5 +1,5 @@
-//! `dem report [--out DIR] [--threads N]`: regenerates the validation and stability pages of
-//! `reports/` from nothing (DESIGN.md, "Command line contract"). Sections are computed in
+//! `dem report [--out DIR] [--threads N]`: regenerates the validation, errata and stability pages
+//! of `reports/` from nothing (DESIGN.md, "Command line contract"). Sections are computed in
 //! parallel; the output does not depend on the thread count. Each file is written to a temporary
 //! name and renamed into place, so a page is never left half-written.
 
@@ -7,7 +7,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use dem_validation::report::{validation_page, validation_sections, Page, Provenance};
+use dem_validation::report::{errata_page, validation_page, validation_sections, Page, Provenance};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
@@ -82,6 +82,9 @@ pub fn main(args: Args) -> Result<(), CliError> {
     bar.finish_and_clear();
     write_page(&args.out, &page)?;
     println!("wrote {}", args.out.join(&page.file).display());
+    let errata = errata_page(&prov, &|| {});
+    write_page(&args.out, &errata)?;
+    println!("wrote {}", args.out.join(&errata.file).display());
     let stability = dem_validation::stability::page::stability_page(&prov, &|| {});
     write_page(&args.out, &stability)?;
     println!("wrote {}", args.out.join(&stability.file).display());

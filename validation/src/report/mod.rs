@@ -132,7 +132,7 @@ pub fn validation_sections() -> Vec<Box<dyn Fn() -> Section + Send + Sync>> {
         Box::new(figures::velocities::section),
         Box::new(figures::conservation::section),
         Box::new(work_precision::section),
-        Box::new(errata::section),
+        Box::new(errata::pointer),
     ]
 }
 
@@ -144,6 +144,18 @@ pub fn validation_page(prov: &Provenance, tick: &(dyn Fn() + Sync)) -> Page {
         INTRO,
         prov,
         validation_sections(),
+        tick,
+    )
+}
+
+/// The errata page (`reports/errata.md`): every erratum of the thesis the project has found.
+pub fn errata_page(prov: &Provenance, tick: &(dyn Fn() + Sync)) -> Page {
+    assemble(
+        "errata.md",
+        "Thesis errata",
+        errata::INTRO,
+        prov,
+        vec![Box::new(errata::section)],
         tick,
     )
 }

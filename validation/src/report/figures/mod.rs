@@ -4,8 +4,8 @@
 //! ([`sweep_tables`]).
 //!
 //! Each figure is drawn twice: in disk mass (1 m thick), the convention under which the
-//! thesis's damping labels hold and which its figures must have used, and in sphere mass, the
-//! convention of its stated weight ([`conventions`]). The thesis's stated numbers are quoted
+//! thesis's damping labels hold and with which its figures are consistent, and in sphere mass,
+//! the convention of its stated weight ([`conventions`]). The thesis's stated numbers are quoted
 //! from [`dem_oracles::thesis_quotes`] beside ours.
 
 pub mod conservation;
@@ -119,9 +119,9 @@ pub fn conventions() -> String {
         dem_oracles::wall::WallSettling { beta, ..*o }.zeta()
     };
     format!(
-        "**Which mass convention the figures used.** The thesis labels beta = {u} s under-damped and \
-         beta = {o} s over-damped, with critical damping {c} s (quoted, 5.1.1). Computed: the wall's \
-         critical beta is {bd} s with disk mass (1 m thick) and {bs} s with sphere mass, so the \
+        "**Which mass convention the figures are consistent with.** The thesis labels \
+         beta = {u} s under-damped and beta = {o} s over-damped, with critical damping {c} s \
+         (quoted, 5.1.1). Computed: the wall's critical beta is {bd} s with disk mass (1 m thick) and {bs} s with sphere mass, so the \
          labels hold with disk mass only (zeta = {zdu} and {zdo}; sphere: {zsu} and {zso}). The \
          figures were sampled every {dt} s (quoted): the undamped period is {pd} s with disk mass \
          ({nd} samples a period) but {ps} s with sphere mass, shorter than two samples, which \

@@ -116,15 +116,17 @@ pub fn section() -> Section {
             if mass_model == super::DISK && beta == q::COLLISION_BETA_CALLED_OVER_DAMPED {
                 let n = run.v1.len() - 1;
                 note = format!(
-                    "**What the thesis's code must have done.** At beta = {beta} s (disk mass, \
-                     zeta = {}) the kernel's disks part, disk 1 ending at v1 = {} v0 as the \
-                     no-tension oracle has it ({} v0), while the pulling-dashpot model keeps \
-                     them together at {} v0. By the thesis's own measure the kernel is then {} % \
-                     off that model, not below {} % (quoted). The thesis's over-damped and \
-                     final-error figures are therefore those of a code whose dashpot may pull \
-                     (no no-tension clamp): its Fig. 5-10 statements (a joint particle; a \
-                     contact duration that grows with beta) say the same, since the no-tension \
-                     duration falls with beta (Fig. 5-10 table).",
+                    "**Which model the thesis's over-damped numbers match.** At beta = {beta} s \
+                     (disk mass, zeta = {}) the kernel's disks part, disk 1 ending at v1 = {} v0 \
+                     as the no-tension oracle has it ({} v0), while the pulling-dashpot model \
+                     keeps them together at {} v0. By the thesis's own measure the kernel is \
+                     then {} % off that model, not below {} % (quoted). The thesis's \
+                     over-damped and final-error figures, like its Fig. 5-10 statements (a joint \
+                     particle; a contact duration that grows with beta, where the no-tension \
+                     duration falls: Fig. 5-10 table), match the pulling-dashpot model, which \
+                     the no-tension contact the thesis describes (3.5) cannot produce; whether \
+                     its code lacked the clamp or its numbers came from the analytic model, the \
+                     thesis does not show (errata page).",
                     sig(zeta, 3),
                     sig(run.v1[n] / V0, 4),
                     sig(nt.v1(time(n)) / V0, 4),
