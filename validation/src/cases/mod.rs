@@ -4,6 +4,7 @@
 pub mod collision;
 pub mod column;
 pub mod friction;
+pub mod modes;
 pub mod wall;
 
 use dem_kernel::{Failure, MassModel, SchemeOptions};

@@ -10,6 +10,7 @@ pub mod discrete;
 pub mod errata;
 pub mod figures;
 pub mod friction;
+pub mod modes;
 pub mod restitution;
 pub mod work_precision;
 
@@ -124,6 +125,7 @@ pub fn validation_sections() -> Vec<Box<dyn Fn() -> Section + Send + Sync>> {
         Box::new(amplification::section),
         Box::new(restitution::section),
         Box::new(friction::section),
+        Box::new(modes::section),
         Box::new(figures::sweep_tables::section),
         Box::new(figures::settling::section),
         Box::new(figures::time_step::section),

@@ -5,6 +5,8 @@
 //! * [`closed_form`] — `dt < 2/omega`, `dt < (2/omega)(sqrt(1 + zeta^2) - zeta)` with the lagged
 //!   dashpot, and the global-damping accuracy limit `alpha dt < 2`, derived.
 //! * [`network`] — `M`, `K` of the contact network and its modes (faer).
+//! * [`linearised`] — the kernel's cycle linearised about a packing, geometric terms included:
+//!   exact flow and each method's one-step map (dense).
 //! * [`predict`] — the scene's predicted limit (what `dem check` prints).
 //! * [`measure`] — bisection on dt for the wall, the collision and a settled packing.
 //! * [`packing`] — a small settled polydisperse packing.
@@ -13,6 +15,7 @@
 
 pub mod closed_form;
 pub mod guard;
+pub mod linearised;
 pub mod measure;
 pub mod network;
 pub mod packing;

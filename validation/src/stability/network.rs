@@ -20,9 +20,10 @@
 //! generalised problem `K phi = omega^2 M phi` is the symmetric standard problem
 //! `A psi = omega^2 psi`, `A = M^{-1/2} K M^{-1/2}`, `phi = M^{-1/2} psi`.
 //!
-//! Not in `K` (so where the prediction is approximate): the geometric stiffness of preloaded
-//! contacts (`|F_n| / d` across the normal, a softening of order `F_n/(K_n d)`: about 1 % for a
-//! 4 g disk under its own weight with Table 4-1's K_n), the no-tension clamp and Coulomb sliding
+//! Not in `K` (so where the prediction is approximate): the geometric terms of preloaded
+//! contacts (derived in [`super::linearised`]; of order `|F_n|/(K d)`: they move the highest
+//! frequency of a Table 4-1 packing by 0.1 %, but its lowest by 12-18 %, because K_t = 20 N/m
+//! is soft; `reports/validation.md`, "Packing modes"), the no-tension clamp and Coulomb sliding
 //! (a sliding contact has no tangential stiffness: `K` is the sticking, stiffest case), and
 //! contacts that open or close.
 //!
@@ -85,6 +86,18 @@ pub struct Spectrum {
     /// The contact storing the largest share of the top mode's strain energy (dense), or a
     /// contact of the disk whose Gershgorin row binds.
     pub binding: Option<Link>,
+}
+
+/// The modes of a network ([`Network::modes`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Modes {
+    /// `omega_k` in increasing order, rad/s.
+    pub omegas: Vec<f64>,
+    /// `phi_k`, `M`-orthonormal, over the degrees of freedom of [`Self::slot`].
+    pub shapes: Vec<Vec<f64>>,
+    /// `slot[i]`: the first degree of freedom of disk i, `usize::MAX` for a disk without
+    /// contact.
+    pub slot: Vec<usize>,
 }
 
 impl Network {
@@ -240,6 +253,39 @@ impl Network {
             method: Method::Dense,
             binding,
         }
+    }
+
+    /// Every mode of the network (dense; `None` above [`MAX_DENSE_DOF`] or when the eigen
+    /// solver fails): `K phi = omega^2 M phi` with `phi = M^{-1/2} psi` from the symmetric
+    /// problem (module doc), so the shapes are `M`-orthonormal, `phi_k^T M phi_l = delta_kl`.
+    /// A mode's generalised displacement of disk i is `shape[slot[i]..slot[i] + 3]`,
+    /// `(x, y, theta)`.
+    pub fn modes(&self) -> Option<Modes> {
+        let (slot, dof) = self.slots();
+        if dof == 0 || dof > MAX_DENSE_DOF {
+            return None;
+        }
+        let eig = self
+            .scaled_stiffness()
+            .self_adjoint_eigen(Side::Lower)
+            .ok()?;
+        let lambda = eig.S().column_vector();
+        let u = eig.U();
+        let mut scale = vec![0.0; dof];
+        for (k, &s) in slot.iter().enumerate() {
+            if s != usize::MAX {
+                scale[s] = 1.0 / self.mass[k].sqrt();
+                scale[s + 1] = scale[s];
+                scale[s + 2] = 1.0 / self.inertia[k].sqrt();
+            }
+        }
+        Some(Modes {
+            omegas: (0..dof).map(|k| lambda[k].max(0.0).sqrt()).collect(),
+            shapes: (0..dof)
+                .map(|k| (0..dof).map(|p| u[(p, k)] * scale[p]).collect())
+                .collect(),
+            slot,
+        })
     }
 
     /// `omega_max^2 <= max_p sum_q |A_pq|` without forming `A`.

@@ -11,8 +11,8 @@
 use crate::packing::SettlingLaw;
 use dem_kernel::contact::SpringHistory;
 use dem_kernel::{
-    EnergyLedger, Material, Nbs, NoExternal, NoLedger, Particles, SchemeOptions, Setup, Simulation,
-    Vec2, Wall,
+    EnergyLedger, Frictionless, Material, Nbs, NoExternal, NoLedger, Particles, SchemeOptions,
+    Setup, Simulation, TangentialLaw, Vec2, Wall,
 };
 
 use super::closed_form::lagged_dashpot_limit;
@@ -52,9 +52,15 @@ impl Packing {
     /// Drops `columns x rows` disks into a box `columns x 22 mm` wide with normal stiffness `kn`
     /// (K_t = K_n/10) and settles them (module doc).
     pub fn settle(columns: usize, rows: usize, kn: f64) -> Packing {
+        Self::settle_with(columns, rows, kn, kn / 10.0)
+    }
+
+    /// [`Self::settle`] with tangential stiffness `kt` (0: frictionless contacts, settled without
+    /// the tangential law, so no tangential force at all).
+    pub fn settle_with(columns: usize, rows: usize, kn: f64, kt: f64) -> Packing {
         let mut m = Material::table_4_1();
         m.kn = kn;
-        m.kt = kn / 10.0;
+        m.kt = kt;
         let m_min = m.mass_model.mass(0.005, m.density);
         m.beta = 2.0 * (m_min / kn).sqrt();
         m.alpha = 20.0;
@@ -89,14 +95,23 @@ impl Packing {
             dt,
             options: SchemeOptions::default(),
         };
+        if kt > 0.0 {
+            Self::settled::<SettlingLaw>(setup)
+        } else {
+            Self::settled::<Frictionless>(setup)
+        }
+    }
+
+    /// Settles `setup` for 2 s under the tangential law `T`.
+    fn settled<T: TangentialLaw>(setup: Setup) -> Packing {
+        let steps = (2.0 / setup.dt).ceil() as u64;
         let mut sim = Simulation::new(
             setup.clone(),
             Nbs::new(),
-            SettlingLaw::default(),
+            T::default(),
             NoExternal,
             NoLedger,
         );
-        let steps = (2.0 / dt).ceil() as u64;
         for _ in 0..steps {
             sim.step().expect("the settling run is far below its limit");
         }

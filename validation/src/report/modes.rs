@@ -1,0 +1,233 @@
+//! Section: free vibrations of a settled Table 4-1 packing against its linearised cycle
+//! ([`crate::cases::modes`], [`crate::stability::linearised`]; issue 12, item 4(a)).
+
+use super::Section;
+use crate::cases::modes::{Kick, PackingModes, Response, DURATION};
+use crate::markdown::{sig, Table};
+use crate::stability::linearised::spectral_radius;
+use dem_kernel::{Damping, SchemeOptions};
+use dem_oracles::amplification::DashpotMethod;
+use rayon::prelude::*;
+
+/// Columns and rows of the packing (24 disks, 72 degrees of freedom).
+pub const SIZE: (usize, usize) = (6, 4);
+
+/// Sampling interval of the exact flow, s.
+pub const SAMPLE: f64 = 1e-3;
+
+/// The schemes of the section: the study's (L-stable) at its dt and half of it, the
+/// trapezoidal variant, and the thesis scheme at the study's dt, at 1e-5 s and at its own
+/// 1e-6 s.
+pub fn schemes() -> Vec<(&'static str, SchemeOptions, DashpotMethod, f64)> {
+    let trapezoidal = SchemeOptions {
+        damping: Damping::Trapezoidal,
+        ..SchemeOptions::second_order()
+    };
+    let l_stable = SchemeOptions::second_order();
+    let thesis = SchemeOptions::thesis();
+    vec![
+        (
+            "second_order (l_stable)",
+            l_stable,
+            DashpotMethod::LStable,
+            1e-4,
+        ),
+        (
+            "second_order (l_stable)",
+            l_stable,
+            DashpotMethod::LStable,
+            5e-5,
+        ),
+        ("trapezoidal", trapezoidal, DashpotMethod::Trapezoidal, 1e-4),
+        ("thesis", thesis, DashpotMethod::Lagged, 1e-4),
+        ("thesis", thesis, DashpotMethod::Lagged, 1e-5),
+        ("thesis", thesis, DashpotMethod::Lagged, 1e-6),
+    ]
+}
+
+/// One row's measurements: spectral radius of the method's one-step map, and for a run that
+/// finished its deviation from that map and its distances from the exact flow with and
+/// without the geometric terms; or the failure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measured {
+    /// Spectral radius of the one-step map.
+    pub radius: f64,
+    /// `(deviation, error with geometric terms, error without)`, or the guard's reason.
+    pub run: Result<(f64, f64, f64), String>,
+}
+
+/// Runs one scheme at one step on `modes`.
+pub fn measure(
+    modes: &PackingModes,
+    options: SchemeOptions,
+    method: DashpotMethod,
+    dt: f64,
+) -> Measured {
+    let step = modes.linear.step(method, dt);
+    let radius = spectral_radius(&step);
+    let steps = (DURATION / dt).round() as usize;
+    let run = modes
+        .response(options, dt, steps)
+        .map(|r: Response| {
+            let error =
+                |geometric| modes.error_against(&r, &modes.exact(geometric, dt, SAMPLE, DURATION));
+            (modes.deviation_from(&r, &step), error(true), error(false))
+        })
+        .map_err(|f| format!("stopped: {} at t = {} s", f.reason, sig(f.t, 3)));
+    Measured { radius, run }
+}
+
+/// The three cases of the section.
+fn cases() -> [(bool, Kick); 3] {
+    [
+        (false, Kick::Lowest),
+        (true, Kick::Lowest),
+        (true, Kick::Random),
+    ]
+}
+
+/// Builds the section.
+pub fn section() -> Section {
+    let mut s = Section::new("Packing modes at the operating point");
+    let (columns, rows) = SIZE;
+    s.push(&format!(
+        "A {columns} x {rows} packing of Table 4-1 disks (the stability page's polydisperse \
+         packing, radii 5-10 mm, sphere mass, K_n = 200 N/m; K_t = 20 N/m, or settled and run \
+         without the tangential law), vibrating about its settled state with Table 4-1's \
+         damping, beta = 0.15 s and alpha = 3 1/s. Two runs continue the packing, one kicked \
+         (peak displacement 1e-7 m, below every static overlap; friction cannot slide), and \
+         their difference over {DURATION} s is held against the linearised cycle \
+         (`validation/src/stability/linearised.rs`): its exact flow `e^(A t)`, sampled every \
+         {SAMPLE} s, and the one-step map of each method. The linearisation has, besides the \
+         material stiffness of the stability page's eigenproblem, the geometric terms of the \
+         kernel's contact law: without friction the preload turns with the normal (a central \
+         force, softening the transverse motion by `f_n/L`); with friction the thesis's \
+         history update carries the spring vector unchanged, but its moment is taken about the \
+         turning normal, a non-symmetric torque `r f_n dphi`. Both are of order \
+         `|f_n|/(K L)`, which at K_t = 20 N/m is tens of percent.",
+    ));
+    let built: Vec<(bool, Kick, PackingModes)> = cases()
+        .into_par_iter()
+        .map(|(f, k)| (f, k, PackingModes::table_4_1(columns, rows, f, k)))
+        .collect();
+    s.push(&spectrum_table(&built));
+    let mut t = Table::new(&[
+        "contacts",
+        "kick",
+        "scheme",
+        "dt (s)",
+        "spectral radius of the step",
+        "kernel vs its step (max rel.)",
+        "kernel vs exact flow",
+        "kernel vs flow without geometric terms",
+    ]);
+    let jobs: Vec<_> = built
+        .iter()
+        .flat_map(|c| schemes().into_iter().map(move |sch| (c, sch)))
+        .collect();
+    let rows_out: Vec<Vec<String>> = jobs
+        .par_iter()
+        .map(|((friction, kick, modes), (name, options, method, dt))| {
+            let m = measure(modes, *options, *method, *dt);
+            let mut row = vec![
+                contacts(*friction).into(),
+                kick.name().into(),
+                name.to_string(),
+                sig(*dt, 2),
+                format!("{:.6}", m.radius),
+            ];
+            match m.run {
+                Ok((dev, with, without)) => {
+                    row.extend([sig(dev, 2), sig(with, 2), sig(without, 2)]);
+                }
+                Err(why) => row.extend([why, "-".into(), "-".into()]),
+            }
+            row
+        })
+        .collect();
+    for row in rows_out {
+        t.row(row);
+    }
+    s.push(&t.render());
+    s.push(
+        "Errors are the largest mass-weighted distance over the run relative to the largest \
+         mass-weighted displacement; the deviation from the step is per step, in the norm \
+         `sqrt(sum m (omega_top^2 x^2 + u^2))`. A spectral radius of 1 is the free spin angle \
+         of a frictionless disk (a pure integrator). Measured: wherever the step's radius is \
+         at most 1 the kernel is its linearised step to 2e-7 per step or better (the kick's \
+         own nonlinearity is of order `1e-7 m / L` = 1e-5), for every method, so the \
+         packing's motion is the network's, geometric terms included. Against the exact flow \
+         the study's scheme is second order where the kick excites resolved modes (the \
+         lowest-mode kick, z = (alpha + beta omega^2) dT about 0.02): 5.3e-5 to 1.3e-5 \
+         without friction and 9.3e-5 to 2.4e-5 with it, from 1e-4 to 5e-5 s. The random kick \
+         excites every mode, the stiffest with z = 5.6 at 1e-4 s, whose transient no step \
+         of that size resolves: there the L-stable error falls at first order and is about \
+         half the trapezoidal one, as the per-mode factors above predict. The thesis scheme \
+         is first order (frictionless: 6.5e-4 at 1e-5 s, 6.5e-5 at 1e-6 s); with friction \
+         its lowest-mode error falls only from 8.6e-4 to 4.1e-4 over the same steps, which \
+         this section does not explain (its per-step deviation, 2.5e-7, is the same as \
+         elsewhere). The material stiffness alone, the stability page's eigenproblem, misses \
+         the motion by 11-16 %: the geometric terms lower the lowest frequency by 12-18 % \
+         and move the highest, which sets the explicit limit, by 0.1 %. The thesis scheme \
+         at the study's dt has a step of spectral radius 4.6-4.9 (its lagged dashpot, \
+         beta omega^2 dT > 2 for the upper modes), and the kernel's runs grow by 1e7 within \
+         0.3 s, as that radius says; the kernel's own guards (overlap, displacement per \
+         step, finiteness) did not stop them: the growth is in the spins, which the \
+         cohesion that keeps friction from sliding holds together (`dem run` adds the \
+         energy guard).",
+    );
+    s
+}
+
+/// "frictionless" or "sticking".
+fn contacts(friction: bool) -> &'static str {
+    if friction {
+        "sticking friction"
+    } else {
+        "frictionless"
+    }
+}
+
+/// The spectrum of each packing: frequencies of the material network (the stability page's)
+/// and with the geometric terms, and the damping ratios of the Rayleigh form.
+fn spectrum_table(built: &[(bool, Kick, PackingModes)]) -> String {
+    let mut t = Table::new(&[
+        "contacts",
+        "degrees of freedom",
+        "lowest omega, material (rad/s)",
+        "lowest omega, with geometric terms",
+        "highest omega, material",
+        "highest omega, with geometric terms",
+        "zeta range (material modes)",
+        "largest z = (alpha + beta omega^2) dT at 1e-4 s",
+    ]);
+    for (friction, kick, m) in built {
+        if *kick == Kick::Random {
+            continue;
+        }
+        let lin = &m.linear;
+        let positive = |w2: Vec<f64>, top: f64| -> Vec<f64> {
+            w2.into_iter()
+                .filter(|&x| x > 1e-9 * top)
+                .map(f64::sqrt)
+                .collect()
+        };
+        let (mat, _) = lin.squared_frequencies(false);
+        let (geo, _) = lin.squared_frequencies(true);
+        let top = mat.last().copied().unwrap_or(0.0);
+        let (mat, geo) = (positive(mat, top), positive(geo, top));
+        let zeta = |w: f64| (lin.alpha + lin.beta * w * w) / (2.0 * w);
+        let (lo, hi) = (mat[0], *mat.last().unwrap());
+        t.row(vec![
+            contacts(*friction).into(),
+            lin.dof().to_string(),
+            sig(lo, 3),
+            sig(geo[0], 3),
+            sig(hi, 4),
+            sig(*geo.last().unwrap(), 4),
+            format!("{} - {}", sig(zeta(lo), 3), sig(zeta(hi), 3)),
+            sig((lin.alpha + lin.beta * hi * hi) * 1e-4, 3),
+        ]);
+    }
+    t.render()
+}
