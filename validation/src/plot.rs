@@ -5,7 +5,7 @@ use plotters::prelude::*;
 /// One named curve.
 #[derive(Clone, Debug)]
 pub struct Series {
-    /// Legend label.
+    /// Legend label (empty: no legend entry).
     pub label: String,
     /// Points (x, y).
     pub points: Vec<(f64, f64)>,
@@ -111,6 +111,104 @@ fn bounds(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// Tick labels with as many decimals as the axis's tick spacing needs, so neighbouring ticks
+/// never print alike, and no negative zero.
+struct TickFormat {
+    /// Decimals in fixed notation, or `None` for scientific notation.
+    decimals: Option<usize>,
+    /// Significant digits in scientific notation.
+    digits: usize,
+}
+
+impl TickFormat {
+    /// The format for an axis over `[lo, hi]`. Plotters places about ten ticks at multiples of
+    /// 1, 2 or 5 times a power of ten; `10^floor(log10((hi - lo)/10))` bounds that spacing
+    /// from below, so its decimals separate every pair of ticks.
+    fn new(lo: f64, hi: f64) -> Self {
+        let step = 10f64.powf(
+            ((hi - lo).abs().max(f64::MIN_POSITIVE) / 10.0)
+                .log10()
+                .floor(),
+        );
+        let magnitude = lo.abs().max(hi.abs());
+        let decimals = (-step.log10()).ceil().max(0.0) as usize;
+        if (1e-3..1e6).contains(&magnitude) && decimals <= 6 {
+            TickFormat {
+                decimals: Some(decimals),
+                digits: 0,
+            }
+        } else {
+            let digits = (magnitude.log10().floor() - step.log10().floor()).max(0.0) as usize + 1;
+            TickFormat {
+                decimals: None,
+                digits: digits.min(12),
+            }
+        }
+    }
+
+    fn format(&self, v: f64) -> String {
+        let text = match self.decimals {
+            Some(d) => format!("{v:.d$}"),
+            None => format!("{:.*e}", self.digits.saturating_sub(1), v),
+        };
+        match text.strip_prefix('-') {
+            Some(rest) if rest.chars().all(|c| matches!(c, '0' | '.' | 'e')) => rest.to_string(),
+            _ => text,
+        }
+    }
+}
+
+/// What is wrong with an SVG's text: an element whose anchor lies off the canvas, or a label
+/// printed twice along one axis line (the same text at the same x or the same y). Empty for
+/// a readable figure. Reads the `width`/`height` of the root element and each
+/// `<text x=".." y="..">` (the form plotters writes).
+pub fn svg_text_defects(svg: &str) -> Vec<String> {
+    let attr = |tag: &str, name: &str| -> Option<f64> {
+        let key = format!(" {name}=\"");
+        let at = tag.find(&key)? + key.len();
+        tag[at..].split('"').next()?.parse().ok()
+    };
+    let root = svg.split('>').next().unwrap_or("");
+    let (width, height) = (
+        attr(root, "width").unwrap_or(f64::INFINITY),
+        attr(root, "height").unwrap_or(f64::INFINITY),
+    );
+    let mut texts: Vec<(f64, f64, String)> = Vec::new();
+    for chunk in svg.split("<text").skip(1) {
+        let Some((tag, rest)) = chunk.split_once('>') else {
+            continue;
+        };
+        let content = rest
+            .split("</text>")
+            .next()
+            .unwrap_or("")
+            .trim()
+            .to_string();
+        if let (Some(x), Some(y)) = (attr(tag, "x"), attr(tag, "y")) {
+            texts.push((x, y, content));
+        }
+    }
+    let mut defects = Vec::new();
+    for (x, y, c) in &texts {
+        if !(0.0..=width).contains(x) || !(0.0..=height).contains(y) {
+            defects.push(format!(
+                "\"{c}\" at ({x}, {y}) is off the {width} x {height} canvas"
+            ));
+        }
+    }
+    for (k, a) in texts.iter().enumerate() {
+        for b in &texts[k + 1..] {
+            if a.2 == b.2 && (a.0 == b.0 || a.1 == b.1) {
+                defects.push(format!(
+                    "\"{}\" repeats at ({}, {}) and ({}, {})",
+                    a.2, a.0, a.1, b.0, b.1
+                ));
+            }
+        }
+    }
+    defects
+}
+
 impl LinePlot {
     /// Renders the plot as an SVG document string. Log axes plot log10 of the values and say so
     /// in the axis label.
@@ -160,10 +258,13 @@ impl LinePlot {
             .x_label_area_size(40)
             .y_label_area_size(64)
             .build_cartesian_2d(x0..x1, y0..y1)?;
+        let (x_ticks, y_ticks) = (TickFormat::new(x0, x1), TickFormat::new(y0, y1));
         chart
             .configure_mesh()
             .x_desc(label(&self.x_label, self.x_scale))
             .y_desc(label(&self.y_label, self.y_scale))
+            .x_label_formatter(&|v| x_ticks.format(*v))
+            .y_label_formatter(&|v| y_ticks.format(*v))
             .draw()?;
         for (k, (s, pts)) in self.series.iter().zip(&data).enumerate() {
             let color = PALETTE[style.colours.get(k).copied().unwrap_or(k) % PALETTE.len()];
@@ -173,8 +274,17 @@ impl LinePlot {
             } else {
                 chart.draw_series(LineSeries::new(pts.iter().copied(), line))?
             };
+            let dashed = style.dashed.contains(&k);
+            if s.label.is_empty() {
+                continue;
+            }
             drawn.label(s.label.clone()).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+                // A dashed series shows two dashes in the legend, a solid one a line (drawn as
+                // two abutting halves, so both are the same element type).
+                let (first, second) = if dashed { (7, 11) } else { (9, 9) };
+                EmptyElement::at((0, 0))
+                    + PathElement::new(vec![(x, y), (x + first, y)], color.stroke_width(2))
+                    + PathElement::new(vec![(x + second, y), (x + 18, y)], color.stroke_width(2))
             });
             if style.markers {
                 chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
@@ -210,5 +320,82 @@ mod tests {
         };
         let svg = p.to_svg();
         assert!(svg.starts_with("<svg") && svg.contains("curve") && svg.contains("log10 error"));
+    }
+
+    fn plot(points: Vec<(f64, f64)>, series: usize) -> LinePlot {
+        LinePlot {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+            series: (0..series)
+                .map(|k| Series {
+                    label: format!("series {k}"),
+                    points: points.clone(),
+                })
+                .collect(),
+        }
+    }
+
+    /// Narrow ranges far from zero, tiny and huge values, and ranges across zero print
+    /// distinct tick labels and no "-0".
+    #[test]
+    fn tick_labels_never_repeat() {
+        for (a, b) in [
+            (0.0, 0.004),
+            (-0.04, 0.03),
+            (14.2, 14.6),
+            (1e-9, 3e-9),
+            (2e7, 2.0001e7),
+        ] {
+            let svg = plot(vec![(a, a), (b, b)], 1).to_svg();
+            assert_eq!(svg_text_defects(&svg), Vec::<String>::new(), "[{a}, {b}]");
+            assert!(
+                !svg.contains(">-0<") && !svg.contains(">-0.0"),
+                "[{a}, {b}]"
+            );
+        }
+    }
+
+    /// The checker finds what it claims: sixty legend entries run off the canvas, and a
+    /// hand-written repeated tick label.
+    #[test]
+    fn the_checker_finds_off_canvas_text_and_repeated_labels() {
+        let crowded = plot(vec![(0.0, 0.0), (1.0, 1.0)], 60).to_svg();
+        assert!(svg_text_defects(&crowded)
+            .iter()
+            .any(|d| d.contains("off the")));
+        let repeated = r#"<svg width="100" height="100"><text x="10" y="90">0.0</text><text x="50" y="90">0.0</text></svg>"#;
+        assert_eq!(svg_text_defects(repeated).len(), 1);
+    }
+
+    /// A dashed series is dashed in its legend too (a 7 px stroke, a gap, a 7 px stroke), a
+    /// solid one a line (two abutting 9 px halves).
+    #[test]
+    fn dashed_series_have_dashed_legend_entries() {
+        let p = plot(vec![(0.0, 0.0), (1.0, 1.0)], 2);
+        let strokes = |svg: &str, length: i64| {
+            svg.split("points=\"")
+                .skip(1)
+                .filter(|rest| {
+                    let pts: Vec<i64> = rest
+                        .split('"')
+                        .next()
+                        .unwrap_or("")
+                        .split([' ', ','])
+                        .filter_map(|v| v.parse().ok())
+                        .collect();
+                    pts.len() == 4 && pts[1] == pts[3] && pts[2] - pts[0] == length
+                })
+                .count()
+        };
+        let solid = p.to_svg();
+        let dashed = p.to_svg_styled(&Style {
+            dashed: vec![1],
+            ..Style::default()
+        });
+        assert_eq!((strokes(&solid, 9), strokes(&solid, 7)), (4, 0));
+        assert_eq!((strokes(&dashed, 9), strokes(&dashed, 7)), (2, 2));
     }
 }

@@ -23,7 +23,7 @@ use super::study::{DT, PERTURBATION};
 use super::surface::SurfaceRule;
 use crate::markdown::Table;
 use crate::packing::PackingState;
-use crate::plot::{LinePlot, Scale, Series};
+use crate::plot::{Legend, LinePlot, Scale, Series, Style};
 use crate::report::{Page, Provenance, Section};
 use crate::scene::SlidingSplit;
 
@@ -486,33 +486,59 @@ fn sample_at(r: &RunResult, t: f64) -> Option<f64> {
         .map(|s| s[1])
 }
 
+/// Delta-S(t) of each arm as its mean over the finished copies (solid, in the legend) and the
+/// band between their least and greatest values (dashed, same colour).
 fn figure(o: &Outcome) -> String {
     let mut series = Vec::new();
-    for a in &o.arms {
-        for r in &a.runs {
+    // Delta-S rises with time: the lower right is empty.
+    let mut style = Style {
+        legend: Legend::LowerRight,
+        ..Style::default()
+    };
+    for (k, a) in o.arms.iter().enumerate() {
+        let runs: Vec<&RunResult> = a.runs.iter().filter(|r| r.failure.is_none()).collect();
+        let Some(first) = runs.first() else { continue };
+        let mut mean = Vec::new();
+        let mut low = Vec::new();
+        let mut high = Vec::new();
+        for sample in &first.series {
+            let t = sample[0];
+            let v: Vec<f64> = runs.iter().filter_map(|r| sample_at(r, t)).collect();
+            let s = Stats::of(&v);
+            mean.push((t, 100.0 * s.mean));
+            low.push((t, 100.0 * s.min));
+            high.push((t, 100.0 * s.max));
+        }
+        let name = match a.arm.scheme {
+            Scheme::Thesis => "thesis",
+            Scheme::SecondOrder => "2nd order",
+        };
+        series.push(Series {
+            label: format!(
+                "{name} {:.1e} s: mean of {}, band min-max",
+                a.arm.dt,
+                runs.len()
+            ),
+            points: mean,
+        });
+        for band in [low, high] {
+            style.dashed.push(series.len());
             series.push(Series {
-                label: format!(
-                    "{} {:.1e} s, seed {}",
-                    match a.arm.scheme {
-                        Scheme::Thesis => "thesis",
-                        Scheme::SecondOrder => "2nd order",
-                    },
-                    a.arm.dt,
-                    r.spec.perturbation.map_or(0, |p| p.seed)
-                ),
-                points: r.series.iter().map(|s| (s[0], 100.0 * s[1])).collect(),
+                label: String::new(),
+                points: band,
             });
         }
+        style.colours.extend([k; 3]);
     }
     LinePlot {
-        title: "Delta-S(t) of every run".into(),
+        title: "Delta-S(t) of each ensemble".into(),
         x_label: "t (s)".into(),
         y_label: "Delta-S (cm)".into(),
         x_scale: Scale::Linear,
         y_scale: Scale::Linear,
         series,
     }
-    .to_svg()
+    .to_svg_styled(&style)
 }
 
 /// The conclusion sentence for the study's arm (index 1), computed from the verdicts.
