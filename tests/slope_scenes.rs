@@ -90,9 +90,9 @@ fn an_unreinforced_study_run_is_reproduced_to_the_last_digit() {
 
 #[test]
 fn a_run_with_breakable_springs_is_reproduced_to_the_last_digit() {
-    // A run whose springs all break (3 of 3 since the L-stable dashpots; the net run on the
-    // same packing, used before, now keeps one of its 3).
-    let (_, out, [_, _, springs, broken]) = reproduce("random_packing_a_25d_H4.0", &["--vtk"]);
+    // A small run whose springs all break (2 of 2 since the sliding-force correction; on
+    // packing (a), used before, the 25 % deep run now keeps one of its 3).
+    let (_, out, [_, _, springs, broken]) = reproduce("random_packing_b_25d_H4.0", &["--vtk"]);
     assert!(
         springs.parse::<u32>().unwrap() > 0 && broken == springs,
         "{springs} {broken}"
