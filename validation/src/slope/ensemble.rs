@@ -628,7 +628,8 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
          Reference: the thesis's scheme (section 3.7: full-step start, onset by increment, \
          dashpots lagged by half a step) at the thesis's dt = {:.0e} s. Judged: {}. The study \
          runs the second-order scheme (half-step start, onset at the overlap force, dashpots and \
-         global damping implicit at the mean velocity) at dt = {:.0e} s.\n\n\
+         global damping solved by the L-stable three-stage SDIRK method, sliding forces \
+         corrected once at the solved velocity) at dt = {:.0e} s.\n\n\
          Delta-S is the cumulative mean path length of the surface particles (thesis 5.2.1); its \
          time average is over [0, t_end]. Wall times are per run, with all runs of the check \
          sharing the machine's cores (and whatever else ran on it), so they compare the arms \
