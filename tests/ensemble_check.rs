@@ -6,14 +6,16 @@
 //! (`dem slopes --packings-only`).
 //!
 //! Status of the yardstick, copies perturbed by 1e-9 m: it does NOT hold. Here the
-//! study's mean time-averaged Delta-S is 6.66 cm against a reference range of 6.87-7.04 cm (run
-//! at 3f48320); the full check (3 s, fifteen copies) puts it 3.4 % below the reference, outside
+//! study's mean time-averaged Delta-S is 6.61 cm against a reference range of 6.87-7.04 cm (run
+//! at a02be55, L-stable dashpots with the sliding-force correction; 6.66 cm at 3f48320 with the
+//! trapezoidal ones); the full check (3 s, fifteen copies) puts it 3.4 % below the reference, outside
 //! 2 SE and just outside the range. The verdict of such narrow ensembles depends on details
 //! at this level: with the spring sliding split the full check passes (-0.6 %), and last
 //! session's packings (settled with the spring split) gave the opposite pair of verdicts.
 //! Perturbing by 1e-4 m (a tenth of a typical overlap) instead moves the reference's own mean
-//! by 2.7 %, and the full check then has every arm within 2 SE (study's dt -1.2 %): the second
-//! test checks that yardstick, shortened in the same way.
+//! by 2.7 %, and the full check then has every arm within 2 SE (study's dt -1.2 % with the
+//! trapezoidal dashpots, -1.70 % at a02be55 with 15 copies): the second test checks that
+//! yardstick, shortened in the same way.
 
 use std::path::Path;
 
