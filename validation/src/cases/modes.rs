@@ -111,17 +111,7 @@ impl PackingModes {
             cohesion: 1e3,
             ..table
         };
-        let walls: Vec<_> = packing.setup.walls.iter().map(|w| w.normal).collect();
-        let linear = Linearised::new(
-            &packing.setup.particles,
-            &packing.pairs,
-            &packing.walls,
-            &walls,
-            material.kn,
-            kt,
-            material.alpha,
-            material.beta,
-        );
+        let linear = Linearised::of(&packing, material.alpha, material.beta);
         let direction = match kick {
             Kick::Random => {
                 let mut d = field(linear.dof());

@@ -101,8 +101,7 @@ pub fn section() -> Section {
          omega), the normal velocity of the impacts, and gross sliding at the impact (v_t and \
          omega). The last needs the sliding force at the solved velocity: the Coulomb limit \
          `|F_n + D_n| tan(phi)` moves with the normal dashpot, and a solve that holds it at the \
-         status prediction's lagged velocity is first order there (order 1.02, e(1e-4 s) \
-         = 5.9e-5 m/s in v_t before the correction); the kernel corrects it once at the solved \
+         status prediction's lagged velocity is first order there; the kernel corrects it once at the solved \
          velocity and re-solves, which costs a second solve on steps where a contact slides. \
          The table without damping shows that the thesis start is what makes the thesis scheme \
          first order on the sticking incline. Where a contact switches regime within a step the \

@@ -125,57 +125,84 @@ pub fn section() -> Section {
         .iter()
         .flat_map(|c| schemes().into_iter().map(move |sch| (c, sch)))
         .collect();
-    let rows_out: Vec<Vec<String>> = jobs
+    let measured: Vec<Measured> = jobs
         .par_iter()
-        .map(|((friction, kick, modes), (name, options, method, dt))| {
-            let m = measure(modes, *options, *method, *dt);
-            let mut row = vec![
-                contacts(*friction).into(),
-                kick.name().into(),
-                name.to_string(),
-                sig(*dt, 2),
-                format!("{:.6}", m.radius),
-            ];
-            match m.run {
-                Ok((dev, with, without)) => {
-                    row.extend([sig(dev, 2), sig(with, 2), sig(without, 2)]);
-                }
-                Err(why) => row.extend([why, "-".into(), "-".into()]),
-            }
-            row
-        })
+        .map(|(c, (_, options, method, dt))| measure(&c.2, *options, *method, *dt))
         .collect();
-    for row in rows_out {
+    for (((friction, kick, _), (name, _, _, dt)), m) in jobs.iter().zip(&measured) {
+        let mut row = vec![
+            contacts(*friction).into(),
+            kick.name().into(),
+            name.to_string(),
+            sig(*dt, 2),
+            format!("{:.6}", m.radius),
+        ];
+        match &m.run {
+            Ok((dev, with, without)) => row.extend([sig(*dev, 2), sig(*with, 2), sig(*without, 2)]),
+            Err(why) => row.extend([why.clone(), "-".into(), "-".into()]),
+        }
         t.row(row);
     }
     s.push(&t.render());
-    s.push(
+    // The figures the prose quotes, from the rows above: per case, the observed order
+    // between two rows of one scheme (`schemes()` indices), the worst per-step deviation of
+    // the stable steps, and the range of the error without geometric terms.
+    let per_case = schemes().len();
+    let order = |case: usize, coarse: usize, fine: usize| {
+        let at = |k: usize| measured[case * per_case + k].run.as_ref().ok().map(|r| r.1);
+        let (c, f) = (at(coarse)?, at(fine)?);
+        Some(format!(
+            "{:.2}",
+            (c / f).ln() / (schemes()[coarse].3 / schemes()[fine].3).ln()
+        ))
+    };
+    let orders = |coarse, fine| {
+        (0..built.len())
+            .map(|c| {
+                let (friction, kick, _) = &built[c];
+                let o = order(c, coarse, fine).unwrap_or_else(|| "-".into());
+                format!("{}, {}: {o}", contacts(*friction), kick.name())
+            })
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    let stable = measured.iter().filter(|m| m.radius <= 1.0 + 1e-12);
+    let worst_dev = stable
+        .clone()
+        .filter_map(|m| m.run.as_ref().ok().map(|r| r.0))
+        .fold(0.0, f64::max);
+    let (lo, hi) = stable
+        .filter_map(|m| m.run.as_ref().ok().map(|r| r.2))
+        .fold((f64::INFINITY, 0.0_f64), |(a, b), x| (a.min(x), b.max(x)));
+    s.push(&format!(
         "Errors are the largest mass-weighted distance over the run relative to the largest \
          mass-weighted displacement; the deviation from the step is per step, in the norm \
          `sqrt(sum m (omega_top^2 x^2 + u^2))`. A spectral radius of 1 is the free spin angle \
          of a frictionless disk (a pure integrator). Measured: wherever the step's radius is \
-         at most 1 the kernel is its linearised step to 2e-7 per step or better (the kick's \
-         own nonlinearity is of order `1e-7 m / L` = 1e-5), for every method, so the \
-         packing's motion is the network's, geometric terms included. Against the exact flow \
-         the study's scheme is second order where the kick excites resolved modes (the \
-         lowest-mode kick, z = (alpha + beta omega^2) dT about 0.02): 5.3e-5 to 1.3e-5 \
-         without friction and 9.3e-5 to 2.4e-5 with it, from 1e-4 to 5e-5 s. The random kick \
-         excites every mode, the stiffest with z = 5.6 at 1e-4 s, whose transient no step \
-         of that size resolves: there the L-stable error falls at first order and is about \
-         half the trapezoidal one, as the per-mode factors above predict. The thesis scheme \
-         is first order (frictionless: 6.5e-4 at 1e-5 s, 6.5e-5 at 1e-6 s); with friction \
-         its lowest-mode error falls only from 8.6e-4 to 4.1e-4 over the same steps, which \
-         this section does not explain (its per-step deviation, 2.5e-7, is the same as \
-         elsewhere). The material stiffness alone, the stability page's eigenproblem, misses \
-         the motion by 11-16 %: the geometric terms lower the lowest frequency by 12-18 % \
-         and move the highest, which sets the explicit limit, by 0.1 %. The thesis scheme \
-         at the study's dt has a step of spectral radius 4.6-4.9 (its lagged dashpot, \
-         beta omega^2 dT > 2 for the upper modes), and the kernel's runs grow by 1e7 within \
-         0.3 s, as that radius says; the kernel's own guards (overlap, displacement per \
-         step, finiteness) did not stop them: the growth is in the spins, which the \
-         cohesion that keeps friction from sliding holds together (`dem run` adds the \
-         energy guard).",
-    );
+         at most 1 the kernel is its linearised step to {} per step or better (the kick's own \
+         nonlinearity is of order `1e-7 m / L`, 1e-5), for every method, so the packing's \
+         motion is the network's, geometric terms included. Observed orders against the exact \
+         flow, L-stable from 1e-4 to 5e-5 s: {}. The lowest-mode kick excites resolved modes \
+         (small z in the spectrum table's terms), where the study's scheme is second order; \
+         the random kick excites every mode, the stiffest far from resolved, where the \
+         L-stable error falls at first order and stays below the trapezoidal one, as the \
+         per-mode factors above predict. Thesis scheme from 1e-5 to 1e-6 s: {}; with friction \
+         its lowest-mode error falls more slowly than first order, which this section does \
+         not explain (its per-step deviation is no larger than elsewhere). The material \
+         stiffness alone, the stability page's eigenproblem, misses the motion by {} to {} \
+         (last column): the geometric terms move the lowest frequency far more than the \
+         highest, which sets the explicit limit (spectrum table). The thesis scheme at the \
+         study's dt has a step of spectral radius above 1 (its lagged dashpot, \
+         beta omega^2 dT > 2 for the upper modes), and the kernel's runs grow as that radius \
+         says; the kernel's own guards (overlap, displacement per step, finiteness) did not \
+         stop them within the run: the growth is in the spins, which the cohesion that keeps \
+         friction from sliding holds together.",
+        sig(worst_dev, 1),
+        orders(0, 1),
+        orders(4, 5),
+        sig(lo, 2),
+        sig(hi, 2),
+    ));
     s
 }
 

@@ -37,27 +37,11 @@
 //! global damping is centred, `(1 + alpha h/2) u_{n+1} = (1 - alpha h/2) u_n + h M^-1 (F - beta
 //! K_m u_n)`.
 
-use dem_kernel::contact::SpringHistory;
+use super::packing::Packing;
 use dem_kernel::math::tangent_of;
-use dem_kernel::Particles;
 use dem_oracles::amplification::{DashpotMethod, SDIRK_GAMMA};
 use faer::linalg::solvers::Solve;
 use faer::Mat;
-
-/// A contact of the linearisation: disks `i`, `j` (`None`: a wall), its stored history.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Contact {
-    /// The first disk.
-    pub i: usize,
-    /// The second disk, `None` for a wall.
-    pub j: Option<usize>,
-    /// Unit normal from i to j (into the wall).
-    pub n: dem_kernel::Vec2,
-    /// Centre distance, m (unused for a wall).
-    pub length: f64,
-    /// Stored normal spring `f_n` (negative in compression), N.
-    pub f_n: f64,
-}
 
 /// The dense linear system of a packing.
 #[derive(Clone, Debug)]
@@ -77,103 +61,44 @@ pub struct Linearised {
 }
 
 impl Linearised {
-    /// The system of `particles` with `pairs` `(i, j, history)` and `walls` `(wall, i, history)`
-    /// (wall normals from `wall_normals`, pointing into the free side), springs `kn`, `kt`
-    /// (`kt = 0`: no tangential law), damping `alpha`, `beta`.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        particles: &Particles,
-        pairs: &[(usize, usize, SpringHistory)],
-        walls: &[(usize, usize, SpringHistory)],
-        wall_normals: &[dem_kernel::Vec2],
-        kn: f64,
-        kt: f64,
-        alpha: f64,
-        beta: f64,
-    ) -> Self {
-        let mut contacts: Vec<Contact> = pairs
-            .iter()
-            .map(|&(i, j, h)| {
-                let d = particles.pos[j] - particles.pos[i];
-                Contact {
-                    i,
-                    j: Some(j),
-                    n: d / d.norm(),
-                    length: d.norm(),
-                    f_n: h.f_n,
-                }
-            })
-            .collect();
-        contacts.extend(walls.iter().map(|&(w, i, h)| Contact {
-            i,
-            j: None,
-            n: -wall_normals[w],
-            length: f64::INFINITY,
-            f_n: h.f_n,
-        }));
-        let mut slot = vec![usize::MAX; particles.len()];
-        let mut dof = 0;
-        for c in &contacts {
-            for k in std::iter::once(c.i).chain(c.j) {
-                if slot[k] == usize::MAX {
-                    slot[k] = dof;
-                    dof += 3;
-                }
-            }
-        }
+    /// The system of a settled `packing`: its network's material stiffness
+    /// ([`super::network::Network::scaled_stiffness`] unscaled by `M^{1/2}`, so the same degrees of freedom),
+    /// the geometric terms of its disk-disk contacts' stored normal springs (the tangential
+    /// law's form when the packing's `K_t > 0`), and damping `alpha`, `beta`.
+    pub fn of(packing: &Packing, alpha: f64, beta: f64) -> Self {
+        let network = packing.network();
+        let (slot, dof) = network.slots();
+        let p = &packing.setup.particles;
         let mut mass = vec![0.0; dof];
         for (k, &s) in slot.iter().enumerate() {
             if s != usize::MAX {
-                mass[s] = particles.mass[k];
-                mass[s + 1] = particles.mass[k];
-                mass[s + 2] = particles.inertia[k];
+                mass[s..s + 3].copy_from_slice(&[p.mass[k], p.mass[k], p.inertia[k]]);
             }
         }
-        let mut material = Mat::<f64>::zeros(dof, dof);
+        let scaled = network.scaled_stiffness();
+        let material = Mat::from_fn(dof, dof, |r, c| scaled[(r, c)] * (mass[r] * mass[c]).sqrt());
+        let friction = packing.setup.material.kt > 0.0;
         let mut geometric = Mat::<f64>::zeros(dof, dof);
-        for c in &contacts {
-            let t = tangent_of(c.n);
-            // Gap rows a (normal) and b (tangential) as (dof, coefficient).
-            let mut a = Vec::with_capacity(4);
-            let mut b = Vec::with_capacity(6);
-            let mut body = |k: usize, sign: f64| {
-                let s = slot[k];
-                a.extend([(s, sign * c.n.x), (s + 1, sign * c.n.y)]);
-                b.extend([
-                    (s, sign * t.x),
-                    (s + 1, sign * t.y),
-                    (s + 2, particles.radius[k]),
-                ]);
-            };
-            body(c.i, -1.0);
-            if let Some(j) = c.j {
-                body(j, 1.0);
-            }
-            for (k, row) in [(kn, &a), (kt, &b)] {
-                for &(p, u) in row.iter() {
-                    for &(q, v) in row.iter() {
-                        material[(p, q)] += k * u * v;
-                    }
-                }
-            }
-            let Some(j) = c.j else { continue };
+        for &(i, j, h) in &packing.pairs {
+            let d = p.pos[j] - p.pos[i];
+            let (n, length) = (d / d.norm(), d.norm());
+            let t = tangent_of(n);
             // t . dd as (dof, coefficient).
-            let (si, sj) = (slot[c.i], slot[j]);
+            let (si, sj) = (slot[i], slot[j]);
             let tdd = [(si, -t.x), (si + 1, -t.y), (sj, t.x), (sj + 1, t.y)];
-            let g = c.f_n / c.length;
-            if kt > 0.0 {
+            let g = h.f_n / length;
+            if friction {
                 // Q_theta = (r f_n / L) t . dd, K = -dQ/dq.
-                for (body, s) in [(c.i, si), (j, sj)] {
+                for (body, s) in [(i, si), (j, sj)] {
                     for &(q, v) in &tdd {
-                        geometric[(s + 2, q)] -= particles.radius[body] * g * v;
+                        geometric[(s + 2, q)] -= p.radius[body] * g * v;
                     }
                 }
             } else {
-                // Q_i = (f_n / L) t (t . dd), Q_j = -Q_i.
-                let rows = [(si, -t.x), (si + 1, -t.y), (sj, t.x), (sj + 1, t.y)];
-                for &(p, u) in &rows {
+                // Q_i = (f_n / L) t (t . dd), Q_j = -Q_i: the rows are those of t . dd.
+                for &(r, u) in &tdd {
                     for &(q, v) in &tdd {
-                        geometric[(p, q)] += g * u * v;
+                        geometric[(r, q)] += g * u * v;
                     }
                 }
             }

@@ -172,7 +172,7 @@ impl Network {
     }
 
     /// `slot[i]` = first dof of disk i, for the disks in contact; and the dof count.
-    fn slots(&self) -> (Vec<usize>, usize) {
+    pub fn slots(&self) -> (Vec<usize>, usize) {
         let mut slot = vec![usize::MAX; self.mass.len()];
         let mut next = 0;
         for l in &self.links {
