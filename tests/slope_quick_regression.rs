@@ -5,7 +5,8 @@
 //! - `quick_study_table_snapshot` (default tier) snapshots its results table, numbers to three
 //!   significant digits (deterministic for a given build: seeds fixed, each run sequential);
 //! - `quick_study_ensemble_statistics` (opt-in, `#[ignore]`) runs three perturbed copies
-//!   (positions moved by up to 1e-9 m) of every quick run and judges each run and the
+//!   (positions moved by up to 1e-9 m, see [`COPIES`]) of every quick run and judges each run
+//!   and the
 //!   unreinforced-vs-reinforced ordering by the copies' spread, so a refactor that only reorders
 //!   a sum (and so moves the chaotic flow) is judged by physics, not by a blind snapshot update.
 
@@ -115,7 +116,15 @@ fn quick_study_table_snapshot() {
     insta::assert_snapshot!("slope_quick_study_table", table(&results));
 }
 
-/// Perturbed copies per quick run.
+/// Perturbed copies per quick run, positions moved by up to the study's [`PERTURBATION`]
+/// (1e-9 m). The test asks whether a change that only moves round-off (a reordered sum) keeps
+/// the run inside the flow's spread, and round-off is a perturbation far below 1e-9 m: these
+/// copies share the unperturbed run's early evolution as such a change would, so they are the
+/// population it is one more draw of. The settled yardstick's 1e-4 m copies (a tenth of a
+/// typical overlap) are not: each starts out of equilibrium, and at 1e-4 m the three copies of
+/// every packing (a) run sat 22-27 % below the unperturbed run in all five patterns (own sd
+/// 6-13 %), a shift of the population, not noise, where the 1e-9 m copies agree with it to
+/// 0.13-0.26 % (measured on this test at 2026-12-18).
 const COPIES: u64 = 3;
 /// Tolerance in spreads (see the test's comment).
 const K: f64 = 4.0;
@@ -159,22 +168,27 @@ fn quick_study_ensemble_statistics() {
         .collect();
     // The tolerance: the unperturbed run is one more draw of the copies' ensemble, so
     // (x - m) / (sd sqrt(1 + 1/n)) is Student-t with n - 1 = 2 degrees of freedom if sd is the
-    // run's own; that tail is heavy (P(|t| > 4) = 6 %), so sd is pooled over the runs of a set
-    // as a relative spread (the copies' sd over their mean): 2 x (runs in the set) degrees of
-    // freedom (20 for `random`, 8 for `identical-envelope`), and K = 4 of it times sqrt(1 + 1/n)
-    // (P(|t_8| > 4) = 0.4 %, P(|t_20| > 4) = 0.07 %). Each run's own sd must be > 0, so the
-    // copies do differ and the test can fail.
-    let mut pooled: BTreeMap<&str, (f64, usize)> = BTreeMap::new();
+    // run's own; that tail is heavy (P(|t| > 4) = 6 %), so sd is pooled as a relative spread
+    // (the copies' sd over their mean) over the runs of one packing in one set: 2 x 5 = 10
+    // degrees of freedom for each `random` packing, 2 x 4 = 8 for `identical-envelope`, and
+    // K = 4 of it times sqrt(1 + 1/n) (P(|t_8| > 4) = 0.4 %, P(|t_10| > 4) = 0.25 %). The pool
+    // is per packing, not per set, because the spread is the packing's: the reinforcement
+    // patterns of one packing share its flow, while packings (a) and (j) differ in relative
+    // spread by an order of magnitude (0.05-0.26 % against 2-7 % at 1e-9 m), so a pool over
+    // both would hold (j) to (a)'s spread. Each run's own sd must be > 0, so the copies do
+    // differ and the test can fail.
+    let pool_of = |r: &RunResult| (r.spec.set.clone(), r.spec.packing.clone());
+    let mut pooled: BTreeMap<(String, String), (f64, usize)> = BTreeMap::new();
     for (r, m, sd, _) in &stats {
         assert!(*sd > 0.0, "{}: the copies do not differ", r.spec.id);
-        let e = pooled.entry(r.spec.set.as_str()).or_default();
+        let e = pooled.entry(pool_of(r)).or_default();
         e.0 += (sd / m).powi(2);
         e.1 += 1;
     }
     let n = COPIES as f64;
     let mut worst: f64 = 0.0;
     for (r, m, sd, _) in &stats {
-        let (ss, k) = pooled[r.spec.set.as_str()];
+        let (ss, k) = pooled[&pool_of(r)];
         let rel = (ss / k as f64).sqrt();
         let tol = K * rel * m * (1.0 + 1.0 / n).sqrt();
         let dev = (r.ds_time_avg - m).abs();
