@@ -448,7 +448,7 @@ fn runs_table(o: &Outcome) -> String {
 }
 
 /// Spread of Delta-S(t) across each ensemble at a few times (the growth of the chaotic
-/// divergence from the 1e-9 m perturbation).
+/// divergence from the copies' initial perturbation).
 fn spread_table(o: &Outcome) -> String {
     let times: Vec<f64> = (1..=((o.config.t_end / 0.25).round() as usize))
         .map(|k| k as f64 * 0.25)
@@ -674,7 +674,8 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
     detail.push(&runs_table(o));
     detail.push(&format!(
         "Delta-S(t) across each ensemble (mean ± sample sd over its copies): the spread grows \
-         from the 1e-9 m perturbation as the flow develops.\n\n{}",
+         from the {:e} m perturbation as the flow develops.\n\n{}",
+        o.config.amplitude,
         spread_table(o)
     ));
     let suffix = page_suffix(&o.config);
