@@ -1,13 +1,20 @@
-//! `dem report [--out DIR] [--threads N]`: regenerates the validation, errata and stability pages
-//! of `reports/` from nothing (DESIGN.md, "Command line contract"). Sections are computed in
-//! parallel; the output does not depend on the thread count. Each file is written to a temporary
-//! name and renamed into place, so a page is never left half-written.
+//! `dem report [--out DIR] [--threads N] [--retime]`: regenerates the validation, errata and
+//! stability pages of `reports/` from nothing (DESIGN.md, "Command line contract"). Sections
+//! are computed in parallel; the output does not depend on the thread count. Each file is
+//! written to a temporary name and renamed into place, so a page is never left half-written.
+//! The run times the pages quote come from `DIR/timings.csv` ([`dem_validation::timing`]) and
+//! are measured only where it lacks them or with `--retime`; a page whose new text differs
+//! from the file only in its revision stamp is left as it is. So a report run at a revision
+//! that changes no result leaves `git status` clean.
 
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use dem_validation::report::{errata_page, validation_page, validation_sections, Page, Provenance};
+use dem_validation::report::{
+    errata_page, same_but_revision, validation_page, validation_sections, Page, Provenance,
+};
+use dem_validation::timing;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
@@ -21,6 +28,9 @@ pub struct Args {
     /// Worker threads for the sweeps (default: all cores). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
+    /// Measure every run time again instead of reusing `DIR/timings.csv`.
+    #[arg(long)]
+    retime: bool,
 }
 
 /// The git revision of the working tree, `-dirty` if sources outside `reports/` have
@@ -53,12 +63,24 @@ pub fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
     fs::rename(&tmp, path).map_err(|e| CliError::io("moving into place", path, e))
 }
 
-/// Writes a page and its figures under `dir`.
+/// Writes a page and its figures under `dir`; a page file that says the same but for its
+/// revision stamp ([`same_but_revision`]) is kept, and a figure identical to its file is not
+/// rewritten.
 pub fn write_page(dir: &Path, page: &Page) -> Result<(), CliError> {
+    let unchanged = |path: &Path, new: &str, same: fn(&str, &str) -> bool| {
+        fs::read_to_string(path).is_ok_and(|old| same(&old, new))
+    };
     for f in &page.figures {
-        write_atomically(&dir.join(&f.file), &f.svg)?;
+        let path = dir.join(&f.file);
+        if !unchanged(&path, &f.svg, |a, b| a == b) {
+            write_atomically(&path, &f.svg)?;
+        }
     }
-    write_atomically(&dir.join(&page.file), &page.markdown)
+    let path = dir.join(&page.file);
+    if !unchanged(&path, &page.markdown, same_but_revision) {
+        write_atomically(&path, &page.markdown)?;
+    }
+    Ok(())
 }
 
 /// Runs the subcommand.
@@ -73,6 +95,14 @@ pub fn main(args: Args) -> Result<(), CliError> {
         command: "cargo run --release -- report".into(),
         revision: revision(),
     };
+    let timings = args.out.join(timing::FILE);
+    let stored = match fs::read_to_string(&timings) {
+        Ok(text) => Some(text),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => None,
+        Err(e) => return Err(CliError::io("reading", &timings, e)),
+    };
+    timing::load(stored.as_deref(), args.retime, &prov.revision)
+        .map_err(|e| CliError::bad_input(format!("{}: {e}", timings.display())))?;
     let bar = ProgressBar::new(validation_sections().len() as u64);
     bar.set_style(
         ProgressStyle::with_template("report {bar:30} {pos}/{len} sections, {elapsed}")
@@ -88,5 +118,9 @@ pub fn main(args: Args) -> Result<(), CliError> {
     let stability = dem_validation::stability::page::stability_page(&prov, &|| {});
     write_page(&args.out, &stability)?;
     println!("wrote {}", args.out.join(&stability.file).display());
+    if let Some(text) = timing::changed_file() {
+        write_atomically(&timings, &text)?;
+        println!("wrote {}", timings.display());
+    }
     Ok(())
 }

@@ -15,3 +15,4 @@ pub mod scene;
 pub mod slope;
 pub mod stability;
 pub mod sweep;
+pub mod timing;

@@ -2,8 +2,8 @@
 //! ([`crate::sweep::schemes::variants`]) and every dt of the sweep ladder, the error against the
 //! measured run time and against the step count, one pair of plots per scene, and the cheapest
 //! dt that meets a target error. The errors are deterministic ([`error_table`], snapshot
-//! tested); the times are measured (median of [`REPEATS`] runs of the bare kernel loop) and vary
-//! from run to run.
+//! tested); the times are measured (median of [`REPEATS`] runs of the bare kernel loop), vary
+//! from run to run, and are stored ([`crate::timing`]) so that the page does not.
 
 use super::Section;
 use crate::cases::CaseOptions;
@@ -13,6 +13,7 @@ use crate::sweep::grid::dts;
 use crate::sweep::runner::{median_time, Scene};
 use crate::sweep::schemes::{variants, Scheme};
 use crate::sweep::{collision, wall};
+use crate::timing;
 use dem_kernel::MassModel;
 
 /// Timed repeats per point; the median is reported.
@@ -110,10 +111,17 @@ fn measure(scene: Scene, s: &Scheme, beta: f64, errs: &[Option<f64>]) -> Vec<Poi
         .zip(errs)
         .map(|(dt, &error)| {
             let n = steps(scene, dt);
+            let key = format!(
+                "work_precision/{}/{}/beta {beta:e}/dt {dt:e}",
+                scene_name(scene),
+                s.name
+            );
             let seconds = error.and_then(|_| {
-                median_time(scene, &case(dt, s, beta), n, REPEATS)
-                    .ok()
-                    .map(|d| d.as_secs_f64())
+                timing::seconds(&key, || {
+                    median_time(scene, &case(dt, s, beta), n, REPEATS)
+                        .ok()
+                        .map(|d| d.as_secs_f64())
+                })
             });
             Point {
                 dt,
@@ -217,10 +225,10 @@ pub fn section() -> Section {
          dt of the sweep ladder. Error: the wall's max \
          overlap error over `m g / k`, the collision's max disk-1 velocity error over v0, over the \
          sweeps' run lengths. Time: median of {REPEATS} runs of the bare kernel loop (set-up and \
-         steps, no recording), measured while the rest of the report ran in parallel, so the \
-         times are indicative and change from run to run (the errors do not). Read a target error \
+         steps, no recording), indicative only. {}. Read a target error \
          on the y axis and take the leftmost curve that reaches it; the tables give the largest dt \
-         of the ladder that meets each target (with its steps and median time)."
+         of the ladder that meets each target (with its steps and median time).",
+        timing::PROVENANCE
     ));
     for beta in [BETA, STUDY_BETA] {
         scene_part(&mut s, Scene::Wall, beta);

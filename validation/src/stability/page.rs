@@ -13,6 +13,7 @@ use super::predict::SAFETY_FACTOR;
 use crate::markdown::{sig, Table};
 use crate::plot::{LinePlot, Scale, Series};
 use crate::report::{assemble, Page, Provenance, Section};
+use crate::timing;
 
 /// The measured cases: (scene, parameters).
 fn cases(packing: &Packing, stiff: &Packing) -> Vec<(&'static str, Params, Box<dyn Case>)> {
@@ -230,7 +231,7 @@ fn guard_section() -> Section {
     let steps = 20_000u64;
     let mut setup = soft.setup.clone();
     setup.dt = 1e-5;
-    let time = |ledger: bool| {
+    let measure = |ledger: bool| {
         let clock = Instant::now();
         if ledger {
             let mut sim = soft.simulation(setup.clone(), Ledger::default());
@@ -250,15 +251,20 @@ fn guard_section() -> Section {
         }
         clock.elapsed().as_secs_f64() / steps as f64
     };
+    let time = |ledger: bool| {
+        let key = format!("stability/guard/100 disks/ledger {ledger}");
+        timing::seconds(&key, || Some(measure(ledger))).expect("a measurement is stored")
+    };
     let (plain, guarded) = (time(false), time(true));
     s.push(&format!(
         "The guard (`validation/src/stability/guard.rs`) needs the kernel's `Ledger`, which \
          works every step, and checks `E = K + S - W_body - C` (C: the stored energy the \
          projected history gained on turned normals) every {CHECK_EVERY} steps (O(n + contacts)). On the 100-disk packing: {:.2} us per step without, {:.2} us with ledger \
-         and guard ({:+.0} %). Timings vary from run to run.",
+         and guard ({:+.0} %). {}.",
         plain * 1e6,
         guarded * 1e6,
-        100.0 * (guarded / plain - 1.0)
+        100.0 * (guarded / plain - 1.0),
+        timing::PROVENANCE
     ));
     s
 }
