@@ -215,9 +215,9 @@ fn void_ratio_of_a_hexagonal_lattice_is_the_analytic_value() {
     let exact = 2.0 * 3f64.sqrt() / PI - 1.0;
     // Midpoint-rule error O(dx^1.5) at the chord ends: about 1e-5 relative at dx = r / 2000.
     assert!(
-        (v.thesis() - exact).abs() < 1e-4,
+        (v.disk_areas_summed() - exact).abs() < 1e-4,
         "{} vs {exact}",
-        v.thesis()
+        v.disk_areas_summed()
     );
     assert!((v.overlap_subtracted() - exact).abs() < 1e-4);
 }

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use dem_validation::report::{
-    errata_page, same_but_revision, validation_page, validation_sections, Page, Provenance,
+    errata_page, keeps, validation_page, validation_sections, Page, Provenance,
 };
 use dem_validation::timing;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -64,8 +64,8 @@ pub fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
 }
 
 /// Writes a page and its figures under `dir`; a page file that says the same but for its
-/// revision stamp ([`same_but_revision`]) is kept, and a figure identical to its file is not
-/// rewritten.
+/// revision stamp is kept ([`keeps`]: unless that stamp is `-dirty` and the new one is not),
+/// and a figure identical to its file is not rewritten.
 pub fn write_page(dir: &Path, page: &Page) -> Result<(), CliError> {
     let unchanged = |path: &Path, new: &str, same: fn(&str, &str) -> bool| {
         fs::read_to_string(path).is_ok_and(|old| same(&old, new))
@@ -77,7 +77,7 @@ pub fn write_page(dir: &Path, page: &Page) -> Result<(), CliError> {
         }
     }
     let path = dir.join(&page.file);
-    if !unchanged(&path, &page.markdown, same_but_revision) {
+    if !unchanged(&path, &page.markdown, keeps) {
         write_atomically(&path, &page.markdown)?;
     }
     Ok(())

@@ -162,16 +162,18 @@ pub enum Region {
 pub struct VoidRatio {
     /// Area of the region, m^2.
     pub region: f64,
-    /// Solid area as the thesis counts it: the sum of the disk areas in the region, overlaps
-    /// counted once per disk (twice in all), m^2.
+    /// Solid area as the sum of the disk areas in the region, overlaps counted once per disk
+    /// (twice in all), m^2.
     pub solid_sum: f64,
     /// Solid area with overlaps subtracted: the area of the union of the disks, m^2.
     pub solid_union: f64,
 }
 
 impl VoidRatio {
-    /// `region / solid_sum - 1` (the thesis's way; overlaps counted as solid, twice).
-    pub fn thesis(&self) -> f64 {
+    /// `region / solid_sum - 1` (overlaps counted as solid, twice). The thesis does not say
+    /// how it counted; this reading gives 0.08 for its three 350-disk packings, where it
+    /// quotes about 0.12 ([`Self::overlap_subtracted`] gives 0.115-0.119).
+    pub fn disk_areas_summed(&self) -> f64 {
         self.region / self.solid_sum - 1.0
     }
 

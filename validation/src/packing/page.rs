@@ -5,7 +5,7 @@ use dem_oracles::thesis_quotes::{LARGEST_RADIUS, QUOTED_DEFLECTION_RATIO, TIME_S
 
 use super::design::{self, BOX_WIDTH, R_MAX, R_MIN, SLOPE_RETENTION, SPACING};
 use super::figures;
-use super::measure::percentile_diameter;
+use super::measure::{percentile_diameter, VoidRatio};
 use super::settle::Criterion;
 use super::study::{Packing, Study, BODY_FORCES, FRAME_EVERY};
 use crate::markdown::Table;
@@ -327,8 +327,8 @@ fn results_table(study: &Study) -> String {
         "settled at (s)",
         "Z",
         "Z with walls",
-        "e (thesis)",
-        "e (overlap subtracted)",
+        "e (disk areas summed)",
+        "e (overlaps subtracted)",
         "max overlap / r",
         "mean overlap / r",
     ]);
@@ -345,22 +345,42 @@ fn results_table(study: &Study) -> String {
             f(p.settled.t, 2),
             f(m.coordination, 2),
             f(m.coordination_walls, 2),
-            f(m.void.thesis(), 4),
+            f(m.void.disk_areas_summed(), 4),
             f(m.void.overlap_subtracted(), 4),
             f(m.overlap_max, 3),
             f(m.overlap_mean, 3),
         ]);
     }
+    let quoted: Vec<_> = study
+        .packings
+        .iter()
+        .filter(|p| p.measured.count == QUOTED_COUNTS.1)
+        .map(|p| p.measured.void)
+        .collect();
+    let span = |e: fn(&VoidRatio) -> f64| {
+        let v: Vec<f64> = quoted.iter().map(e).collect();
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        format!("{lo:.3}-{hi:.3}")
+    };
     format!(
         "## Packings\n\nZ = 2 C / N from the disk-disk contacts (d < r_i + r_j); with walls, \
          (2 C + C_w) / N. Void ratio e = void / solid over the region under the heap's outline \
-         (the upper envelope of the disks, between the walls, above the floor): *thesis* counts \
-         the solid as the sum of the disk areas in the region, overlaps counted in both disks \
-         (the thesis quotes about {QUOTED_VOID_RATIO}, a thesis value); *overlap subtracted* \
-         counts the area of the union of the disks. Areas by the midpoint rule on vertical lines \
-         0.05 mm apart with exact chords. Overlaps are over the smaller radius (a wall counts as \
-         infinitely large). *Dropped*: disks the generation did not insert (radius outside the \
-         band).\n\n{}\n",
+         (the upper envelope of the disks, between the walls, above the floor): *disk areas \
+         summed* counts the solid as the sum of the disk areas in the region, overlaps counted \
+         in both disks; *overlaps subtracted* counts the area of the union of the disks. The \
+         thesis quotes about {QUOTED_VOID_RATIO} for its three {}-disk packings (a thesis \
+         value) without saying how it counted; on ours, overlaps subtracted gives {} and disk \
+         areas summed {}, so the quote matches the union. Areas by the midpoint rule on \
+         vertical lines 0.05 mm apart with exact chords. Overlaps are over the smaller radius \
+         (a wall counts as infinitely large). *Dropped*: disks the generation did not insert \
+         (radius outside the band).\n\n{}\n",
+        QUOTED_COUNTS.1,
+        span(VoidRatio::overlap_subtracted),
+        span(VoidRatio::disk_areas_summed),
         t.render()
     )
 }

@@ -100,6 +100,18 @@ pub fn same_but_revision(old: &str, new: &str) -> bool {
     without_revision(old) == without_revision(new)
 }
 
+/// Whether a page file may stay as it is when the new text is `new`: it says the same
+/// ([`same_but_revision`]) and its stamp names a committed revision, or the new one does not
+/// either (a page stamped `-dirty` is replaced once a clean revision generates it).
+pub fn keeps(old: &str, new: &str) -> bool {
+    let dirty = |page: &str| {
+        let (head, tail) = without_revision(page);
+        let stamp = &page[head.len()..page.len() - tail.len()];
+        stamp.ends_with("-dirty")
+    };
+    same_but_revision(old, new) && (!dirty(old) || dirty(new))
+}
+
 /// Assembles a page from sections computed in parallel (rayon), in the given order, so the
 /// output does not depend on the thread count. `tick` is called once per finished section.
 pub fn assemble(
@@ -211,6 +223,11 @@ mod tests {
         ));
         let other_command = page("abc", "x").replace("dem report", "dem slopes");
         assert!(!same_but_revision(&page("abc", "x"), &other_command));
+        assert!(keeps(&page("abc", "x"), &page("def", "x")));
+        assert!(!keeps(&page("abc-dirty", "x"), &page("def", "x")));
+        assert!(keeps(&page("abc-dirty", "x"), &page("def-dirty", "x")));
+        assert!(keeps(&page("abc", "x"), &page("def-dirty", "x")));
+        assert!(!keeps(&page("abc", "x"), &page("abc", "y")));
         assert!(same_but_revision("no stamp", "no stamp"));
         assert!(!same_but_revision("no stamp", "no stamp either"));
     }
