@@ -53,8 +53,10 @@ const PALETTE: [RGBColor; 10] = [
 /// Where the legend box sits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Legend {
-    /// Upper right corner (the default).
+    /// The corner whose box covers the fewest data (the default; see [`LinePlot::legend_corner`]).
     #[default]
+    Auto,
+    /// Upper right corner.
     UpperRight,
     /// Upper left corner.
     UpperLeft,
@@ -67,7 +69,7 @@ pub enum Legend {
 impl Legend {
     fn position(self) -> SeriesLabelPosition {
         match self {
-            Legend::UpperRight => SeriesLabelPosition::UpperRight,
+            Legend::Auto | Legend::UpperRight => SeriesLabelPosition::UpperRight,
             Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
             Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
             Legend::LowerRight => SeriesLabelPosition::LowerRight,
@@ -82,11 +84,65 @@ pub struct Style {
     pub legend: Legend,
     /// Draw a small circle at every point (for sparse data such as sweeps over a parameter).
     pub markers: bool,
+    /// Draw the points only, no line between them: for points that are separate cases (one
+    /// packing each, say), between which nothing can be interpolated. Implies markers.
+    pub points_only: bool,
     /// Indices of the series drawn dashed.
     pub dashed: Vec<usize>,
     /// Palette index of each series (by series index); series beyond its length, or all when
     /// empty, take their own index.
     pub colours: Vec<usize>,
+}
+
+/// Points of each series.
+type Curves = Vec<Vec<(f64, f64)>>;
+
+/// Canvas size in px.
+const CANVAS: (u32, u32) = (720, 450);
+/// The plotting area inside the canvas, px (left, top, right, bottom): the margin of 12 px,
+/// the caption, and the 64 / 40 px label areas that [`LinePlot::draw`] builds.
+const AREA: (f64, f64, f64, f64) = (76.0, 37.0, 708.0, 398.0);
+
+/// One legend label for series that coincide. Labels made of `/`-separated parts (such as
+/// `start/onset/damping`) whose set is every combination of the parts that vary are written
+/// once with the alternatives in braces (`{thesis|half_step}/increment/lagged`); otherwise the
+/// labels are joined by " = ".
+fn merged_label(labels: &[&str]) -> String {
+    let split: Vec<Vec<&str>> = labels.iter().map(|l| l.split('/').collect()).collect();
+    let parts = split.first().map_or(0, Vec::len);
+    if labels.len() > 1 && parts > 1 && split.iter().all(|p| p.len() == parts) {
+        let mut values: Vec<Vec<&str>> = vec![Vec::new(); parts];
+        for p in &split {
+            for (v, &part) in values.iter_mut().zip(p) {
+                if !v.contains(&part) {
+                    v.push(part);
+                }
+            }
+        }
+        let combinations: usize = values.iter().map(Vec::len).product();
+        let mut distinct = split.clone();
+        distinct.sort();
+        distinct.dedup();
+        if combinations == distinct.len() {
+            return values
+                .iter()
+                .map(|v| match v.as_slice() {
+                    [one] => one.to_string(),
+                    many => format!("{{{}}}", many.join("|")),
+                })
+                .collect::<Vec<_>>()
+                .join("/");
+        }
+    }
+    labels.join(" = ")
+}
+
+/// The legend box's size in px for `labels`: about 6 px per character of the longest label
+/// plus the sample line and padding, 16 px per entry (plotters' default label font; measured
+/// on rendered figures).
+fn legend_size(labels: &[&str]) -> (f64, f64) {
+    let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+    (6.5 * chars as f64 + 45.0, 16.0 * labels.len() as f64 + 10.0)
 }
 
 fn transform(v: f64, s: Scale) -> Option<f64> {
@@ -220,21 +276,17 @@ impl LinePlot {
     pub fn to_svg_styled(&self, style: &Style) -> String {
         let mut svg = String::new();
         {
-            let backend = SVGBackend::with_string(&mut svg, (720, 450));
+            let backend = SVGBackend::with_string(&mut svg, CANVAS);
             self.draw(backend, style)
                 .expect("drawing into a string cannot fail");
         }
         svg
     }
 
-    fn draw(
-        &self,
-        backend: SVGBackend,
-        style: &Style,
-    ) -> Result<(), Box<dyn std::error::Error + '_>> {
-        let root = backend.into_drawing_area();
-        root.fill(&WHITE)?;
-        let data: Vec<Vec<(f64, f64)>> = self
+    /// Each series' points on the axes' scales (log10 for a log axis), unplottable ones left
+    /// out, and the axis ranges.
+    fn transformed(&self) -> (Curves, (f64, f64), (f64, f64)) {
+        let data: Curves = self
             .series
             .iter()
             .map(|s| {
@@ -246,8 +298,121 @@ impl LinePlot {
                     .collect()
             })
             .collect();
-        let (x0, x1) = bounds(data.iter().flatten().map(|p| p.0));
-        let (y0, y1) = bounds(data.iter().flatten().map(|p| p.1));
+        let xs = bounds(data.iter().flatten().map(|p| p.0));
+        let ys = bounds(data.iter().flatten().map(|p| p.1));
+        (data, xs, ys)
+    }
+
+    /// Each series' points in canvas px.
+    fn pixels(&self) -> Curves {
+        let (data, (x0, x1), (y0, y1)) = self.transformed();
+        let (left, top, right, bottom) = AREA;
+        data.iter()
+            .map(|pts| {
+                pts.iter()
+                    .map(|&(x, y)| {
+                        (
+                            left + (x - x0) / (x1 - x0) * (right - left),
+                            bottom - (y - y0) / (y1 - y0) * (bottom - top),
+                        )
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The corner for [`Legend::Auto`]: of the four boxes the legend could fill, the one that
+    /// covers the fewest points of the drawn curves (each segment sampled every few px, so a
+    /// line through a corner counts as well as its end points); ties go to upper right, upper
+    /// left, lower right, lower left in that order.
+    pub fn legend_corner(&self, style: &Style) -> Legend {
+        let labels = self.labels();
+        let labels: Vec<&str> = labels
+            .iter()
+            .map(String::as_str)
+            .filter(|l| !l.is_empty())
+            .collect();
+        let (w, h) = legend_size(&labels);
+        let (left, top, right, bottom) = AREA;
+        let pad = 6.0;
+        let mut samples = Vec::new();
+        for pts in self.pixels() {
+            samples.extend(pts.iter().copied());
+            if style.points_only {
+                continue;
+            }
+            for pair in pts.windows(2) {
+                let ((ax, ay), (bx, by)) = (pair[0], pair[1]);
+                let n = ((bx - ax).hypot(by - ay) / 4.0).ceil().min(400.0) as usize;
+                for k in 1..n {
+                    let f = k as f64 / n as f64;
+                    samples.push((ax + f * (bx - ax), ay + f * (by - ay)));
+                }
+            }
+        }
+        let corners = [
+            (Legend::UpperRight, right - pad - w, top + pad),
+            (Legend::UpperLeft, left + pad, top + pad),
+            (Legend::LowerRight, right - pad - w, bottom - pad - h),
+            (Legend::LowerLeft, left + pad, bottom - pad - h),
+        ];
+        let covered = |x: f64, y: f64| {
+            samples
+                .iter()
+                .filter(|&&(px, py)| {
+                    px >= x - 3.0 && px <= x + w + 3.0 && py >= y - 3.0 && py <= y + h + 3.0
+                })
+                .count()
+        };
+        corners
+            .iter()
+            .map(|&(c, x, y)| (covered(x, y), c))
+            .min_by_key(|&(n, _)| n)
+            .map_or(Legend::UpperRight, |(_, c)| c)
+    }
+
+    /// The legend label of each series. Series drawn over entirely by a later one (the same
+    /// points to the pixel), which the reader cannot see, share one entry: the last one drawn
+    /// carries the labels of all, joined by " = ", and the hidden ones have none.
+    fn labels(&self) -> Vec<String> {
+        let px: Vec<Vec<(i64, i64)>> = self
+            .pixels()
+            .iter()
+            .map(|pts| {
+                pts.iter()
+                    .map(|&(x, y)| (x.round() as i64, y.round() as i64))
+                    .collect()
+            })
+            .collect();
+        let n = self.series.len();
+        let drawn_over = |k: usize| (k + 1..n).any(|j| !px[k].is_empty() && px[j] == px[k]);
+        (0..n)
+            .map(|k| {
+                if self.series[k].label.is_empty() || drawn_over(k) {
+                    return String::new();
+                }
+                let same: Vec<&str> = (0..=k)
+                    .filter(|&j| px[j] == px[k] && !self.series[j].label.is_empty())
+                    .map(|j| self.series[j].label.as_str())
+                    .collect();
+                merged_label(&same)
+            })
+            .collect()
+    }
+
+    fn draw(
+        &self,
+        backend: SVGBackend,
+        style: &Style,
+    ) -> Result<(), Box<dyn std::error::Error + '_>> {
+        let root = backend.into_drawing_area();
+        root.fill(&WHITE)?;
+        let (data, (x0, x1), (y0, y1)) = self.transformed();
+        let labels = self.labels();
+        let legend = match style.legend {
+            Legend::Auto => self.legend_corner(style),
+            chosen => chosen,
+        };
         let label = |l: &str, s: Scale| match s {
             Scale::Linear => l.to_string(),
             Scale::Log => format!("log10 {l}"),
@@ -266,33 +431,48 @@ impl LinePlot {
             .x_label_formatter(&|v| x_ticks.format(*v))
             .y_label_formatter(&|v| y_ticks.format(*v))
             .draw()?;
-        for (k, (s, pts)) in self.series.iter().zip(&data).enumerate() {
+        for (k, pts) in data.iter().enumerate() {
             let color = PALETTE[style.colours.get(k).copied().unwrap_or(k) % PALETTE.len()];
             let line = color.stroke_width(2);
-            let drawn = if style.dashed.contains(&k) {
+            let drawn = if style.points_only {
+                chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))?
+            } else if style.dashed.contains(&k) {
                 chart.draw_series(DashedLineSeries::new(pts.iter().copied(), 6, 4, line))?
             } else {
                 chart.draw_series(LineSeries::new(pts.iter().copied(), line))?
             };
             let dashed = style.dashed.contains(&k);
-            if s.label.is_empty() {
+            if labels[k].is_empty() {
                 continue;
             }
-            drawn.label(s.label.clone()).legend(move |(x, y)| {
+            let points_only = style.points_only;
+            drawn.label(labels[k].clone()).legend(move |(x, y)| {
                 // A dashed series shows two dashes in the legend, a solid one a line (drawn as
-                // two abutting halves, so both are the same element type).
-                let (first, second) = if dashed { (7, 11) } else { (9, 9) };
-                EmptyElement::at((0, 0))
-                    + PathElement::new(vec![(x, y), (x + first, y)], color.stroke_width(2))
-                    + PathElement::new(vec![(x + second, y), (x + 18, y)], color.stroke_width(2))
+                // two abutting halves, so both are the same element type), a points-only one
+                // a dot (two short thick strokes crossing).
+                let thin = color.stroke_width(2);
+                let (a, b) = if points_only {
+                    let thick = color.stroke_width(6);
+                    (
+                        PathElement::new(vec![(x + 7, y), (x + 11, y)], thick),
+                        PathElement::new(vec![(x + 9, y - 2), (x + 9, y + 2)], thick),
+                    )
+                } else {
+                    let (first, second) = if dashed { (7, 11) } else { (9, 9) };
+                    (
+                        PathElement::new(vec![(x, y), (x + first, y)], thin),
+                        PathElement::new(vec![(x + second, y), (x + 18, y)], thin),
+                    )
+                };
+                EmptyElement::at((0, 0)) + a + b
             });
-            if style.markers {
+            if style.markers && !style.points_only {
                 chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
             }
         }
         chart
             .configure_series_labels()
-            .position(style.legend.position())
+            .position(legend.position())
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .draw()?;
@@ -332,7 +512,7 @@ mod tests {
             series: (0..series)
                 .map(|k| Series {
                     label: format!("series {k}"),
-                    points: points.clone(),
+                    points: points.iter().map(|&(x, y)| (x, y + k as f64)).collect(),
                 })
                 .collect(),
         }
@@ -397,5 +577,52 @@ mod tests {
         });
         assert_eq!((strokes(&solid, 9), strokes(&solid, 7)), (4, 0));
         assert_eq!((strokes(&dashed, 9), strokes(&dashed, 7)), (2, 2));
+    }
+
+    /// The automatic legend leaves the corner the data run through: a curve rising to the
+    /// upper right puts it upper left, one falling from the upper left puts it upper right.
+    #[test]
+    fn the_automatic_legend_avoids_the_data() {
+        let line = |pts: Vec<(f64, f64)>| plot(pts, 2);
+        let rising = line((0..=20).map(|i| (i as f64, (i * i) as f64)).collect());
+        assert_ne!(rising.legend_corner(&Style::default()), Legend::UpperRight);
+        let falling = line((0..=20).map(|i| (i as f64, (20 - i) as f64)).collect());
+        let corner = falling.legend_corner(&Style::default());
+        assert!(
+            matches!(corner, Legend::UpperRight | Legend::LowerLeft),
+            "{corner:?}"
+        );
+    }
+
+    /// A series drawn over entirely by a later one says so in the legend; one that differs
+    /// does not; a points-only plot draws no line between its points.
+    #[test]
+    fn hidden_series_say_so_and_points_only_draws_no_line() {
+        let mut p = plot(vec![(0.0, 0.0), (1.0, 1.0)], 3);
+        p.series[1].points = p.series[0].points.clone();
+        let svg = p.to_svg();
+        assert!(svg.contains(">\nseries 0 = series 1\n<"), "{svg}");
+        assert!(
+            !svg.contains(">\nseries 0\n<"),
+            "the hidden series has no entry of its own"
+        );
+        assert!(svg.contains(">\nseries 2\n<"));
+        let lines = |svg: &str| svg.matches("<polyline").count();
+        let points = p.to_svg_styled(&Style {
+            points_only: true,
+            ..Style::default()
+        });
+        assert!(lines(&points) + 3 <= lines(&svg), "three curves fewer");
+        assert!(points.matches("<circle").count() >= 6);
+    }
+
+    #[test]
+    fn merged_labels_write_a_product_of_alternatives_once() {
+        let product = ["a/x/1", "a/y/1", "b/x/1", "b/y/1"];
+        assert_eq!(merged_label(&product), "{a|b}/{x|y}/1");
+        let not_product = ["a/x/1", "b/y/1"];
+        assert_eq!(merged_label(&not_product), "a/x/1 = b/y/1");
+        assert_eq!(merged_label(&["p", "q"]), "p = q");
+        assert_eq!(merged_label(&["only"]), "only");
     }
 }

@@ -150,7 +150,7 @@ fn plot(scene: Scene, beta: f64, x_label: &str, series: Vec<Series>) -> String {
         series,
     }
     .to_svg_styled(&Style {
-        legend: Legend::UpperRight,
+        legend: Legend::Auto,
         markers: true,
         // Twelve variants, ten colours: the last ones repeat a colour, so they are dashed.
         dashed: (10..n).collect(),

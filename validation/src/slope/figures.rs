@@ -10,6 +10,7 @@ use super::analysis::{at_drag, change_vs_unreinforced, percent};
 use super::pattern::Pattern;
 use super::run::reinforcement;
 use super::spec::RunResult;
+use super::study::RANDOM;
 use super::surface::{box_width, SurfaceRule};
 use crate::packing::svg::{colour, Panel, PanelGrid};
 use crate::packing::PackingState;
@@ -27,9 +28,11 @@ fn plot(title: &str, x: &str, y: &str, series: Vec<Series>) -> LinePlot {
     }
 }
 
+/// A plot against slope: one point per packing, not joined (nothing lies between two
+/// packings to interpolate).
 fn markers(p: &LinePlot) -> String {
     p.to_svg_styled(&Style {
-        markers: true,
+        points_only: true,
         ..Style::default()
     })
 }
@@ -109,7 +112,12 @@ fn set_figures(sec: &mut Section, all: &[RunResult], set: &str, h: f64, figs: (&
     );
 }
 
-fn pictures(packings: &BTreeMap<String, PackingState>, names: &[&str]) -> Option<String> {
+/// Panels of each packing in `names` with each of `patterns`, two to a row.
+fn pictures(
+    packings: &BTreeMap<String, PackingState>,
+    names: &[&str],
+    patterns: &[Pattern],
+) -> Option<String> {
     let mut panels = Vec::new();
     let mut height: f64 = 0.0;
     for name in names {
@@ -120,7 +128,7 @@ fn pictures(packings: &BTreeMap<String, PackingState>, names: &[&str]) -> Option
                 .map(|i| p.pos[i].y + p.radius[i])
                 .fold(0.0, f64::max),
         );
-        for pat in REINFORCED {
+        for &pat in patterns {
             let spec = super::study::runs(false)
                 .into_iter()
                 .find(|s| s.packing == *name && s.pattern == pat)?;
@@ -235,8 +243,13 @@ pub fn sections(
             "packing_j",
         ]
     };
-    if let Some(svg) = pictures(packings, &names) {
-        add(&mut s, "patterns", "Figs. 5-16 to 5-19 and 5-22 redrawn: the four patterns (springs as black lines) on packings of both sets", svg);
+    if let Some(svg) = pictures(packings, &names, &REINFORCED) {
+        add(&mut s, "patterns", "Figs. 5-16 to 5-19 and 5-22 redrawn: the four patterns (springs as black lines) on packings of both sets: the random set's lowest and steepest, (a) and (j), and the two body-force packings", svg);
+    }
+    if !quick {
+        if let Some(svg) = pictures(packings, &RANDOM, &[Pattern::Deep25]) {
+            add(&mut s, "patterns_random", "Every random packing, (a) to (j), with the 25 % deep pattern (surface particles red, springs black): which particles the linear rule fixed at t = 0 finds and reinforces on each", svg);
+        }
     }
     out.push(s);
     let mut s = Section::new("Random packings (5.2.1)");
