@@ -68,6 +68,13 @@ pub struct Args {
     /// (with --quick: the shortened check, page under the study directory's `report/`).
     #[arg(long, conflicts_with_all = ["packings_only", "shard", "merge"])]
     ensemble_check: bool,
+    /// Study: also run the perturbed copies behind the findings' uncertainties (five per run,
+    /// 1e-4 m) of the named sets (`random`, `identical-linear`, `identical-envelope`; every set
+    /// when none is named), one copy of every run after another, resumable like the study; the
+    /// page shows the copies present in the study directory whether or not this is given.
+    #[arg(long, value_name = "SET", num_args = 0..,
+          conflicts_with_all = ["packings_only", "merge", "ensemble_check", "scene"])]
+    uncertainty: Option<Vec<String>>,
     /// Ensemble check: perturbed copies per arm (default 15, 5 with --quick).
     #[arg(long, value_name = "N", requires = "ensemble_check",
           value_parser = clap::value_parser!(u64).range(2..))]
@@ -180,6 +187,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     let packings = args.packing_dir();
     super::slopes_study::main(super::slopes_study::StudyArgs {
         quick,
+        uncertainty: args.uncertainty,
         shard: args.shard,
         merge: args.merge,
         packings,
@@ -206,6 +214,7 @@ fn args_clone(a: &Args) -> Args {
         study_out: a.study_out.clone(),
         ensemble_check: a.ensemble_check,
         copies: a.copies,
+        uncertainty: a.uncertainty.clone(),
         sliding: a.sliding.clone(),
         amplitude: a.amplitude,
     }

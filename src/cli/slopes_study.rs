@@ -20,7 +20,7 @@ use dem_validation::packing::file;
 use dem_validation::packing::PackingState;
 use dem_validation::report::Provenance;
 use dem_validation::scene::SlidingSplit;
-use dem_validation::slope::{ensemble as check, page, study};
+use dem_validation::slope::{ensemble as check, page, study, RunSpec};
 
 use super::error::CliError;
 use super::report::{revision, write_page};
@@ -29,6 +29,8 @@ use super::report::{revision, write_page};
 pub struct StudyArgs {
     /// Quick mode.
     pub quick: bool,
+    /// Run the uncertainty copies of these sets (`Some(empty)`: all sets).
+    pub uncertainty: Option<Vec<String>>,
     /// Shard `(i, n)`.
     pub shard: Option<(usize, usize)>,
     /// Directories to merge (merge mode when non-empty).
@@ -70,6 +72,9 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     let revision = revision();
     let clock = Instant::now();
     let specs = study::runs(a.quick);
+    if let Some(sets) = &a.uncertainty {
+        check_sets(&specs, sets)?;
+    }
     let packings = load_packings(&a.packings, &study::needed_packings(&specs))?;
     let dirs = if a.merge.is_empty() {
         let mine = study::shard(specs.clone(), a.shard);
@@ -88,6 +93,9 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
             total - computed,
             clock.elapsed().as_secs_f64()
         );
+        if let Some(sets) = &a.uncertainty {
+            run_copies(&specs, sets, a.shard, &packings, &a.out)?;
+        }
         if a.shard.is_some() {
             println!(
                 "shard done: results in {}; assemble with `dem slopes --merge DIR...`",
@@ -99,8 +107,16 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     } else {
         a.merge.clone()
     };
-    let results = study::collect(&specs, &packings, &dirs)
+    let mut results = study::collect(&specs, &packings, &dirs)
         .map_err(|e| CliError::bad_input(format!("slopes: {e}")))?;
+    let copies: Vec<_> = study::uncertainty_copies(&specs, &[])
+        .into_iter()
+        .flatten()
+        .collect();
+    results.extend(
+        study::collect_present(&copies, &packings, &dirs)
+            .map_err(|e| CliError::bad_input(format!("slopes: {e}")))?,
+    );
     let mut command = String::from("cargo run --release -- slopes");
     if a.quick {
         command.push_str(" --quick");
@@ -121,6 +137,58 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
         cpu,
         clock.elapsed().as_secs_f64()
     );
+    Ok(())
+}
+
+/// An error naming a set of `--uncertainty` that the study does not have.
+fn check_sets(specs: &[RunSpec], sets: &[String]) -> Result<(), CliError> {
+    let mut known: Vec<&str> = specs
+        .iter()
+        .filter(|s| s.set != "dt-check")
+        .map(|s| s.set.as_str())
+        .collect();
+    known.dedup();
+    match sets.iter().find(|s| !known.contains(&s.as_str())) {
+        Some(bad) => Err(CliError::bad_input(format!(
+            "--uncertainty {bad}: no such set (the study's sets: {})",
+            known.join(", ")
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// `--uncertainty SET...`: the perturbed copies of the runs of `sets` (all when empty), one
+/// realisation (copy k of every run) after another, so an interrupted run leaves whole
+/// realisations behind; with `shard`, only that shard of each realisation.
+fn run_copies(
+    specs: &[RunSpec],
+    sets: &[String],
+    shard: Option<(usize, usize)>,
+    packings: &BTreeMap<String, PackingState>,
+    out: &Path,
+) -> Result<(), CliError> {
+    for (k, copies) in study::uncertainty_copies(specs, sets)
+        .into_iter()
+        .enumerate()
+    {
+        let mine = study::shard(copies, shard);
+        let clock = Instant::now();
+        let computed = study::execute(&mine, packings, out, &|r| {
+            eprintln!(
+                "slopes: copy {} {} done ({:.1} s)",
+                k + 1,
+                r.spec.id,
+                r.wall_s
+            );
+        })
+        .map_err(|e| CliError::unstable(format!("slopes --uncertainty: {e}")))?;
+        eprintln!(
+            "slopes: copy {} of every run: {computed} computed, {} already finished, in {:.1} s",
+            k + 1,
+            mine.len() - computed,
+            clock.elapsed().as_secs_f64()
+        );
+    }
     Ok(())
 }
 

@@ -1,17 +1,49 @@
 //! The side-by-side table: each finding the thesis states (quotes from
-//! [`dem_oracles::thesis_quotes`]) beside the same quantity computed from our runs.
+//! [`dem_oracles::thesis_quotes`]) beside the same quantity computed from our runs, and, where
+//! the study's runs were repeated on perturbed copies of their packings
+//! ([`super::study::uncertainty_copies`]), its mean and standard error over the copies and a
+//! verdict.
+//!
+//! A finding is a statistic of a whole set of runs (a fit over packings, a range over patterns,
+//! a count), so its uncertainty is taken over *realisations* of the study: realisation k is
+//! every run replaced by its copy k (the same spec, positions perturbed with seed k), and the
+//! finding is computed on each realisation whose copies of all the runs it reads are present.
+//! The standard error is the sample sd over realisations over sqrt(n).
 
 use dem_oracles::thesis_quotes as q;
 
-use super::analysis::{at_drag, change_vs_unreinforced, fit, fit_origin, percent, range};
+use super::analysis::{at_drag, change_vs_unreinforced, fit, fit_origin, mean_sd, percent, range};
 use super::pattern::Pattern;
-use super::spec::RunResult;
+use super::spec::{Perturbation, RunResult};
 use crate::markdown::Table;
 
-fn span(r: Option<(f64, f64)>, unit: &str) -> String {
-    r.map_or("– (runs missing)".into(), |(a, b)| {
-        format!("{a:.1} to {b:.1}{unit}")
-    })
+/// How a finding's numbers are printed.
+#[derive(Clone, Copy)]
+enum Shape {
+    /// `a x slope`, the fit through the origin.
+    FitOrigin,
+    /// `a x slope + b`.
+    Fit,
+    /// A range `lo to hi` with a unit.
+    Range(&'static str),
+    /// `count of total`.
+    Count,
+}
+
+/// One row: what the thesis states and how to compute it from a set of runs.
+struct Finding {
+    name: &'static str,
+    /// The thesis's statement as printed.
+    quote: String,
+    /// The thesis's numbers, in the order [`Finding::values`] returns ours.
+    thesis: Vec<f64>,
+    shape: Shape,
+    /// The (set, H) whose runs the finding reads.
+    reads: &'static [(&'static str, f64)],
+    /// Our numbers from one realisation of the study (`None`: runs missing).
+    values: fn(&[RunResult]) -> Option<Vec<f64>>,
+    /// Extra text after our numbers (the unperturbed study only).
+    note: fn(&[RunResult]) -> String,
 }
 
 fn of_set<'a>(all: &'a [RunResult], set: &str, h: f64) -> Vec<&'a RunResult> {
@@ -27,144 +59,346 @@ fn changes(all: &[RunResult], runs: &[&RunResult]) -> Vec<f64> {
         .collect()
 }
 
-/// The Markdown table.
-pub fn table(all: &[RunResult]) -> String {
-    let mut t = Table::new(&["finding (section)", "thesis (quote)", "ours"]);
-    let env32 = of_set(all, "identical-envelope", 3.2);
-    let env40 = of_set(all, "identical-envelope", 4.0);
-    let unreinforced = |runs: &[&RunResult]| -> Vec<(f64, f64)> {
-        runs.iter()
-            .filter(|r| r.spec.pattern == Pattern::None)
-            .map(|r| (r.slope_deg, 100.0 * r.ds_time_avg))
-            .collect()
-    };
-    let f32 = fit_origin(&unreinforced(&env32));
-    let (f40a, f40b) = fit(&unreinforced(&env40)).map_or((None, None), |(a, b)| (Some(a), Some(b)));
-    t.row(vec![
-        "Delta-S vs slope, unreinforced identical packings, H = 3.2 (6, Fig. 5-27)".into(),
-        format!("{} x slope (cm, deg)", q::FIT_H32_SLOPE),
-        f32.map_or("–".into(), |a| format!("{a:.3} x slope (fit through 0)")),
-    ]);
-    t.row(vec![
-        "Delta-S vs slope, H = 4.0 (6, Fig. 5-30)".into(),
-        format!("{} x slope + {}", q::FIT_H40.0, q::FIT_H40.1),
-        match (f40a, f40b) {
-            (Some(a), Some(b)) => format!("{a:.3} x slope + {b:.2}"),
-            _ => "–".into(),
+/// Percent change of `<dS>` of each run of `set` at drag `h` against the same run at `from`.
+fn drag_increases(all: &[RunResult], set: &str, h: f64, from: f64) -> Vec<f64> {
+    of_set(all, set, h)
+        .iter()
+        .filter_map(|r| at_drag(all, r, from).map(|b| percent(r.ds_time_avg, b.ds_time_avg)))
+        .collect()
+}
+
+fn unreinforced(runs: &[&RunResult]) -> Vec<(f64, f64)> {
+    runs.iter()
+        .filter(|r| r.spec.pattern == Pattern::None)
+        .map(|r| (r.slope_deg, 100.0 * r.ds_time_avg))
+        .collect()
+}
+
+fn span(values: Vec<f64>) -> Option<Vec<f64>> {
+    range(values).map(|(a, b)| vec![a, b])
+}
+
+fn negative_range(r: (f64, f64)) -> Vec<f64> {
+    vec![-r.1, -r.0]
+}
+
+const ENV32: &[(&str, f64)] = &[("identical-envelope", 3.2)];
+const ENV40: &[(&str, f64)] = &[("identical-envelope", 4.0)];
+const ENV: &[(&str, f64)] = &[("identical-envelope", 3.2), ("identical-envelope", 4.0)];
+const LIN40: &[(&str, f64)] = &[("identical-linear", 4.0)];
+const LIN: &[(&str, f64)] = &[("identical-linear", 4.0), ("identical-linear", 4.4)];
+const RANDOM: &[(&str, f64)] = &[("random", 4.0)];
+
+fn nothing(_: &[RunResult]) -> String {
+    String::new()
+}
+
+/// A reduction by reinforcement that the thesis quotes as `-hi to -lo %` from `quoted =
+/// (lo, hi)`.
+fn reduction(
+    name: &'static str,
+    quoted: (f64, f64),
+    reads: &'static [(&'static str, f64)],
+    values: fn(&[RunResult]) -> Option<Vec<f64>>,
+) -> Finding {
+    Finding {
+        name,
+        quote: format!("-{} to -{} %", quoted.1, quoted.0),
+        thesis: negative_range(quoted),
+        shape: Shape::Range(" %"),
+        reads,
+        values,
+        note: nothing,
+    }
+}
+
+fn findings() -> Vec<Finding> {
+    vec![
+        Finding {
+            name: "Delta-S vs slope, unreinforced identical packings, H = 3.2 (6, Fig. 5-27)",
+            quote: format!("{} x slope (cm, deg)", q::FIT_H32_SLOPE),
+            thesis: vec![q::FIT_H32_SLOPE],
+            shape: Shape::FitOrigin,
+            reads: ENV32,
+            values: |all| {
+                fit_origin(&unreinforced(&of_set(all, "identical-envelope", 3.2))).map(|a| vec![a])
+            },
+            note: |_| " (fit through 0)".into(),
         },
-    ]);
-    let c32 = changes(all, &env32);
-    let low32: Vec<f64> = env32
+        Finding {
+            name: "Delta-S vs slope, H = 4.0 (6, Fig. 5-30)",
+            quote: format!("{} x slope + {}", q::FIT_H40.0, q::FIT_H40.1),
+            thesis: vec![q::FIT_H40.0, q::FIT_H40.1],
+            shape: Shape::Fit,
+            reads: ENV40,
+            values: |all| {
+                fit(&unreinforced(&of_set(all, "identical-envelope", 4.0))).map(|(a, b)| vec![a, b])
+            },
+            note: nothing,
+        },
+        reduction(
+            "change by reinforcement, envelope rule, H = 3.2 (5.2.2, Fig. 5-28)",
+            q::REDUCTION_H32,
+            ENV32,
+            |all| span(changes(all, &of_set(all, "identical-envelope", 3.2))),
+        ),
+        reduction(
+            "... on the 8.7 degree packing",
+            q::REDUCTION_H32_LOWEST_SLOPE,
+            ENV32,
+            |all| {
+                let low: Vec<&RunResult> = of_set(all, "identical-envelope", 3.2)
+                    .into_iter()
+                    .filter(|r| r.spec.packing == "packing_j_bf057")
+                    .collect();
+                span(changes(all, &low))
+            },
+        ),
+        reduction(
+            "change by reinforcement, envelope rule, H = 4.0 (5.2.2, Fig. 5-31)",
+            q::REDUCTION_H40,
+            ENV40,
+            |all| span(changes(all, &of_set(all, "identical-envelope", 4.0))),
+        ),
+        Finding {
+            note: |all| {
+                format!(
+                    "; best pattern per run: {}",
+                    best_patterns(
+                        all,
+                        &of_set(all, "identical-envelope", 3.2),
+                        &of_set(all, "identical-envelope", 4.0)
+                    )
+                )
+            },
+            ..reduction(
+                "25 % deep and 50 % shallow, most effective (6)",
+                q::REDUCTION_BEST_PATTERNS,
+                ENV,
+                |all| {
+                    let mut runs = of_set(all, "identical-envelope", 3.2);
+                    runs.extend(of_set(all, "identical-envelope", 4.0));
+                    runs.retain(|r| matches!(r.spec.pattern, Pattern::Deep25 | Pattern::Shallow50));
+                    span(changes(all, &runs))
+                },
+            )
+        },
+        Finding {
+            name: "+25 % drag (3.2 -> 4.0), envelope rule (5.2.2, Fig. 5-32)",
+            quote: format!(
+                "+{} to +{} %",
+                q::INCREASE_25_PERCENT_DRAG.0,
+                q::INCREASE_25_PERCENT_DRAG.1
+            ),
+            thesis: vec![q::INCREASE_25_PERCENT_DRAG.0, q::INCREASE_25_PERCENT_DRAG.1],
+            shape: Shape::Range(" %"),
+            reads: ENV,
+            values: |all| span(drag_increases(all, "identical-envelope", 4.0, 3.2)),
+            note: nothing,
+        },
+        Finding {
+            name: "maximum spring force, K_r = 100 K_n (5.2.2, Fig. 5-29)",
+            quote: format!("{} to {} N", q::MAX_SPRING_FORCE.0, q::MAX_SPRING_FORCE.1),
+            thesis: vec![q::MAX_SPRING_FORCE.0, q::MAX_SPRING_FORCE.1],
+            shape: Shape::Range(" N"),
+            reads: ENV,
+            values: |all| {
+                let mut runs = of_set(all, "identical-envelope", 3.2);
+                runs.extend(of_set(all, "identical-envelope", 4.0));
+                span(
+                    runs.iter()
+                        .filter(|r| r.springs > 0)
+                        .map(|r| r.max_tension)
+                        .collect(),
+                )
+            },
+            note: nothing,
+        },
+        reduction(
+            "linear rule, 8.7 and 12.9 deg: change by reinforcement (5.2.2, Fig. 5-24)",
+            q::REDUCTION_LINEAR_RULE,
+            LIN40,
+            |all| {
+                let low: Vec<&RunResult> = of_set(all, "identical-linear", 4.0)
+                    .into_iter()
+                    .filter(|r| r.spec.packing != "packing_j")
+                    .collect();
+                span(changes(all, &low))
+            },
+        ),
+        Finding {
+            name: "+10 % drag (4.0 -> 4.4), linear rule (5.2.2, Fig. 5-25)",
+            quote: format!(
+                "+{} to +{} % (one -{} %)",
+                q::INCREASE_10_PERCENT_DRAG.0,
+                q::INCREASE_10_PERCENT_DRAG.1,
+                -q::DECREASE_10_PERCENT_DRAG_12_9
+            ),
+            thesis: vec![
+                q::DECREASE_10_PERCENT_DRAG_12_9,
+                q::INCREASE_10_PERCENT_DRAG.1,
+            ],
+            shape: Shape::Range(" %"),
+            reads: LIN,
+            values: |all| span(drag_increases(all, "identical-linear", 4.4, 4.0)),
+            note: nothing,
+        },
+        Finding {
+            name: "random packings: runs where reinforcement reduced Delta-S (6)",
+            quote: format!(
+                "{} of {}",
+                q::RANDOM_REDUCED_RUNS.0,
+                q::RANDOM_REDUCED_RUNS.1
+            ),
+            thesis: vec![q::RANDOM_REDUCED_RUNS.0 as f64],
+            shape: Shape::Count,
+            reads: RANDOM,
+            values: |all| {
+                let rc = changes(all, &of_set(all, "random", 4.0));
+                (!rc.is_empty()).then(|| vec![rc.iter().filter(|&&c| c < 0.0).count() as f64])
+            },
+            note: |all| {
+                let rc = changes(all, &of_set(all, "random", 4.0));
+                let r = range(rc.iter().copied())
+                    .map_or("–".into(), |(a, b)| format!("{a:.1} to {b:.1} %"));
+                format!(" of {} ({r})", rc.len())
+            },
+        },
+    ]
+}
+
+fn format(shape: Shape, v: &[f64]) -> String {
+    match (shape, v) {
+        (Shape::FitOrigin, [a]) => format!("{a:.3} x slope"),
+        (Shape::Fit, [a, b]) => format!(
+            "{a:.3} x slope {} {:.2}",
+            if *b < 0.0 { "-" } else { "+" },
+            b.abs()
+        ),
+        (Shape::Range(" N"), [a, b]) => format!("{a:.2} to {b:.2} N"),
+        (Shape::Range(unit), [a, b]) => format!("{a:.1} to {b:.1}{unit}"),
+        (Shape::Count, [n]) => format!("{n:.0}"),
+        _ => "–".into(),
+    }
+}
+
+fn format_uncertain(shape: Shape, m: &[(f64, f64)]) -> String {
+    let pm = |(v, se): (f64, f64), d: usize| format!("{v:.d$} ± {se:.d$}");
+    match (shape, m) {
+        (Shape::FitOrigin, [a]) => format!("({}) x slope", pm(*a, 3)),
+        (Shape::Fit, [a, b]) => format!("({}) x slope + ({})", pm(*a, 3), pm(*b, 2)),
+        (Shape::Range(" N"), [a, b]) => format!("{} to {} N", pm(*a, 2), pm(*b, 2)),
+        (Shape::Range(unit), [a, b]) => format!("{} to {}{unit}", pm(*a, 1), pm(*b, 1)),
+        (Shape::Count, [n]) => pm(*n, 1),
+        _ => "–".into(),
+    }
+}
+
+/// The perturbations of the copies present for every run a finding reads, by seed: the
+/// realisations it can be computed on.
+fn realisations(all: &[RunResult], reads: &[(&str, f64)]) -> Vec<Vec<RunResult>> {
+    let base: Vec<&RunResult> = all
         .iter()
-        .filter(|r| r.spec.packing == "packing_j_bf057" && r.spec.pattern != Pattern::None)
-        .filter_map(|r| change_vs_unreinforced(all, r))
+        .filter(|r| r.spec.perturbation.is_none())
+        .filter(|r| reads.iter().any(|&(s, h)| r.spec.set == s && r.spec.h == h))
         .collect();
-    t.row(vec![
-        "change by reinforcement, envelope rule, H = 3.2 (5.2.2, Fig. 5-28)".into(),
-        format!("-{} to -{} %", q::REDUCTION_H32.1, q::REDUCTION_H32.0),
-        span(range(c32.iter().copied()), " %"),
-    ]);
-    t.row(vec![
-        "... on the 8.7 degree packing".into(),
-        format!(
-            "-{} to -{} %",
-            q::REDUCTION_H32_LOWEST_SLOPE.1,
-            q::REDUCTION_H32_LOWEST_SLOPE.0
-        ),
-        span(range(low32.iter().copied()), " %"),
-    ]);
-    t.row(vec![
-        "change by reinforcement, envelope rule, H = 4.0 (5.2.2, Fig. 5-31)".into(),
-        format!("-{} to -{} %", q::REDUCTION_H40.1, q::REDUCTION_H40.0),
-        span(range(changes(all, &env40)), " %"),
-    ]);
-    let best: Vec<f64> = env32
+    let mut seeds: Vec<Perturbation> = all
         .iter()
-        .chain(env40.iter())
-        .filter(|r| matches!(r.spec.pattern, Pattern::Deep25 | Pattern::Shallow50))
-        .filter_map(|r| change_vs_unreinforced(all, r))
+        .filter(|r| reads.iter().any(|&(s, h)| r.spec.set == s && r.spec.h == h))
+        .filter_map(|r| r.spec.perturbation)
         .collect();
-    t.row(vec![
-        "25 % deep and 50 % shallow, most effective (6)".into(),
-        format!(
-            "-{} to -{} %",
-            q::REDUCTION_BEST_PATTERNS.1,
-            q::REDUCTION_BEST_PATTERNS.0
-        ),
-        format!(
-            "{}; best pattern per run: {}",
-            span(range(best.iter().copied()), " %"),
-            best_patterns(all, &env32, &env40)
-        ),
-    ]);
-    let inc25: Vec<f64> = env40
+    seeds.sort_by(|a, b| {
+        (a.seed, a.amplitude)
+            .partial_cmp(&(b.seed, b.amplitude))
+            .expect("finite")
+    });
+    seeds.dedup();
+    seeds
+        .into_iter()
+        .filter_map(|p| {
+            let copies: Vec<RunResult> = base
+                .iter()
+                .map(|b| {
+                    all.iter()
+                        .find(|r| {
+                            r.spec.perturbation == Some(p)
+                                && r.spec.set == b.spec.set
+                                && r.spec.packing == b.spec.packing
+                                && r.spec.pattern == b.spec.pattern
+                                && r.spec.h == b.spec.h
+                                && r.spec.dt == b.spec.dt
+                        })
+                        .cloned()
+                })
+                .collect::<Option<_>>()?;
+            Some(copies)
+        })
+        .collect()
+}
+
+/// Verdict of our copies' means against the thesis's numbers.
+fn verdict(thesis: &[f64], m: &[(f64, f64)]) -> &'static str {
+    if thesis
         .iter()
-        .filter_map(|r| at_drag(all, r, 3.2).map(|b| percent(r.ds_time_avg, b.ds_time_avg)))
+        .zip(m)
+        .all(|(t, (v, se))| (t - v).abs() <= 2.0 * se)
+    {
+        "agrees within 2 SE"
+    } else if thesis
+        .iter()
+        .zip(m)
+        .all(|(t, (v, _))| t.signum() == v.signum())
+    {
+        "same sign, differs in size"
+    } else {
+        "contradicts (a sign differs)"
+    }
+}
+
+/// The Markdown table; with copies in `all`, their mean ± standard error and a verdict.
+pub fn table(all: &[RunResult]) -> String {
+    let base: Vec<RunResult> = all
+        .iter()
+        .filter(|r| r.spec.perturbation.is_none())
+        .cloned()
         .collect();
-    t.row(vec![
-        "+25 % drag (3.2 -> 4.0), envelope rule (5.2.2, Fig. 5-32)".into(),
-        format!(
-            "+{} to +{} %",
-            q::INCREASE_25_PERCENT_DRAG.0,
-            q::INCREASE_25_PERCENT_DRAG.1
-        ),
-        span(range(inc25.iter().copied()), " %"),
+    let mut t = Table::new(&[
+        "finding (section)",
+        "thesis (quote)",
+        "ours (the study's runs)",
+        "ours over perturbed copies (mean ± SE)",
+        "verdict",
     ]);
-    let tension = env32
-        .iter()
-        .chain(env40.iter())
-        .filter(|r| r.springs > 0)
-        .map(|r| r.max_tension);
-    t.row(vec![
-        "maximum spring force, K_r = 100 K_n (5.2.2, Fig. 5-29)".into(),
-        format!("{} to {} N", q::MAX_SPRING_FORCE.0, q::MAX_SPRING_FORCE.1),
-        range(tension).map_or("–".into(), |(a, b)| format!("{a:.2} to {b:.2} N")),
-    ]);
-    let lin40 = of_set(all, "identical-linear", 4.0);
-    let lin_low: Vec<f64> = lin40
-        .iter()
-        .filter(|r| r.spec.packing != "packing_j" && r.spec.pattern != Pattern::None)
-        .filter_map(|r| change_vs_unreinforced(all, r))
-        .collect();
-    t.row(vec![
-        "linear rule, 8.7 and 12.9 deg: change by reinforcement (5.2.2, Fig. 5-24)".into(),
-        format!(
-            "-{} to -{} %",
-            q::REDUCTION_LINEAR_RULE.1,
-            q::REDUCTION_LINEAR_RULE.0
-        ),
-        span(range(lin_low.iter().copied()), " %"),
-    ]);
-    let inc10: Vec<f64> = of_set(all, "identical-linear", 4.4)
-        .iter()
-        .filter_map(|r| at_drag(all, r, 4.0).map(|b| percent(r.ds_time_avg, b.ds_time_avg)))
-        .collect();
-    t.row(vec![
-        "+10 % drag (4.0 -> 4.4), linear rule (5.2.2, Fig. 5-25)".into(),
-        format!(
-            "+{} to +{} % (one -{} %)",
-            q::INCREASE_10_PERCENT_DRAG.0,
-            q::INCREASE_10_PERCENT_DRAG.1,
-            -q::DECREASE_10_PERCENT_DRAG_12_9
-        ),
-        span(range(inc10.iter().copied()), " %"),
-    ]);
-    let random = of_set(all, "random", 4.0);
-    let rc = changes(all, &random);
-    t.row(vec![
-        "random packings: runs where reinforcement reduced Delta-S (6)".into(),
-        format!(
-            "{} of {}",
-            q::RANDOM_REDUCED_RUNS.0,
-            q::RANDOM_REDUCED_RUNS.1
-        ),
-        format!(
-            "{} of {} ({})",
-            rc.iter().filter(|&&c| c < 0.0).count(),
-            rc.len(),
-            span(range(rc.iter().copied()), " %")
-        ),
-    ]);
+    for f in findings() {
+        let ours = (f.values)(&base).map_or("– (runs missing)".into(), |v| {
+            format!("{}{}", format(f.shape, &v), (f.note)(&base))
+        });
+        let values: Vec<Vec<f64>> = realisations(all, f.reads)
+            .iter()
+            .filter_map(|runs| (f.values)(runs))
+            .filter(|v| v.len() == f.thesis.len())
+            .collect();
+        let (copies, verdict) = if values.len() < 2 {
+            (
+                "not run yet (`dem slopes --uncertainty`)".to_string(),
+                "–".to_string(),
+            )
+        } else {
+            let n = values.len();
+            let m: Vec<(f64, f64)> = (0..f.thesis.len())
+                .map(|i| {
+                    let column: Vec<f64> = values.iter().map(|v| v[i]).collect();
+                    let (mean, sd) = mean_sd(&column);
+                    (mean, sd / (n as f64).sqrt())
+                })
+                .collect();
+            (
+                format!("{} ({n} copies)", format_uncertain(f.shape, &m)),
+                verdict(&f.thesis, &m).to_string(),
+            )
+        };
+        t.row(vec![f.name.into(), f.quote, ours, copies, verdict]);
+    }
     t.render()
 }
 
@@ -191,5 +425,85 @@ fn best_patterns(all: &[RunResult], a: &[&RunResult], b: &[&RunResult]) -> Strin
         "–".into()
     } else {
         out.join("; ")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A study of three unreinforced runs on the line Delta-S = 0.52 x slope (cm, deg), the
+    /// thesis's H = 3.2 fit, with five copies each scattered by +-1 %, built on a stored run.
+    fn study(missing_copy: Option<(u64, usize)>) -> Vec<RunResult> {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../slopes/runs/identical-envelope_packing_j_none_H3.2.json"
+        );
+        let text = std::fs::read_to_string(path).expect("a stored run");
+        let template: RunResult = serde_json::from_str(&text).expect("a run result");
+        let mut all = Vec::new();
+        for seed in 0..=5u64 {
+            for (k, (packing, slope)) in [
+                ("packing_j_bf057", 8.6),
+                ("packing_j_bf025", 12.9),
+                ("packing_j", 16.3),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                if missing_copy == Some((seed, k)) {
+                    continue;
+                }
+                let mut r = template.clone();
+                r.spec.packing = packing.into();
+                r.slope_deg = slope;
+                let scatter = 1.0 + 0.01 * (((seed * 7 + k as u64 * 3) % 5) as f64 - 2.0) / 2.0;
+                r.ds_time_avg = 0.0052 * slope * if seed == 0 { 1.0 } else { scatter };
+                r.spec.perturbation = (seed > 0).then_some(Perturbation {
+                    seed,
+                    amplitude: 1e-4,
+                });
+                all.push(r);
+            }
+        }
+        all
+    }
+
+    #[test]
+    fn findings_carry_the_copies_mean_and_standard_error_and_a_verdict() {
+        let table = table(&study(None));
+        let row = table
+            .lines()
+            .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))
+            .expect("the H = 3.2 fit row");
+        assert!(row.contains("0.520 x slope (fit through 0)"), "{row}");
+        assert!(
+            row.contains("(5 copies)") && row.contains("agrees within 2 SE"),
+            "{row}"
+        );
+        let other = table
+            .lines()
+            .find(|l| l.contains("Fig. 5-31"))
+            .expect("the H = 4.0 change row");
+        assert!(
+            other.contains("– (runs missing)") && other.contains("not run"),
+            "{other}"
+        );
+        // A realisation that lacks one run's copy is left out, not computed on two runs.
+        let partial = super::table(&study(Some((3, 1))));
+        assert!(partial.contains("(4 copies)"), "{partial}");
+    }
+
+    #[test]
+    fn verdicts_compare_means_with_twice_their_standard_error() {
+        assert_eq!(verdict(&[0.5], &[(0.6, 0.06)]), "agrees within 2 SE");
+        assert_eq!(
+            verdict(&[0.5], &[(0.8, 0.06)]),
+            "same sign, differs in size"
+        );
+        assert_eq!(
+            verdict(&[-10.0, -65.0], &[(5.0, 1.0), (-40.0, 2.0)]),
+            "contradicts (a sign differs)"
+        );
     }
 }

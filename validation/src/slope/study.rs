@@ -187,6 +187,62 @@ pub fn dt_check() -> Vec<RunSpec> {
     out
 }
 
+/// Perturbed copies of each study run behind the findings' uncertainties (issue "The 5.2
+/// reproduction, explained", item 1): five, the fewest whose standard error is itself known
+/// to about 35 % (sd of a sample sd ~ 1/sqrt(2 (n - 1))), at the cost of five studies.
+pub const UNCERTAINTY_COPIES: u64 = 5;
+/// Their perturbation, m: the settled yardstick for chaotic slope flows (a tenth of a typical
+/// overlap), under which the copies are independent draws; 1e-9 m copies share their early
+/// evolution and would understate the spread.
+pub const UNCERTAINTY_AMPLITUDE: f64 = 1e-4;
+
+/// Copy `seed` of `spec` for the uncertainty ensembles: the same run on its packing with every
+/// centre moved by up to [`UNCERTAINTY_AMPLITUDE`], id `<id>_a1e-4_copy<seed>`.
+pub fn uncertainty_copy(spec: &RunSpec, seed: u64) -> RunSpec {
+    let mut c = spec.clone();
+    c.id = format!("{}_a{:e}_copy{seed}", spec.id, UNCERTAINTY_AMPLITUDE);
+    c.perturbation = Some(Perturbation {
+        seed,
+        amplitude: UNCERTAINTY_AMPLITUDE,
+    });
+    c
+}
+
+/// The uncertainty copies of the runs of `sets` (every set but the dt-check, which has copies
+/// of its own, when `sets` is empty), grouped by copy: all runs' copy 1 first, then copy 2, so
+/// that each realisation of the study is complete before the next begins.
+pub fn uncertainty_copies(specs: &[RunSpec], sets: &[String]) -> Vec<Vec<RunSpec>> {
+    (1..=UNCERTAINTY_COPIES)
+        .map(|seed| {
+            specs
+                .iter()
+                .filter(|s| s.set != "dt-check" && s.perturbation.is_none())
+                .filter(|s| sets.is_empty() || sets.contains(&s.set))
+                .map(|s| uncertainty_copy(s, seed))
+                .collect()
+        })
+        .collect()
+}
+
+/// Whether `spec` is an uncertainty copy ([`uncertainty_copy`]) rather than a run of the
+/// study itself (the dt-check's perturbed copies are the study's own).
+pub fn is_uncertainty_copy(spec: &RunSpec) -> bool {
+    spec.set != "dt-check" && spec.perturbation.is_some()
+}
+
+/// The finished results of those `specs` that are present in any of `dirs` (copies, which the
+/// page shows as far as they have run).
+pub fn collect_present(
+    specs: &[RunSpec],
+    packings: &BTreeMap<String, PackingState>,
+    dirs: &[PathBuf],
+) -> Result<Vec<RunResult>, String> {
+    Ok(keyed(specs, packings)?
+        .into_iter()
+        .filter_map(|(s, _, key)| dirs.iter().find_map(|d| read_result(d, s, key)))
+        .collect())
+}
+
 /// Parses `i/n` (1 <= i <= n).
 pub fn parse_shard(s: &str) -> Result<(usize, usize), String> {
     let (i, n) = s.split_once('/').ok_or("expected i/n, e.g. 1/2")?;
