@@ -63,21 +63,24 @@ pub fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
     fs::rename(&tmp, path).map_err(|e| CliError::io("moving into place", path, e))
 }
 
-/// Writes a page and its figures under `dir`; a page file that says the same but for its
-/// revision stamp is kept ([`keeps`]: unless that stamp is `-dirty` and the new one is not),
-/// and a figure identical to its file is not rewritten.
+/// Writes a page and its figures under `dir`; a figure identical to its file is not
+/// rewritten, and a page file that says the same but for its revision stamp is kept ([`keeps`]:
+/// unless that stamp is `-dirty` and the new one is not) when none of its figures changed
+/// either, so the stamp names a revision that generates the page and every figure.
 pub fn write_page(dir: &Path, page: &Page) -> Result<(), CliError> {
     let unchanged = |path: &Path, new: &str, same: fn(&str, &str) -> bool| {
         fs::read_to_string(path).is_ok_and(|old| same(&old, new))
     };
+    let mut figures_changed = false;
     for f in &page.figures {
         let path = dir.join(&f.file);
         if !unchanged(&path, &f.svg, |a, b| a == b) {
             write_atomically(&path, &f.svg)?;
+            figures_changed = true;
         }
     }
     let path = dir.join(&page.file);
-    if !unchanged(&path, &page.markdown, keeps) {
+    if figures_changed || !unchanged(&path, &page.markdown, keeps) {
         write_atomically(&path, &page.markdown)?;
     }
     Ok(())
