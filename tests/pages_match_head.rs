@@ -7,7 +7,8 @@
 //!   generated in-process with the committed run times (`reports/timings.csv`) and compared
 //!   with the files, revision stamps aside; no time may be missing from the store.
 //! - The study page (`slopes.md`, `slopes.csv` and figures) is rendered from the committed
-//!   run results (`slopes/runs/`), each of which must carry the key that HEAD gives its run
+//!   run results (`slopes/runs/`, the uncertainty copies present included), each of the
+//!   study's own runs carrying the key that HEAD gives its run
 //!   (spec, scheme options, [`dem_kernel::NUMERICS`], packing file), so `dem slopes` at HEAD
 //!   would reuse them rather than compute anew; and one stored run, computed again, is
 //!   reproduced to the last bit, so a results-changing commit that forgot to bump NUMERICS
@@ -92,10 +93,19 @@ fn study_page_is_what_its_stored_runs_render() {
     let specs = study::runs(false);
     let packings = study_packings();
     let runs = root().join("slopes");
-    let results =
-        study::collect(&specs, &packings, std::slice::from_ref(&runs)).unwrap_or_else(|e| {
+    let mut results = study::collect(&specs, &packings, std::slice::from_ref(&runs))
+        .unwrap_or_else(|e| {
             panic!("slopes/runs/ is not what HEAD would reuse ({e}): run `dem slopes`")
         });
+    // The uncertainty copies present, as `dem slopes` collects them for the page.
+    let copies: Vec<_> = study::uncertainty_copies(&specs, &[])
+        .into_iter()
+        .flatten()
+        .collect();
+    results.extend(
+        study::collect_present(&copies, &packings, std::slice::from_ref(&runs))
+            .expect("copies read"),
+    );
     let page = page::page(
         &results,
         &packings,
