@@ -93,19 +93,10 @@ fn study_page_is_what_its_stored_runs_render() {
     let specs = study::runs(false);
     let packings = study_packings();
     let runs = root().join("slopes");
-    let mut results = study::collect(&specs, &packings, std::slice::from_ref(&runs))
+    let results = study::collect_with_copies(&specs, &packings, std::slice::from_ref(&runs))
         .unwrap_or_else(|e| {
             panic!("slopes/runs/ is not what HEAD would reuse ({e}): run `dem slopes`")
         });
-    // The uncertainty copies present, as `dem slopes` collects them for the page.
-    let copies: Vec<_> = study::uncertainty_copies(&specs, &[])
-        .into_iter()
-        .flatten()
-        .collect();
-    results.extend(
-        study::collect_present(&copies, &packings, std::slice::from_ref(&runs))
-            .expect("copies read"),
-    );
     let page = page::page(
         &results,
         &packings,
@@ -120,7 +111,7 @@ fn a_stored_study_run_is_reproduced_to_the_last_bit() {
     // The shortest run of the study: the dt-check at 8 x DT (1250 steps of packing (j)).
     let spec = study::runs(false)
         .into_iter()
-        .filter(|s| s.set == "dt-check" && s.perturbation.is_none())
+        .filter(|s| s.set == study::DT_CHECK_SET && s.perturbation.is_none())
         .max_by(|a, b| a.dt.total_cmp(&b.dt))
         .expect("a dt-check run");
     let packings = study_packings();

@@ -18,7 +18,7 @@ use dem_validation::markdown::{sig, Table};
 use dem_validation::packing::{file, study as packing_study, PackingState};
 use dem_validation::slope::analysis::{baseline, change_vs_unreinforced, mean_sd};
 use dem_validation::slope::study::{self, PERTURBATION};
-use dem_validation::slope::{Pattern, Perturbation, RunResult, RunSpec};
+use dem_validation::slope::{Pattern, RunResult, RunSpec};
 
 /// The quick packings, by name, as the `--quick` packings step writes them (TOML round trip).
 fn quick_packings() -> &'static BTreeMap<String, PackingState> {
@@ -121,8 +121,8 @@ fn quick_study_table_snapshot() {
 /// the run inside the flow's spread, and round-off is a perturbation far below 1e-9 m: these
 /// copies share the unperturbed run's early evolution as such a change would, so they are the
 /// population it is one more draw of. The settled yardstick's 1e-4 m copies (a tenth of a
-/// typical overlap) are not: each starts out of equilibrium, and at 1e-4 m the three copies of
-/// every packing (a) run sat 22-27 % below the unperturbed run in all five patterns (own sd
+/// typical overlap) are not: each starts with its overlaps moved by up to a tenth, and at
+/// 1e-4 m the three copies of every packing (a) run sat 22-27 % below the unperturbed run in all five patterns (own sd
 /// 6-13 %), a shift of the population, not noise, where the 1e-9 m copies agree with it to
 /// 0.13-0.26 % (measured on this test at 2026-12-18).
 const COPIES: u64 = 3;
@@ -130,13 +130,7 @@ const COPIES: u64 = 3;
 const K: f64 = 4.0;
 
 fn copy(s: &RunSpec, seed: u64) -> RunSpec {
-    let mut c = s.clone();
-    c.id = format!("{}_copy{seed}", s.id);
-    c.perturbation = Some(Perturbation {
-        seed,
-        amplitude: PERTURBATION,
-    });
-    c
+    study::perturbed_copy(s, seed, PERTURBATION)
 }
 
 #[test]

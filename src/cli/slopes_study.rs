@@ -107,16 +107,8 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     } else {
         a.merge.clone()
     };
-    let mut results = study::collect(&specs, &packings, &dirs)
+    let results = study::collect_with_copies(&specs, &packings, &dirs)
         .map_err(|e| CliError::bad_input(format!("slopes: {e}")))?;
-    let copies: Vec<_> = study::uncertainty_copies(&specs, &[])
-        .into_iter()
-        .flatten()
-        .collect();
-    results.extend(
-        study::collect_present(&copies, &packings, &dirs)
-            .map_err(|e| CliError::bad_input(format!("slopes: {e}")))?,
-    );
     let mut command = String::from("cargo run --release -- slopes");
     if a.quick {
         command.push_str(" --quick");
@@ -142,16 +134,15 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
 
 /// An error naming a set of `--uncertainty` that the study does not have.
 fn check_sets(specs: &[RunSpec], sets: &[String]) -> Result<(), CliError> {
-    let mut known: Vec<&str> = specs
+    let known: std::collections::BTreeSet<&str> = specs
         .iter()
-        .filter(|s| s.set != "dt-check")
+        .filter(|s| s.set != study::DT_CHECK_SET)
         .map(|s| s.set.as_str())
         .collect();
-    known.dedup();
-    match sets.iter().find(|s| !known.contains(&s.as_str())) {
+    match sets.iter().find(|s| !known.contains(s.as_str())) {
         Some(bad) => Err(CliError::bad_input(format!(
             "--uncertainty {bad}: no such set (the study's sets: {})",
-            known.join(", ")
+            known.into_iter().collect::<Vec<_>>().join(", ")
         ))),
         None => Ok(()),
     }

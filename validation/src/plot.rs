@@ -53,7 +53,7 @@ const PALETTE: [RGBColor; 10] = [
 /// Where the legend box sits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Legend {
-    /// The corner whose box covers the fewest data (the default; see [`LinePlot::legend_corner`]).
+    /// The corner whose box covers the fewest curve samples (the default).
     #[default]
     Auto,
     /// Upper right corner.
@@ -99,9 +99,19 @@ type Curves = Vec<Vec<(f64, f64)>>;
 
 /// Canvas size in px.
 const CANVAS: (u32, u32) = (720, 450);
-/// The plotting area inside the canvas, px (left, top, right, bottom): the margin of 12 px,
-/// the caption, and the 64 / 40 px label areas that [`LinePlot::draw`] builds.
-const AREA: (f64, f64, f64, f64) = (76.0, 37.0, 708.0, 398.0);
+/// The layout [`LinePlot::draw`] builds, px: margin all round, label areas left of and below
+/// the plot, and the caption's height (an 18 px font with its spacing, measured on the SVG).
+const MARGIN: u32 = 12;
+const Y_LABEL_AREA: u32 = 64;
+const X_LABEL_AREA: u32 = 40;
+const CAPTION: u32 = 25;
+/// The plotting area inside the canvas, px (left, top, right, bottom).
+const AREA: (f64, f64, f64, f64) = (
+    (MARGIN + Y_LABEL_AREA) as f64,
+    (MARGIN + CAPTION) as f64,
+    (CANVAS.0 - MARGIN) as f64,
+    (CANVAS.1 - MARGIN - X_LABEL_AREA) as f64,
+);
 
 /// One legend label for series that coincide. Labels made of `/`-separated parts (such as
 /// `start/onset/damping`) whose set is every combination of the parts that vary are written
@@ -137,9 +147,9 @@ fn merged_label(labels: &[&str]) -> String {
     labels.join(" = ")
 }
 
-/// The legend box's size in px for `labels`: about 6 px per character of the longest label
-/// plus the sample line and padding, 16 px per entry (plotters' default label font; measured
-/// on rendered figures).
+/// The legend box's size in px for `labels`: 6.5 px per character of the longest label plus
+/// 45 px of sample line and padding, 16 px per entry plus 10 (plotters' default label font;
+/// measured on rendered figures).
 fn legend_size(labels: &[&str]) -> (f64, f64) {
     let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
     (6.5 * chars as f64 + 45.0, 16.0 * labels.len() as f64 + 10.0)
@@ -303,9 +313,8 @@ impl LinePlot {
         (data, xs, ys)
     }
 
-    /// Each series' points in canvas px.
-    fn pixels(&self) -> Curves {
-        let (data, (x0, x1), (y0, y1)) = self.transformed();
+    /// Each series' points in canvas px, from [`Self::transformed`]'s points and ranges.
+    fn pixels(data: &Curves, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> Curves {
         let (left, top, right, bottom) = AREA;
         data.iter()
             .map(|pts| {
@@ -321,12 +330,12 @@ impl LinePlot {
             .collect()
     }
 
-    /// The corner for [`Legend::Auto`]: of the four boxes the legend could fill, the one that
+    /// The corner for [`Legend::Auto`] given the curves in px and their legend labels: of the
+    /// four boxes the legend could fill, the one that
     /// covers the fewest points of the drawn curves (each segment sampled every few px, so a
     /// line through a corner counts as well as its end points); ties go to upper right, upper
     /// left, lower right, lower left in that order.
-    pub fn legend_corner(&self, style: &Style) -> Legend {
-        let labels = self.labels();
+    fn legend_corner(px: &Curves, labels: &[String], points_only: bool) -> Legend {
         let labels: Vec<&str> = labels
             .iter()
             .map(String::as_str)
@@ -336,9 +345,9 @@ impl LinePlot {
         let (left, top, right, bottom) = AREA;
         let pad = 6.0;
         let mut samples = Vec::new();
-        for pts in self.pixels() {
+        for pts in px {
             samples.extend(pts.iter().copied());
-            if style.points_only {
+            if points_only {
                 continue;
             }
             for pair in pts.windows(2) {
@@ -374,9 +383,8 @@ impl LinePlot {
     /// The legend label of each series. Series drawn over entirely by a later one (the same
     /// points to the pixel), which the reader cannot see, share one entry: the last one drawn
     /// carries the labels of all, joined by " = ", and the hidden ones have none.
-    fn labels(&self) -> Vec<String> {
-        let px: Vec<Vec<(i64, i64)>> = self
-            .pixels()
+    fn labels(&self, px: &Curves) -> Vec<String> {
+        let px: Vec<Vec<(i64, i64)>> = px
             .iter()
             .map(|pts| {
                 pts.iter()
@@ -408,9 +416,10 @@ impl LinePlot {
         let root = backend.into_drawing_area();
         root.fill(&WHITE)?;
         let (data, (x0, x1), (y0, y1)) = self.transformed();
-        let labels = self.labels();
+        let px = Self::pixels(&data, (x0, x1), (y0, y1));
+        let labels = self.labels(&px);
         let legend = match style.legend {
-            Legend::Auto => self.legend_corner(style),
+            Legend::Auto => Self::legend_corner(&px, &labels, style.points_only),
             chosen => chosen,
         };
         let label = |l: &str, s: Scale| match s {
@@ -419,9 +428,9 @@ impl LinePlot {
         };
         let mut chart = ChartBuilder::on(&root)
             .caption(&self.title, ("sans-serif", 18))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(64)
+            .margin(MARGIN)
+            .x_label_area_size(X_LABEL_AREA)
+            .y_label_area_size(Y_LABEL_AREA)
             .build_cartesian_2d(x0..x1, y0..y1)?;
         let (x_ticks, y_ticks) = (TickFormat::new(x0, x1), TickFormat::new(y0, y1));
         chart
@@ -579,19 +588,20 @@ mod tests {
         assert_eq!((strokes(&dashed, 9), strokes(&dashed, 7)), (2, 2));
     }
 
-    /// The automatic legend leaves the corner the data run through: a curve rising to the
+    /// The automatic legend leaves the corners the data run through: a curve rising to the
     /// upper right puts it upper left, one falling from the upper left puts it upper right.
     #[test]
     fn the_automatic_legend_avoids_the_data() {
-        let line = |pts: Vec<(f64, f64)>| plot(pts, 2);
-        let rising = line((0..=20).map(|i| (i as f64, (i * i) as f64)).collect());
-        assert_ne!(rising.legend_corner(&Style::default()), Legend::UpperRight);
-        let falling = line((0..=20).map(|i| (i as f64, (20 - i) as f64)).collect());
-        let corner = falling.legend_corner(&Style::default());
-        assert!(
-            matches!(corner, Legend::UpperRight | Legend::LowerLeft),
-            "{corner:?}"
-        );
+        let corner = |pts: Vec<(f64, f64)>| {
+            let p = plot(pts, 2);
+            let (data, xs, ys) = p.transformed();
+            let px = LinePlot::pixels(&data, xs, ys);
+            LinePlot::legend_corner(&px, &p.labels(&px), false)
+        };
+        let rising = corner((0..=20).map(|i| (i as f64, (i * i) as f64)).collect());
+        assert_eq!(rising, Legend::UpperLeft);
+        let falling = corner((0..=20).map(|i| (i as f64, (20 - i) as f64)).collect());
+        assert_eq!(falling, Legend::UpperRight);
     }
 
     /// A series drawn over entirely by a later one says so in the legend; one that differs

@@ -10,6 +10,7 @@ use super::settle::Criterion;
 use super::study::{Packing, Study, BODY_FORCES, FRAME_EVERY};
 use crate::markdown::Table;
 use crate::report::{Figure, Page, Provenance};
+use crate::slope::analysis::range;
 
 /// Thesis quote (4.1): the ten packings' slopes range from 7.6 to 16.5 degrees.
 pub const QUOTED_SLOPES_DEG: (f64, f64) = (7.6, 16.5);
@@ -358,13 +359,7 @@ fn results_table(study: &Study) -> String {
         .map(|p| p.measured.void)
         .collect();
     let span = |e: fn(&VoidRatio) -> f64| {
-        let v: Vec<f64> = quoted.iter().map(e).collect();
-        let (lo, hi) = v
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
-            });
-        format!("{lo:.3}-{hi:.3}")
+        range(quoted.iter().map(e)).map_or("–".into(), |(lo, hi)| format!("{lo:.3}-{hi:.3}"))
     };
     format!(
         "## Packings\n\nZ = 2 C / N from the disk-disk contacts (d < r_i + r_j); with walls, \

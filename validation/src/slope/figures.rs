@@ -118,6 +118,7 @@ fn pictures(
     names: &[&str],
     patterns: &[Pattern],
 ) -> Option<String> {
+    let specs = super::study::runs(false);
     let mut panels = Vec::new();
     let mut height: f64 = 0.0;
     for name in names {
@@ -129,10 +130,10 @@ fn pictures(
                 .fold(0.0, f64::max),
         );
         for &pat in patterns {
-            let spec = super::study::runs(false)
-                .into_iter()
+            let spec = specs
+                .iter()
                 .find(|s| s.packing == *name && s.pattern == pat)?;
-            let (surface, springs) = reinforcement(&spec, state);
+            let (surface, springs) = reinforcement(spec, state);
             let mut panel = Panel {
                 title: format!("{name} {} ({})", pat.label(), spec.rule.name()),
                 ..Panel::default()

@@ -14,7 +14,8 @@ use dem_oracles::thesis_quotes as q;
 
 use super::analysis::{at_drag, change_vs_unreinforced, fit, fit_origin, mean_sd, percent, range};
 use super::pattern::Pattern;
-use super::spec::{Perturbation, RunResult};
+use super::spec::RunResult;
+use super::study::{uncertainty_copy, UNCERTAINTY_COPIES};
 use crate::markdown::Table;
 
 /// How a finding's numbers are printed.
@@ -24,9 +25,9 @@ enum Shape {
     FitOrigin,
     /// `a x slope + b`.
     Fit,
-    /// A range `lo to hi` with a unit.
-    Range(&'static str),
-    /// `count of total`.
+    /// A range `lo to hi` with a unit, numbers to `decimals` places.
+    Range { unit: &'static str, decimals: usize },
+    /// A count of runs.
     Count,
 }
 
@@ -82,6 +83,12 @@ fn negative_range(r: (f64, f64)) -> Vec<f64> {
     vec![-r.1, -r.0]
 }
 
+/// A range of percentages.
+const PERCENT: Shape = Shape::Range {
+    unit: " %",
+    decimals: 1,
+};
+
 const ENV32: &[(&str, f64)] = &[("identical-envelope", 3.2)];
 const ENV40: &[(&str, f64)] = &[("identical-envelope", 4.0)];
 const ENV: &[(&str, f64)] = &[("identical-envelope", 3.2), ("identical-envelope", 4.0)];
@@ -105,7 +112,7 @@ fn reduction(
         name,
         quote: format!("-{} to -{} %", quoted.1, quoted.0),
         thesis: negative_range(quoted),
-        shape: Shape::Range(" %"),
+        shape: PERCENT,
         reads,
         values,
         note: nothing,
@@ -191,7 +198,7 @@ fn findings() -> Vec<Finding> {
                 q::INCREASE_25_PERCENT_DRAG.1
             ),
             thesis: vec![q::INCREASE_25_PERCENT_DRAG.0, q::INCREASE_25_PERCENT_DRAG.1],
-            shape: Shape::Range(" %"),
+            shape: PERCENT,
             reads: ENV,
             values: |all| span(drag_increases(all, "identical-envelope", 4.0, 3.2)),
             note: nothing,
@@ -200,7 +207,10 @@ fn findings() -> Vec<Finding> {
             name: "maximum spring force, K_r = 100 K_n (5.2.2, Fig. 5-29)",
             quote: format!("{} to {} N", q::MAX_SPRING_FORCE.0, q::MAX_SPRING_FORCE.1),
             thesis: vec![q::MAX_SPRING_FORCE.0, q::MAX_SPRING_FORCE.1],
-            shape: Shape::Range(" N"),
+            shape: Shape::Range {
+                unit: " N",
+                decimals: 2,
+            },
             reads: ENV,
             values: |all| {
                 let mut runs = of_set(all, "identical-envelope", 3.2);
@@ -238,7 +248,7 @@ fn findings() -> Vec<Finding> {
                 q::DECREASE_10_PERCENT_DRAG_12_9,
                 q::INCREASE_10_PERCENT_DRAG.1,
             ],
-            shape: Shape::Range(" %"),
+            shape: PERCENT,
             reads: LIN,
             values: |all| span(drag_increases(all, "identical-linear", 4.4, 4.0)),
             note: nothing,
@@ -267,88 +277,56 @@ fn findings() -> Vec<Finding> {
     ]
 }
 
-fn format(shape: Shape, v: &[f64]) -> String {
-    match (shape, v) {
-        (Shape::FitOrigin, [a]) => format!("{a:.3} x slope"),
-        (Shape::Fit, [a, b]) => format!(
-            "{a:.3} x slope {} {:.2}",
-            if *b < 0.0 { "-" } else { "+" },
-            b.abs()
+/// Our numbers `v` in the finding's shape, each with its standard error where `se` is given.
+fn format(shape: Shape, v: &[f64], se: Option<&[f64]>) -> String {
+    let num = |i: usize, d: usize| match se {
+        Some(se) => format!("{:.d$} ± {:.d$}", v[i], se[i]),
+        None => format!("{:.d$}", v[i]),
+    };
+    match (shape, v.len()) {
+        (Shape::FitOrigin, 1) if se.is_some() => format!("({}) x slope", num(0, 3)),
+        (Shape::FitOrigin, 1) => format!("{} x slope", num(0, 3)),
+        (Shape::Fit, 2) if se.is_some() => format!("({}) x slope + ({})", num(0, 3), num(1, 2)),
+        (Shape::Fit, 2) => format!(
+            "{} x slope {} {:.2}",
+            num(0, 3),
+            if v[1] < 0.0 { "-" } else { "+" },
+            v[1].abs()
         ),
-        (Shape::Range(" N"), [a, b]) => format!("{a:.2} to {b:.2} N"),
-        (Shape::Range(unit), [a, b]) => format!("{a:.1} to {b:.1}{unit}"),
-        (Shape::Count, [n]) => format!("{n:.0}"),
+        (Shape::Range { unit, decimals }, 2) => {
+            format!("{} to {}{unit}", num(0, decimals), num(1, decimals))
+        }
+        (Shape::Count, 1) => num(0, if se.is_some() { 1 } else { 0 }),
         _ => "–".into(),
     }
 }
 
-fn format_uncertain(shape: Shape, m: &[(f64, f64)]) -> String {
-    let pm = |(v, se): (f64, f64), d: usize| format!("{v:.d$} ± {se:.d$}");
-    match (shape, m) {
-        (Shape::FitOrigin, [a]) => format!("({}) x slope", pm(*a, 3)),
-        (Shape::Fit, [a, b]) => format!("({}) x slope + ({})", pm(*a, 3), pm(*b, 2)),
-        (Shape::Range(" N"), [a, b]) => format!("{} to {} N", pm(*a, 2), pm(*b, 2)),
-        (Shape::Range(unit), [a, b]) => format!("{} to {}{unit}", pm(*a, 1), pm(*b, 1)),
-        (Shape::Count, [n]) => pm(*n, 1),
-        _ => "–".into(),
-    }
-}
-
-/// The perturbations of the copies present for every run a finding reads, by seed: the
-/// realisations it can be computed on.
+/// The realisations a finding can be computed on: for each copy seed, copy k
+/// ([`uncertainty_copy`]) of every unperturbed run it reads, where all of them are present.
 fn realisations(all: &[RunResult], reads: &[(&str, f64)]) -> Vec<Vec<RunResult>> {
     let base: Vec<&RunResult> = all
         .iter()
         .filter(|r| r.spec.perturbation.is_none())
         .filter(|r| reads.iter().any(|&(s, h)| r.spec.set == s && r.spec.h == h))
         .collect();
-    let mut seeds: Vec<Perturbation> = all
-        .iter()
-        .filter(|r| reads.iter().any(|&(s, h)| r.spec.set == s && r.spec.h == h))
-        .filter_map(|r| r.spec.perturbation)
-        .collect();
-    seeds.sort_by(|a, b| {
-        (a.seed, a.amplitude)
-            .partial_cmp(&(b.seed, b.amplitude))
-            .expect("finite")
-    });
-    seeds.dedup();
-    seeds
-        .into_iter()
-        .filter_map(|p| {
-            let copies: Vec<RunResult> = base
-                .iter()
+    (1..=UNCERTAINTY_COPIES)
+        .filter_map(|seed| {
+            base.iter()
                 .map(|b| {
-                    all.iter()
-                        .find(|r| {
-                            r.spec.perturbation == Some(p)
-                                && r.spec.set == b.spec.set
-                                && r.spec.packing == b.spec.packing
-                                && r.spec.pattern == b.spec.pattern
-                                && r.spec.h == b.spec.h
-                                && r.spec.dt == b.spec.dt
-                        })
-                        .cloned()
+                    let copy = uncertainty_copy(&b.spec, seed);
+                    all.iter().find(|r| r.spec == copy).cloned()
                 })
-                .collect::<Option<_>>()?;
-            Some(copies)
+                .collect()
         })
         .collect()
 }
 
 /// Verdict of our copies' means against the thesis's numbers.
-fn verdict(thesis: &[f64], m: &[(f64, f64)]) -> &'static str {
-    if thesis
-        .iter()
-        .zip(m)
-        .all(|(t, (v, se))| (t - v).abs() <= 2.0 * se)
-    {
+fn verdict(thesis: &[f64], mean: &[f64], se: &[f64]) -> &'static str {
+    let each = |ok: &dyn Fn(usize) -> bool| (0..thesis.len()).all(ok);
+    if each(&|i| (thesis[i] - mean[i]).abs() <= 2.0 * se[i]) {
         "agrees within 2 SE"
-    } else if thesis
-        .iter()
-        .zip(m)
-        .all(|(t, (v, _))| t.signum() == v.signum())
-    {
+    } else if each(&|i| thesis[i].signum() == mean[i].signum()) {
         "same sign, differs in size"
     } else {
         "contradicts (a sign differs)"
@@ -371,7 +349,7 @@ pub fn table(all: &[RunResult]) -> String {
     ]);
     for f in findings() {
         let ours = (f.values)(&base).map_or("– (runs missing)".into(), |v| {
-            format!("{}{}", format(f.shape, &v), (f.note)(&base))
+            format!("{}{}", format(f.shape, &v, None), (f.note)(&base))
         });
         let values: Vec<Vec<f64>> = realisations(all, f.reads)
             .iter()
@@ -385,16 +363,16 @@ pub fn table(all: &[RunResult]) -> String {
             )
         } else {
             let n = values.len();
-            let m: Vec<(f64, f64)> = (0..f.thesis.len())
+            let (mean, se): (Vec<f64>, Vec<f64>) = (0..f.thesis.len())
                 .map(|i| {
                     let column: Vec<f64> = values.iter().map(|v| v[i]).collect();
                     let (mean, sd) = mean_sd(&column);
                     (mean, sd / (n as f64).sqrt())
                 })
-                .collect();
+                .unzip();
             (
-                format!("{} ({n} copies)", format_uncertain(f.shape, &m)),
-                verdict(&f.thesis, &m).to_string(),
+                format!("{} ({n} copies)", format(f.shape, &mean, Some(&se))),
+                verdict(&f.thesis, &mean, &se).to_string(),
             )
         };
         t.row(vec![f.name.into(), f.quote, ours, copies, verdict]);
@@ -459,10 +437,9 @@ mod tests {
                 r.slope_deg = slope;
                 let scatter = 1.0 + 0.01 * (((seed * 7 + k as u64 * 3) % 5) as f64 - 2.0) / 2.0;
                 r.ds_time_avg = 0.0052 * slope * if seed == 0 { 1.0 } else { scatter };
-                r.spec.perturbation = (seed > 0).then_some(Perturbation {
-                    seed,
-                    amplitude: 1e-4,
-                });
+                if seed > 0 {
+                    r.spec = uncertainty_copy(&r.spec, seed);
+                }
                 all.push(r);
             }
         }
@@ -496,13 +473,13 @@ mod tests {
 
     #[test]
     fn verdicts_compare_means_with_twice_their_standard_error() {
-        assert_eq!(verdict(&[0.5], &[(0.6, 0.06)]), "agrees within 2 SE");
+        assert_eq!(verdict(&[0.5], &[0.6], &[0.06]), "agrees within 2 SE");
         assert_eq!(
-            verdict(&[0.5], &[(0.8, 0.06)]),
+            verdict(&[0.5], &[0.8], &[0.06]),
             "same sign, differs in size"
         );
         assert_eq!(
-            verdict(&[-10.0, -65.0], &[(5.0, 1.0), (-40.0, 2.0)]),
+            verdict(&[-10.0, -65.0], &[5.0, -40.0], &[1.0, 2.0]),
             "contradicts (a sign differs)"
         );
     }

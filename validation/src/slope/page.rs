@@ -29,7 +29,9 @@ fn opt(x: Option<f64>, digits: usize) -> String {
 
 /// The study's runs (not the time-step check).
 pub fn study_runs(all: &[RunResult]) -> Vec<&RunResult> {
-    all.iter().filter(|r| r.spec.set != "dt-check").collect()
+    all.iter()
+        .filter(|r| r.spec.set != study::DT_CHECK_SET)
+        .collect()
 }
 
 /// The choices the thesis leaves open, as stated in the report.
@@ -217,7 +219,10 @@ fn velocity_table() -> String {
 }
 
 fn dt_section(all: &[RunResult]) -> String {
-    let checks: Vec<&RunResult> = all.iter().filter(|r| r.spec.set == "dt-check").collect();
+    let checks: Vec<&RunResult> = all
+        .iter()
+        .filter(|r| r.spec.set == study::DT_CHECK_SET)
+        .collect();
     if checks.is_empty() {
         return "Not run in this mode.".into();
     }
@@ -331,10 +336,9 @@ pub fn page(
          sqrt(n)). Verdict: *agrees within 2 SE* when every number of the thesis's statement \
          lies within twice the standard error of ours; *same sign, differs in size* when it \
          does not but every number has the thesis's sign; *contradicts* otherwise. The copies \
-         are not centred on the study's own run: on the quick study, 1e-4 m copies of every \
-         packing (a) run sat 22-27 % below the unperturbed run (tests/slope_quick_regression.rs), \
-         so the study's column and the copies' mean can differ by more than the copies' \
-         spread; the verdict reads the copies.",
+         need not be centred on the study's own run (compare the two columns: the opt-in test \
+         `tests/slope_quick_regression.rs` records such a shift for packing (a)), so the \
+         verdict reads the copies.",
         study::UNCERTAINTY_COPIES,
         study::UNCERTAINTY_AMPLITUDE
     ));

@@ -153,6 +153,10 @@ pub fn runs(quick: bool) -> Vec<RunSpec> {
     out
 }
 
+/// The set name of the time-step check ([`dt_check`]), whose perturbed copies are the study's
+/// own.
+pub const DT_CHECK_SET: &str = "dt-check";
+
 /// The time-step check: packing (j), envelope rule, K_r = 100 K_n net (the stiffest case),
 /// H = 4.0, 1 s; at each of [`DT_FACTORS`] x [`DT`] one run (stability), and at DT/4 and DT
 /// [`DT_COPIES`] perturbed copies each (accuracy against the chaotic spread).
@@ -160,7 +164,7 @@ pub fn dt_check() -> Vec<RunSpec> {
     let mut out = Vec::new();
     let base = |f: f64, copy: u64| {
         let mut s = spec(
-            "dt-check",
+            DT_CHECK_SET,
             "packing_j",
             SurfaceRule::Envelope,
             Pattern::Net,
@@ -196,16 +200,18 @@ pub const UNCERTAINTY_COPIES: u64 = 5;
 /// evolution and would understate the spread.
 pub const UNCERTAINTY_AMPLITUDE: f64 = 1e-4;
 
-/// Copy `seed` of `spec` for the uncertainty ensembles: the same run on its packing with every
-/// centre moved by up to [`UNCERTAINTY_AMPLITUDE`], id `<id>_a1e-4_copy<seed>`.
-pub fn uncertainty_copy(spec: &RunSpec, seed: u64) -> RunSpec {
+/// Copy `seed` of `spec`: the same run on its packing with every centre moved by up to
+/// `amplitude` per coordinate, id `<id>_a<amplitude>_copy<seed>`.
+pub fn perturbed_copy(spec: &RunSpec, seed: u64, amplitude: f64) -> RunSpec {
     let mut c = spec.clone();
-    c.id = format!("{}_a{:e}_copy{seed}", spec.id, UNCERTAINTY_AMPLITUDE);
-    c.perturbation = Some(Perturbation {
-        seed,
-        amplitude: UNCERTAINTY_AMPLITUDE,
-    });
+    c.id = format!("{}_a{amplitude:e}_copy{seed}", spec.id);
+    c.perturbation = Some(Perturbation { seed, amplitude });
     c
+}
+
+/// Copy `seed` of `spec` for the uncertainty ensembles ([`UNCERTAINTY_AMPLITUDE`]).
+pub fn uncertainty_copy(spec: &RunSpec, seed: u64) -> RunSpec {
+    perturbed_copy(spec, seed, UNCERTAINTY_AMPLITUDE)
 }
 
 /// The uncertainty copies of the runs of `sets` (every set but the dt-check, which has copies
@@ -216,7 +222,7 @@ pub fn uncertainty_copies(specs: &[RunSpec], sets: &[String]) -> Vec<Vec<RunSpec
         .map(|seed| {
             specs
                 .iter()
-                .filter(|s| s.set != "dt-check" && s.perturbation.is_none())
+                .filter(|s| s.set != DT_CHECK_SET && s.perturbation.is_none())
                 .filter(|s| sets.is_empty() || sets.contains(&s.set))
                 .map(|s| uncertainty_copy(s, seed))
                 .collect()
@@ -227,20 +233,28 @@ pub fn uncertainty_copies(specs: &[RunSpec], sets: &[String]) -> Vec<Vec<RunSpec
 /// Whether `spec` is an uncertainty copy ([`uncertainty_copy`]) rather than a run of the
 /// study itself (the dt-check's perturbed copies are the study's own).
 pub fn is_uncertainty_copy(spec: &RunSpec) -> bool {
-    spec.set != "dt-check" && spec.perturbation.is_some()
+    spec.set != DT_CHECK_SET && spec.perturbation.is_some()
 }
 
-/// The finished results of those `specs` that are present in any of `dirs` (copies, which the
-/// page shows as far as they have run).
-pub fn collect_present(
+/// What the study page shows: the finished results of `specs` ([`collect`]: all must be
+/// there) and the uncertainty copies of them present in any of `dirs`, which the page shows as
+/// far as they have run.
+pub fn collect_with_copies(
     specs: &[RunSpec],
     packings: &BTreeMap<String, PackingState>,
     dirs: &[PathBuf],
 ) -> Result<Vec<RunResult>, String> {
-    Ok(keyed(specs, packings)?
+    let mut out = collect(specs, packings, dirs)?;
+    let copies: Vec<RunSpec> = uncertainty_copies(specs, &[])
         .into_iter()
-        .filter_map(|(s, _, key)| dirs.iter().find_map(|d| read_result(d, s, key)))
-        .collect())
+        .flatten()
+        .collect();
+    out.extend(
+        keyed(&copies, packings)?
+            .into_iter()
+            .filter_map(|(s, _, key)| dirs.iter().find_map(|d| read_result(d, s, key))),
+    );
+    Ok(out)
 }
 
 /// Parses `i/n` (1 <= i <= n).
