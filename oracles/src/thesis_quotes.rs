@@ -516,6 +516,85 @@ pub mod lines {
     ];
 }
 
+/// The lines of 5.2 and chapter 6 that state a direction or a trend rather than a number: the
+/// claims the slopes page tests one by one (`validation::slope::claims`), in the order of the
+/// text.
+pub mod claim_lines {
+    use super::Line;
+
+    /// 5.2.1: displacement grows with slope (random packings).
+    pub const STEEPER_MORE: Line = Line {
+        number: 816,
+        text: "The particle packings with steeper slopes generally experienced more flow-generated displacements.",
+    };
+    /// 5.2.2, linear rule: at 16.5 degrees only the net reduced the displacement.
+    pub const STEEPEST_ONLY_NET: Line = Line {
+        number: 865,
+        text: "However, for the 16.5° packing, all reinforcing patterns, except for the net pattern, increased the flow-generated displacements, compared to the non-reinforced slope.",
+    };
+    /// 5.2.2, linear rule: the +10 % drag acts most on the 8.7 degree packing.
+    pub const DRAG_MOST_ON_LOWEST: Line = Line {
+        number: 867,
+        text: "with the maximum effect on the lower slope of 8.7°",
+    };
+    /// 5.2.2, envelope rule, H = 3.2: every reinforced run reduced, most on the lowest slope,
+    /// the two best patterns.
+    pub const ALL_REDUCED_H32: Line = Line {
+        number: 884,
+        text: "the reinforcement was found to reduce the displacements in all cases",
+    };
+    /// 5.2.2, envelope rule, H = 3.2: most effective on the lowest slope.
+    pub const LOWEST_MOST_H32: Line = Line {
+        number: 884,
+        text: r"were found to be most effective in the packing with the lowest slope ( $8.7^\circ$ )",
+    };
+    /// 5.2.2, envelope rule: the two best patterns.
+    pub const BEST_TWO: Line = Line {
+        number: 884,
+        text: "The 25% deep and the 50% shallow reinforcing patterns were found to be the most effective pattern for the three packings.",
+    };
+    /// 5.2.2, envelope rule, H = 4.0: every reinforced run reduced.
+    pub const ALL_REDUCED_H40: Line = Line {
+        number: 894,
+        text: "Again, packings with higher initial slopes experienced more flow-generated displacements and the reinforcement was found to reduce the displacements in all cases.",
+    };
+    /// 5.2.2, envelope rule, H = 4.0: most effective on the lowest slope.
+    pub const LOWEST_MOST_H40: Line = Line {
+        number: 896,
+        text: "where found to be most effective in the packing with the lowest slope (8.7°)",
+    };
+    /// 6, random packings: more effective on lower slopes.
+    pub const LOWER_MORE_EFFECTIVE: Line = Line {
+        number: 923,
+        text: "The reinforcement was found to be more effective in lower slopes.",
+    };
+    /// 6, random packings: the effectiveness varied.
+    pub const EFFECTIVENESS_VARIED: Line = Line {
+        number: 924,
+        text: "The effectiveness of the different reinforcing patterns in reducing the flow-generated displacements varied significantly for packings with various particle size distributions.",
+    };
+    /// 6, envelope rule: the effectiveness does not depend on the drag.
+    pub const INDEPENDENT_OF_DRAG: Line = Line {
+        number: 930,
+        text: "The effectiveness of the different reinforcing patterns in reducing the displacements was independent of the amount of drag force applied, for the two force magnitudes tested.",
+    };
+
+    /// Every claim line above, for the test that finds each one in the thesis text.
+    pub const ALL: &[Line] = &[
+        STEEPER_MORE,
+        STEEPEST_ONLY_NET,
+        DRAG_MOST_ON_LOWEST,
+        ALL_REDUCED_H32,
+        LOWEST_MOST_H32,
+        BEST_TWO,
+        ALL_REDUCED_H40,
+        LOWEST_MOST_H40,
+        LOWER_MORE_EFFECTIVE,
+        EFFECTIVENESS_VARIED,
+        INDEPENDENT_OF_DRAG,
+    ];
+}
+
 /// Figures quoted from peer codes, not from the thesis: kept in this module so that every
 /// quotation of the project lives in one place.
 pub mod peer {
@@ -679,7 +758,8 @@ mod tests {
         assert!(rel(implied_k, 2.63e4) < 2e-3, "k = {implied_k}");
     }
 
-    /// Every quoted line is where the thesis has it: each text of [`lines::ALL`] occurs in
+    /// Every quoted line is where the thesis has it: each text of [`lines::ALL`] and
+    /// [`claim_lines::ALL`] occurs in
     /// its line of the thesis text, runs of spaces collapsed. The text lies outside this
     /// repository (`../shared/thesis/`, DESIGN.md); where it is absent the check is skipped,
     /// with a note on stderr.
@@ -694,7 +774,7 @@ mod tests {
             return;
         };
         let thesis: Vec<&str> = text.lines().collect();
-        for q in lines::ALL {
+        for q in lines::ALL.iter().chain(claim_lines::ALL) {
             let line = thesis[q.number - 1]
                 .split(' ')
                 .filter(|w| !w.is_empty())
@@ -702,7 +782,9 @@ mod tests {
                 .join(" ");
             assert!(line.contains(q.text), "line {}: {:?}", q.number, q.text);
         }
-        assert!(lines::ALL.windows(2).all(|w| w[0].number <= w[1].number));
+        for list in [lines::ALL, claim_lines::ALL] {
+            assert!(list.windows(2).all(|w| w[0].number <= w[1].number));
+        }
     }
 
     /// Force increments (3.5, `lines::FORCE_INCREMENTS`): disks approaching along `n` (from i

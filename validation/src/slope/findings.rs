@@ -47,13 +47,15 @@ struct Finding {
     note: fn(&[RunResult]) -> String,
 }
 
-fn of_set<'a>(all: &'a [RunResult], set: &str, h: f64) -> Vec<&'a RunResult> {
+/// The runs of `set` at drag `h` that finished.
+pub(super) fn of_set<'a>(all: &'a [RunResult], set: &str, h: f64) -> Vec<&'a RunResult> {
     all.iter()
         .filter(|r| r.spec.set == set && r.spec.h == h && r.failure.is_none())
         .collect()
 }
 
-fn changes(all: &[RunResult], runs: &[&RunResult]) -> Vec<f64> {
+/// Percent changes by reinforcement of the reinforced runs among `runs`.
+pub(super) fn changes(all: &[RunResult], runs: &[&RunResult]) -> Vec<f64> {
     runs.iter()
         .filter(|r| r.spec.pattern != Pattern::None)
         .filter_map(|r| change_vs_unreinforced(all, r))
@@ -61,7 +63,7 @@ fn changes(all: &[RunResult], runs: &[&RunResult]) -> Vec<f64> {
 }
 
 /// Percent change of `<dS>` of each run of `set` at drag `h` against the same run at `from`.
-fn drag_increases(all: &[RunResult], set: &str, h: f64, from: f64) -> Vec<f64> {
+pub(super) fn drag_increases(all: &[RunResult], set: &str, h: f64, from: f64) -> Vec<f64> {
     of_set(all, set, h)
         .iter()
         .filter_map(|r| at_drag(all, r, from).map(|b| percent(r.ds_time_avg, b.ds_time_avg)))
@@ -303,7 +305,7 @@ fn format(shape: Shape, v: &[f64], se: Option<&[f64]>) -> String {
 
 /// The realisations a finding can be computed on: for each copy seed, copy k
 /// ([`uncertainty_copy`]) of every unperturbed run it reads, where all of them are present.
-fn realisations(all: &[RunResult], reads: &[(&str, f64)]) -> Vec<Vec<RunResult>> {
+pub(super) fn realisations(all: &[RunResult], reads: &[(&str, f64)]) -> Vec<Vec<RunResult>> {
     let base: Vec<&RunResult> = all
         .iter()
         .filter(|r| r.spec.perturbation.is_none())
@@ -333,13 +335,17 @@ fn verdict(thesis: &[f64], mean: &[f64], se: &[f64]) -> &'static str {
     }
 }
 
-/// The Markdown table; with copies in `all`, their mean ± standard error and a verdict.
-pub fn table(all: &[RunResult]) -> String {
-    let base: Vec<RunResult> = all
-        .iter()
+/// The study's own runs of `all` (no perturbed copy).
+pub(super) fn study_runs(all: &[RunResult]) -> Vec<RunResult> {
+    all.iter()
         .filter(|r| r.spec.perturbation.is_none())
         .cloned()
-        .collect();
+        .collect()
+}
+
+/// The Markdown table; with copies in `all`, their mean ± standard error and a verdict.
+pub fn table(all: &[RunResult]) -> String {
+    let base = study_runs(all);
     let mut t = Table::new(&[
         "finding (section)",
         "thesis (quote)",
@@ -406,44 +412,63 @@ fn best_patterns(all: &[RunResult], a: &[&RunResult], b: &[&RunResult]) -> Strin
     }
 }
 
+/// A synthetic identical-envelope study at H = 3.2 for tests, built on a stored run: the three
+/// packings (index k: 8.6, 12.9, 16.3 deg) with `patterns`, `<dS>` in m from `ds(seed, k,
+/// slope, pattern)` (`None`: the run left out); seed 0 is the study's run, seeds 1..=5 its
+/// copies ([`uncertainty_copy`]).
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A study of three unreinforced runs on the line Delta-S = 0.52 x slope (cm, deg), the
-    /// thesis's H = 3.2 fit, with five copies each scattered by +-1 %, built on a stored run.
-    fn study(missing_copy: Option<(u64, usize)>) -> Vec<RunResult> {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../slopes/runs/identical-envelope_packing_j_none_H3.2.json"
-        );
-        let text = std::fs::read_to_string(path).expect("a stored run");
-        let template: RunResult = serde_json::from_str(&text).expect("a run result");
-        let mut all = Vec::new();
-        for seed in 0..=5u64 {
-            for (k, (packing, slope)) in [
-                ("packing_j_bf057", 8.6),
-                ("packing_j_bf025", 12.9),
-                ("packing_j", 16.3),
-            ]
-            .into_iter()
-            .enumerate()
-            {
-                if missing_copy == Some((seed, k)) {
+pub(super) fn synthetic_envelope_study(
+    patterns: &[Pattern],
+    ds: impl Fn(u64, usize, f64, Pattern) -> Option<f64>,
+) -> Vec<RunResult> {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../slopes/runs/identical-envelope_packing_j_none_H3.2.json"
+    );
+    let text = std::fs::read_to_string(path).expect("a stored run");
+    let template: RunResult = serde_json::from_str(&text).expect("a run result");
+    let mut all = Vec::new();
+    for seed in 0..=UNCERTAINTY_COPIES {
+        for (k, (packing, slope)) in [
+            ("packing_j_bf057", 8.6),
+            ("packing_j_bf025", 12.9),
+            ("packing_j", 16.3),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            for &pattern in patterns {
+                let Some(value) = ds(seed, k, slope, pattern) else {
                     continue;
-                }
+                };
                 let mut r = template.clone();
                 r.spec.packing = packing.into();
+                r.spec.pattern = pattern;
                 r.slope_deg = slope;
-                let scatter = 1.0 + 0.01 * (((seed * 7 + k as u64 * 3) % 5) as f64 - 2.0) / 2.0;
-                r.ds_time_avg = 0.0052 * slope * if seed == 0 { 1.0 } else { scatter };
+                r.ds_time_avg = value;
                 if seed > 0 {
                     r.spec = uncertainty_copy(&r.spec, seed);
                 }
                 all.push(r);
             }
         }
-        all
+    }
+    all
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Three unreinforced runs on the line Delta-S = 0.52 x slope (cm, deg), the thesis's
+    /// H = 3.2 fit, with five copies each scattered by +-1 %; `missing_copy` (seed, packing)
+    /// leaves one copy out.
+    fn study(missing_copy: Option<(u64, usize)>) -> Vec<RunResult> {
+        synthetic_envelope_study(&[Pattern::None], |seed, k, slope, _| {
+            let scatter = 1.0 + 0.01 * (((seed * 7 + k as u64 * 3) % 5) as f64 - 2.0) / 2.0;
+            (missing_copy != Some((seed, k)))
+                .then_some(0.0052 * slope * if seed == 0 { 1.0 } else { scatter })
+        })
     }
 
     #[test]

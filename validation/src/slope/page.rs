@@ -11,10 +11,9 @@ use dem_oracles::thesis_quotes as q;
 
 use super::analysis::{change_vs_unreinforced, mean_sd};
 use super::drag::flow_velocity;
-use super::figures;
-use super::findings;
 use super::spec::RunResult;
 use super::study::{self, DT, DT_FACTORS};
+use super::{claims, figures, findings};
 use crate::markdown::Table;
 use crate::packing::PackingState;
 use crate::report::{Figure, Page, Provenance, Section};
@@ -343,6 +342,17 @@ pub fn page(
         study::UNCERTAINTY_AMPLITUDE
     ));
     s.push(&findings::table(with_copies));
+    sections.push(s);
+    let mut s = Section::new("Side by side: the thesis's directional claims");
+    s.push(
+        "The statements of 5.2 and chapter 6 that give a direction, a trend or \"all cases\" \
+         rather than a number, each tested by one statistic of the runs it speaks of (the rule \
+         in the third column). Evaluated on the study's own runs and on every realisation of \
+         the perturbed copies (as above); the verdict counts the realisations in which the \
+         claim holds, and a claim that holds in some and fails in others is not resolved by \
+         this study.",
+    );
+    s.push(&claims::table(with_copies));
     sections.push(s);
     let mut s = Section::new("All runs");
     s.push("Delta-S in cm; `<dS>` the time average over the run; change: of `<dS>` against the unreinforced run of the same set, packing and H; max T the largest spring tension.");
