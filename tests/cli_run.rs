@@ -314,3 +314,29 @@ fn a_bad_ensemble_amplitude_exits_2_before_any_run() {
         assert!(!reports.exists(), "{bad}: reports written");
     }
 }
+
+#[test]
+fn an_unknown_uncertainty_set_or_ablation_exits_2_naming_it_before_any_run() {
+    let dir = workdir("bad_names");
+    let (packings, study) = (dir.join("packings"), dir.join("study"));
+    for (flag, bad, named) in [
+        ("--uncertainty", "randum", "random"),
+        ("--ablation", "drag-per-inch", "drag-per-cm"),
+        ("--ablation", "end-value", "springs-push"),
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_dem"))
+            .args(["slopes", flag, bad, "--out"])
+            .arg(&packings)
+            .arg("--study-out")
+            .arg(&study)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{bad}: {stderr}");
+        assert!(
+            stderr.contains(&format!("{flag} {bad}")) && stderr.contains(named),
+            "{bad}: {stderr}"
+        );
+        assert!(!packings.exists() && !study.exists(), "{bad}: files made");
+    }
+}

@@ -75,6 +75,13 @@ pub struct Args {
     #[arg(long, value_name = "SET", num_args = 0..,
           conflicts_with_all = ["packings_only", "merge", "ensemble_check", "scene"])]
     uncertainty: Option<Vec<String>>,
+    /// Study: also run the ablation reruns of the named silent choices (`linear-rule`,
+    /// `drag-per-cm`, `springs-push`, `spring-split`; every one when none is named): the
+    /// identical-envelope runs made again with the alternative reading, resumable like the
+    /// study; the page's ablation table shows the reruns present in the study directory.
+    #[arg(long, value_name = "NAME", num_args = 0..,
+          conflicts_with_all = ["packings_only", "merge", "ensemble_check", "scene"])]
+    ablation: Option<Vec<String>>,
     /// Ensemble check: perturbed copies per arm (default 15, 5 with --quick).
     #[arg(long, value_name = "N", requires = "ensemble_check",
           value_parser = clap::value_parser!(u64).range(2..))]
@@ -167,6 +174,11 @@ pub fn main(args: Args) -> Result<(), CliError> {
             &args.reports,
         );
     }
+    super::slopes_study::check_names(
+        args.quick,
+        args.uncertainty.as_deref(),
+        args.ablation.as_deref(),
+    )?;
     if args.merge.is_empty()
         && !super::slopes_study::packings_present(&args.packing_dir(), args.quick)
     {
@@ -188,6 +200,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     super::slopes_study::main(super::slopes_study::StudyArgs {
         quick,
         uncertainty: args.uncertainty,
+        ablation: args.ablation,
         shard: args.shard,
         merge: args.merge,
         packings,
@@ -215,6 +228,7 @@ fn args_clone(a: &Args) -> Args {
         ensemble_check: a.ensemble_check,
         copies: a.copies,
         uncertainty: a.uncertainty.clone(),
+        ablation: a.ablation.clone(),
         sliding: a.sliding.clone(),
         amplitude: a.amplitude,
     }

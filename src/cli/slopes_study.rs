@@ -20,7 +20,7 @@ use dem_validation::packing::file;
 use dem_validation::packing::PackingState;
 use dem_validation::report::Provenance;
 use dem_validation::scene::SlidingSplit;
-use dem_validation::slope::{ensemble as check, page, study, RunSpec};
+use dem_validation::slope::{ablation, ensemble as check, page, study, RunSpec};
 
 use super::error::CliError;
 use super::report::{revision, write_page};
@@ -31,6 +31,8 @@ pub struct StudyArgs {
     pub quick: bool,
     /// Run the uncertainty copies of these sets (`Some(empty)`: all sets).
     pub uncertainty: Option<Vec<String>>,
+    /// Run the ablation reruns of these choices (`Some(empty)`: all).
+    pub ablation: Option<Vec<String>>,
     /// Shard `(i, n)`.
     pub shard: Option<(usize, usize)>,
     /// Directories to merge (merge mode when non-empty).
@@ -72,9 +74,6 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     let revision = revision();
     let clock = Instant::now();
     let specs = study::runs(a.quick);
-    if let Some(sets) = &a.uncertainty {
-        check_sets(&specs, sets)?;
-    }
     let packings = load_packings(&a.packings, &study::needed_packings(&specs))?;
     let dirs = if a.merge.is_empty() {
         let mine = study::shard(specs.clone(), a.shard);
@@ -95,6 +94,9 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
         );
         if let Some(sets) = &a.uncertainty {
             run_copies(&specs, sets, a.shard, &packings, &a.out)?;
+        }
+        if let Some(names) = &a.ablation {
+            run_ablations(&specs, names, a.shard, &packings, &a.out)?;
         }
         if a.shard.is_some() {
             println!(
@@ -132,6 +134,22 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// An error naming a set of `--uncertainty` or an ablation of `--ablation` that the study
+/// does not have; checked before anything is made (the packings step included).
+pub fn check_names(
+    quick: bool,
+    uncertainty: Option<&[String]>,
+    ablation: Option<&[String]>,
+) -> Result<(), CliError> {
+    if let Some(sets) = uncertainty {
+        check_sets(&study::runs(quick), sets)?;
+    }
+    if let Some(names) = ablation {
+        check_ablations(names)?;
+    }
+    Ok(())
+}
+
 /// An error naming a set of `--uncertainty` that the study does not have.
 fn check_sets(specs: &[RunSpec], sets: &[String]) -> Result<(), CliError> {
     let known: std::collections::BTreeSet<&str> = specs
@@ -146,6 +164,45 @@ fn check_sets(specs: &[RunSpec], sets: &[String]) -> Result<(), CliError> {
         ))),
         None => Ok(()),
     }
+}
+
+/// An error naming an ablation of `--ablation` that does not exist or needs no runs.
+fn check_ablations(names: &[String]) -> Result<(), CliError> {
+    let known: Vec<&str> = ablation::ablations()
+        .into_iter()
+        .filter(|ab| ab.reruns())
+        .map(|ab| ab.name)
+        .collect();
+    match names.iter().find(|n| !known.contains(&n.as_str())) {
+        Some(bad) => Err(CliError::bad_input(format!(
+            "--ablation {bad}: no such ablation with runs (the ablations: {})",
+            known.join(", ")
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// `--ablation NAME...`: the reruns of the named ablations (all when empty); with `shard`,
+/// only that shard of them.
+fn run_ablations(
+    specs: &[RunSpec],
+    names: &[String],
+    shard: Option<(usize, usize)>,
+    packings: &BTreeMap<String, PackingState>,
+    out: &Path,
+) -> Result<(), CliError> {
+    let mine = study::shard(ablation::reruns(specs, names), shard);
+    let clock = Instant::now();
+    let computed = study::execute(&mine, packings, out, &|r| {
+        eprintln!("slopes: ablation {} done ({:.1} s)", r.spec.id, r.wall_s);
+    })
+    .map_err(|e| CliError::unstable(format!("slopes --ablation: {e}")))?;
+    eprintln!(
+        "slopes: ablations: {computed} computed, {} already finished, in {:.1} s",
+        mine.len() - computed,
+        clock.elapsed().as_secs_f64()
+    );
+    Ok(())
 }
 
 /// `--uncertainty SET...`: the perturbed copies of the runs of `sets` (all when empty), one

@@ -20,7 +20,7 @@ use crate::markdown::Table;
 
 /// How a finding's numbers are printed.
 #[derive(Clone, Copy)]
-enum Shape {
+pub(super) enum Shape {
     /// `a x slope`, the fit through the origin.
     FitOrigin,
     /// `a x slope + b`.
@@ -32,17 +32,17 @@ enum Shape {
 }
 
 /// One row: what the thesis states and how to compute it from a set of runs.
-struct Finding {
-    name: &'static str,
+pub(super) struct Finding {
+    pub(super) name: &'static str,
     /// The thesis's statement as printed.
-    quote: String,
+    pub(super) quote: String,
     /// The thesis's numbers, in the order [`Finding::values`] returns ours.
-    thesis: Vec<f64>,
-    shape: Shape,
+    pub(super) thesis: Vec<f64>,
+    pub(super) shape: Shape,
     /// The (set, H) whose runs the finding reads.
-    reads: &'static [(&'static str, f64)],
+    pub(super) reads: &'static [(&'static str, f64)],
     /// Our numbers from one realisation of the study (`None`: runs missing).
-    values: fn(&[RunResult]) -> Option<Vec<f64>>,
+    pub(super) values: fn(&[RunResult]) -> Option<Vec<f64>>,
     /// Extra text after our numbers (the unperturbed study only).
     note: fn(&[RunResult]) -> String,
 }
@@ -121,7 +121,8 @@ fn reduction(
     }
 }
 
-fn findings() -> Vec<Finding> {
+/// Every finding of the side-by-side table, in its order.
+pub(super) fn findings() -> Vec<Finding> {
     vec![
         Finding {
             name: "Delta-S vs slope, unreinforced identical packings, H = 3.2 (6, Fig. 5-27)",
@@ -280,7 +281,7 @@ fn findings() -> Vec<Finding> {
 }
 
 /// Our numbers `v` in the finding's shape, each with its standard error where `se` is given.
-fn format(shape: Shape, v: &[f64], se: Option<&[f64]>) -> String {
+pub(super) fn format(shape: Shape, v: &[f64], se: Option<&[f64]>) -> String {
     let num = |i: usize, d: usize| match se {
         Some(se) => format!("{:.d$} ± {:.d$}", v[i], se[i]),
         None => format!("{:.d$}", v[i]),
@@ -343,6 +344,27 @@ pub(super) fn study_runs(all: &[RunResult]) -> Vec<RunResult> {
         .collect()
 }
 
+/// The finding's numbers over the realisations of the copies in `all`: their means, standard
+/// errors and the number of realisations (`None` below two).
+pub(super) fn over_copies(all: &[RunResult], f: &Finding) -> Option<(Vec<f64>, Vec<f64>, usize)> {
+    let values: Vec<Vec<f64>> = realisations(all, f.reads)
+        .iter()
+        .filter_map(|runs| (f.values)(runs))
+        .filter(|v| v.len() == f.thesis.len())
+        .collect();
+    let n = values.len();
+    (n >= 2).then(|| {
+        let (mean, se) = (0..f.thesis.len())
+            .map(|i| {
+                let column: Vec<f64> = values.iter().map(|v| v[i]).collect();
+                let (mean, sd) = mean_sd(&column);
+                (mean, sd / (n as f64).sqrt())
+            })
+            .unzip();
+        (mean, se, n)
+    })
+}
+
 /// The Markdown table; with copies in `all`, their mean ± standard error and a verdict.
 pub fn table(all: &[RunResult]) -> String {
     let base = study_runs(all);
@@ -357,29 +379,15 @@ pub fn table(all: &[RunResult]) -> String {
         let ours = (f.values)(&base).map_or("– (runs missing)".into(), |v| {
             format!("{}{}", format(f.shape, &v, None), (f.note)(&base))
         });
-        let values: Vec<Vec<f64>> = realisations(all, f.reads)
-            .iter()
-            .filter_map(|runs| (f.values)(runs))
-            .filter(|v| v.len() == f.thesis.len())
-            .collect();
-        let (copies, verdict) = if values.len() < 2 {
-            (
+        let (copies, verdict) = match over_copies(all, &f) {
+            None => (
                 "not run yet (`dem slopes --uncertainty`)".to_string(),
                 "–".to_string(),
-            )
-        } else {
-            let n = values.len();
-            let (mean, se): (Vec<f64>, Vec<f64>) = (0..f.thesis.len())
-                .map(|i| {
-                    let column: Vec<f64> = values.iter().map(|v| v[i]).collect();
-                    let (mean, sd) = mean_sd(&column);
-                    (mean, sd / (n as f64).sqrt())
-                })
-                .unzip();
-            (
+            ),
+            Some((mean, se, n)) => (
                 format!("{} ({n} copies)", format(f.shape, &mean, Some(&se))),
                 verdict(&f.thesis, &mean, &se).to_string(),
-            )
+            ),
         };
         t.row(vec![f.name.into(), f.quote, ours, copies, verdict]);
     }

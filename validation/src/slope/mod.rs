@@ -3,11 +3,12 @@
 //! their patterns ([`pattern`]), composed as the scene's external forces ([`forces`]); one run
 //! with its measurements and energy ledger ([`run`], [`spec`]), resumable from checkpoints
 //! ([`checkpoint`]); the parametric study ([`study`]) and its report ([`page`], [`figures`],
-//! [`findings`], [`claims`], [`analysis`]).
+//! [`findings`], [`claims`], [`ablation`], [`analysis`]).
 //!
 //! The kernel stays unaware of all of it: drag and springs enter through
 //! [`dem_kernel::ExternalForces`], the measurements read the state between steps.
 
+pub mod ablation;
 pub mod analysis;
 pub mod checkpoint;
 pub mod claims;

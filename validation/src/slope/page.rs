@@ -13,7 +13,7 @@ use super::analysis::{change_vs_unreinforced, mean_sd};
 use super::drag::flow_velocity;
 use super::spec::RunResult;
 use super::study::{self, DT, DT_FACTORS};
-use super::{claims, figures, findings};
+use super::{ablation, claims, figures, findings};
 use crate::markdown::Table;
 use crate::packing::PackingState;
 use crate::report::{Figure, Page, Provenance, Section};
@@ -299,12 +299,13 @@ pub fn page(
     quick: bool,
 ) -> Page {
     let file = "slopes.md";
-    // The uncertainty copies feed the side-by-side table only; every other table and figure
-    // is of the study's own runs (the dt-check's copies included).
+    // The uncertainty copies feed the side-by-side tables and the ablations, the ablation
+    // reruns the ablations only; every other table and figure is of the study's own runs (the
+    // dt-check's copies included).
     let with_copies = all;
     let base: Vec<RunResult> = all
         .iter()
-        .filter(|r| !study::is_uncertainty_copy(&r.spec))
+        .filter(|r| study::is_study_run(&r.spec))
         .cloned()
         .collect();
     let all = &base[..];
@@ -353,6 +354,9 @@ pub fn page(
          this study.",
     );
     s.push(&claims::table(with_copies));
+    sections.push(s);
+    let mut s = Section::new("Ablations: the silent choices, one at a time");
+    s.push(&ablation::section(with_copies));
     sections.push(s);
     let mut s = Section::new("All runs");
     s.push("Delta-S in cm; `<dS>` the time average over the run; change: of `<dS>` against the unreinforced run of the same set, packing and H; max T the largest spring tension.");

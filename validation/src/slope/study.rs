@@ -236,19 +236,26 @@ pub fn is_uncertainty_copy(spec: &RunSpec) -> bool {
     spec.set != DT_CHECK_SET && spec.perturbation.is_some()
 }
 
+/// Whether `spec` is a run of the study itself: neither an uncertainty copy nor an ablation
+/// rerun ([`super::ablation::is_rerun`]).
+pub fn is_study_run(spec: &RunSpec) -> bool {
+    !is_uncertainty_copy(spec) && !super::ablation::is_rerun(spec)
+}
+
 /// What the study page shows: the finished results of `specs` ([`collect`]: all must be
-/// there) and the uncertainty copies of them present in any of `dirs`, which the page shows as
-/// far as they have run.
+/// there) and the uncertainty copies and ablation reruns ([`super::ablation::reruns`]) of them
+/// present in any of `dirs`, which the page shows as far as they have run.
 pub fn collect_with_copies(
     specs: &[RunSpec],
     packings: &BTreeMap<String, PackingState>,
     dirs: &[PathBuf],
 ) -> Result<Vec<RunResult>, String> {
     let mut out = collect(specs, packings, dirs)?;
-    let copies: Vec<RunSpec> = uncertainty_copies(specs, &[])
+    let mut copies: Vec<RunSpec> = uncertainty_copies(specs, &[])
         .into_iter()
         .flatten()
         .collect();
+    copies.extend(super::ablation::reruns(specs, &[]));
     out.extend(
         keyed(&copies, packings)?
             .into_iter()

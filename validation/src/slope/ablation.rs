@@ -1,0 +1,374 @@
+//! Ablations of the choices the study makes where the thesis is silent: each choice replaced
+//! by one alternative reading, the affected runs rerun (or, for a choice of measure, the
+//! stored runs re-read), and every finding of the side-by-side table computed again
+//! ([`super::findings`]), so the page can say how far each choice moves each finding and
+//! which readings bring which findings to the thesis's numbers.
+//!
+//! The reruns are of the identical-envelope set, both drags (30 runs, or fewer where the
+//! alternative leaves a run unchanged): it carries the eight envelope-rule findings, the
+//! ones with perturbed-copy uncertainties, against which a shift is read.
+
+use super::findings::{findings, format, over_copies, study_runs, Finding};
+use super::pattern::Pattern;
+use super::spec::{RunResult, RunSpec};
+use super::surface::SurfaceRule;
+use crate::markdown::Table;
+use crate::scene::SlidingSplit;
+
+/// The set whose runs the ablations rerun.
+pub const SET: &str = "identical-envelope";
+/// Prefix of an ablation rerun's set name (`ablation-<name>`) and suffix of its id
+/// (`<id>_ablation-<name>`), so no table of the study's own runs takes it for one.
+pub const PREFIX: &str = "ablation-";
+
+/// How an alternative enters the runs.
+#[derive(Clone, Copy)]
+enum Change {
+    /// The run is made again with the spec changed in place; `false`: the alternative does
+    /// not touch this run, which is then the study's own.
+    Rerun(fn(&mut RunSpec) -> bool),
+    /// The stored run is read differently.
+    Measure(fn(&mut RunResult)),
+}
+
+/// One silent choice, the study's reading and one alternative.
+pub struct Ablation {
+    /// Short name, in the run ids and `--ablation NAME`.
+    pub name: &'static str,
+    /// The study's choice.
+    pub study: &'static str,
+    /// The alternative reading run here.
+    pub alternative: &'static str,
+    change: Change,
+}
+
+impl Ablation {
+    /// Whether the alternative needs runs of its own.
+    pub fn reruns(&self) -> bool {
+        matches!(self.change, Change::Rerun(_))
+    }
+}
+
+/// The ablations, in the order of the page's list of choices.
+pub fn ablations() -> Vec<Ablation> {
+    vec![
+        Ablation {
+            name: "linear-rule",
+            study: "surface by the upper envelope, every 0.01 s",
+            alternative: "the linear rule of 5.2.2's first set, every step",
+            change: Change::Rerun(|a| {
+                a.rule = SurfaceRule::LinearEveryStep;
+                true
+            }),
+        },
+        Ablation {
+            name: "end-value",
+            study: "`<dS>` the time average of Delta-S(t) over the run",
+            alternative: "Delta-S at t = 3 s",
+            change: Change::Measure(|r| r.ds_time_avg = r.ds_end),
+        },
+        Ablation {
+            name: "drag-per-cm",
+            study: "H in N/m, as 4.4 and 5.2 print it",
+            alternative:
+                "H in N/cm (100 x the force), the reading that gives 4.4's flow velocities",
+            change: Change::Rerun(|a| {
+                a.h *= 100.0;
+                true
+            }),
+        },
+        Ablation {
+            name: "springs-push",
+            study: "springs resist tension only (cables)",
+            alternative: "springs that also push (resist compression)",
+            change: Change::Rerun(|a| {
+                a.resists_compression = true;
+                a.pattern != Pattern::None
+            }),
+        },
+        Ablation {
+            name: "spring-split",
+            study: "sliding: the spring unloads to the limit, the dashpot takes the rest",
+            alternative: "the Cundall-Strack split (the whole limit in the spring, dashpot off)",
+            change: Change::Rerun(|a| {
+                a.sliding = SlidingSplit::Spring;
+                true
+            }),
+        },
+    ]
+}
+
+/// The rerun of `spec` under `ab`, renamed into the ablation's set (`None`: not rerun).
+fn rerun_of(ab: &Ablation, spec: &RunSpec) -> Option<RunSpec> {
+    let Change::Rerun(alter) = ab.change else {
+        return None;
+    };
+    if spec.set != SET || spec.perturbation.is_some() {
+        return None;
+    }
+    let mut a = spec.clone();
+    if !alter(&mut a) {
+        return None;
+    }
+    a.id = format!("{}_{PREFIX}{}", spec.id, ab.name);
+    a.set = format!("{PREFIX}{}", ab.name);
+    Some(a)
+}
+
+/// The reruns of the ablations named in `names` (all when empty) for the study's `specs`.
+pub fn reruns(specs: &[RunSpec], names: &[String]) -> Vec<RunSpec> {
+    ablations()
+        .iter()
+        .filter(|ab| names.is_empty() || names.iter().any(|n| n == ab.name))
+        .flat_map(|ab| specs.iter().filter_map(|s| rerun_of(ab, s)))
+        .collect()
+}
+
+/// Whether `spec` is an ablation rerun rather than a run of the study.
+pub fn is_rerun(spec: &RunSpec) -> bool {
+    spec.set.starts_with(PREFIX)
+}
+
+/// The study's runs of `all` with the alternative of `ab`: each run it changes replaced by its
+/// rerun, renamed back into the study's set (`None` when a rerun is missing).
+fn with_alternative(all: &[RunResult], ab: &Ablation) -> Option<Vec<RunResult>> {
+    let mut runs = study_runs(all);
+    runs.retain(|r| !is_rerun(&r.spec));
+    for r in runs.iter_mut() {
+        match ab.change {
+            Change::Measure(read) => read(r),
+            Change::Rerun(_) => {
+                if let Some(spec) = rerun_of(ab, &r.spec) {
+                    let mut alt = all.iter().find(|x| x.spec == spec)?.clone();
+                    alt.spec = r.spec.clone();
+                    *r = alt;
+                }
+            }
+        }
+    }
+    Some(runs)
+}
+
+/// With any rerun of `ab` stopped by the kernel: how many of those present, and the first
+/// one's reason (a finding over partial runs would mislead, so none is computed).
+fn stopped_reruns(all: &[RunResult], ab: &Ablation) -> Option<String> {
+    let mine: Vec<&RunResult> = all
+        .iter()
+        .filter(|r| r.spec.set == format!("{PREFIX}{}", ab.name))
+        .collect();
+    let failed: Vec<&RunResult> = mine
+        .iter()
+        .copied()
+        .filter(|r| r.failure.is_some())
+        .collect();
+    let first = failed.first()?;
+    Some(format!(
+        "{} of {} runs stopped (first: {}, {})",
+        failed.len(),
+        mine.len(),
+        first.spec.packing,
+        first.failure.as_deref().unwrap_or_default()
+    ))
+}
+
+/// The findings the ablations can move: those that read only the rerun set.
+fn affected() -> Vec<Finding> {
+    findings()
+        .into_iter()
+        .filter(|f| f.reads.iter().all(|&(set, _)| set == SET))
+        .collect()
+}
+
+/// How far `v` is from the thesis's numbers `t` in units `sd`: the largest
+/// `|v_i - t_i| / sd_i`.
+fn distance(v: &[f64], t: &[f64], sd: &[f64]) -> f64 {
+    v.iter()
+        .zip(t)
+        .zip(sd)
+        .map(|((v, t), sd)| (v - t).abs() / sd)
+        .fold(0.0, f64::max)
+}
+
+/// The ablation table (a row per affected finding, a column per ablation: the finding with
+/// the alternative and its distance from the thesis in sd of one realisation) and the
+/// conclusion drawn from it.
+pub fn section(all: &[RunResult]) -> String {
+    let abs = ablations();
+    let alternatives: Vec<Option<Vec<RunResult>>> =
+        abs.iter().map(|ab| with_alternative(all, ab)).collect();
+    let stopped: Vec<Option<String>> = abs.iter().map(|ab| stopped_reruns(all, ab)).collect();
+    let mut head = vec![
+        "finding".to_string(),
+        "thesis".to_string(),
+        "the study's run (sd from the thesis); its copies (mean ± SE)".to_string(),
+    ];
+    head.extend(abs.iter().map(|ab| format!("`{}`", ab.name)));
+    let head: Vec<&str> = head.iter().map(String::as_str).collect();
+    let mut t = Table::new(&head);
+    let base = study_runs(all);
+    let mut conclusions = Vec::new();
+    for f in affected() {
+        let copies = over_copies(all, &f);
+        // The spread of one realisation: the copies' sd, SE x sqrt(n).
+        let sd: Option<Vec<f64>> = copies
+            .as_ref()
+            .map(|(_, se, n)| se.iter().map(|e| e * (*n as f64).sqrt()).collect());
+        let own = (f.values)(&base);
+        // One run per case on both sides: the study's own run and the rerun, each read
+        // against the thesis in the copies' standard errors.
+        let own_distance = own
+            .as_ref()
+            .zip(sd.as_ref())
+            .map(|(v, sd)| distance(v, &f.thesis, sd));
+        let study = match (&own, &copies, own_distance) {
+            (Some(v), Some((mean, se, n)), Some(d)) => format!(
+                "{} ({d:.1} sd); copies {} ({n})",
+                format(f.shape, v, None),
+                format(f.shape, mean, Some(se)),
+            ),
+            (Some(v), ..) => format(f.shape, v, None),
+            (None, ..) => "–".into(),
+        };
+        let mut row = vec![f.name.to_string(), f.quote.clone(), study];
+        let mut best: Option<(f64, &str)> = None;
+        for ((ab, runs), stop) in abs.iter().zip(&alternatives).zip(&stopped) {
+            let value = runs.as_ref().and_then(|r| (f.values)(r));
+            row.push(match (&value, &sd) {
+                _ if stop.is_some() => stop.clone().unwrap_or_default(),
+                (None, _) => "not run yet".into(),
+                (Some(v), _) if Some(v) == own.as_ref() => "unchanged".into(),
+                (Some(v), Some(sd)) => {
+                    let d = distance(v, &f.thesis, sd);
+                    if best.is_none_or(|(b, _)| d < b) {
+                        best = Some((d, ab.name));
+                    }
+                    format!("{} ({d:.1} sd)", format(f.shape, v, None))
+                }
+                (Some(v), None) => format(f.shape, v, None),
+            });
+        }
+        if let Some(now) = own_distance {
+            conclusions.push(match best {
+                _ if now <= 2.0 => format!(
+                    "- {}: the study's run is within 2 sd of the thesis already ({now:.1} sd){}.",
+                    f.name,
+                    best.map_or(String::new(), |(d, name)| format!(
+                        "; the nearest alternative, `{name}`, {d:.1} sd"
+                    ))
+                ),
+                Some((d, name)) if d <= 2.0 => format!(
+                    "- {}: `{name}` brings it within 2 sd of the thesis ({d:.1} sd; the study's \
+                     run {now:.1} sd).",
+                    f.name
+                ),
+                Some((d, name)) if d < now => format!(
+                    "- {}: nearest with `{name}`, {d:.1} sd from the thesis (the study's run \
+                     {now:.1} sd): nearer, not there.",
+                    f.name
+                ),
+                _ => format!(
+                    "- {}: no alternative run so far brings it nearer the thesis than the \
+                     study's run ({now:.1} sd).",
+                    f.name
+                ),
+            });
+        }
+        t.row(row);
+    }
+    let mut out = String::from(
+        "Each choice the study makes where the thesis is silent, replaced by one alternative \
+         reading; the identical-envelope runs (both drags) are made again with it (`dem slopes \
+         --ablation [NAME...]`), or, for a choice of measure, the stored runs are read \
+         differently, and every envelope-rule finding is computed again. Each cell gives the \
+         finding with the alternative and its distance from the thesis's numbers in standard \
+         deviations of one realisation (the sd of the finding over the study's perturbed \
+         copies, SE x sqrt(n); the largest over the finding's numbers). Like the study's own \
+         run, an alternative is one run per case, so it is compared with the study's run, not \
+         with the copies' mean, and carries one realisation's spread as its noise: it \
+         reproduces a thesis number when within 2 sd.\n\n",
+    );
+    let mut list = Table::new(&["name", "the study's choice", "the alternative run"]);
+    for ab in &abs {
+        list.row(vec![
+            format!("`{}`", ab.name),
+            ab.study.into(),
+            ab.alternative.into(),
+        ]);
+    }
+    out.push_str(&list.render());
+    out.push('\n');
+    out.push_str(&t.render());
+    if !conclusions.is_empty() {
+        out.push_str("\nWhich reading brings each finding nearest the thesis:\n\n");
+        out.push_str(&conclusions.join("\n"));
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::slope::findings::synthetic_envelope_study;
+
+    #[test]
+    fn reruns_are_renamed_and_skip_what_the_alternative_leaves_alone() {
+        let all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, _, s, _| {
+            (seed == 0).then_some(0.01 * s)
+        });
+        let specs: Vec<RunSpec> = all.iter().map(|r| r.spec.clone()).collect();
+        let push = reruns(&specs, &["springs-push".into()]);
+        assert_eq!(push.len(), 3, "only the three net runs have springs");
+        assert!(push.iter().all(|s| s.resists_compression && is_rerun(s)));
+        assert!(push[0].id.ends_with("_ablation-springs-push"));
+        assert_eq!(reruns(&specs, &["end-value".into()]).len(), 0);
+        assert_eq!(reruns(&specs, &[]).len(), 3 + 3 * 6);
+    }
+
+    #[test]
+    fn an_alternative_replaces_the_runs_it_changes_and_nothing_else() {
+        let mut all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, _, s, _| {
+            (seed == 0).then_some(0.01 * s)
+        });
+        let ab = &ablations()[3];
+        assert_eq!(ab.name, "springs-push");
+        assert!(with_alternative(&all, ab).is_none(), "reruns missing");
+        let specs: Vec<RunSpec> = all.iter().map(|r| r.spec.clone()).collect();
+        for spec in reruns(&specs, &["springs-push".into()]) {
+            let mut r = all[0].clone();
+            r.spec = spec;
+            r.ds_time_avg = 1.0;
+            all.push(r);
+        }
+        let alt = with_alternative(&all, ab).expect("every rerun present");
+        assert_eq!(alt.len(), 6);
+        for r in &alt {
+            let expect = if r.spec.pattern == Pattern::Net {
+                1.0
+            } else {
+                0.01 * r.slope_deg
+            };
+            assert_eq!(r.ds_time_avg, expect, "{}", r.spec.id);
+            assert_eq!(r.spec.set, SET);
+        }
+        // A choice of measure reads the stored runs: the end value in place of the average.
+        let end = with_alternative(&all, &ablations()[1]).expect("no reruns needed");
+        assert!(end.iter().all(|r| r.ds_time_avg == r.ds_end));
+        // A rerun the kernel stopped voids the column: no finding over partial runs.
+        all.last_mut().expect("a rerun").failure = Some("overlap at t = 0.2 s".into());
+        let page = section(&all);
+        let row = page
+            .lines()
+            .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))
+            .expect("the H = 3.2 fit row");
+        assert!(
+            row.contains("| 1 of 3 runs stopped (first: packing_j, overlap at t = 0.2 s) |"),
+            "{row}"
+        );
+    }
+
+    #[test]
+    fn distance_is_the_largest_in_standard_errors() {
+        assert_eq!(distance(&[1.0, 5.0], &[0.0, 1.0], &[0.5, 1.0]), 4.0);
+    }
+}
