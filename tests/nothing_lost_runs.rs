@@ -59,6 +59,7 @@ fn spec(pattern: Pattern) -> RunSpec {
         scheme: Scheme::SecondOrder,
         perturbation: None,
         sliding: Default::default(),
+        readings: Default::default(),
     }
 }
 

@@ -31,6 +31,7 @@ fn spec(pattern: Pattern, rule: SurfaceRule, stiff: bool, t_end: f64) -> RunSpec
         scheme: Scheme::SecondOrder,
         perturbation: None,
         sliding: Default::default(),
+        readings: Default::default(),
     }
 }
 
@@ -163,6 +164,7 @@ fn saved_runs_are_reused_only_for_the_same_spec_and_packing() {
     ));
     let other = RunSpec {
         sliding: dem_validation::scene::SlidingSplit::Spring,
+        readings: Default::default(),
         ..s.clone()
     };
     let fresh = run(&other, heap(), Checkpointing::none()).unwrap();

@@ -76,7 +76,8 @@ pub struct Args {
           conflicts_with_all = ["packings_only", "merge", "ensemble_check", "scene"])]
     uncertainty: Option<Vec<String>>,
     /// Study: also run the ablation reruns of the named silent choices (`linear-rule`,
-    /// `drag-per-cm`, `springs-push`, `spring-split`; every one when none is named): the
+    /// `all-particles`, `drag-per-cm`, `springs-push`, `deeper-anchors`, `wider-net`,
+    /// `spring-split`; every one when none is named): the
     /// identical-envelope runs made again with the alternative reading, resumable like the
     /// study; the page's ablation table shows the reruns present in the study directory.
     #[arg(long, value_name = "NAME", num_args = 0..,

@@ -46,6 +46,7 @@ fn main() {
                 amplitude: 1e-9,
             }),
             sliding: Default::default(),
+            readings: Default::default(),
         };
         let c = Instant::now();
         let r = run(&spec, &packing, Checkpointing::none()).unwrap();

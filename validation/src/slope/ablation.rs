@@ -68,6 +68,15 @@ pub fn ablations() -> Vec<Ablation> {
             change: Change::Measure(|r| r.ds_time_avg = r.ds_end),
         },
         Ablation {
+            name: "all-particles",
+            study: "Delta-S over the surface set of each step (5.2.1's definition)",
+            alternative: "Delta-S over every particle (the captions of Figs. 5-27 and 5-30)",
+            change: Change::Rerun(|a| {
+                a.readings.all_particles = true;
+                true
+            }),
+        },
+        Ablation {
             name: "drag-per-cm",
             study: "H in N/m, as 4.4 and 5.2 print it",
             alternative:
@@ -84,6 +93,24 @@ pub fn ablations() -> Vec<Ablation> {
             change: Change::Rerun(|a| {
                 a.resists_compression = true;
                 a.pattern != Pattern::None
+            }),
+        },
+        Ablation {
+            name: "deeper-anchors",
+            study: "a deep anchor the disk nearest 6 cm below (about four diameters)",
+            alternative: "nearest 10 cm below (about seven diameters)",
+            change: Change::Rerun(|a| {
+                a.readings.deep_depth = Some(0.10);
+                a.pattern == Pattern::Deep25
+            }),
+        },
+        Ablation {
+            name: "wider-net",
+            study: "the net ties surface particles whose surfaces are within 2.5 mm",
+            alternative: "within 5 mm (one smallest radius)",
+            change: Change::Rerun(|a| {
+                a.readings.net_gap = Some(5e-3);
+                a.pattern == Pattern::Net
             }),
         },
         Ablation {
@@ -311,6 +338,13 @@ mod tests {
     use super::*;
     use crate::slope::findings::synthetic_envelope_study;
 
+    fn named(name: &str) -> Ablation {
+        ablations()
+            .into_iter()
+            .find(|ab| ab.name == name)
+            .expect("an ablation of that name")
+    }
+
     #[test]
     fn reruns_are_renamed_and_skip_what_the_alternative_leaves_alone() {
         let all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, _, s, _| {
@@ -322,7 +356,9 @@ mod tests {
         assert!(push.iter().all(|s| s.resists_compression && is_rerun(s)));
         assert!(push[0].id.ends_with("_ablation-springs-push"));
         assert_eq!(reruns(&specs, &["end-value".into()]).len(), 0);
-        assert_eq!(reruns(&specs, &[]).len(), 3 + 3 * 6);
+        // linear-rule, all-particles, drag-per-cm, spring-split: every run; springs-push,
+        // wider-net: the net runs; deeper-anchors: none here.
+        assert_eq!(reruns(&specs, &[]).len(), 4 * 6 + 3 + 3);
     }
 
     #[test]
@@ -330,8 +366,7 @@ mod tests {
         let mut all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, _, s, _| {
             (seed == 0).then_some(0.01 * s)
         });
-        let ab = &ablations()[3];
-        assert_eq!(ab.name, "springs-push");
+        let ab = &named("springs-push");
         assert!(with_alternative(&all, ab).is_none(), "reruns missing");
         let specs: Vec<RunSpec> = all.iter().map(|r| r.spec.clone()).collect();
         for spec in reruns(&specs, &["springs-push".into()]) {
@@ -352,7 +387,7 @@ mod tests {
             assert_eq!(r.spec.set, SET);
         }
         // A choice of measure reads the stored runs: the end value in place of the average.
-        let end = with_alternative(&all, &ablations()[1]).expect("no reruns needed");
+        let end = with_alternative(&all, &named("end-value")).expect("no reruns needed");
         assert!(end.iter().all(|r| r.ds_time_avg == r.ds_end));
         // A rerun the kernel stopped voids the column: no finding over partial runs.
         all.last_mut().expect("a rerun").failure = Some("overlap at t = 0.2 s".into());

@@ -141,6 +141,7 @@ impl Config {
                 amplitude: self.amplitude,
             }),
             sliding: self.sliding,
+            readings: Default::default(),
         }
     }
 

@@ -76,22 +76,53 @@ impl Pattern {
     /// The spring pairs `(surface particle, other)` of this pattern for the surface set
     /// `surface` (sorted indices) of the packing `pos`, `radius`.
     pub fn pairs(self, surface: &[usize], pos: &[Vec2], radius: &[f64]) -> Vec<(usize, usize)> {
+        self.pairs_reaching(surface, pos, radius, &Reach::STUDY)
+    }
+
+    /// [`Pattern::pairs`] with the net's reach and the anchor depths of `reach`.
+    pub fn pairs_reaching(
+        self,
+        surface: &[usize],
+        pos: &[Vec2],
+        radius: &[f64],
+        reach: &Reach,
+    ) -> Vec<(usize, usize)> {
         match self {
             Pattern::None => Vec::new(),
-            Pattern::Net => net(surface, pos, radius),
-            Pattern::Shallow25 => anchored(surface, pos, 0.25, SHALLOW_DEPTH),
-            Pattern::Deep25 => anchored(surface, pos, 0.25, DEEP_DEPTH),
-            Pattern::Shallow50 => anchored(surface, pos, 0.5, SHALLOW_DEPTH),
+            Pattern::Net => net(surface, pos, radius, reach.net_gap),
+            Pattern::Shallow25 => anchored(surface, pos, 0.25, reach.shallow_depth),
+            Pattern::Deep25 => anchored(surface, pos, 0.25, reach.deep_depth),
+            Pattern::Shallow50 => anchored(surface, pos, 0.5, reach.shallow_depth),
         }
     }
 }
 
-fn net(surface: &[usize], pos: &[Vec2], radius: &[f64]) -> Vec<(usize, usize)> {
+/// How far the patterns reach: the net's largest gap and the anchor depths, m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reach {
+    /// Largest surface-to-surface gap of two surface particles the net ties.
+    pub net_gap: f64,
+    /// Depth of a shallow anchor below its surface particle's centre.
+    pub shallow_depth: f64,
+    /// Depth of a deep anchor.
+    pub deep_depth: f64,
+}
+
+impl Reach {
+    /// The study's choices ([`NET_GAP`], [`SHALLOW_DEPTH`], [`DEEP_DEPTH`]).
+    pub const STUDY: Reach = Reach {
+        net_gap: NET_GAP,
+        shallow_depth: SHALLOW_DEPTH,
+        deep_depth: DEEP_DEPTH,
+    };
+}
+
+fn net(surface: &[usize], pos: &[Vec2], radius: &[f64], reach: f64) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     for (a, &i) in surface.iter().enumerate() {
         for &j in &surface[a + 1..] {
             let gap = (pos[j] - pos[i]).norm() - radius[i] - radius[j];
-            if gap <= NET_GAP {
+            if gap <= reach {
                 out.push((i, j));
             }
         }
@@ -159,5 +190,27 @@ mod tests {
         assert_eq!(Pattern::Shallow50.pairs(&surface, &pos, &r), vec![(3, 1)]);
         assert_eq!(Pattern::Deep25.pairs(&surface, &pos, &r), vec![(3, 2)]);
         assert_eq!(Pattern::Net.pairs(&surface, &pos, &r), vec![(0, 3)]);
+        // Deeper anchors reach the disk 6 cm down from a 5 cm reading too; a net whose reach
+        // is below the 0 mm gap of disks 0 and 3 ties nothing.
+        let other = Reach {
+            net_gap: -1e-3,
+            deep_depth: 0.05,
+            ..Reach::STUDY
+        };
+        assert_eq!(
+            Pattern::Deep25.pairs_reaching(&surface, &pos, &r, &other),
+            vec![(3, 2)]
+        );
+        let deeper = Reach {
+            deep_depth: 0.02,
+            ..Reach::STUDY
+        };
+        assert_eq!(
+            Pattern::Deep25.pairs_reaching(&surface, &pos, &r, &deeper),
+            vec![(3, 1)]
+        );
+        assert!(Pattern::Net
+            .pairs_reaching(&surface, &pos, &r, &other)
+            .is_empty());
     }
 }

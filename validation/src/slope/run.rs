@@ -119,7 +119,9 @@ pub fn reinforcement(spec: &RunSpec, state: &PackingState) -> (Vec<usize>, Sprin
         };
         Springs::new(
             law,
-            &spec.pattern.pairs(&surface, &p.pos, &p.radius),
+            &spec
+                .pattern
+                .pairs_reaching(&surface, &p.pos, &p.radius, &spec.readings.reach()),
             &p.pos,
         )
     };
@@ -300,7 +302,10 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
         tally.drag_work += forces.drag_work(p, dt);
         let n = forces.surface.len();
         let ds_prev = tally.ds;
-        if n > 0 {
+        if spec.readings.all_particles {
+            let path: f64 = p.vel.iter().map(|v| v.norm() * dt).sum();
+            tally.ds += path / p.len() as f64;
+        } else if n > 0 {
             let path: f64 = forces.surface.iter().map(|&i| p.vel[i].norm() * dt).sum();
             tally.ds += path / n as f64;
         }

@@ -97,6 +97,7 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState)> {
             .perturbation()
             .map(|(seed, amplitude)| Perturbation { seed, amplitude }),
         sliding: scene.sliding(),
+        readings: Default::default(),
     };
     let state = saved_state(scene)?;
     Some((spec, state))

@@ -3,7 +3,7 @@
 use dem_kernel::SchemeOptions;
 use serde::{Deserialize, Serialize};
 
-use super::pattern::Pattern;
+use super::pattern::{Pattern, Reach};
 use super::surface::SurfaceRule;
 use crate::packing::{file, PackingState};
 use crate::scene::SlidingSplit;
@@ -74,6 +74,45 @@ pub struct RunSpec {
     /// before the key existed ran the spring split, which is what its absence reads as.
     #[serde(default = "SlidingSplit::spring")]
     pub sliding: SlidingSplit,
+    /// Alternative readings of choices the thesis leaves open (the ablations); the study's
+    /// own reading is the default and is left out of the spec's text, so its keys stand.
+    #[serde(default, skip_serializing_if = "Readings::is_study")]
+    pub readings: Readings,
+}
+
+/// Alternative readings of the study's silent choices, for the ablations
+/// ([`super::ablation`]). The default is the study's reading.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Readings {
+    /// Delta-S over every particle rather than the step's surface set (the captions of
+    /// Figs. 5-27 and 5-30 say "all particles").
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub all_particles: bool,
+    /// Depth of a deep anchor below its surface particle's centre, m (`None`:
+    /// [`super::pattern::DEEP_DEPTH`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deep_depth: Option<f64>,
+    /// Largest gap between the surfaces of two surface particles that the net ties, m
+    /// (`None`: [`super::pattern::NET_GAP`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub net_gap: Option<f64>,
+}
+
+impl Readings {
+    /// Whether these are the study's own readings.
+    pub fn is_study(&self) -> bool {
+        *self == Readings::default()
+    }
+
+    /// The pattern geometry these readings give.
+    pub fn reach(&self) -> Reach {
+        let study = Reach::STUDY;
+        Reach {
+            net_gap: self.net_gap.unwrap_or(study.net_gap),
+            deep_depth: self.deep_depth.unwrap_or(study.deep_depth),
+            ..study
+        }
+    }
 }
 
 impl RunSpec {
@@ -289,5 +328,34 @@ mod real {
             Vec::<[Real; 3]>::deserialize(d)
                 .map(|v| v.into_iter().map(|x| x.map(|r| r.0)).collect())
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The study's readings leave a spec's text, and so its key, as it was before readings
+    /// existed; any other reading is written and read back.
+    #[test]
+    fn study_readings_are_left_out_of_the_spec_text() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../slopes/runs/identical-envelope_packing_j_net_H4.0.json"
+        );
+        let stored: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).expect("a stored run"))
+                .expect("json");
+        let spec: RunSpec = serde_json::from_value(stored["spec"].clone()).expect("a spec");
+        assert!(spec.readings.is_study());
+        assert_eq!(serde_json::to_value(&spec).expect("json"), stored["spec"]);
+        let mut other = spec.clone();
+        other.readings.net_gap = Some(5e-3);
+        let text = serde_json::to_string(&other).expect("json");
+        assert!(text.contains("\"readings\":{\"net_gap\":0.005}"), "{text}");
+        let back: RunSpec = serde_json::from_str(&text).expect("read back");
+        assert_eq!(back, other);
+        assert_eq!(other.readings.reach().net_gap, 5e-3);
+        assert_eq!(other.readings.reach().deep_depth, Reach::STUDY.deep_depth);
     }
 }

@@ -83,6 +83,7 @@ fn spec(
         scheme: Scheme::SecondOrder,
         perturbation: None,
         sliding: Default::default(),
+        readings: Default::default(),
     }
 }
 
