@@ -21,6 +21,19 @@ pub const SET: &str = "identical-envelope";
 /// (`<id>_ablation-<name>`), so no table of the study's own runs takes it for one.
 pub const PREFIX: &str = "ablation-";
 
+/// The silent choices of the page's list that have no column, and why.
+const NOT_ABLATED: &str = "\nNot ablated here: **the breaking speed** (the envelope set's \
+springs do not break, as 5.2.2 has them; it acts on the linear-rule and random sets, which \
+the ablations do not rerun); **which surface particles get springs** (the 25 % and 50 % \
+patterns take every fourth or second one along x; another spread is another pattern, not \
+another reading of one); **sphere versus disk mass** (the packings were settled with sphere \
+mass, so disk mass needs packings settled anew; `reports/errata.md` gives what each mass \
+implies for the thesis's quoted numbers); **the scheme and dt** (the page's \"Time step\" \
+section and the ensemble check, `reports/ensemble_a1e-4.md`, which compares the study's scheme \
+and dt with the thesis's scheme at small steps on copies); **when the surface is evaluated** \
+(every 0.01 s, as 5.2.2 says; the `linear-rule` column changes the rule and evaluates it every \
+step).\n";
+
 /// How an alternative enters the runs.
 #[derive(Clone, Copy)]
 enum Change {
@@ -323,6 +336,7 @@ pub fn section(all: &[RunResult]) -> String {
         ]);
     }
     out.push_str(&list.render());
+    out.push_str(NOT_ABLATED);
     out.push('\n');
     out.push_str(&t.render());
     if !conclusions.is_empty() {
