@@ -6,8 +6,8 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use dem_kernel::external::ConstantForces;
 use dem_kernel::Vec2;
 use dem_kernel::{
-    AllPairs, Coulomb, EnergyLedger, ExternalForces, Frictionless, Ledger, NoExternal, NoLedger,
-    NoPairs, PairDetector, Simulation, TangentialLaw,
+    AllPairs, Coulomb, EnergyLedger, ExternalForces, Ledger, PairDetector, Simulation,
+    TangentialLaw,
 };
 use dem_validation::cases::{wall, CaseOptions};
 
@@ -23,25 +23,18 @@ fn bench(c: &mut Criterion) {
     let opt = CaseOptions::thesis(1e-5, 0.01, 0.0);
     let mut g = c.benchmark_group("one step");
 
-    let mut minimal = Simulation::new(
-        wall::setup(&opt),
-        NoPairs,
-        Frictionless,
-        NoExternal,
-        NoLedger,
-    );
+    let mut minimal = Simulation::builder(wall::setup(&opt)).build();
     settle(&mut minimal);
     g.bench_function("disk on wall, minimal composition", |b| {
         b.iter(|| black_box(minimal.step()).unwrap())
     });
 
-    let mut full = Simulation::new(
-        wall::setup(&opt),
-        AllPairs,
-        Coulomb,
-        ConstantForces(vec![Default::default()]),
-        Ledger::default(),
-    );
+    let mut full = Simulation::builder(wall::setup(&opt))
+        .detector(AllPairs)
+        .law(Coulomb)
+        .external(ConstantForces(vec![Default::default()]))
+        .ledger(Ledger::default())
+        .build();
     settle(&mut full);
     g.bench_function("disk on wall, everything on", |b| {
         b.iter(|| black_box(full.step()).unwrap())
@@ -53,7 +46,7 @@ fn bench(c: &mut Criterion) {
     stack
         .particles
         .push(Vec2::new(0.0, 3.0 * r), Vec2::zeros(), 0.0, r, rho, model);
-    let mut pair = Simulation::new(stack, AllPairs, Frictionless, NoExternal, NoLedger);
+    let mut pair = Simulation::builder(stack).detector(AllPairs).build();
     settle(&mut pair);
     g.bench_function("two disks in contact (stacked on a wall)", |b| {
         b.iter(|| black_box(pair.step()).unwrap())

@@ -54,11 +54,7 @@ fn simulation(
             ..SchemeOptions::second_order()
         },
     };
-    (
-        Simulation::new(setup, NoPairs, Frictionless, NoExternal, NoLedger),
-        omega,
-        rest,
-    )
+    (Simulation::builder(setup).build(), omega, rest)
 }
 
 /// Deviation from equilibrium: (overlap - m g/k, approach velocity).

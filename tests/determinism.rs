@@ -48,7 +48,10 @@ fn state_hash<D: PairDetector>(sim: &Simulation<D, Coulomb, NoExternal, NoLedger
 }
 
 fn run<D: PairDetector>(setup: &Setup, detector: D, threads: usize, steps: usize) -> u64 {
-    let mut sim = Simulation::new(setup.clone(), detector, Coulomb, NoExternal, NoLedger)
+    let mut sim = Simulation::builder(setup.clone())
+        .detector(detector)
+        .law(Coulomb)
+        .build()
         .with_threads(threads);
     for _ in 0..steps {
         sim.step().expect("stable");

@@ -12,18 +12,14 @@
 //!    telescope: `sum W_n + F^b^2/(2k) = (dT/2) F^b w_{b+1/2}` exactly. So the ledger's spring work
 //!    plus the stored energy equals that boundary term up to round-off (same bound as 1).
 
-use dem_kernel::{Frictionless, Ledger, NoExternal, NoPairs, Simulation};
+use dem_kernel::{Ledger, Simulation};
 use dem_validation::cases::{wall, CaseOptions};
 
 fn wall_run(beta: f64, alpha: f64, dt: f64, steps: usize) {
     let opt = CaseOptions::thesis(dt, beta, alpha);
-    let mut sim = Simulation::new(
-        wall::setup(&opt),
-        NoPairs,
-        Frictionless,
-        NoExternal,
-        Ledger::default(),
-    );
+    let mut sim = Simulation::builder(wall::setup(&opt))
+        .ledger(Ledger::default())
+        .build();
     let m = wall::mass(&opt);
     let mut max_overlap: f64 = 0.0;
     for _ in 0..steps {
@@ -79,13 +75,9 @@ fn kinetic_identity_holds_through_bounces() {
     // Undamped, the thesis start makes the disk leave the wall briefly at each top; contacts end
     // and restart, and the kinetic identity must still close to round-off.
     let opt = CaseOptions::thesis(1e-4, 0.0, 0.0);
-    let mut sim = Simulation::new(
-        wall::setup(&opt),
-        NoPairs,
-        Frictionless,
-        NoExternal,
-        Ledger::default(),
-    );
+    let mut sim = Simulation::builder(wall::setup(&opt))
+        .ledger(Ledger::default())
+        .build();
     let steps = 20_000;
     for _ in 0..steps {
         sim.step().unwrap();

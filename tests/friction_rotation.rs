@@ -20,8 +20,7 @@
 //! oscillation about its equilibrium stretch remains.
 
 use dem_kernel::{
-    Coulomb, Ledger, MassModel, Material, NoExternal, NoPairs, Particles, SchemeOptions, Setup,
-    Simulation, Vec2, Wall,
+    Coulomb, Ledger, MassModel, Material, Particles, SchemeOptions, Setup, Simulation, Vec2, Wall,
 };
 
 const G: f64 = 9.81;
@@ -143,7 +142,10 @@ fn run_incline(c: &Incline, steps: usize) -> InclineRun {
     let dt = setup.dt;
     let d = Vec2::new(c.theta.cos(), -c.theta.sin());
     let p0 = setup.particles.pos[0];
-    let mut sim = Simulation::new(setup, NoPairs, Coulomb, NoExternal, Ledger::default());
+    let mut sim = Simulation::builder(setup)
+        .law(Coulomb)
+        .ledger(Ledger::default())
+        .build();
     let k = steps / 3;
     let (mut xi, mut theta) = ([0.0; 3], [0.0; 3]);
     let (mut max_pos, mut max_vel) = (0.0_f64, 0.0_f64);
@@ -441,7 +443,10 @@ fn oblique_impact_in_gross_sliding_transfers_mu_times_the_normal_impulse() {
             dt,
             options: SchemeOptions::default(),
         };
-        let mut sim = Simulation::new(setup, NoPairs, Coulomb, NoExternal, Ledger::default());
+        let mut sim = Simulation::builder(setup)
+            .law(Coulomb)
+            .ledger(Ledger::default())
+            .build();
         let (mut touched, mut steps, mut a_max) = (false, 0usize, 0.0_f64);
         loop {
             let v_before = sim.particles().vel[0];

@@ -3,7 +3,7 @@
 //! particle moving more than a quarter radius in one step.
 
 use dem_kernel::guard::{MAX_OVERLAP_FRACTION, MAX_STEP_FRACTION};
-use dem_kernel::{Failure, Frictionless, NoExternal, NoLedger, NoPairs, Simulation, Vec2};
+use dem_kernel::{Failure, Simulation, Vec2};
 use dem_validation::cases::{wall, CaseOptions};
 
 /// The wall scene with the disk's centre at `height` above the floor and velocity `v`.
@@ -12,7 +12,7 @@ fn run_until_failure(height: f64, v: Vec2, dt: f64, steps: usize) -> Option<Fail
     let mut setup = wall::setup(&opt);
     setup.particles.pos[0].y = height;
     setup.particles.vel[0] = v;
-    let mut sim = Simulation::new(setup, NoPairs, Frictionless, NoExternal, NoLedger);
+    let mut sim = Simulation::builder(setup).build();
     (0..steps).find_map(|_| sim.step().err())
 }
 

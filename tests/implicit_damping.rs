@@ -3,7 +3,7 @@
 //! the L-stable method, or by the trapezoidal rule under `damping`) removes the thesis scheme's
 //! first-order errors and the dashpot's bound on the time step.
 
-use dem_kernel::{Damping, Frictionless, Ledger, NoExternal, NoPairs, SchemeOptions, Simulation};
+use dem_kernel::{Damping, Ledger, SchemeOptions, Simulation};
 use dem_validation::cases::{wall, CaseOptions};
 use dem_validation::compare;
 use dem_validation::fit::observed_order;
@@ -110,13 +110,9 @@ fn implicit_damping_is_stable_where_the_lagged_dashpot_blows_up() {
                 .all(|x| x.is_finite() && (0.0..peak).contains(x)),
             "beta {beta}: overlap left [0, {peak})"
         );
-        let mut explicit = Simulation::new(
-            wall::setup(&CaseOptions::thesis(dt, beta, 0.0)),
-            NoPairs,
-            Frictionless,
-            NoExternal,
-            Ledger::default(),
-        );
+        let mut explicit = Simulation::builder(wall::setup(&CaseOptions::thesis(dt, beta, 0.0)))
+            .ledger(Ledger::default())
+            .build();
         let failed = (0..steps).any(|_| explicit.step().is_err());
         assert!(
             failed,
@@ -131,13 +127,9 @@ fn implicit_damping_is_stable_where_the_lagged_dashpot_blows_up() {
 #[test]
 fn ledger_closes_with_implicit_damping() {
     let opt = second_order(1e-5, 0.05, 3.0);
-    let mut sim = Simulation::new(
-        wall::setup(&opt),
-        NoPairs,
-        Frictionless,
-        NoExternal,
-        Ledger::default(),
-    );
+    let mut sim = Simulation::builder(wall::setup(&opt))
+        .ledger(Ledger::default())
+        .build();
     let steps = 20_000;
     for _ in 0..steps {
         sim.step().unwrap();
@@ -196,7 +188,10 @@ fn energy_books_balance_for_a_sliding_disk_with_implicit_damping() {
         dt: 1e-5,
         options: SchemeOptions::second_order(),
     };
-    let mut sim = Simulation::new(setup, NoPairs, Coulomb, NoExternal, Ledger::default());
+    let mut sim = Simulation::builder(setup)
+        .law(Coulomb)
+        .ledger(Ledger::default())
+        .build();
     for _ in 0..20_000 {
         sim.step().unwrap();
     }

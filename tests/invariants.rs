@@ -34,7 +34,10 @@ fn config() -> ProptestConfig {
 fn momentum_run<T: TangentialLaw>(setup: Setup, law: T) -> Result<f64, TestCaseError> {
     let n = setup.particles.len() as f64;
     let dt = setup.dt;
-    let mut sim = Simulation::new(setup, AllPairs, law, NoExternal, NoLedger);
+    let mut sim = Simulation::builder(setup)
+        .detector(AllPairs)
+        .law(law)
+        .build();
     let momentum = |s: &Simulation<AllPairs, T, NoExternal, NoLedger>| {
         let p = s.particles();
         let (mut sum, mut abs) = (Vec2::zeros(), 0.0);
@@ -390,7 +393,11 @@ fn energy_run<T: TangentialLaw>(setup: Setup, law: T, steps: usize) -> EnergyRep
     let coulomb = T::ACTIVE;
     let dt = setup.dt;
     let alpha = mat.alpha;
-    let mut sim = Simulation::new(setup, AllPairs, law, NoExternal, Ledger::default());
+    let mut sim = Simulation::builder(setup)
+        .detector(AllPairs)
+        .law(law)
+        .ledger(Ledger::default())
+        .build();
     let (mass, inertia, radius) = {
         let p = sim.particles();
         (p.mass.clone(), p.inertia.clone(), p.radius.clone())

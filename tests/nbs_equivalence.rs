@@ -3,8 +3,8 @@
 //! scenes, and a simulation driven by it is bitwise identical to one driven by all pairs.
 
 use dem_kernel::{
-    AllPairs, Coulomb, Material, Nbs, NoExternal, NoLedger, PairDetector, Particles, SchemeOptions,
-    Setup, Simulation, Vec2, Wall,
+    AllPairs, Coulomb, Material, Nbs, PairDetector, Particles, SchemeOptions, Setup, Simulation,
+    Vec2, Wall,
 };
 use proptest::prelude::*;
 
@@ -233,8 +233,14 @@ fn settling_setup() -> Setup {
 #[test]
 fn simulation_with_nbs_is_bitwise_identical_to_all_pairs() {
     let setup = settling_setup();
-    let mut a = Simulation::new(setup.clone(), Nbs::default(), Coulomb, NoExternal, NoLedger);
-    let mut b = Simulation::new(setup, AllPairs, Coulomb, NoExternal, NoLedger);
+    let mut a = Simulation::builder(setup.clone())
+        .detector(Nbs::default())
+        .law(Coulomb)
+        .build();
+    let mut b = Simulation::builder(setup)
+        .detector(AllPairs)
+        .law(Coulomb)
+        .build();
     assert_eq!(a.initial_contacts(), b.initial_contacts());
     assert!(a.initial_contacts() > 0);
     let mut max_pairs = 0;

@@ -46,13 +46,10 @@ fn setup(options: SchemeOptions, dt: f64) -> Setup {
 
 /// The largest rise of `E` over the run beyond the bound, J (negative: never beyond it).
 fn largest_rise<T: TangentialLaw + Default>(options: SchemeOptions, dt: f64, steps: usize) -> f64 {
-    let mut sim = Simulation::new(
-        setup(options, dt),
-        NoPairs,
-        T::default(),
-        NoExternal,
-        Ledger::default(),
-    );
+    let mut sim = Simulation::builder(setup(options, dt))
+        .law(T::default())
+        .ledger(Ledger::default())
+        .build();
     let energy = |sim: &Simulation<NoPairs, T, NoExternal, Ledger>| {
         let p = sim.particles();
         let kinetic =

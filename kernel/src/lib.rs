@@ -13,6 +13,7 @@
 //! ledger. A frictionless disk on a wall uses [`NoPairs`], [`Frictionless`], [`NoExternal`]
 //! and [`NoLedger`], and its step does no pair, tangential, external or bookkeeping work.
 
+pub mod builder;
 pub mod contact;
 pub mod detect;
 pub mod external;
@@ -29,6 +30,7 @@ pub mod simulation;
 pub mod skin;
 pub mod wall;
 
+pub use builder::Builder;
 pub use contact::tangential::{Coulomb, DissipativeCoulomb, Frictionless, TangentialLaw};
 pub use detect::{AllPairs, NoPairs, PairDetector};
 pub use external::{ExternalForces, NoExternal};

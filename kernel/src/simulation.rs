@@ -157,11 +157,10 @@ impl ResolvedContact {
 }
 
 impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simulation<D, T, E, L> {
-    /// Builds a simulation from its setup and its composition (detector, tangential law,
-    /// external forces, ledger; the law is a zero-sized marker). Contacts that exist at t = 0 start with `F_n = -K_n overlap`
-    /// (compression) and `F_t = 0` (DESIGN.md, Contacts).
-    pub fn new(setup: Setup, detector: D, law: T, external: E, ledger: L) -> Self {
-        let _ = law;
+    /// The simulation of `setup` with its composition (the tangential law `T` is a type
+    /// only), what [`crate::builder::Builder::build`] makes. Contacts that exist at t = 0
+    /// start with `F_n = -K_n overlap` (compression) and `F_t = 0` (DESIGN.md, Contacts).
+    pub(crate) fn compose(setup: Setup, detector: D, external: E, ledger: L) -> Self {
         let n = setup.particles.len();
         let mut sim = Simulation {
             physics: setup.material.contact_physics(),

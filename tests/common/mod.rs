@@ -9,8 +9,8 @@
 
 use dem_kernel::{AllPairs, EnergyLedger};
 use dem_kernel::{
-    Coulomb, Frictionless, MassModel, Material, NoExternal, NoLedger, Particles, SchemeOptions,
-    Setup, Simulation, TangentialLaw, Vec2, Wall,
+    Coulomb, Frictionless, MassModel, Material, NoExternal, Particles, SchemeOptions, Setup,
+    Simulation, TangentialLaw, Vec2, Wall,
 };
 use proptest::prelude::*;
 
@@ -334,7 +334,10 @@ pub fn frame<T: TangentialLaw, L: EnergyLedger>(
 }
 
 fn run_law<T: TangentialLaw>(setup: Setup, law: T, steps: usize) -> Vec<Frame> {
-    let mut sim = Simulation::new(setup, AllPairs, law, NoExternal, NoLedger);
+    let mut sim = Simulation::builder(setup)
+        .detector(AllPairs)
+        .law(law)
+        .build();
     let (v0, w0) = (sim.particles().vel.clone(), sim.particles().omega.clone());
     let mut out = vec![frame(&sim, &v0, &w0)];
     for _ in 0..steps {

@@ -331,14 +331,12 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
     let clock = Instant::now();
-    let mut sim = Simulation::new(
-        scene.setup().clone(),
-        detector,
-        T::default(),
-        NoExternal,
-        Ledger::default(),
-    )
-    .with_threads(options.threads);
+    let mut sim = Simulation::builder(scene.setup().clone())
+        .detector(detector)
+        .law(T::default())
+        .ledger(Ledger::default())
+        .build()
+        .with_threads(options.threads);
     if let Some(saved) = scene.saved_history() {
         // A packing file: resume from its contact history and half-step velocities.
         sim.load_history(0, saved.pairs.iter().copied(), saved.walls.iter().copied());

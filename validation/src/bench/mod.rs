@@ -117,7 +117,11 @@ pub fn setup(disks: &[DataDisk], width: f64) -> Setup {
 
 /// The timed simulation of a packing.
 pub fn simulation(setup: Setup, threads: usize) -> BenchSim {
-    Simulation::new(setup, detector(), Coulomb, NoExternal, NoLedger).with_threads(threads)
+    Simulation::builder(setup)
+        .detector(detector())
+        .law(Coulomb)
+        .build()
+        .with_threads(threads)
 }
 
 /// Median of a sample (sorts it).
@@ -283,28 +287,21 @@ where
 pub fn small_scenes(samples: usize) -> Vec<(&'static str, f64)> {
     use crate::cases::{wall, CaseOptions};
     use dem_kernel::external::ConstantForces;
-    use dem_kernel::{AllPairs, Frictionless, Ledger, NoPairs};
+    use dem_kernel::{AllPairs, Ledger};
     let opt = CaseOptions::thesis(1e-5, 0.01, 0.0);
-    let minimal = Simulation::new(
-        wall::setup(&opt),
-        NoPairs,
-        Frictionless,
-        NoExternal,
-        NoLedger,
-    );
-    let full = Simulation::new(
-        wall::setup(&opt),
-        AllPairs,
-        Coulomb,
-        ConstantForces(vec![Vec2::zeros()]),
-        Ledger::default(),
-    );
+    let minimal = Simulation::builder(wall::setup(&opt)).build();
+    let full = Simulation::builder(wall::setup(&opt))
+        .detector(AllPairs)
+        .law(Coulomb)
+        .external(ConstantForces(vec![Vec2::zeros()]))
+        .ledger(Ledger::default())
+        .build();
     let mut stack = wall::setup(&opt);
     let (r, rho, model) = (wall::RADIUS, stack.material.density, opt.mass_model);
     stack
         .particles
         .push(Vec2::new(0.0, 3.0 * r), Vec2::zeros(), 0.0, r, rho, model);
-    let pair = Simulation::new(stack, AllPairs, Frictionless, NoExternal, NoLedger);
+    let pair = Simulation::builder(stack).detector(AllPairs).build();
     vec![
         (
             "disk on a wall, minimal composition",

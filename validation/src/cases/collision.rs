@@ -2,9 +2,7 @@
 //! 7.5 mm, frictionless, no gravity, no global damping.
 
 use super::{CaseOptions, OverlapSeries, Unstable};
-use dem_kernel::{
-    AllPairs, Frictionless, Material, NoExternal, NoLedger, Particles, Setup, Simulation, Vec2,
-};
+use dem_kernel::{AllPairs, Material, Particles, Setup, Simulation, Vec2};
 
 /// Radius of both disks, m.
 pub const RADIUS: f64 = 0.0075;
@@ -69,7 +67,7 @@ pub fn record(
     steps: usize,
 ) -> Result<CollisionSeries, Box<Unstable<CollisionSeries>>> {
     let dt = setup.dt;
-    let mut sim = Simulation::new(setup, AllPairs, Frictionless, NoExternal, NoLedger);
+    let mut sim = Simulation::builder(setup).detector(AllPairs).build();
     let mut s = CollisionSeries {
         overlap: OverlapSeries {
             dt,

@@ -76,13 +76,9 @@ pub fn simulation(
     options: SchemeOptions,
     dt: f64,
 ) -> Simulation<AllPairs, Frictionless, NoExternal, NoLedger> {
-    Simulation::new(
-        setup(options, dt),
-        AllPairs,
-        Frictionless,
-        NoExternal,
-        NoLedger,
-    )
+    Simulation::builder(setup(options, dt))
+        .detector(AllPairs)
+        .build()
 }
 
 /// The geometric overlaps of the column's contacts from the positions, contact 0 the floor's.

@@ -10,8 +10,7 @@
 //! wall, no global damping.
 
 use dem_kernel::{
-    DissipativeCoulomb, Material, NoExternal, NoLedger, NoPairs, Particles, SchemeOptions, Setup,
-    Simulation, Vec2, Wall,
+    DissipativeCoulomb, Material, Particles, SchemeOptions, Setup, Simulation, Vec2, Wall,
 };
 
 /// Radius, m.
@@ -113,7 +112,7 @@ impl FrictionCase {
         let setup = self.setup(options, dt, beta);
         let n = setup.walls[0].normal;
         let t = Vec2::new(n.y, -n.x);
-        let mut sim = Simulation::new(setup, NoPairs, DissipativeCoulomb, NoExternal, NoLedger);
+        let mut sim = Simulation::builder(setup).law(DissipativeCoulomb).build();
         let steps = (self.duration() / dt).round() as u64;
         for _ in 0..steps {
             sim.step().ok()?;

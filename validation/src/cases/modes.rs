@@ -20,8 +20,7 @@ use crate::packing::SettlingLaw;
 use crate::stability::linearised::Linearised;
 use crate::stability::packing::Packing;
 use dem_kernel::{
-    Failure, Frictionless, Material, Nbs, NoExternal, NoLedger, SchemeOptions, Setup, Simulation,
-    TangentialLaw,
+    Failure, Frictionless, Material, Nbs, SchemeOptions, Setup, Simulation, TangentialLaw,
 };
 use faer::linalg::solvers::Solve;
 use faer::Mat;
@@ -239,7 +238,10 @@ impl PackingModes {
     ) -> Result<Response, Box<Failure>> {
         let dt = base.dt;
         let run = |setup: Setup| {
-            let mut sim = Simulation::new(setup, Nbs::new(), T::default(), NoExternal, NoLedger);
+            let mut sim = Simulation::builder(setup)
+                .detector(Nbs::new())
+                .law(T::default())
+                .build();
             let (pairs, walls) = (&self.packing.pairs, &self.packing.walls);
             sim.load_history(0, pairs.iter().copied(), walls.iter().copied());
             sim

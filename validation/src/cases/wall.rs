@@ -2,9 +2,7 @@
 //! touching a floor, and settles under gravity on a frictionless normal contact.
 
 use super::{CaseOptions, OverlapSeries, Unstable};
-use dem_kernel::{
-    Frictionless, Material, NoExternal, NoLedger, NoPairs, Particles, Setup, Simulation, Vec2, Wall,
-};
+use dem_kernel::{Material, Particles, Setup, Simulation, Vec2, Wall};
 
 /// Radius of the thesis's validation particle (section 5.1.1), m.
 pub const RADIUS: f64 = 0.0075;
@@ -43,7 +41,7 @@ pub fn mass(opt: &CaseOptions) -> f64 {
 /// failure and the steps recorded before it.
 pub fn record(setup: Setup, steps: usize) -> Result<OverlapSeries, Box<Unstable<OverlapSeries>>> {
     let dt = setup.dt;
-    let mut sim = Simulation::new(setup, NoPairs, Frictionless, NoExternal, NoLedger);
+    let mut sim = Simulation::builder(setup).build();
     let mut s = OverlapSeries {
         dt,
         ..Default::default()

@@ -17,13 +17,11 @@ pub type PackingSim<E> = Simulation<Detector, SettlingLaw, E, NoLedger>;
 
 /// A fresh settling simulation of `setup` with the external forces `external`.
 pub fn settling_sim<E: ExternalForces>(setup: Setup, external: E) -> PackingSim<E> {
-    Simulation::new(
-        setup,
-        detector(),
-        SettlingLaw::default(),
-        external,
-        NoLedger,
-    )
+    Simulation::builder(setup)
+        .detector(detector())
+        .law(SettlingLaw::default())
+        .external(external)
+        .build()
 }
 
 /// Everything needed to resume a run exactly: particles (positions at `steps_done * dt`,

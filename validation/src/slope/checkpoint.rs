@@ -380,7 +380,11 @@ mod tests {
             dt,
             options,
         };
-        let mut sim = Simulation::new(setup, detector(), DissipativeCoulomb, NoExternal, ledger);
+        let mut sim = Simulation::builder(setup)
+            .detector(detector())
+            .law(DissipativeCoulomb)
+            .ledger(ledger)
+            .build();
         if let Some(done) = resumed {
             sim.load_history(done, state.pairs.clone(), state.wall_contacts.clone());
         }

@@ -173,7 +173,12 @@ fn build<T: TangentialLaw>(
         dt: spec.dt,
         options: spec.scheme.options(),
     };
-    let mut sim = Simulation::new(setup, detector(), T::default(), forces, ledger);
+    let mut sim = Simulation::builder(setup)
+        .detector(detector())
+        .law(T::default())
+        .external(forces)
+        .ledger(ledger)
+        .build();
     sim.load_history(steps, pairs, walls);
     if ck.is_none() {
         tally.contact_energy_initial = sim.stored_spring_energy();

@@ -27,8 +27,8 @@
 //! factor-4 bracket).
 
 use dem_kernel::{
-    AllPairs, Damping, ExternalForces, Frictionless, Material, NoExternal, NoLedger, NoPairs,
-    PairDetector, Particles, SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
+    AllPairs, Damping, ExternalForces, Material, NoLedger, PairDetector, Particles, SchemeOptions,
+    Setup, Simulation, TangentialLaw, Vec2, Wall,
 };
 
 use super::closed_form::global_damping_factor;
@@ -173,7 +173,7 @@ impl Case for WallCase {
     }
 
     fn bounded(&self, dt: f64, t_end: f64) -> bool {
-        let mut sim = Simulation::new(self.setup(dt), NoPairs, Frictionless, NoExternal, NoLedger);
+        let mut sim = Simulation::builder(self.setup(dt)).build();
         let damped = self.0.beta > 0.0 || self.0.alpha > 0.0;
         let initial = kinetic(sim.particles());
         envelope_bounded(quarters(&mut sim, steps_of(t_end, dt)), initial, damped)
@@ -221,7 +221,9 @@ impl Case for CollisionCase {
     }
 
     fn bounded(&self, dt: f64, t_end: f64) -> bool {
-        let mut sim = Simulation::new(self.setup(dt), AllPairs, Frictionless, NoExternal, NoLedger);
+        let mut sim = Simulation::builder(self.setup(dt))
+            .detector(AllPairs)
+            .build();
         let steps = steps_of(t_end, dt);
         for _ in 0..steps {
             if sim.step().is_err() {

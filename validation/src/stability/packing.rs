@@ -11,8 +11,8 @@
 use crate::packing::SettlingLaw;
 use dem_kernel::contact::SpringHistory;
 use dem_kernel::{
-    EnergyLedger, Frictionless, Material, Nbs, NoExternal, NoLedger, Particles, SchemeOptions,
-    Setup, Simulation, TangentialLaw, Vec2, Wall,
+    EnergyLedger, Frictionless, Material, Nbs, NoExternal, Particles, SchemeOptions, Setup,
+    Simulation, TangentialLaw, Vec2, Wall,
 };
 
 use super::closed_form::lagged_dashpot_limit;
@@ -105,13 +105,10 @@ impl Packing {
     /// Settles `setup` for 2 s under the tangential law `T`.
     fn settled<T: TangentialLaw>(setup: Setup) -> Packing {
         let steps = (2.0 / setup.dt).ceil() as u64;
-        let mut sim = Simulation::new(
-            setup.clone(),
-            Nbs::new(),
-            T::default(),
-            NoExternal,
-            NoLedger,
-        );
+        let mut sim = Simulation::builder(setup.clone())
+            .detector(Nbs::new())
+            .law(T::default())
+            .build();
         for _ in 0..steps {
             sim.step().expect("the settling run is far below its limit");
         }
@@ -162,13 +159,11 @@ impl Packing {
         setup: Setup,
         ledger: L,
     ) -> Simulation<Nbs, SettlingLaw, NoExternal, L> {
-        let mut sim = Simulation::new(
-            setup,
-            Nbs::new(),
-            SettlingLaw::default(),
-            NoExternal,
-            ledger,
-        );
+        let mut sim = Simulation::builder(setup)
+            .detector(Nbs::new())
+            .law(SettlingLaw::default())
+            .ledger(ledger)
+            .build();
         sim.load_history(0, self.pairs.iter().copied(), self.walls.iter().copied());
         sim
     }

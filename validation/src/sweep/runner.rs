@@ -9,8 +9,8 @@ use crate::cases::collision::{self, CollisionSeries};
 pub use crate::cases::Unstable;
 use crate::cases::{wall, CaseOptions, OverlapSeries};
 use dem_kernel::{
-    AllPairs, EnergyLedger, ExternalForces, Failure, Frictionless, NoExternal, NoLedger, NoPairs,
-    PairDetector, Setup, Simulation, TangentialLaw, Vec2,
+    AllPairs, EnergyLedger, ExternalForces, Failure, PairDetector, Setup, Simulation,
+    TangentialLaw, Vec2,
 };
 
 /// The wall scene at [`wall_gravity`], the sphere's weight under either mass model.
@@ -74,19 +74,12 @@ pub fn median_time(
 ) -> Result<Duration, Failure> {
     let mut t = (0..repeats.max(1))
         .map(|_| match scene {
-            Scene::Wall => time_steps(
-                || Simulation::new(wall_setup(opt), NoPairs, Frictionless, NoExternal, NoLedger),
-                steps,
-            ),
+            Scene::Wall => time_steps(|| Simulation::builder(wall_setup(opt)).build(), steps),
             Scene::Collision => time_steps(
                 || {
-                    Simulation::new(
-                        collision::setup(opt),
-                        AllPairs,
-                        Frictionless,
-                        NoExternal,
-                        NoLedger,
-                    )
+                    Simulation::builder(collision::setup(opt))
+                        .detector(AllPairs)
+                        .build()
                 },
                 steps,
             ),

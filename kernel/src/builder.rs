@@ -1,0 +1,126 @@
+//! Composing a [`Simulation`]: its setup, then each part of the composition by name, any part
+//! left out being the inactive one ([`NoPairs`], [`Frictionless`], [`NoExternal`],
+//! [`NoLedger`]), so a composition says only what it uses:
+//!
+//! ```
+//! use dem_kernel::{AllPairs, Coulomb, Material, Particles, SchemeOptions, Setup, Simulation, Vec2};
+//!
+//! let material = Material::table_4_1();
+//! let mut particles = Particles::default();
+//! for x in [0.0, 0.0199] {
+//!     particles.push(Vec2::new(x, 0.0), Vec2::zeros(), 0.0, 0.01, material.density, material.mass_model);
+//! }
+//! let setup = Setup {
+//!     particles,
+//!     walls: Vec::new(),
+//!     material,
+//!     gravity: Vec2::zeros(),
+//!     dt: 1e-5,
+//!     options: SchemeOptions::default(),
+//! };
+//! let mut sim = Simulation::builder(setup).detector(AllPairs).law(Coulomb).build();
+//! sim.step().expect("a stable step");
+//! assert!(sim.particles().vel[0].x < 0.0, "the overlapping disks push apart");
+//! ```
+
+use crate::contact::tangential::{Frictionless, TangentialLaw};
+use crate::detect::{NoPairs, PairDetector};
+use crate::external::{ExternalForces, NoExternal};
+use crate::ledger::{EnergyLedger, NoLedger};
+use crate::simulation::{Setup, Simulation};
+
+/// A [`Simulation`] being composed ([`Simulation::builder`]); [`Builder::build`] makes it.
+#[must_use = "a builder does nothing until `build`"]
+pub struct Builder<D = NoPairs, T = Frictionless, E = NoExternal, L = NoLedger> {
+    setup: Setup,
+    detector: D,
+    law: T,
+    external: E,
+    ledger: L,
+    threads: usize,
+}
+
+impl Simulation<NoPairs, Frictionless, NoExternal, NoLedger> {
+    /// Starts composing a simulation of `setup`: no pair detection, no friction, no external
+    /// forces, no energy ledger and one thread until told otherwise.
+    pub fn builder(setup: Setup) -> Builder {
+        Builder {
+            setup,
+            detector: NoPairs,
+            law: Frictionless,
+            external: NoExternal,
+            ledger: NoLedger,
+            threads: 1,
+        }
+    }
+}
+
+impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Builder<D, T, E, L> {
+    /// The pair detector (e.g. [`crate::AllPairs`], [`crate::Nbs`], a [`crate::Skin`] over
+    /// either). Any detector that returns every overlapping pair gives the same results.
+    pub fn detector<D2: PairDetector>(self, detector: D2) -> Builder<D2, T, E, L> {
+        Builder {
+            setup: self.setup,
+            detector,
+            law: self.law,
+            external: self.external,
+            ledger: self.ledger,
+            threads: self.threads,
+        }
+    }
+
+    /// The tangential law ([`crate::Coulomb`], [`crate::DissipativeCoulomb`]; a zero-sized
+    /// marker).
+    pub fn law<T2: TangentialLaw>(self, law: T2) -> Builder<D, T2, E, L> {
+        Builder {
+            setup: self.setup,
+            detector: self.detector,
+            law,
+            external: self.external,
+            ledger: self.ledger,
+            threads: self.threads,
+        }
+    }
+
+    /// Forces the scene adds each step (drag, springs, ...).
+    pub fn external<E2: ExternalForces>(self, external: E2) -> Builder<D, T, E2, L> {
+        Builder {
+            setup: self.setup,
+            detector: self.detector,
+            law: self.law,
+            external,
+            ledger: self.ledger,
+            threads: self.threads,
+        }
+    }
+
+    /// The energy ledger ([`crate::Ledger`] books the work of every force).
+    pub fn ledger<L2: EnergyLedger>(self, ledger: L2) -> Builder<D, T, E, L2> {
+        Builder {
+            setup: self.setup,
+            detector: self.detector,
+            law: self.law,
+            external: self.external,
+            ledger,
+            threads: self.threads,
+        }
+    }
+
+    /// Threads of the contact pass ([`Simulation::with_threads`]; results do not depend on
+    /// it).
+    pub fn threads(self, threads: usize) -> Self {
+        Builder { threads, ..self }
+    }
+
+    /// The simulation at t = 0. Contacts that exist then start with `F_n = -K_n overlap`
+    /// (compression) and `F_t = 0` (DESIGN.md, Contacts).
+    pub fn build(self) -> Simulation<D, T, E, L> {
+        let _ = self.law;
+        let sim = Simulation::compose(self.setup, self.detector, self.external, self.ledger);
+        if self.threads > 1 {
+            sim.with_threads(self.threads)
+        } else {
+            sim
+        }
+    }
+}
