@@ -19,6 +19,7 @@
 //!
 //! A scene that does not switch the ledger on uses [`NoLedger`], whose methods are empty.
 
+use crate::contact::apply::{apply, Other};
 use crate::contact::{ContactForces, ContactGeometry};
 use crate::math::Vec2;
 use crate::particles::Particles;
@@ -210,11 +211,17 @@ impl EnergyLedger for Ledger {
             (&mut self.spring, f.spring_n, f.spring_t),
             (&mut self.dashpot, f.dashpot_n, f.dashpot_t),
         ] {
-            let v = geo.n * fn_ + geo.t * ft;
-            acc.force[i] += v;
-            acc.force[j] -= v;
-            acc.torque[i] -= ft * ri;
-            acc.torque[j] -= ft * rj;
+            let other = Other::Particle(j, rj);
+            apply(
+                &mut acc.force,
+                &mut acc.torque,
+                i,
+                ri,
+                other,
+                (geo.n, geo.t),
+                fn_,
+                ft,
+            );
         }
         self.totals.dissipated_friction += f.slip_loss;
     }
@@ -224,8 +231,16 @@ impl EnergyLedger for Ledger {
             (&mut self.spring, f.spring_n, f.spring_t),
             (&mut self.dashpot, f.dashpot_n, f.dashpot_t),
         ] {
-            acc.force[i] += geo.n * fn_ + geo.t * ft;
-            acc.torque[i] -= ft * ri;
+            apply(
+                &mut acc.force,
+                &mut acc.torque,
+                i,
+                ri,
+                Other::Wall,
+                (geo.n, geo.t),
+                fn_,
+                ft,
+            );
         }
         self.totals.dissipated_friction += f.slip_loss;
     }

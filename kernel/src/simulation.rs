@@ -6,6 +6,7 @@ use std::marker::PhantomData;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+use crate::contact::apply::{apply, Other};
 use crate::contact::law::{carried_energy, limits, resolve, Resolved};
 use crate::contact::store::{pair_key, unpack_key};
 use crate::contact::tangential::TangentialLaw;
@@ -428,22 +429,25 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         }
         let f = &resolved.contact.forces;
         let ri = self.particles.radius[i];
-        let on_i = geo.n * f.normal() + geo.t * f.tangential();
-        self.force[i] += on_i;
-        if T::ACTIVE {
-            self.torque[i] -= f.tangential() * ri;
-        }
-        match j {
-            Some(j) => {
+        let other = j.map_or(Other::Wall, |j| {
+            Other::Particle(j, self.particles.radius[j])
+        });
+        apply(
+            &mut self.force,
+            &mut self.torque,
+            i,
+            ri,
+            other,
+            (geo.n, geo.t),
+            f.normal(),
+            f.tangential(),
+        );
+        match other {
+            Other::Particle(j, rj) => {
                 self.pairs.keep(key, resolved.contact.history(geo));
-                let rj = self.particles.radius[j];
-                self.force[j] -= on_i;
-                if T::ACTIVE {
-                    self.torque[j] -= f.tangential() * rj;
-                }
                 self.ledger.pair(i, j, geo, f, ri, rj);
             }
-            None => {
+            Other::Wall => {
                 self.wall_contacts.keep(key, resolved.contact.history(geo));
                 self.ledger.wall(i, geo, f, ri);
             }
@@ -653,15 +657,21 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 } else {
                     c.forces.spring_t
                 };
-                let on_i = c.n * c.forces.spring_n + c.t * f_t;
-                let i = c.i as usize;
-                self.force[i] += on_i;
-                self.torque[i] -= f_t * c.ri;
-                if c.j != WALL {
-                    let j = c.j as usize;
-                    self.force[j] -= on_i;
-                    self.torque[j] -= f_t * c.rj;
-                }
+                let other = if c.j == WALL {
+                    Other::Wall
+                } else {
+                    Other::Particle(c.j as usize, c.rj)
+                };
+                apply(
+                    &mut self.force,
+                    &mut self.torque,
+                    c.i as usize,
+                    c.ri,
+                    other,
+                    (c.n, c.t),
+                    c.forces.spring_n,
+                    f_t,
+                );
             }
             let solve = Solve {
                 mass: &p.mass,

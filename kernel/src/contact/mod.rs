@@ -1,6 +1,8 @@
 //! Contacts, split as in YADE: geometry (overlap, normal, tangent), the force law
-//! (forces from geometry, physics and history) and the history store.
+//! (forces from geometry, physics and history), the history store, and the application of a
+//! contact's force and torque to its particles ([`apply`]).
 
+pub mod apply;
 pub mod geometry;
 pub mod law;
 pub mod store;
