@@ -203,10 +203,11 @@ fn stopped_reruns(all: &[RunResult], ab: &Ablation) -> Option<String> {
         .collect();
     let first = failed.first()?;
     Some(format!(
-        "{} of {} runs stopped (first: {}, {})",
+        "{} of {} reruns stopped by the kernel (first: {} at H = {}: {})",
         failed.len(),
         mine.len(),
         first.spec.packing,
+        first.spec.h,
         first.failure.as_deref().unwrap_or_default()
     ))
 }
@@ -229,9 +230,31 @@ fn distance(v: &[f64], t: &[f64], sd: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// One finding under one alternative.
+enum Cell {
+    /// Some rerun of the alternative was stopped by the kernel.
+    Stopped,
+    /// Its reruns are not all there.
+    Missing,
+    /// The alternative does not change this finding.
+    Unchanged,
+    /// The finding with the alternative: its distance from the thesis and its shift from the
+    /// study's run, in sd of one realisation.
+    Moved {
+        value: Vec<f64>,
+        to_thesis: f64,
+        shift: f64,
+    },
+    /// The finding with the alternative, with no copies to measure it against.
+    Bare(Vec<f64>),
+}
+
+/// Shifts below this many sd of one realisation are within what one realisation moves.
+const NOISE_SD: f64 = 2.0;
+
 /// The ablation table (a row per affected finding, a column per ablation: the finding with
-/// the alternative and its distance from the thesis in sd of one realisation) and the
-/// conclusion drawn from it.
+/// the alternative, its distance from the thesis and its shift from the study's run in sd of
+/// one realisation) and the conclusions drawn from it.
 pub fn section(all: &[RunResult]) -> String {
     let abs = ablations();
     let alternatives: Vec<Option<Vec<RunResult>>> =
@@ -247,6 +270,7 @@ pub fn section(all: &[RunResult]) -> String {
     let mut t = Table::new(&head);
     let base = study_runs(all);
     let mut conclusions = Vec::new();
+    let mut unreproduced = Vec::new();
     for f in affected() {
         let copies = over_copies(all, &f);
         // The spread of one realisation: the copies' sd, SE x sqrt(n).
@@ -254,78 +278,114 @@ pub fn section(all: &[RunResult]) -> String {
             .as_ref()
             .map(|(_, se, n)| se.iter().map(|e| e * (*n as f64).sqrt()).collect());
         let own = (f.values)(&base);
-        // One run per case on both sides: the study's own run and the rerun, each read
-        // against the thesis in the copies' standard errors.
+        // One run per case on both sides: the study's own run and the rerun.
         let own_distance = own
             .as_ref()
             .zip(sd.as_ref())
             .map(|(v, sd)| distance(v, &f.thesis, sd));
-        let study = match (&own, &copies, own_distance) {
-            (Some(v), Some((mean, se, n)), Some(d)) => format!(
-                "{} ({d:.1} sd); copies {} ({n})",
-                format(f.shape, v, None),
-                format(f.shape, mean, Some(se)),
-            ),
-            (Some(v), ..) => format(f.shape, v, None),
-            (None, ..) => "–".into(),
-        };
-        let mut row = vec![f.name.to_string(), f.quote.clone(), study];
-        let mut best: Option<(f64, &str)> = None;
-        for ((ab, runs), stop) in abs.iter().zip(&alternatives).zip(&stopped) {
-            let value = runs.as_ref().and_then(|r| (f.values)(r));
-            row.push(match (&value, &sd) {
-                _ if stop.is_some() => stop.clone().unwrap_or_default(),
-                (None, _) => "not run yet".into(),
-                (Some(v), _) if Some(v) == own.as_ref() => "unchanged".into(),
-                (Some(v), Some(sd)) => {
-                    let d = distance(v, &f.thesis, sd);
-                    if best.is_none_or(|(b, _)| d < b) {
-                        best = Some((d, ab.name));
-                    }
-                    format!("{} ({d:.1} sd)", format(f.shape, v, None))
+        let cells: Vec<Cell> = alternatives
+            .iter()
+            .zip(&stopped)
+            .map(|(runs, stop)| {
+                let value = runs.as_ref().and_then(|r| (f.values)(r));
+                match (value, &sd, &own) {
+                    _ if stop.is_some() => Cell::Stopped,
+                    (None, ..) => Cell::Missing,
+                    (Some(v), _, Some(o)) if v == *o => Cell::Unchanged,
+                    (Some(v), Some(sd), Some(o)) => Cell::Moved {
+                        to_thesis: distance(&v, &f.thesis, sd),
+                        shift: distance(&v, o, sd),
+                        value: v,
+                    },
+                    (Some(v), ..) => Cell::Bare(v),
                 }
-                (Some(v), None) => format(f.shape, v, None),
-            });
-        }
-        if let Some(now) = own_distance {
-            conclusions.push(match best {
-                _ if now <= 2.0 => format!(
-                    "- {}: the study's run is within 2 sd of the thesis already ({now:.1} sd){}.",
-                    f.name,
-                    best.map_or(String::new(), |(d, name)| format!(
-                        "; the nearest alternative, `{name}`, {d:.1} sd"
-                    ))
+            })
+            .collect();
+        let mut row = vec![
+            f.name.to_string(),
+            f.quote.clone(),
+            match (&own, &copies, own_distance) {
+                (Some(v), Some((mean, se, n)), Some(d)) => format!(
+                    "{} ({d:.1} sd); copies {} ({n})",
+                    format(f.shape, v, None),
+                    format(f.shape, mean, Some(se)),
                 ),
-                Some((d, name)) if d <= 2.0 => format!(
-                    "- {}: `{name}` brings it within 2 sd of the thesis ({d:.1} sd; the study's \
-                     run {now:.1} sd).",
-                    f.name
-                ),
-                Some((d, name)) if d < now => format!(
-                    "- {}: nearest with `{name}`, {d:.1} sd from the thesis (the study's run \
-                     {now:.1} sd): nearer, not there.",
-                    f.name
-                ),
-                _ => format!(
-                    "- {}: no alternative run so far brings it nearer the thesis than the \
-                     study's run ({now:.1} sd).",
-                    f.name
-                ),
-            });
-        }
+                (Some(v), ..) => format(f.shape, v, None),
+                (None, ..) => "–".into(),
+            },
+        ];
+        row.extend(cells.iter().map(|c| match c {
+            Cell::Stopped => "runs stopped (below)".into(),
+            Cell::Missing => "not run yet".into(),
+            Cell::Unchanged => "unchanged".into(),
+            Cell::Moved {
+                value,
+                to_thesis,
+                shift,
+            } => format!(
+                "{}; {to_thesis:.1} sd from the thesis, moved {shift:.1} sd",
+                format(f.shape, value, None)
+            ),
+            Cell::Bare(v) => format(f.shape, v, None),
+        }));
         t.row(row);
+        let Some(now) = own_distance else { continue };
+        let best = abs
+            .iter()
+            .zip(&cells)
+            .filter_map(|(ab, c)| match c {
+                Cell::Moved {
+                    to_thesis, shift, ..
+                } => Some((*to_thesis, *shift, ab.name)),
+                _ => None,
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let moved: Vec<String> = abs
+            .iter()
+            .zip(&cells)
+            .filter_map(|(ab, c)| match c {
+                Cell::Moved { shift, .. } if *shift > NOISE_SD => {
+                    Some(format!("`{}` ({shift:.1} sd)", ab.name))
+                }
+                _ => None,
+            })
+            .collect();
+        let moved = if moved.is_empty() {
+            "no alternative moves it beyond one realisation's spread".to_string()
+        } else {
+            format!(
+                "moved beyond one realisation's spread by {}",
+                moved.join(", ")
+            )
+        };
+        let nearest = match best {
+            _ if now <= NOISE_SD => format!("the study's run is within 2 sd already ({now:.1} sd)"),
+            Some((d, shift, name)) if d <= NOISE_SD => format!(
+                "`{name}` brings it within 2 sd ({d:.1} sd; the study's run {now:.1} sd; a move \
+                 of {shift:.1} sd)"
+            ),
+            Some((d, _, name)) if d < now => {
+                format!("nearest with `{name}`, {d:.1} sd (the study's run {now:.1} sd)")
+            }
+            _ => format!("no alternative comes nearer than the study's run ({now:.1} sd)"),
+        };
+        if now > NOISE_SD && best.is_none_or(|(d, ..)| d > NOISE_SD) {
+            unreproduced.push(f.name);
+        }
+        conclusions.push(format!("- {}: {nearest}; {moved}.", f.name));
     }
     let mut out = String::from(
         "Each choice the study makes where the thesis is silent, replaced by one alternative \
          reading; the identical-envelope runs (both drags) are made again with it (`dem slopes \
          --ablation [NAME...]`), or, for a choice of measure, the stored runs are read \
-         differently, and every envelope-rule finding is computed again. Each cell gives the \
-         finding with the alternative and its distance from the thesis's numbers in standard \
-         deviations of one realisation (the sd of the finding over the study's perturbed \
-         copies, SE x sqrt(n); the largest over the finding's numbers). Like the study's own \
-         run, an alternative is one run per case, so it is compared with the study's run, not \
-         with the copies' mean, and carries one realisation's spread as its noise: it \
-         reproduces a thesis number when within 2 sd.\n\n",
+         differently, and every envelope-rule finding is computed again. Distances are in \
+         standard deviations of one realisation (the sd of the finding over the study's \
+         perturbed copies, SE x sqrt(n); the largest over the finding's numbers). Like the \
+         study's own run, an alternative is one run per case, so it is compared with the \
+         study's run, not with the copies' mean: a cell gives the finding with the \
+         alternative, its distance from the thesis's numbers and how far it moved from the \
+         study's run. A reading reproduces a thesis number when within 2 sd of it, and moves a \
+         finding when by more than 2 sd; one alternative at a time (no combinations run).\n\n",
     );
     let mut list = Table::new(&["name", "the study's choice", "the alternative run"]);
     for ab in &abs {
@@ -339,10 +399,26 @@ pub fn section(all: &[RunResult]) -> String {
     out.push_str(NOT_ABLATED);
     out.push('\n');
     out.push_str(&t.render());
+    for (ab, stop) in abs.iter().zip(&stopped) {
+        if let Some(why) = stop {
+            out.push_str(&format!("\n`{}`: {why}.\n", ab.name));
+        }
+    }
     if !conclusions.is_empty() {
-        out.push_str("\nWhich reading brings each finding nearest the thesis:\n\n");
+        out.push_str("\nWhat each reading does to each finding:\n\n");
         out.push_str(&conclusions.join("\n"));
         out.push('\n');
+        out.push_str(&if unreproduced.is_empty() {
+            "\nEvery finding is within 2 sd of the thesis under the study's reading or one \
+             alternative.\n"
+                .to_string()
+        } else {
+            format!(
+                "\nReproduced by no single reading run here (the study's and every alternative \
+                 more than 2 sd from the thesis): {}.\n",
+                unreproduced.join("; ")
+            )
+        });
     }
     out
 }
@@ -410,9 +486,12 @@ mod tests {
             .lines()
             .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))
             .expect("the H = 3.2 fit row");
+        assert!(row.contains("| runs stopped (below) |"), "{row}");
         assert!(
-            row.contains("| 1 of 3 runs stopped (first: packing_j, overlap at t = 0.2 s) |"),
-            "{row}"
+            page.contains(
+                "`springs-push`: 1 of 3 reruns stopped by the kernel (first: packing_j at H = 3.2: overlap at t = 0.2 s)."
+            ),
+            "{page}"
         );
     }
 
