@@ -385,7 +385,10 @@ pub fn section(all: &[RunResult]) -> String {
          study's run, not with the copies' mean: a cell gives the finding with the \
          alternative, its distance from the thesis's numbers and how far it moved from the \
          study's run. A reading reproduces a thesis number when within 2 sd of it, and moves a \
-         finding when by more than 2 sd; one alternative at a time (no combinations run).\n\n",
+         finding when by more than 2 sd; one alternative at a time (no combinations run). An \
+         alternative that changes the measure (`end-value`, `all-particles`) has a spread of \
+         its own, which the study's copies do not give: its distances are read in the \
+         surface measure's sd.\n\n",
     );
     let mut list = Table::new(&["name", "the study's choice", "the alternative run"]);
     for ab in &abs {
