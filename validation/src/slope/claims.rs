@@ -106,11 +106,15 @@ fn packings_by_slope(runs: &[&RunResult]) -> Vec<String> {
     seen.into_iter().map(|(_, p)| p).collect()
 }
 
-/// Mean of `per_run` over the runs of each packing, packings lowest slope first.
-fn mean_per_packing(runs: &[&RunResult], per_run: impl Fn(&RunResult) -> Option<f64>) -> Vec<f64> {
+/// Mean of `per_run` over the runs of each packing, packings lowest slope first (`None` when
+/// a packing has no value, so the first entry is always the lowest packing's).
+fn mean_per_packing(
+    runs: &[&RunResult],
+    per_run: impl Fn(&RunResult) -> Option<f64>,
+) -> Option<Vec<f64>> {
     packings_by_slope(runs)
         .iter()
-        .filter_map(|p| {
+        .map(|p| {
             let v: Vec<f64> = runs
                 .iter()
                 .filter(|r| r.spec.packing == *p)
@@ -144,7 +148,7 @@ fn lowest_most_reduced(all: &[RunResult], set: &str, h: f64) -> Option<Measure> 
         .into_iter()
         .filter(|r| r.spec.pattern != Pattern::None)
         .collect();
-    let per = mean_per_packing(&reinforced, |r| change_vs_unreinforced(all, r));
+    let per = mean_per_packing(&reinforced, |r| change_vs_unreinforced(all, r))?;
     lowest_beyond_others(&per, -1.0).map(|v| Measure::of(-v))
 }
 
@@ -243,7 +247,7 @@ fn claims() -> Vec<Claim> {
                 let runs = of_set(all, "identical-linear", 4.4);
                 let per = mean_per_packing(&runs, |r| {
                     at_drag(all, r, 4.0).map(|b| percent(r.ds_time_avg, b.ds_time_avg))
-                });
+                })?;
                 lowest_beyond_others(&per, 1.0).map(Measure::of)
             },
         },
