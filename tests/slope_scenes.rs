@@ -92,7 +92,9 @@ fn an_unreinforced_study_run_is_reproduced_to_the_last_digit() {
 fn a_run_with_breakable_springs_is_reproduced_to_the_last_digit() {
     // A small run whose springs all break (2 of 2 since the sliding-force correction; on
     // packing (a), used before, the 25 % deep run now keeps one of its 3).
-    let (_, out, [_, _, springs, broken]) = reproduce("random_packing_b_25d_H4.0", &["--vtk"]);
+    // Two threads in the contact pass: the same Delta-S to the last bit.
+    let (_, out, [_, _, springs, broken]) =
+        reproduce("random_packing_b_25d_H4.0", &["--vtk", "--threads", "2"]);
     assert!(
         springs.parse::<u32>().unwrap() > 0 && broken == springs,
         "{springs} {broken}"

@@ -373,8 +373,15 @@ fn drive_slope<E>(
     let clock = Instant::now();
     let (spec, packing) = spec_of(scene).expect("a [slope] scene is a saved state");
     let mut recorder = FrameRecorder::new(scene, options, sink);
-    let result = run_observed(&spec, &packing, Checkpointing::none(), &mut recorder)
-        .expect("a run without checkpoints returns its result");
+    let threads = options.threads.max(1);
+    let result = run_observed(
+        &spec,
+        &packing,
+        Checkpointing::none(),
+        threads,
+        &mut recorder,
+    )
+    .expect("a run without checkpoints returns its result");
     let mut outcome = recorder.finish(Detection::NbsSkin, clock)?;
     outcome.slope = Some(Box::new(result));
     Ok(outcome)

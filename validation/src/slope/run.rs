@@ -133,6 +133,7 @@ fn build<T: TangentialLaw>(
     spec: &RunSpec,
     state: &PackingState,
     ck: Option<&Checkpoint>,
+    threads: usize,
 ) -> (SlopeSim<T>, Tally, u64) {
     let width = box_width(&state.walls).unwrap_or(0.52);
     let (surface, mut springs) = reinforcement(spec, state);
@@ -178,6 +179,7 @@ fn build<T: TangentialLaw>(
         .law(T::default())
         .external(forces)
         .ledger(ledger)
+        .threads(threads)
         .build();
     sim.load_history(steps, pairs, walls);
     if ck.is_none() {
@@ -256,19 +258,23 @@ pub fn run(
     packing: &PackingState,
     ck: Checkpointing,
 ) -> Result<RunResult, RunError> {
-    run_observed(spec, packing, ck, &mut Unobserved)
+    run_observed(spec, packing, ck, 1, &mut Unobserved)
 }
 
-/// [`run`], with an observer of every step.
+/// [`run`] with the contact pass on `threads` threads (results bitwise the same for any
+/// count, [`Simulation::with_threads`]) and an observer of every step.
 pub fn run_observed<O: StepObserver>(
     spec: &RunSpec,
     packing: &PackingState,
     ck: Checkpointing,
+    threads: usize,
     observer: &mut O,
 ) -> Result<RunResult, RunError> {
     match spec.sliding {
-        SlidingSplit::Spring => run_with::<Coulomb, O>(spec, packing, ck, observer),
-        SlidingSplit::Dissipative => run_with::<DissipativeCoulomb, O>(spec, packing, ck, observer),
+        SlidingSplit::Spring => run_with::<Coulomb, O>(spec, packing, ck, threads, observer),
+        SlidingSplit::Dissipative => {
+            run_with::<DissipativeCoulomb, O>(spec, packing, ck, threads, observer)
+        }
     }
 }
 
@@ -276,13 +282,14 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
     spec: &RunSpec,
     packing: &PackingState,
     ck: Checkpointing,
+    threads: usize,
     observer: &mut O,
 ) -> Result<RunResult, RunError> {
     let clock = Instant::now();
     let state = initial(spec, packing);
     let key = spec.key(packing);
     let saved = ck.path.and_then(|p| load(p, spec, key, &state));
-    let (mut sim, mut tally, start) = build::<T>(spec, &state, saved.as_ref());
+    let (mut sim, mut tally, start) = build::<T>(spec, &state, saved.as_ref(), threads);
     let n_steps = spec.steps();
     let dt = spec.dt;
     let sample = (SAMPLE_EVERY / dt).round().max(1.0) as u64;
