@@ -51,8 +51,8 @@ fn run<D: PairDetector>(setup: &Setup, detector: D, threads: usize, steps: usize
     let mut sim = Simulation::builder(setup.clone())
         .detector(detector)
         .law(Coulomb)
-        .build()
-        .with_threads(threads);
+        .threads(threads)
+        .build();
     for _ in 0..steps {
         sim.step().expect("stable");
     }

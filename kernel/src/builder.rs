@@ -23,6 +23,8 @@
 //! assert!(sim.particles().vel[0].x < 0.0, "the overlapping disks push apart");
 //! ```
 
+use std::marker::PhantomData;
+
 use crate::contact::tangential::{Frictionless, TangentialLaw};
 use crate::detect::{NoPairs, PairDetector};
 use crate::external::{ExternalForces, NoExternal};
@@ -34,7 +36,7 @@ use crate::simulation::{Setup, Simulation};
 pub struct Builder<D = NoPairs, T = Frictionless, E = NoExternal, L = NoLedger> {
     setup: Setup,
     detector: D,
-    law: T,
+    law: PhantomData<T>,
     external: E,
     ledger: L,
     threads: usize,
@@ -47,7 +49,7 @@ impl Simulation<NoPairs, Frictionless, NoExternal, NoLedger> {
         Builder {
             setup,
             detector: NoPairs,
-            law: Frictionless,
+            law: PhantomData,
             external: NoExternal,
             ledger: NoLedger,
             threads: 1,
@@ -70,12 +72,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
     }
 
     /// The tangential law ([`crate::Coulomb`], [`crate::DissipativeCoulomb`]; a zero-sized
-    /// marker).
-    pub fn law<T2: TangentialLaw>(self, law: T2) -> Builder<D, T2, E, L> {
+    /// marker, whose type is all the simulation keeps).
+    pub fn law<T2: TangentialLaw>(self, _law: T2) -> Builder<D, T2, E, L> {
         Builder {
             setup: self.setup,
             detector: self.detector,
-            law,
+            law: PhantomData,
             external: self.external,
             ledger: self.ledger,
             threads: self.threads,
@@ -106,8 +108,10 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
         }
     }
 
-    /// Threads of the contact pass ([`Simulation::with_threads`]; results do not depend on
-    /// it).
+    /// Threads of the contact pass (1, the default, runs everything on the calling thread).
+    /// Results are bitwise the same for any count: the pair contacts are resolved in parallel
+    /// over fixed chunks of the sorted candidate list and applied on the calling thread in
+    /// candidate order, so every force is summed in the same order.
     pub fn threads(self, threads: usize) -> Self {
         Builder { threads, ..self }
     }
@@ -115,7 +119,6 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
     /// The simulation at t = 0. Contacts that exist then start with `F_n = -K_n overlap`
     /// (compression) and `F_t = 0` (DESIGN.md, Contacts).
     pub fn build(self) -> Simulation<D, T, E, L> {
-        let _ = self.law;
         let sim = Simulation::compose(self.setup, self.detector, self.external, self.ledger);
         if self.threads > 1 {
             sim.with_threads(self.threads)

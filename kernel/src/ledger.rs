@@ -215,12 +215,10 @@ impl EnergyLedger for Ledger {
             apply(
                 &mut acc.force,
                 &mut acc.torque,
-                i,
-                ri,
+                (i, ri),
                 other,
                 (geo.n, geo.t),
-                fn_,
-                ft,
+                (fn_, ft),
             );
         }
         self.totals.dissipated_friction += f.slip_loss;
@@ -234,12 +232,10 @@ impl EnergyLedger for Ledger {
             apply(
                 &mut acc.force,
                 &mut acc.torque,
-                i,
-                ri,
+                (i, ri),
                 Other::Wall,
                 (geo.n, geo.t),
-                fn_,
-                ft,
+                (fn_, ft),
             );
         }
         self.totals.dissipated_friction += f.slip_loss;

@@ -232,15 +232,9 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         self.initial_contacts = self.pairs.len() + self.wall_contacts.len();
     }
 
-    /// Runs the contact force pass on `threads` threads (1, the default, runs everything on the
-    /// calling thread). Results are bitwise the same for any thread count.
-    ///
-    /// The pair contacts are computed in parallel over contiguous chunks of the sorted
-    /// candidate list (geometry, force law, new history: pure functions of the previous state),
-    /// and then applied on the calling thread in candidate order, exactly as the serial pass
-    /// applies them, so every force is summed in the same order. The wall contacts, the implicit
-    /// scheme and runs with an energy ledger stay serial.
-    pub fn with_threads(mut self, threads: usize) -> Self {
+    /// Sets the contact pass's thread count ([`crate::Builder::threads`], which documents
+    /// why the results do not depend on it).
+    pub(crate) fn with_threads(mut self, threads: usize) -> Self {
         self.threads = threads.max(1);
         self.pool = (self.threads > 1)
             .then(|| {
@@ -254,7 +248,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         self
     }
 
-    /// The thread count of [`Self::with_threads`].
+    /// The thread count of [`crate::Builder::threads`].
     pub fn threads(&self) -> usize {
         self.threads
     }
@@ -435,12 +429,10 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         apply(
             &mut self.force,
             &mut self.torque,
-            i,
-            ri,
+            (i, ri),
             other,
             (geo.n, geo.t),
-            f.normal(),
-            f.tangential(),
+            (f.normal(), f.tangential()),
         );
         match other {
             Other::Particle(j, rj) => {
@@ -665,12 +657,10 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 apply(
                     &mut self.force,
                     &mut self.torque,
-                    c.i as usize,
-                    c.ri,
+                    (c.i as usize, c.ri),
                     other,
                     (c.n, c.t),
-                    c.forces.spring_n,
-                    f_t,
+                    (c.forces.spring_n, f_t),
                 );
             }
             let solve = Solve {

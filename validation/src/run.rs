@@ -31,7 +31,7 @@ pub const PROGRESS_EVERY: u64 = 1024;
 #[derive(Clone, Copy, Default)]
 pub struct RunOptions<'a> {
     /// Threads of the contact pass (0 and 1: the calling thread only). The results are bitwise
-    /// the same for any count ([`Simulation::with_threads`]).
+    /// the same for any count ([`dem_kernel::Builder::threads`]).
     pub threads: usize,
     /// Called with the steps taken every [`PROGRESS_EVERY`] steps (for a progress bar).
     pub progress: Option<&'a dyn Fn(u64)>,
@@ -335,8 +335,8 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
         .detector(detector)
         .law(T::default())
         .ledger(Ledger::default())
-        .build()
-        .with_threads(options.threads);
+        .threads(options.threads)
+        .build();
     if let Some(saved) = scene.saved_history() {
         // A packing file: resume from its contact history and half-step velocities.
         sim.load_history(0, saved.pairs.iter().copied(), saved.walls.iter().copied());

@@ -17,19 +17,17 @@ pub enum Other {
     Wall,
 }
 
-/// Adds the force `f_n n + f_t t` to `force[i]` and its reaction to the other particle, and
-/// the torques `-f_t r` to each (`torque` empty: a frictionless composition, no torques).
-#[allow(clippy::too_many_arguments)]
+/// Adds the force `f_n n + f_t t` (`frame` = `(n, t)`, `f` = `(f_n, f_t)`) to `force[i]` and
+/// its reaction to the other particle, and the torques `-f_t r` to each (`torque` empty: a
+/// frictionless composition, no torques).
 #[inline]
 pub fn apply(
     force: &mut [Vec2],
     torque: &mut [f64],
-    i: usize,
-    ri: f64,
+    (i, ri): (usize, f64),
     other: Other,
     (n, t): (Vec2, Vec2),
-    f_n: f64,
-    f_t: f64,
+    (f_n, f_t): (f64, f64),
 ) {
     let on_i = n * f_n + t * f_t;
     force[i] += on_i;
@@ -59,12 +57,10 @@ mod tests {
         apply(
             &mut force,
             &mut torque,
-            0,
-            0.01,
+            (0, 0.01),
             Other::Particle(1, 0.005),
             (n, t),
-            -2.0,
-            0.5,
+            (-2.0, 0.5),
         );
         assert_eq!(force[0] + force[1], Vec2::zeros());
         assert_eq!(force[0], n * -2.0 + t * 0.5);
@@ -74,12 +70,10 @@ mod tests {
         apply(
             &mut wall_force,
             &mut no_torque,
-            1,
-            0.01,
+            (1, 0.01),
             Other::Wall,
             (n, t),
-            -2.0,
-            0.5,
+            (-2.0, 0.5),
         );
         assert_eq!(wall_force[0], Vec2::zeros());
         assert_eq!(wall_force[1], n * -2.0 + t * 0.5);

@@ -120,8 +120,8 @@ pub fn simulation(setup: Setup, threads: usize) -> BenchSim {
     Simulation::builder(setup)
         .detector(detector())
         .law(Coulomb)
+        .threads(threads)
         .build()
-        .with_threads(threads)
 }
 
 /// Median of a sample (sorts it).

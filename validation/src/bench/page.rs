@@ -324,7 +324,7 @@ Detection drops from one NBS call per step (the column \"NBS call without skin\"
 displacement test (the \"detection\" column); the settled packings never rebuild.\n\
 - The skin lends its list to the step instead of copying it (`PairDetector::lend`).\n\
 - The contact store merges each step's sorted contacts into its one list in place (an unread old entry in the way of a new contact waits in a short queue) instead of building a second list (the bytes/particle column measures the result).\n\
-- Threads (`Simulation::with_threads`): pair contacts are computed in parallel over contiguous \
+- Threads (`Builder::threads`): pair contacts are computed in parallel over contiguous \
 chunks of the sorted candidate list and applied on one thread in candidate order, so each force \
 is summed in the serial order. On this shared two-core machine the second core is rarely free, so \
 the multi-thread column measures contention as much as the code.\n\n\

@@ -56,6 +56,11 @@ pub struct Ablation {
 }
 
 impl Ablation {
+    /// The set name of its reruns.
+    fn set(&self) -> String {
+        format!("{PREFIX}{}", self.name)
+    }
+
     /// Whether the alternative needs runs of its own.
     pub fn reruns(&self) -> bool {
         matches!(self.change, Change::Rerun(_))
@@ -151,7 +156,7 @@ fn rerun_of(ab: &Ablation, spec: &RunSpec) -> Option<RunSpec> {
         return None;
     }
     a.id = format!("{}_{PREFIX}{}", spec.id, ab.name);
-    a.set = format!("{PREFIX}{}", ab.name);
+    a.set = ab.set();
     Some(a)
 }
 
@@ -192,10 +197,8 @@ fn with_alternative(all: &[RunResult], ab: &Ablation) -> Option<Vec<RunResult>> 
 /// With any rerun of `ab` stopped by the kernel: how many of those present, and the first
 /// one's reason (a finding over partial runs would mislead, so none is computed).
 fn stopped_reruns(all: &[RunResult], ab: &Ablation) -> Option<String> {
-    let mine: Vec<&RunResult> = all
-        .iter()
-        .filter(|r| r.spec.set == format!("{PREFIX}{}", ab.name))
-        .collect();
+    let set = ab.set();
+    let mine: Vec<&RunResult> = all.iter().filter(|r| r.spec.set == set).collect();
     let failed: Vec<&RunResult> = mine
         .iter()
         .copied()

@@ -38,6 +38,33 @@ pub fn at_drag<'a>(all: &'a [RunResult], r: &RunResult, h: f64) -> Option<&'a Ru
     })
 }
 
+/// The packings of `runs` by slope, lowest first (ties in order of their first run).
+pub fn packings_by_slope(runs: &[&RunResult]) -> Vec<String> {
+    let mut seen: Vec<(f64, String)> = Vec::new();
+    for r in runs {
+        if !seen.iter().any(|(_, p)| *p == r.spec.packing) {
+            seen.push((r.slope_deg, r.spec.packing.clone()));
+        }
+    }
+    seen.sort_by(|a, b| a.0.total_cmp(&b.0));
+    seen.into_iter().map(|(_, p)| p).collect()
+}
+
+/// For each packing of `runs` (lowest slope first), its most reducing pattern and that
+/// pattern's percent change against the unreinforced run.
+pub fn most_reducing(all: &[RunResult], runs: &[&RunResult]) -> Vec<(String, Pattern, f64)> {
+    packings_by_slope(runs)
+        .into_iter()
+        .filter_map(|p| {
+            runs.iter()
+                .filter(|r| r.spec.packing == p && r.spec.pattern != Pattern::None)
+                .filter_map(|r| change_vs_unreinforced(all, r).map(|c| (r.spec.pattern, c)))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(pattern, c)| (p, pattern, c))
+        })
+        .collect()
+}
+
 /// Least-squares line `y = a x + b` (`None` for fewer than two distinct x).
 pub fn fit(points: &[(f64, f64)]) -> Option<(f64, f64)> {
     let n = points.len() as f64;

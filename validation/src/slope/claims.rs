@@ -9,7 +9,10 @@
 use dem_oracles::thesis_quotes::claim_lines as lines;
 use dem_oracles::thesis_quotes::Line;
 
-use super::analysis::{at_drag, change_vs_unreinforced, fit, mean_sd, percent, rank_correlation};
+use super::analysis::{
+    at_drag, change_vs_unreinforced, fit, mean_sd, most_reducing, packings_by_slope, percent,
+    rank_correlation,
+};
 use super::findings::{changes, of_set, realisations, study_runs};
 use super::pattern::Pattern;
 use super::spec::RunResult;
@@ -94,18 +97,6 @@ const ENV32: &[(&str, f64)] = &[("identical-envelope", 3.2)];
 const ENV40: &[(&str, f64)] = &[("identical-envelope", 4.0)];
 const ENV: &[(&str, f64)] = &[("identical-envelope", 3.2), ("identical-envelope", 4.0)];
 
-/// The packings of `runs` by slope, lowest first (names in order of their first run).
-fn packings_by_slope(runs: &[&RunResult]) -> Vec<String> {
-    let mut seen: Vec<(f64, String)> = Vec::new();
-    for r in runs {
-        if !seen.iter().any(|(_, p)| *p == r.spec.packing) {
-            seen.push((r.slope_deg, r.spec.packing.clone()));
-        }
-    }
-    seen.sort_by(|a, b| a.0.total_cmp(&b.0));
-    seen.into_iter().map(|(_, p)| p).collect()
-}
-
 /// Mean of `per_run` over the runs of each packing, packings lowest slope first (`None` when
 /// a packing has no value, so the first entry is always the lowest packing's).
 fn mean_per_packing(
@@ -154,15 +145,9 @@ fn lowest_most_reduced(all: &[RunResult], set: &str, h: f64) -> Option<Measure> 
 
 /// The most reducing pattern of each packing of `runs`, lowest slope first.
 fn best_patterns(all: &[RunResult], runs: &[&RunResult]) -> Vec<Pattern> {
-    packings_by_slope(runs)
-        .iter()
-        .filter_map(|p| {
-            runs.iter()
-                .filter(|r| r.spec.packing == *p && r.spec.pattern != Pattern::None)
-                .filter_map(|r| change_vs_unreinforced(all, r).map(|c| (r.spec.pattern, c)))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map(|(pattern, _)| pattern)
-        })
+    most_reducing(all, runs)
+        .into_iter()
+        .map(|(_, pattern, _)| pattern)
         .collect()
 }
 

@@ -12,7 +12,9 @@
 
 use dem_oracles::thesis_quotes as q;
 
-use super::analysis::{at_drag, change_vs_unreinforced, fit, fit_origin, mean_sd, percent, range};
+use super::analysis::{
+    at_drag, change_vs_unreinforced, fit, fit_origin, mean_sd, most_reducing, percent, range,
+};
 use super::pattern::Pattern;
 use super::spec::RunResult;
 use super::study::{uncertainty_copy, UNCERTAINTY_COPIES};
@@ -395,24 +397,14 @@ pub fn table(all: &[RunResult]) -> String {
 }
 
 fn best_patterns(all: &[RunResult], a: &[&RunResult], b: &[&RunResult]) -> String {
-    let mut out = Vec::new();
-    for runs in [a, b] {
-        let mut keys: Vec<(String, f64)> = runs
-            .iter()
-            .map(|r| (r.spec.packing.clone(), r.spec.h))
-            .collect();
-        keys.dedup();
-        for (p, h) in keys {
-            let best = runs
-                .iter()
-                .filter(|r| r.spec.packing == p && r.spec.h == h && r.spec.pattern != Pattern::None)
-                .filter_map(|r| change_vs_unreinforced(all, r).map(|c| (r.spec.pattern, c)))
-                .min_by(|x, y| x.1.total_cmp(&y.1));
-            if let Some((pat, c)) = best {
-                out.push(format!("{p} H={h}: {} ({c:.0} %)", pat.label()));
-            }
-        }
-    }
+    let out: Vec<String> = [a, b]
+        .into_iter()
+        .filter_map(|runs| Some((runs.first()?.spec.h, most_reducing(all, runs))))
+        .flat_map(|(h, best)| {
+            best.into_iter()
+                .map(move |(p, pat, c)| format!("{p} H={h}: {} ({c:.0} %)", pat.label()))
+        })
+        .collect();
     if out.is_empty() {
         "–".into()
     } else {

@@ -262,7 +262,7 @@ pub fn run(
 }
 
 /// [`run`] with the contact pass on `threads` threads (results bitwise the same for any
-/// count, [`Simulation::with_threads`]) and an observer of every step.
+/// count, [`dem_kernel::Builder::threads`]) and an observer of every step.
 pub fn run_observed<O: StepObserver>(
     spec: &RunSpec,
     packing: &PackingState,
