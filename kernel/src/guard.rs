@@ -27,6 +27,24 @@ pub struct Failure {
     pub quantity: &'static str,
 }
 
+impl Failure {
+    /// The failure of the state after `steps` steps of `dt`.
+    pub(crate) fn at_step(
+        reason: &'static str,
+        particle: usize,
+        quantity: &'static str,
+        steps: u64,
+        dt: f64,
+    ) -> Self {
+        Failure {
+            reason,
+            particle,
+            t: steps as f64 * dt,
+            quantity,
+        }
+    }
+}
+
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(

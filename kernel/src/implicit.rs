@@ -58,7 +58,7 @@
 //! re-solved until they no longer change (an active-set iteration, at most
 //! [`MAX_STATUS_ROUNDS`] rounds).
 
-use crate::contact::ContactForces;
+use crate::contact::{ContactForces, Motion, RelativeVelocity};
 use crate::math::Vec2;
 use crate::Damping;
 
@@ -123,18 +123,36 @@ impl DampedContact {
     /// velocities `q` (as [`ImplicitDamping::effective`] holds them).
     #[inline(always)]
     pub fn relative(&self, q: &[[f64; 3]]) -> (f64, f64) {
-        let qi = q[self.i as usize];
-        let qj = if self.j == WALL {
-            [0.0; 3]
-        } else {
-            q[self.j as usize]
-        };
-        let (dx, dy) = (qj[0] - qi[0], qj[1] - qi[1]);
-        (
-            dx * self.n.x + dy * self.n.y,
-            dx * self.t.x + dy * self.t.y + qi[2] * self.ri + qj[2] * self.rj,
-        )
+        let dv = relative_velocity(q, self.i, self.j, self.ri, self.rj, (self.n, self.t));
+        (dv.normal, dv.tangential)
     }
+}
+
+/// [`RelativeVelocity::between`] bodies `i` and `j` (or [`WALL`]) of radii `ri`, `rj` at the
+/// generalised velocities `q` (`(v_x, v_y, omega)` per disk).
+#[inline(always)]
+fn relative_velocity(
+    q: &[[f64; 3]],
+    i: u32,
+    j: u32,
+    ri: f64,
+    rj: f64,
+    frame: (Vec2, Vec2),
+) -> RelativeVelocity {
+    let motion = |k: u32, r: f64| {
+        let q = q[k as usize];
+        Motion {
+            vel: Vec2::new(q[0], q[1]),
+            omega: q[2],
+            r,
+        }
+    };
+    let j = if j == WALL {
+        Motion::AT_REST
+    } else {
+        motion(j, rj)
+    };
+    RelativeVelocity::between(motion(i, ri), j, frame, true)
 }
 
 /// The dashpot weight of a contact first detected with `overlap` while closing at `dv_n < 0`.
@@ -196,16 +214,9 @@ impl Link {
 fn add_damping(links: &[Link], q: &[[f64; 3]], out: &mut [[f64; 3]]) {
     for l in links {
         let i = l.i as usize;
-        let qi = q[i];
-        let qj = if l.j == WALL {
-            [0.0; 3]
-        } else {
-            q[l.j as usize]
-        };
-        let dvx = qj[0] - qi[0];
-        let dvy = qj[1] - qi[1];
-        let dn = l.cn * (dvx * l.n.x + dvy * l.n.y);
-        let dt = l.ct * (dvx * l.t.x + dvy * l.t.y + qi[2] * l.ri + qj[2] * l.rj);
+        let dv = relative_velocity(q, l.i, l.j, l.ri, l.rj, (l.n, l.t));
+        let dn = l.cn * dv.normal;
+        let dt = l.ct * dv.tangential;
         let fx = dn * l.n.x + dt * l.t.x;
         let fy = dn * l.n.y + dt * l.t.y;
         out[i][0] -= fx;

@@ -2,11 +2,16 @@
 //! contact model of thesis section 3.5, global damping and the central-difference cycle of
 //! section 3.7.
 //!
-//! One time step is the Cundall cycle, visible in [`Simulation::step`]:
-//! 1. detect contacts ([`detect`]: none, all pairs, or a cell search),
-//! 2. contact forces ([`contact`]: geometry, then the force law, then the history update),
-//! 3. sum them with body, external and damping forces,
-//! 4. integrate ([`integrate`]: the closed-form global-damping update of section 3.7).
+//! One time step is the Cundall cycle, [`Simulation::step`], which wires the stages of the
+//! `cycle` module, one file each with its inputs, outputs and tests:
+//! 1. detect contacts ([`detect`]: none, all pairs, or a cell search, [`nbs`], behind a
+//!    [`skin`]),
+//! 2. contact forces (`cycle/pairs.rs`, `cycle/walls.rs`, `cycle/record.rs` over [`contact`]:
+//!    geometry, relative velocity, the force law, the history merge),
+//! 3. external forces ([`external`]),
+//! 4. velocities (`cycle/explicit_velocities.rs`: the closed-form global-damping update of
+//!    section 3.7, [`integrate`]; or `cycle/implicit_velocities.rs` over [`implicit`]),
+//! 5. positions and the guard rails (`cycle/positions.rs`, [`guard`]).
 //!
 //! What a scene uses is composed at compile time through the type parameters of
 //! [`Simulation`]: the pair detector, the tangential law, the external forces and the energy
@@ -15,6 +20,7 @@
 
 pub mod builder;
 pub mod contact;
+mod cycle;
 pub mod detect;
 pub mod external;
 pub mod guard;

@@ -15,20 +15,12 @@
 //! The velocities are the latest half-step values `V^{T - dT/2}`, so the dashpot reads the
 //! velocity lagged by half a step (the thesis reading of section 3.7).
 
+use super::relative::RelativeVelocity;
 use super::store::SpringHistory;
 use super::tangential::TangentialLaw;
 use super::ContactGeometry;
 use crate::material::ContactPhysics;
 use crate::scheme::{HistoryUpdate, Onset};
-
-/// Relative velocity of body j with respect to body i at the contact point.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RelativeVelocity {
-    /// Normal component `dV_n`.
-    pub normal: f64,
-    /// Tangential component `dV_t` (zero when the tangential law is inactive).
-    pub tangential: f64,
-}
 
 /// The applied contact force on body i, split into its spring and dashpot parts.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]

@@ -6,6 +6,7 @@
 //! (a merge, O(contacts)), carries the history of contacts that persist, starts new ones at
 //! zero, and drops the ones that ended. No hashing, so iteration order is defined.
 
+use super::apply::Other;
 use crate::math::Vec2;
 
 /// The spring part of a contact force at the end of the last step it was active, in the
@@ -26,6 +27,12 @@ pub struct SpringHistory {
 pub fn pair_key(i: usize, j: usize) -> u64 {
     debug_assert!(i < j);
     ((i as u64) << 32) | j as u64
+}
+
+/// Key of the contact of disk `i` with wall `w` (sorted by wall, then disk).
+#[inline(always)]
+pub fn wall_key(w: usize, i: usize) -> u64 {
+    ((w as u64) << 32) | i as u64
 }
 
 /// The two indices packed in a key.
@@ -180,6 +187,33 @@ impl ContactStore {
             self.hist.push(h);
         }
         self.finish();
+    }
+}
+
+/// The contact histories of one simulation: disk-disk pairs (keys [`pair_key`]) and
+/// disk-wall contacts (keys [`wall_key`]).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Histories {
+    /// Disk-disk contacts.
+    pub pairs: ContactStore,
+    /// Disk-wall contacts.
+    pub walls: ContactStore,
+}
+
+impl Histories {
+    /// The store of contacts with `other`: the pair store for a particle, the wall store
+    /// for a wall.
+    #[inline(always)]
+    pub fn with(&mut self, other: Other) -> &mut ContactStore {
+        match other {
+            Other::Particle(..) => &mut self.pairs,
+            Other::Wall => &mut self.walls,
+        }
+    }
+
+    /// Contacts in both stores.
+    pub fn len(&self) -> usize {
+        self.pairs.len() + self.walls.len()
     }
 }
 

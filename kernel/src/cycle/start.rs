@@ -1,0 +1,100 @@
+//! Stage 0, once: the contacts that exist at t = 0 start with `F_n = -K_n overlap`
+//! (compression) and `F_t = 0` (DESIGN.md, Contacts), so a packing built with overlaps starts
+//! at rest instead of with springs that are not yet loaded.
+//!
+//! Inputs: the detector, the particles and walls, `K_n`. Outputs: the histories and the
+//! number of contacts started.
+
+use crate::contact::store::{pair_key, wall_key, Histories};
+use crate::contact::{ContactGeometry, SpringHistory};
+use crate::detect::PairDetector;
+use crate::particles::Particles;
+use crate::wall::Wall;
+
+/// Starts the contacts present in `p` against each other (found by `detector`, with
+/// `candidates` as its scratch list) and against `walls`; returns how many were started.
+pub(crate) fn start_contacts<D: PairDetector>(
+    detector: &mut D,
+    p: &Particles,
+    walls: &[Wall],
+    kn: f64,
+    candidates: &mut Vec<(u32, u32)>,
+    histories: &mut Histories,
+) -> usize {
+    let initial = |geo: &ContactGeometry| SpringHistory {
+        f_n: -kn * geo.overlap,
+        f_t: 0.0,
+        n: geo.n,
+    };
+    if D::ACTIVE {
+        detector.candidates(&p.pos, &p.radius, candidates);
+        histories.pairs.begin();
+        for &(i, j) in candidates.iter() {
+            let (i, j) = (i as usize, j as usize);
+            if let Some(geo) = ContactGeometry::disks(p.pos[i], p.radius[i], p.pos[j], p.radius[j])
+            {
+                histories.pairs.keep(pair_key(i, j), initial(&geo));
+            }
+        }
+        histories.pairs.finish();
+    }
+    histories.walls.begin();
+    for (w, wall) in walls.iter().enumerate() {
+        for i in 0..p.len() {
+            if let Some(geo) = ContactGeometry::wall(p.pos[i], p.radius[i], wall) {
+                histories.walls.keep(wall_key(w, i), initial(&geo));
+            }
+        }
+    }
+    histories.walls.finish();
+    histories.len()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cycle::testing::two_disks;
+    use crate::detect::{AllPairs, NoPairs};
+    use crate::math::Vec2;
+
+    /// Two overlapping disks on a floor that one of them presses into: two contacts, each
+    /// compressed by `K_n` times its own overlap, with no tangential force; without a pair
+    /// detector only the wall contact starts.
+    #[test]
+    fn contacts_at_t0_start_compressed() {
+        let (mut p, physics) = two_disks(0.0195);
+        p.pos[0].y = 0.0098;
+        p.pos[1].y = 0.0102;
+        let floor = Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap();
+        let mut h = Histories::default();
+        let started = start_contacts(
+            &mut AllPairs,
+            &p,
+            &[floor],
+            physics.kn,
+            &mut Vec::new(),
+            &mut h,
+        );
+        assert_eq!(started, 2);
+        let (_, pair) = h.pairs.iter().next().unwrap();
+        let geo = ContactGeometry::disks(p.pos[0], 0.01, p.pos[1], 0.01).unwrap();
+        assert_eq!(pair.f_n, -physics.kn * geo.overlap);
+        assert_eq!((pair.f_t, pair.n), (0.0, geo.n));
+        let (key, wall) = h.walls.iter().next().unwrap();
+        assert_eq!(key, wall_key(0, 0));
+        assert!((wall.f_n + physics.kn * 2e-4).abs() < 1e-12 * physics.kn);
+
+        let mut h = Histories::default();
+        assert_eq!(
+            start_contacts(
+                &mut NoPairs,
+                &p,
+                &[floor],
+                physics.kn,
+                &mut Vec::new(),
+                &mut h
+            ),
+            1
+        );
+    }
+}

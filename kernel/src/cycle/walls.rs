@@ -1,0 +1,90 @@
+//! Stage 2 for disk-wall contacts: every disk touching every wall (there are few walls, so no
+//! detection), resolved and recorded ([`super::record`]) in key order (wall, then disk).
+//!
+//! Inputs: [`ContactInput`] and the walls. Outputs: [`ContactOutput`], with the wall
+//! histories merged, and the first disk whose centre reached a wall (an overlap of
+//! [`MAX_OVERLAP_FRACTION`] of its radius).
+
+use super::record::{ContactInput, ContactOutput};
+use crate::contact::apply::Other;
+use crate::contact::store::wall_key;
+use crate::contact::tangential::TangentialLaw;
+use crate::contact::{ContactGeometry, Motion, RelativeVelocity};
+use crate::guard::MAX_OVERLAP_FRACTION;
+use crate::ledger::EnergyLedger;
+use crate::wall::Wall;
+
+/// The wall contacts, recorded into `out`; returns the first disk (in key order) of a contact
+/// deeper than allowed.
+pub(crate) fn pass<T: TangentialLaw, L: EnergyLedger, const DEFERRED: bool>(
+    input: &ContactInput,
+    walls: &[Wall],
+    out: &mut ContactOutput<L>,
+) -> Option<usize> {
+    let p = input.particles;
+    let mut too_deep = None;
+    out.histories.walls.begin();
+    for (w, wall) in walls.iter().enumerate() {
+        for i in 0..p.len() {
+            let r = p.radius[i];
+            let Some(geo) = ContactGeometry::wall(p.pos[i], r, wall) else {
+                continue;
+            };
+            if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * r {
+                too_deep = Some(i);
+            }
+            let disk = Motion {
+                vel: p.vel[i],
+                omega: p.omega[i],
+                r,
+            };
+            let dv = RelativeVelocity::between(disk, Motion::AT_REST, (geo.n, geo.t), T::ACTIVE);
+            let key = wall_key(w, i);
+            let previous = out.histories.walls.previous(key);
+            out.record::<T, DEFERRED>(input, i, Other::Wall, &geo, dv, previous, key);
+        }
+    }
+    out.histories.walls.finish();
+    too_deep
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::tangential::Frictionless;
+    use crate::cycle::testing::{input, two_disks, Scratch};
+    use crate::math::Vec2;
+
+    /// Two disks on a floor, one pressing in: only it gets a force, straight up, and its
+    /// history is kept under the floor's key; a disk whose centre is below the floor is
+    /// reported.
+    #[test]
+    fn a_pressed_disk_is_pushed_out_along_the_wall_normal() {
+        let (mut p, physics) = two_disks(0.05);
+        p.pos[0].y = 0.0099;
+        p.pos[1].y = 0.0101;
+        // A new contact's spring starts at zero: disk 0 is moving into the floor.
+        p.vel[0].y = -0.1;
+        let floor = Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap();
+        let inp = input(&p, &physics);
+        let mut s = Scratch::new(2);
+        assert_eq!(
+            pass::<Frictionless, _, false>(&inp, &[floor], &mut s.output()),
+            None
+        );
+        assert_eq!(s.force[0].x, 0.0);
+        assert!(s.force[0].y > 0.0, "{}", s.force[0]);
+        assert_eq!(s.force[1], Vec2::zeros());
+        let keys: Vec<u64> = s.histories.walls.iter().map(|(k, _)| k).collect();
+        assert_eq!(keys, vec![wall_key(0, 0)]);
+
+        let mut q = p.clone();
+        q.pos[1].y = -1e-4;
+        let inp = input(&q, &physics);
+        let mut s = Scratch::new(2);
+        assert_eq!(
+            pass::<Frictionless, _, false>(&inp, &[floor], &mut s.output()),
+            Some(1)
+        );
+    }
+}
