@@ -53,7 +53,7 @@ struct Settled {
 
 fn settle(options: SchemeOptions, dt: f64) -> Settled {
     let mut sim = simulation(options, dt);
-    let steps = (T_END / dt).round() as u64;
+    let steps = dem_kernel::steps_in(T_END, dt);
     let start = Instant::now();
     let mut formed = false;
     for n in 0..steps {

@@ -99,7 +99,7 @@ fn implicit_damping_is_stable_where_the_lagged_dashpot_blows_up() {
     let probe = CaseOptions::thesis(1e-4, 0.0, 0.0);
     let omega = compare::wall::oracle(&probe).omega();
     let dt = 1.0 / omega;
-    let steps = (2.0 / dt) as usize;
+    let steps = dem_kernel::steps_in(2.0, dt) as usize;
     for beta in [0.1, 1.0, 10.0] {
         let opt = second_order(dt, beta, 0.0);
         let s = wall::run(&opt, steps);

@@ -115,7 +115,7 @@ fn a_small_heap_settles_by_the_criterion_and_round_trips_exactly_through_its_fil
         (0.2..6.0).contains(&t) && last < 1e-4,
         "t = {t}, v = {last}"
     );
-    assert!(!state.pairs.is_empty() && !state.wall_contacts.is_empty());
+    assert!(!state.contacts.pairs.is_empty() && !state.contacts.walls.is_empty());
     assert_eq!(state.particles.len(), s.disks.len());
 
     let text = file::to_toml(&state, "test packing");

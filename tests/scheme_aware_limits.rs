@@ -214,7 +214,7 @@ fn the_impact_bound_is_warned_and_is_where_the_step_guard_trips() {
     let drop = |name: &str, f: f64| {
         let dir = workdir(name);
         let dt = f * limit;
-        let steps = (2.0 / dt).round();
+        let steps = dem_kernel::steps_in(2.0, dt) as f64;
         let text = format!(
             "gravity = [0.0, -9.81]\n[material]\ndensity = 2560.0\nkn = 200.0\n\
              friction_angle_deg = 0.0\nbeta = 0.0\nalpha = 0.0\n[time]\ndt = {dt:?}\n\

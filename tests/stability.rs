@@ -59,7 +59,7 @@ fn collision_limits_bracket_the_prediction() {
 fn packing_limits_bracket_the_prediction() {
     let packing = Packing::settle(10, 10, 200.0);
     assert!(packing.residual_speed < 1e-6, "{}", packing.residual_speed);
-    assert!(packing.pairs.len() > 150, "a connected packing");
+    assert!(packing.contacts.pairs.len() > 150, "a connected packing");
     for q in [
         Params::new(0.002, 0.0, 200.0, 1.0),
         Params::new(0.15, 3.0, 200.0, 1.0),

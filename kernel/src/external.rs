@@ -1,6 +1,7 @@
 //! External forces a scene adds per particle (thesis 3.7, the sum of F_E(i)): drag,
 //! reinforcement springs and the like live in the scene, not in the kernel.
 
+use crate::clock::StepClock;
 use crate::math::Vec2;
 use crate::particles::Particles;
 
@@ -10,9 +11,9 @@ pub trait ExternalForces: Send {
     const ACTIVE: bool;
 
     /// Adds this step's external forces into `force` (one entry per particle, zeroed by the
-    /// kernel). `t` is the time of the step's positions, `particles` the state at that time
-    /// (velocities are the half-step values before the step).
-    fn accumulate(&mut self, t: f64, particles: &Particles, force: &mut [Vec2]);
+    /// kernel). `clock` is the step's index and the time of its positions, `particles` the
+    /// state at that time (velocities are the half-step values before the step).
+    fn accumulate(&mut self, clock: StepClock, particles: &Particles, force: &mut [Vec2]);
 }
 
 /// No external forces.
@@ -22,7 +23,7 @@ pub struct NoExternal;
 impl ExternalForces for NoExternal {
     const ACTIVE: bool = false;
 
-    fn accumulate(&mut self, _: f64, _: &Particles, _: &mut [Vec2]) {}
+    fn accumulate(&mut self, _: StepClock, _: &Particles, _: &mut [Vec2]) {}
 }
 
 /// A constant force per particle (a body force other than gravity, a test load).
@@ -32,7 +33,7 @@ pub struct ConstantForces(pub Vec<Vec2>);
 impl ExternalForces for ConstantForces {
     const ACTIVE: bool = true;
 
-    fn accumulate(&mut self, _: f64, _: &Particles, force: &mut [Vec2]) {
+    fn accumulate(&mut self, _: StepClock, _: &Particles, force: &mut [Vec2]) {
         for (f, c) in force.iter_mut().zip(&self.0) {
             *f += *c;
         }

@@ -39,7 +39,7 @@ impl Failure {
         Failure {
             reason,
             particle,
-            t: steps as f64 * dt,
+            t: crate::clock::StepClock::at(steps, dt).t,
             quantity,
         }
     }

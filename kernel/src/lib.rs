@@ -19,6 +19,7 @@
 //! and [`NoLedger`], and its step does no pair, tangential, external or bookkeeping work.
 
 pub mod builder;
+pub mod clock;
 pub mod contact;
 mod cycle;
 pub mod detect;
@@ -31,12 +32,14 @@ pub mod material;
 pub mod math;
 pub mod nbs;
 pub mod particles;
+pub mod saved;
 pub mod scheme;
 pub mod simulation;
 pub mod skin;
 pub mod wall;
 
 pub use builder::Builder;
+pub use clock::{interval_steps, steps_covering, steps_in, whole_steps, StepClock, StepsError};
 pub use contact::tangential::{Coulomb, DissipativeCoulomb, Frictionless, TangentialLaw};
 pub use detect::{AllPairs, NoPairs, PairDetector};
 pub use external::{ExternalForces, NoExternal};
@@ -46,6 +49,7 @@ pub use material::{ContactPhysics, MassModel, Material};
 pub use math::Vec2;
 pub use nbs::Nbs;
 pub use particles::Particles;
+pub use saved::SavedContacts;
 pub use scheme::{Damping, HistoryUpdate, Onset, SchemeOptions, StartVelocity, NUMERICS};
 pub use simulation::{PhaseTimes, Setup, Simulation};
 pub use skin::Skin;

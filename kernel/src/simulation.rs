@@ -5,6 +5,7 @@
 use std::marker::PhantomData;
 use std::time::{Duration, Instant};
 
+use crate::clock::StepClock;
 use crate::contact::store::{pair_key, unpack_key, wall_key, Histories};
 use crate::contact::tangential::TangentialLaw;
 use crate::contact::SpringHistory;
@@ -24,6 +25,7 @@ use crate::ledger::{EnergyLedger, GlobalDamping, LedgerTotals};
 use crate::material::{ContactPhysics, Material};
 use crate::math::Vec2;
 use crate::particles::Particles;
+use crate::saved::SavedContacts;
 use crate::scheme::{SchemeOptions, StartVelocity};
 use crate::wall::Wall;
 
@@ -208,9 +210,9 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         // 3. External forces (body force and damping enter the update below).
         if E::ACTIVE {
             self.external_force.fill(Vec2::zeros());
-            let t = self.time();
+            let now = StepClock::at(self.steps_done, self.dt);
             self.external
-                .accumulate(t, &self.particles, &mut self.external_force);
+                .accumulate(now, &self.particles, &mut self.external_force);
         }
         // 4. Newton's law, central difference with global damping.
         if implicit {
@@ -310,27 +312,32 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
     }
 
     /// Replaces the contact history with one saved from a running simulation (a packing file's
-    /// or a checkpoint's contacts), so the run resumes exactly. The saved history is the one of
-    /// the last step taken, i.e. it lags the saved positions by one step, so the next step adds
-    /// its spring increment (unlike the first step after [`Self::new`], whose history describes
-    /// the initial positions). The particles must carry the saved half-step velocities. Entries
-    /// are `(i, j, history)` with `i < j` for pairs and `(wall, particle, history)` for walls,
-    /// each list sorted and without duplicates. `steps_done` sets the step counter (0 to restart
-    /// the clock at t = 0).
-    pub fn load_history(
-        &mut self,
-        steps_done: u64,
-        pairs: impl IntoIterator<Item = (usize, usize, SpringHistory)>,
-        walls: impl IntoIterator<Item = (usize, usize, SpringHistory)>,
-    ) {
+    /// or a checkpoint's contacts, [`Self::saved_contacts`]), so the run resumes exactly. The
+    /// saved history is the one of the last step taken, i.e. it lags the saved positions by one
+    /// step, so the next step adds its spring increment (unlike the first step of a fresh
+    /// simulation, whose history describes the initial positions). The particles must carry
+    /// the saved half-step velocities. `steps_done` sets the step counter (0 to restart the
+    /// clock at t = 0).
+    pub fn load_history(&mut self, steps_done: u64, saved: &SavedContacts) {
         self.steps_done = steps_done;
         self.history_describes_positions = false;
         self.histories
             .pairs
-            .load(pairs.into_iter().map(|(i, j, h)| (pair_key(i, j), h)));
+            .load(saved.pairs.iter().map(|&(i, j, h)| (pair_key(i, j), h)));
         self.histories
             .walls
-            .load(walls.into_iter().map(|(w, i, h)| (wall_key(w, i), h)));
+            .load(saved.walls.iter().map(|&(w, i, h)| (wall_key(w, i), h)));
+    }
+
+    /// The contact history after the last step, for [`Self::load_history`].
+    pub fn saved_contacts(&self) -> SavedContacts {
+        SavedContacts {
+            pairs: self.pair_contacts().map(|(i, j, h)| (i, j, *h)).collect(),
+            walls: self
+                .wall_contact_list()
+                .map(|(w, i, h)| (w, i, *h))
+                .collect(),
+        }
     }
 
     /// The contact force (springs and dashpots) on each particle in the last step, N; zero
@@ -341,7 +348,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
 
     /// Time of the current positions, `steps * dT`.
     pub fn time(&self) -> f64 {
-        self.steps_done as f64 * self.dt
+        StepClock::at(self.steps_done, self.dt).t
     }
 
     /// Steps taken so far.

@@ -134,7 +134,7 @@ impl Frame {
 /// moves the product by less than half a unit of dt's last decimal, far below dt, so distinct
 /// steps keep distinct, ordered times; a dt with more than 17 decimals is left as the product.
 pub fn output_time(step: u64, dt: f64) -> f64 {
-    let t = step as f64 * dt;
+    let t = dem_kernel::StepClock::at(step, dt).t;
     match decimals(dt) {
         Some(d) => format!("{t:.d$}").parse().unwrap_or(t),
         None => t,
@@ -339,7 +339,7 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
         .build();
     if let Some(saved) = scene.saved_history() {
         // A packing file: resume from its contact history and half-step velocities.
-        sim.load_history(0, saved.pairs.iter().copied(), saved.walls.iter().copied());
+        sim.load_history(0, saved);
     }
     // Energy growth in a run that can only lose energy (scenes have no external forces and
     // beta, alpha >= 0): see `stability::guard` for the tolerance and the cost.

@@ -18,11 +18,11 @@ mod tests;
 mod time;
 mod wall_load;
 
-use dem_kernel::{SchemeOptions, Setup};
+use dem_kernel::{SavedContacts, SchemeOptions, Setup};
 
 pub use error::SceneError;
 pub use file::{DampingName, OnsetName, Scheme, SlidingSplit, Start, TangentialHistory};
-pub use saved::{SavedHistory, FORMAT_VERSION};
+pub use saved::FORMAT_VERSION;
 pub use slope_table::{PatternName, SlopeTable, SurfaceRuleName};
 pub use stability::{advice, Advice};
 
@@ -38,7 +38,7 @@ pub struct Scene {
     onset: OnsetName,
     damping: DampingName,
     sliding: SlidingSplit,
-    saved: Option<SavedHistory>,
+    saved: Option<SavedContacts>,
     slope: Option<SlopeTable>,
     warnings: Vec<String>,
 }
@@ -182,7 +182,7 @@ impl Scene {
     /// The saved contact history of a packing file (`format_version` given), to be loaded
     /// with [`dem_kernel::Simulation::load_history`] so the run resumes exactly; `None` for a
     /// plain scene, whose initial contacts start from their overlaps.
-    pub fn saved_history(&self) -> Option<&SavedHistory> {
+    pub fn saved_history(&self) -> Option<&SavedContacts> {
         self.saved.as_ref()
     }
 

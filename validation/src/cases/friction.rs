@@ -113,7 +113,7 @@ impl FrictionCase {
         let n = setup.walls[0].normal;
         let t = Vec2::new(n.y, -n.x);
         let mut sim = Simulation::builder(setup).law(DissipativeCoulomb).build();
-        let steps = (self.duration() / dt).round() as u64;
+        let steps = dem_kernel::steps_in(self.duration(), dt);
         for _ in 0..steps {
             sim.step().ok()?;
         }

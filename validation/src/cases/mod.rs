@@ -38,7 +38,7 @@ pub struct OverlapSeries {
 impl OverlapSeries {
     /// Time of step n.
     pub fn time(&self, n: usize) -> f64 {
-        n as f64 * self.dt
+        dem_kernel::StepClock::at(n as u64, self.dt).t
     }
 
     /// Number of recorded steps (entries).

@@ -242,8 +242,7 @@ impl PackingModes {
                 .detector(Nbs::new())
                 .law(T::default())
                 .build();
-            let (pairs, walls) = (&self.packing.pairs, &self.packing.walls);
-            sim.load_history(0, pairs.iter().copied(), walls.iter().copied());
+            sim.load_history(0, &self.packing.contacts);
             sim
         };
         let (mut base, mut copy) = (run(base), run(copy));

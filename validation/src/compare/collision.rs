@@ -41,7 +41,7 @@ pub struct CollisionResult {
 
 /// Runs the collision for `t_end` (long enough for the disks to separate) and measures it.
 pub fn measure(opt: &CaseOptions, t_end: f64) -> CollisionResult {
-    let steps = (t_end / opt.dt).round() as usize;
+    let steps = dem_kernel::steps_in(t_end, opt.dt) as usize;
     let s = collision::run(opt, steps);
     evaluate(opt, &s)
 }
@@ -67,7 +67,7 @@ pub fn evaluate(opt: &CaseOptions, s: &CollisionSeries) -> CollisionResult {
         restitution_oracle: o.restitution().expect("the no-tension contact always ends"),
         momentum_change: (m * (u1 + u2) - p0).abs() / p0,
         kinetic_change: (k_end - k0) / k0,
-        duration: duration_steps as f64 * opt.dt,
+        duration: dem_kernel::StepClock::at(duration_steps as u64, opt.dt).t,
         duration_oracle: o
             .contact_duration()
             .expect("the no-tension contact always ends"),

@@ -51,6 +51,6 @@ pub fn errors(opt: &CaseOptions, series: &OverlapSeries) -> WallErrors {
 
 /// Runs the case to `t_end` (rounded to whole steps) and returns its errors.
 pub fn run_errors(opt: &CaseOptions, t_end: f64) -> WallErrors {
-    let steps = (t_end / opt.dt).round() as usize;
+    let steps = dem_kernel::steps_in(t_end, opt.dt) as usize;
     errors(opt, &wall::run(opt, steps))
 }

@@ -7,7 +7,7 @@
 //! loaded set is fixed at t = 0; here it is re-evaluated every step from the current centres
 //! (a particle pushed below the line is no longer loaded).
 
-use dem_kernel::{ExternalForces, Particles, Vec2};
+use dem_kernel::{ExternalForces, Particles, StepClock, Vec2};
 
 /// A horizontal body force on the particles above a line, with the thesis's triangular ramp.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,8 +50,8 @@ impl HorizontalBodyForce {
 impl ExternalForces for HorizontalBodyForce {
     const ACTIVE: bool = true;
 
-    fn accumulate(&mut self, t: f64, particles: &Particles, force: &mut [Vec2]) {
-        let f = self.fraction(t) * self.g;
+    fn accumulate(&mut self, clock: StepClock, particles: &Particles, force: &mut [Vec2]) {
+        let f = self.fraction(clock.t) * self.g;
         if f == 0.0 {
             return;
         }

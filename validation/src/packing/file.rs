@@ -29,7 +29,7 @@ fn pair(v: Vec2) -> String {
 /// Whole multiple of `dt` near `target` (the run length and output interval of the file as a
 /// scene; the scene reader needs whole numbers of steps).
 fn whole(target: f64, dt: f64) -> f64 {
-    (target / dt).round().max(1.0) * dt
+    dem_kernel::interval_steps(target, dt) as f64 * dt
 }
 
 /// What a scene file written from a packing state says beyond the state itself: the run of its
@@ -77,7 +77,7 @@ pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -
     let m = &state.material;
     let _ = writeln!(s, "format_version = {FORMAT_VERSION}");
     let _ = writeln!(s, "particle_count = {}", state.particles.len());
-    let contacts = state.pairs.len() + state.wall_contacts.len();
+    let contacts = state.contacts.len();
     let _ = writeln!(s, "contact_count = {contacts}");
     let _ = writeln!(s, "gravity = {}\n", pair(state.gravity));
     let _ = writeln!(s, "[material]");
@@ -144,10 +144,10 @@ pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -
             pair(h.n)
         );
     };
-    for (i, j, h) in &state.pairs {
+    for (i, j, h) in &state.contacts.pairs {
         contact(&mut s, &format!("i = {i}\nj = {j}"), h);
     }
-    for (w, i, h) in &state.wall_contacts {
+    for (w, i, h) in &state.contacts.walls {
         contact(&mut s, &format!("i = {i}\nwall = {w}"), h);
     }
     s.push_str(extras.tail);
@@ -174,7 +174,6 @@ pub fn saved_state(scene: &Scene) -> Option<PackingState> {
         material: setup.material,
         gravity: setup.gravity,
         dt: setup.dt,
-        pairs: saved.pairs.clone(),
-        wall_contacts: saved.walls.clone(),
+        contacts: saved.clone(),
     })
 }

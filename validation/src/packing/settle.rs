@@ -114,7 +114,7 @@ pub fn settle<E: ExternalForces>(
     mut observe: impl FnMut(f64, &Particles),
 ) -> Result<Settled, SettleError> {
     let dt = sim.dt();
-    let per_check = ((criterion.check_every / dt).round() as u64).max(1);
+    let per_check = dem_kernel::interval_steps(criterion.check_every, dt);
     let mut history = Vec::new();
     observe(sim.time(), sim.particles());
     loop {

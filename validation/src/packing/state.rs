@@ -2,7 +2,7 @@
 //! run resumes from exactly.
 
 use crate::detection::{detector, Detector};
-use dem_kernel::contact::SpringHistory;
+use dem_kernel::SavedContacts;
 use dem_kernel::{
     DissipativeCoulomb, EnergyLedger, ExternalForces, Material, NoExternal, NoLedger, Particles,
     SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
@@ -40,10 +40,8 @@ pub struct PackingState {
     pub gravity: Vec2,
     /// Time step, s.
     pub dt: f64,
-    /// Disk-disk contact history `(i, j, history)`, `i < j`, sorted.
-    pub pairs: Vec<(usize, usize, SpringHistory)>,
-    /// Disk-wall contact history `(wall, particle, history)`, sorted.
-    pub wall_contacts: Vec<(usize, usize, SpringHistory)>,
+    /// The contact history of the last step taken.
+    pub contacts: SavedContacts,
 }
 
 impl PackingState {
@@ -58,11 +56,7 @@ impl PackingState {
             material: *sim.material(),
             gravity,
             dt: sim.dt(),
-            pairs: sim.pair_contacts().map(|(i, j, h)| (i, j, *h)).collect(),
-            wall_contacts: sim
-                .wall_contact_list()
-                .map(|(w, i, h)| (w, i, *h))
-                .collect(),
+            contacts: sim.saved_contacts(),
         }
     }
 
@@ -83,11 +77,7 @@ impl PackingState {
             options: SchemeOptions::default(),
         };
         let mut sim = settling_sim(setup, external);
-        sim.load_history(
-            0,
-            self.pairs.iter().copied(),
-            self.wall_contacts.iter().copied(),
-        );
+        sim.load_history(0, &self.contacts);
         sim
     }
 }

@@ -464,7 +464,7 @@ fn body_force_packing(
 /// the no-tension clamp bounds it, and it shows as forces flipping sign every step instead).
 fn stable_at(specimen: &Specimen, material: Material, dt: f64, trial: f64) -> bool {
     let mut sim = settling_sim(setup(specimen, material, dt), NoExternal);
-    let steps = (trial / dt).round() as u64;
+    let steps = dem_kernel::steps_in(trial, dt);
     for _ in 0..steps {
         if let Err(Failure { .. }) = sim.step() {
             return false;

@@ -44,7 +44,7 @@ pub struct Settled {
 /// kernel stopped the run.
 pub fn settle(options: SchemeOptions, dt: f64) -> Option<Settled> {
     let mut sim = simulation(options, dt);
-    let steps = (T_END / dt).round() as u64;
+    let steps = dem_kernel::steps_in(T_END, dt);
     for _ in 0..steps {
         sim.step().ok()?;
     }

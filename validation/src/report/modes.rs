@@ -65,7 +65,7 @@ pub fn measure(
 ) -> Measured {
     let step = modes.linear.step(method, dt);
     let radius = spectral_radius(&step);
-    let steps = (DURATION / dt).round() as usize;
+    let steps = dem_kernel::steps_in(DURATION, dt) as usize;
     let run = modes
         .response(options, dt, steps)
         .map(|r: Response| {

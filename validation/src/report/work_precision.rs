@@ -42,7 +42,7 @@ pub fn steps(scene: Scene, dt: f64) -> usize {
         Scene::Wall => wall::duration(MassModel::Sphere),
         Scene::Collision => collision::duration(MassModel::Sphere),
     };
-    (t / dt).round() as usize
+    dem_kernel::steps_in(t, dt) as usize
 }
 
 /// The error of a scene's run (`None`: unstable): the max overlap error over `m g / k` on the

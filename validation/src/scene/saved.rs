@@ -7,7 +7,7 @@
 //! [`dem_kernel::Simulation::load_history`] instead of being restarted from the overlaps.
 
 use dem_kernel::contact::SpringHistory;
-use dem_kernel::Vec2;
+use dem_kernel::{SavedContacts, Vec2};
 
 use super::error::{Key, SceneError};
 use super::file::{ContactFile, SceneFile};
@@ -15,15 +15,6 @@ use super::file::{ContactFile, SceneFile};
 /// The packing-file format version this build reads and writes. Version 2 added the
 /// required `particle_count` and `contact_count`; version 1 files (without them) are refused.
 pub const FORMAT_VERSION: i64 = 2;
-
-/// A saved contact history, each list sorted by its key without duplicates.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct SavedHistory {
-    /// `(i, j, history)`, `i < j`, sorted by `(i, j)`.
-    pub pairs: Vec<(usize, usize, SpringHistory)>,
-    /// `(wall, particle, history)`, sorted by `(wall, particle)`.
-    pub walls: Vec<(usize, usize, SpringHistory)>,
-}
 
 /// Whether `file` is a saved state: `format_version` is [`FORMAT_VERSION`] and its counts match
 /// the entries the file holds (checked before anything else, so a file cut short is reported
@@ -100,8 +91,8 @@ pub(super) fn saved_history(
     contacts: &[ContactFile],
     particles: usize,
     walls: usize,
-) -> Result<SavedHistory, SceneError> {
-    let mut saved = SavedHistory::default();
+) -> Result<SavedContacts, SceneError> {
+    let mut saved = SavedContacts::default();
     for (k, c) in contacts.iter().enumerate() {
         let key = |name| Key::entry("contacts", k, name);
         let f_n = key("f_n").finite(c.f_n)?;

@@ -1,14 +1,10 @@
 //! `[time]`: the time step, the run length and the output interval as whole numbers of steps,
 //! and the scheme options.
 
+use dem_kernel::StepsError;
+
 use super::error::{Key, SceneError};
 use super::file::{DampingName, OnsetName, Scheme, Start, TangentialHistory, TimeFile};
-
-/// Relative tolerance on "a whole number of steps".
-const WHOLE_TOLERANCE: f64 = 1e-9;
-
-/// The largest step count accepted: beyond 2^53 steps a count is no longer exact in f64.
-const MAX_STEPS: f64 = 9_007_199_254_740_992.0;
 
 /// The validated `[time]` table.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -44,25 +40,21 @@ pub(super) fn timing(file: &TimeFile) -> Result<Timing, SceneError> {
     })
 }
 
-/// `span / dt` when it is a whole number (to [`WHOLE_TOLERANCE`] relative) of at least one step.
+/// `span / dt` when it is a whole number of at least one step ([`dem_kernel::whole_steps`]),
+/// or the error naming the key.
 fn whole_steps(key: Key, span: f64, dt: f64) -> Result<u64, SceneError> {
     let span = key.positive(span)?;
-    let ratio = span / dt;
-    let n = ratio.round();
-    if n > MAX_STEPS {
-        return Err(key.error(format!(
-            "{span} s is {ratio} steps of time.dt = {dt} s, more than the 2^53 a run can count"
-        )));
-    }
-    if n < 1.0 {
-        return Err(key.error(format!(
-            "must be at least one step of time.dt = {dt} s, got {span} s"
-        )));
-    }
-    if (ratio - n).abs() > WHOLE_TOLERANCE * n {
-        return Err(key.error(format!(
-            "must be a whole number of steps of time.dt = {dt} s, got {span} s = {ratio} steps"
-        )));
-    }
-    Ok(n as u64)
+    dem_kernel::whole_steps(span, dt).map_err(|e| {
+        key.error(match e {
+            StepsError::TooMany { ratio } => format!(
+                "{span} s is {ratio} steps of time.dt = {dt} s, more than the 2^53 a run can count"
+            ),
+            StepsError::BelowOneStep => {
+                format!("must be at least one step of time.dt = {dt} s, got {span} s")
+            }
+            StepsError::NotWhole { ratio } => format!(
+                "must be a whole number of steps of time.dt = {dt} s, got {span} s = {ratio} steps"
+            ),
+        })
+    })
 }

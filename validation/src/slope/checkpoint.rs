@@ -11,7 +11,7 @@
 //! state), so a damaged or foreign file restarts the run instead of crashing it.
 
 use dem_kernel::contact::SpringHistory;
-use dem_kernel::{LedgerTotals, Particles, Vec2};
+use dem_kernel::{LedgerTotals, Particles, SavedContacts, Vec2};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::springs::{Spring, Springs};
@@ -102,10 +102,8 @@ pub struct Restored {
     pub theta: Vec<f64>,
     /// Half-step angular velocities.
     pub omega: Vec<f64>,
-    /// Pair histories.
-    pub pairs: Vec<(usize, usize, SpringHistory)>,
-    /// Wall histories.
-    pub walls: Vec<(usize, usize, SpringHistory)>,
+    /// Contact histories.
+    pub contacts: SavedContacts,
     /// Surface set.
     pub surface: Vec<usize>,
     /// Spring states (law from the run's spec).
@@ -191,16 +189,18 @@ impl Checkpoint {
             vel: self.vel.iter().map(|&b| v2(b)).collect(),
             theta: self.theta.iter().map(|b| b.0).collect(),
             omega: self.omega.iter().map(|b| b.0).collect(),
-            pairs: self
-                .pairs
-                .iter()
-                .map(|&(i, j, h)| (i, j, unhist(h)))
-                .collect(),
-            walls: self
-                .walls
-                .iter()
-                .map(|&(i, j, h)| (i, j, unhist(h)))
-                .collect(),
+            contacts: SavedContacts {
+                pairs: self
+                    .pairs
+                    .iter()
+                    .map(|&(i, j, h)| (i, j, unhist(h)))
+                    .collect(),
+                walls: self
+                    .walls
+                    .iter()
+                    .map(|&(i, j, h)| (i, j, unhist(h)))
+                    .collect(),
+            },
             surface: self.surface.clone(),
             springs: self
                 .springs
@@ -386,7 +386,7 @@ mod tests {
             .ledger(ledger)
             .build();
         if let Some(done) = resumed {
-            sim.load_history(done, state.pairs.clone(), state.wall_contacts.clone());
+            sim.load_history(done, &state.contacts);
         }
         for _ in 0..steps {
             sim.step().expect("the heap stays stable");

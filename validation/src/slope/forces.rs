@@ -8,7 +8,7 @@
 //! the scene can book the drag's work over the step once the kernel has updated the velocities
 //! ([`SlopeForces::drag_work`], the same `h F . (V- + V+)/2` as the kernel's ledger).
 
-use dem_kernel::{ExternalForces, Particles, Vec2};
+use dem_kernel::{ExternalForces, Particles, StepClock, Vec2};
 
 use super::drag::Drag;
 use super::springs::Springs;
@@ -74,9 +74,9 @@ impl SlopeForces {
 impl ExternalForces for SlopeForces {
     const ACTIVE: bool = true;
 
-    fn accumulate(&mut self, t: f64, p: &Particles, force: &mut [Vec2]) {
-        let k = (t / self.dt).round() as u64;
-        if self.rule.updates_at(k, self.dt) {
+    fn accumulate(&mut self, clock: StepClock, p: &Particles, force: &mut [Vec2]) {
+        let t = clock.t;
+        if self.rule.updates_at(clock.step, self.dt) {
             self.surface = self.rule.select(&p.pos, &p.radius, self.width);
         }
         self.applied.clear();

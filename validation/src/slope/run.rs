@@ -138,7 +138,7 @@ fn build<T: TangentialLaw>(
     let width = box_width(&state.walls).unwrap_or(0.52);
     let (surface, mut springs) = reinforcement(spec, state);
     let mut particles = state.particles.clone();
-    let (mut pairs, mut walls) = (state.pairs.clone(), state.wall_contacts.clone());
+    let mut contacts = state.contacts.clone();
     let mut surface = surface;
     let mut tally = Tally::default();
     let mut ledger = Ledger::default();
@@ -149,8 +149,7 @@ fn build<T: TangentialLaw>(
         particles.vel = r.vel;
         particles.theta = r.theta;
         particles.omega = r.omega;
-        pairs = r.pairs;
-        walls = r.walls;
+        contacts = r.contacts;
         surface = r.surface;
         springs.list = r.springs;
         springs.broken_energy = r.broken_energy;
@@ -181,7 +180,7 @@ fn build<T: TangentialLaw>(
         .ledger(ledger)
         .threads(threads)
         .build();
-    sim.load_history(steps, pairs, walls);
+    sim.load_history(steps, &contacts);
     if ck.is_none() {
         tally.contact_energy_initial = sim.stored_spring_energy();
         tally
@@ -292,9 +291,9 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
     let (mut sim, mut tally, start) = build::<T>(spec, &state, saved.as_ref(), threads);
     let n_steps = spec.steps();
     let dt = spec.dt;
-    let sample = (SAMPLE_EVERY / dt).round().max(1.0) as u64;
+    let sample = dem_kernel::interval_steps(SAMPLE_EVERY, dt);
     let ck_every = if ck.every.is_finite() {
-        (ck.every / dt).round().max(1.0) as u64
+        dem_kernel::interval_steps(ck.every, dt)
     } else {
         u64::MAX
     };
@@ -323,7 +322,9 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
         }
         tally.ds_integral += 0.5 * (ds_prev + tally.ds) * dt;
         if k.is_multiple_of(sample) {
-            tally.series.push([k as f64 * dt, tally.ds, n as f64]);
+            tally
+                .series
+                .push([dem_kernel::StepClock::at(k, dt).t, tally.ds, n as f64]);
         }
         if k.is_multiple_of(ck_every) && k < n_steps {
             if let Some(path) = ck.path {

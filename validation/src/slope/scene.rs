@@ -43,7 +43,7 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
     }
     let extras = SceneExtras {
         t_end: spec.t_end,
-        output_every: (OUTPUT_EVERY / spec.dt).round().max(1.0) * spec.dt,
+        output_every: dem_kernel::interval_steps(OUTPUT_EVERY, spec.dt) as f64 * spec.dt,
         scheme: Some(match spec.scheme {
             Scheme::Thesis => "thesis",
             Scheme::SecondOrder => "second_order",

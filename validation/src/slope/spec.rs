@@ -118,7 +118,7 @@ impl Readings {
 impl RunSpec {
     /// Number of steps (t_end / dt, rounded).
     pub fn steps(&self) -> u64 {
-        (self.t_end / self.dt).round() as u64
+        dem_kernel::steps_in(self.t_end, self.dt)
     }
 
     /// What a saved result or checkpoint must match to be reused: a 64-bit FNV-1a digest of

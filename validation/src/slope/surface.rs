@@ -68,7 +68,7 @@ impl SurfaceRule {
             SurfaceRule::LinearFixed => false,
             SurfaceRule::LinearEveryStep => true,
             SurfaceRule::Envelope => {
-                let every = (ENVELOPE_EVERY / dt).round().max(1.0) as u64;
+                let every = dem_kernel::interval_steps(ENVELOPE_EVERY, dt);
                 k.is_multiple_of(every)
             }
         }

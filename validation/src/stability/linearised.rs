@@ -79,7 +79,7 @@ impl Linearised {
         let material = Mat::from_fn(dof, dof, |r, c| scaled[(r, c)] * (mass[r] * mass[c]).sqrt());
         let friction = packing.setup.material.kt > 0.0;
         let mut geometric = Mat::<f64>::zeros(dof, dof);
-        for &(i, j, h) in &packing.pairs {
+        for &(i, j, h) in &packing.contacts.pairs {
             let d = p.pos[j] - p.pos[i];
             let (n, length) = (d / d.norm(), d.norm());
             let t = tangent_of(n);

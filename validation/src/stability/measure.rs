@@ -126,7 +126,7 @@ fn quarters<D: PairDetector, T: TangentialLaw, E: ExternalForces>(
 }
 
 fn steps_of(t_end: f64, dt: f64) -> u64 {
-    (t_end / dt).ceil().max(8.0) as u64
+    dem_kernel::steps_covering(t_end, dt).max(8)
 }
 
 /// Thesis 5.1.1's disk (radius 7.5 mm) on the floor, gravity on, resting at its static overlap

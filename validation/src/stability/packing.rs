@@ -9,7 +9,7 @@
 //! simulated time (the fall from the top row takes about 0.25 s).
 
 use crate::packing::SettlingLaw;
-use dem_kernel::contact::SpringHistory;
+use dem_kernel::SavedContacts;
 use dem_kernel::{
     EnergyLedger, Frictionless, Material, Nbs, NoExternal, Particles, SchemeOptions, Setup,
     Simulation, TangentialLaw, Vec2, Wall,
@@ -24,10 +24,8 @@ use super::network::Network;
 pub struct Packing {
     /// Particles, walls, material and the settling dt.
     pub setup: Setup,
-    /// Disk-disk contacts `(i, j, history)`.
-    pub pairs: Vec<(usize, usize, SpringHistory)>,
-    /// Disk-wall contacts `(wall, i, history)`.
-    pub walls: Vec<(usize, usize, SpringHistory)>,
+    /// The contact history at the end of the settling.
+    pub contacts: SavedContacts,
     /// Largest particle speed at the end of the settling, m/s.
     pub residual_speed: f64,
 }
@@ -104,7 +102,7 @@ impl Packing {
 
     /// Settles `setup` for 2 s under the tangential law `T`.
     fn settled<T: TangentialLaw>(setup: Setup) -> Packing {
-        let steps = (2.0 / setup.dt).ceil() as u64;
+        let steps = dem_kernel::steps_covering(2.0, setup.dt);
         let mut sim = Simulation::builder(setup.clone())
             .detector(Nbs::new())
             .law(T::default())
@@ -119,11 +117,7 @@ impl Packing {
                 particles: p,
                 ..setup
             },
-            pairs: sim.pair_contacts().map(|(i, j, h)| (i, j, *h)).collect(),
-            walls: sim
-                .wall_contact_list()
-                .map(|(w, i, h)| (w, i, *h))
-                .collect(),
+            contacts: sim.saved_contacts(),
             residual_speed,
         }
     }
@@ -134,8 +128,8 @@ impl Packing {
         Network::from_contacts(
             &self.setup.particles,
             &self.setup.walls,
-            self.pairs.iter().map(|c| (c.0, c.1)),
-            self.walls.iter().map(|c| (c.0, c.1)),
+            self.contacts.pairs.iter().map(|c| (c.0, c.1)),
+            self.contacts.walls.iter().map(|c| (c.0, c.1)),
             m.kn,
             m.kt,
         )
@@ -164,7 +158,7 @@ impl Packing {
             .law(SettlingLaw::default())
             .ledger(ledger)
             .build();
-        sim.load_history(0, self.pairs.iter().copied(), self.walls.iter().copied());
+        sim.load_history(0, &self.contacts);
         sim
     }
 }

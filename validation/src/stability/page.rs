@@ -92,8 +92,8 @@ fn measured_section() -> Section {
          = 2 sqrt(m_min/K_n).",
         super::measure::HALVINGS,
         soft.setup.particles.len(),
-        soft.pairs.len(),
-        soft.walls.len()
+        soft.contacts.pairs.len(),
+        soft.contacts.walls.len()
     ));
     let mut t = Table::new(&[
         "scene",

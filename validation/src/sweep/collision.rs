@@ -77,7 +77,7 @@ fn metrics(opt: &CaseOptions, s: &CollisionSeries) -> CollisionMetrics {
 
 /// Runs one case for [`duration`] (whole steps) and measures it.
 pub fn measure(opt: &CaseOptions) -> CollisionPoint {
-    let steps = (duration(opt.mass_model) / opt.dt).round() as usize;
+    let steps = dem_kernel::steps_in(duration(opt.mass_model), opt.dt) as usize;
     CollisionPoint {
         case: *opt,
         outcome: runner::collision(opt, steps)

@@ -74,7 +74,7 @@ pub fn cell(scheme: SchemeOptions, beta: f64, dt: f64) -> Cell {
         scheme,
         ..CaseOptions::thesis(dt, beta, 0.0)
     };
-    let steps = (0.03f64.max(50.0 * dt) / dt).round() as usize;
+    let steps = dem_kernel::steps_in(0.03f64.max(50.0 * dt), dt) as usize;
     let exact = oracle(&opt, ContactModel::NoTension)
         .restitution()
         .expect("the no-tension contact always ends");

@@ -58,7 +58,7 @@ fn metrics(opt: &CaseOptions, raw: &OverlapSeries) -> WallMetrics {
 
 /// Runs one case for [`duration`] (whole steps) and measures it.
 pub fn measure(opt: &CaseOptions) -> WallPoint {
-    let steps = (duration(opt.mass_model) / opt.dt).round() as usize;
+    let steps = dem_kernel::steps_in(duration(opt.mass_model), opt.dt) as usize;
     WallPoint {
         case: *opt,
         outcome: runner::wall(opt, steps)

@@ -70,7 +70,8 @@ pub fn section() -> Section {
                         )
                     },
                 ]);
-                let n = ((window(mass_model) / opt.dt).round() as usize + 1).min(run.len());
+                let n =
+                    (dem_kernel::steps_in(window(mass_model), opt.dt) as usize + 1).min(run.len());
                 curves.push(Series {
                     label: format!(
                         "alpha = {alpha} 1/s, zeta = {}{}",

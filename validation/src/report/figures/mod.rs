@@ -61,14 +61,14 @@ pub fn thin(len: usize, max: usize) -> Vec<usize> {
 /// Indices of the samples at every `interval` of simulated time from `t = interval` on (the
 /// thesis's "data points for every 0.02 sec"), for a series of `len` steps of `dt`.
 pub fn every(interval: f64, dt: f64, len: usize) -> Vec<usize> {
-    let stride = (interval / dt).round().max(1.0) as usize;
+    let stride = dem_kernel::interval_steps(interval, dt) as usize;
     (stride..len).step_by(stride).collect()
 }
 
 /// A wall run of `t_end` (whole steps) at the sweeps' gravity, in physical units, and the
 /// failure that stopped it early, if any (the series then ends there).
 pub fn wall_run(opt: &CaseOptions, t_end: f64) -> (OverlapSeries, Option<Failure>) {
-    match runner::wall(opt, (t_end / opt.dt).round() as usize) {
+    match runner::wall(opt, dem_kernel::steps_in(t_end, opt.dt) as usize) {
         Ok(s) => (s, None),
         Err(u) => {
             let u = *u;
@@ -79,7 +79,7 @@ pub fn wall_run(opt: &CaseOptions, t_end: f64) -> (OverlapSeries, Option<Failure
 
 /// A collision run of `t_end` (whole steps), and the failure that stopped it early, if any.
 pub fn collision_run(opt: &CaseOptions, t_end: f64) -> (CollisionSeries, Option<Failure>) {
-    match runner::collision(opt, (t_end / opt.dt).round() as usize) {
+    match runner::collision(opt, dem_kernel::steps_in(t_end, opt.dt) as usize) {
         Ok(s) => (s, None),
         Err(u) => {
             let u = *u;

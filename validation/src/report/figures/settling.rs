@@ -37,7 +37,7 @@ pub fn settling_time(overlap: &[f64], dt: f64, static_deflection: f64) -> Option
 }
 
 fn curve(label: String, s: &OverlapSeries, t_max: f64) -> Series {
-    let n = ((t_max / s.dt).round() as usize + 1).min(s.len());
+    let n = (dem_kernel::steps_in(t_max, s.dt) as usize + 1).min(s.len());
     Series {
         label,
         points: thin(n, 1500)

@@ -1,0 +1,81 @@
+//! A simulation's contact history as data: what a packing file, a checkpoint or a stability
+//! probe saves and what [`crate::Simulation::load_history`] resumes from, one type for all.
+
+use crate::contact::SpringHistory;
+
+/// The contact history of a running simulation after its last step, each list sorted by its
+/// key without duplicates (thesis sign: force on `i`, compression `f_n < 0`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SavedContacts {
+    /// Disk-disk contacts `(i, j, history)`, `i < j`, sorted by `(i, j)`.
+    pub pairs: Vec<(usize, usize, SpringHistory)>,
+    /// Disk-wall contacts `(wall, particle, history)`, sorted by `(wall, particle)`.
+    pub walls: Vec<(usize, usize, SpringHistory)>,
+}
+
+impl SavedContacts {
+    /// Contacts in both lists.
+    pub fn len(&self) -> usize {
+        self.pairs.len() + self.walls.len()
+    }
+
+    /// Whether there are no contacts.
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty() && self.walls.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{
+        AllPairs, Coulomb, Material, Particles, SchemeOptions, Setup, Simulation, Vec2, Wall,
+    };
+
+    /// A run saved after 40 steps and resumed in a new simulation from its particles and
+    /// [`super::SavedContacts`] continues to the bit as the run that was never stopped.
+    #[test]
+    fn a_saved_history_resumes_bitwise() {
+        let material = Material::table_4_1();
+        let mut particles = Particles::new();
+        for (k, y) in [0.0099, 0.0297, 0.0494].into_iter().enumerate() {
+            let x = 0.001 * k as f64;
+            particles.push(
+                Vec2::new(x, y),
+                Vec2::zeros(),
+                0.0,
+                0.01,
+                material.density,
+                material.mass_model,
+            );
+        }
+        let setup = |particles: Particles| Setup {
+            particles,
+            walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap()],
+            material,
+            gravity: Vec2::new(0.0, -9.81),
+            dt: 1e-5,
+            options: SchemeOptions::default(),
+        };
+        let build = |p| {
+            Simulation::builder(setup(p))
+                .detector(AllPairs)
+                .law(Coulomb)
+                .build()
+        };
+        let mut whole = build(particles);
+        for _ in 0..40 {
+            whole.step().unwrap();
+        }
+        let saved = whole.saved_contacts();
+        assert_eq!(saved.len(), 3, "two pair contacts and the floor");
+        let mut resumed = build(whole.particles().clone());
+        resumed.load_history(whole.steps_done(), &saved);
+        for _ in 0..40 {
+            whole.step().unwrap();
+            resumed.step().unwrap();
+        }
+        assert_eq!(resumed.particles(), whole.particles());
+        assert_eq!(resumed.saved_contacts(), whole.saved_contacts());
+        assert_eq!(resumed.time(), whole.time());
+    }
+}
