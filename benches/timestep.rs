@@ -9,7 +9,7 @@ use dem_kernel::{
     AllPairs, Coulomb, EnergyLedger, ExternalForces, Ledger, PairDetector, Simulation,
     TangentialLaw,
 };
-use dem_validation::cases::{wall, CaseOptions};
+use dem_validation::verify::cases::{wall, CaseOptions};
 
 fn settle<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
     sim: &mut Simulation<D, T, E, L>,

@@ -6,15 +6,17 @@
 use std::f64::consts::PI;
 
 use dem_kernel::{Material, NoExternal, SchemeOptions, Setup, Vec2};
-use dem_validation::packing::design::{self, Target};
-use dem_validation::packing::measure::{
+use dem_validation::scenes::packing::measure::{
     regression, surface_particles, void_ratio, GeometricContacts, Region,
 };
-use dem_validation::packing::{
-    box_walls, file, generate, particles_at_rest, settle, settling_sim, Criterion, Domain,
-    GenerationSpec, PackingState, Specimen,
+use dem_validation::scenes::packing::{
+    box_walls, file, particles_at_rest, settling_sim, PackingState,
 };
-use dem_validation::scene::Scene;
+use dem_validation::scenes::scene::Scene;
+use dem_validation::study::packing::design::{self, Target};
+use dem_validation::study::packing::{
+    generate, settle, Criterion, Domain, GenerationSpec, Specimen,
+};
 
 const WIDTH: f64 = 0.12;
 
@@ -260,6 +262,10 @@ fn coordination_number_of_a_slightly_overlapping_hexagonal_patch() {
     let expected = 2.0 * ((m - 1) * (3 * m - 1)) as f64 / (m * m) as f64;
     assert_eq!(c.coordination(m * m), expected);
     let (max, mean) =
-        dem_validation::packing::measure::max_and_mean(&c.overlap_fractions(&vec![r; pos.len()]));
+        dem_validation::scenes::packing::measure::max_and_mean(&c.overlap_fractions(&vec![
+            r;
+            pos.len(
+            )
+        ]));
     assert!((max - 0.01).abs() < 1e-12 && (mean - 0.01).abs() < 1e-12);
 }

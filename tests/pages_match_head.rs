@@ -19,10 +19,12 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use dem_validation::packing::{file, PackingState};
-use dem_validation::report::{errata_page, same_but_revision, validation_page, Page, Provenance};
-use dem_validation::slope::{page, study, RunResult};
-use dem_validation::timing;
+use dem_validation::common::page::{same_but_revision, Page, Provenance};
+use dem_validation::common::timing;
+use dem_validation::scenes::packing::{file, PackingState};
+use dem_validation::scenes::slope::RunResult;
+use dem_validation::study::slope::{page, study};
+use dem_validation::verify::report::{errata_page, validation_page};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -66,7 +68,7 @@ fn report_pages_are_what_head_generates() {
     let pages = [
         validation_page(&prov(command), &|| {}),
         errata_page(&prov(command), &|| {}),
-        dem_validation::stability::page::stability_page(&prov(command), &|| {}),
+        dem_validation::verify::stability::page::stability_page(&prov(command), &|| {}),
     ];
     assert!(
         timing::changed_file().is_none(),

@@ -130,7 +130,7 @@ fn an_unknown_study_id_is_bad_input() {
 
 #[test]
 fn a_slope_table_is_validated_with_the_key_named() {
-    use dem_validation::scene::{Scene, SceneError};
+    use dem_validation::scenes::scene::{Scene, SceneError};
     let packing =
         fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/packing_a.toml"))
             .unwrap();

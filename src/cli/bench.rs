@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use dem_validation::bench::{self, lammps, page, Base, SizeResult};
-use dem_validation::report::Provenance;
+use dem_validation::common::page::Provenance;
 
 use super::error::CliError;
 use super::report::{revision, write_page};

@@ -16,7 +16,7 @@ use std::fs;
 use std::io;
 use std::path::PathBuf;
 
-use dem_validation::run::{run_with, Frame, RunOptions};
+use dem_validation::scenes::run::{run_with, Frame, RunOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
@@ -101,7 +101,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     let path = scene;
     let scene = scene_file::load(&path)?;
     // The warnings of `dem check`, repeated before the run (and kept in summary.json).
-    for w in dem_validation::stability::predict_scene(&scene).warnings(scene.dt()) {
+    for w in dem_validation::scenes::limits::predict_scene(&scene).warnings(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", path.display());
     }
     let staged = StagedDir::create_with(&out, force)?;
@@ -172,7 +172,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     match outcome.failure {
         None => Ok(()),
         Some(failure) => {
-            let advice = dem_validation::scene::advice(&scene, &failure);
+            let advice = dem_validation::scenes::scene::advice(&scene, &failure);
             let what_to_do = match (advice.suggested_dt, advice.cause) {
                 (Some(dt), _) => format!("suggested dt = {dt} s"),
                 (None, Some(cause)) => cause,

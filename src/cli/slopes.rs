@@ -11,10 +11,11 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use dem_validation::packing::study::{self, Options};
-use dem_validation::packing::{file, page, vtk};
-use dem_validation::report::Provenance;
-use dem_validation::scene::SlidingSplit;
+use dem_validation::common::page::Provenance;
+use dem_validation::scenes::packing::file;
+use dem_validation::scenes::scene::SlidingSplit;
+use dem_validation::study::packing::study::{self, Options};
+use dem_validation::study::packing::{page, vtk};
 
 use super::error::CliError;
 use super::report::{revision, write_atomically, write_page};
@@ -111,7 +112,7 @@ impl Args {
 /// `--quick`), its packing read from `packings/`. An existing FILE is replaced only with
 /// `--force`; the file is written whole or not at all.
 fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError> {
-    let specs = dem_validation::slope::study::runs(quick);
+    let specs = dem_validation::study::slope::study::runs(quick);
     let Some(spec) = specs.iter().find(|s| s.id == id) else {
         return Err(CliError::bad_input(format!(
             "--scene {id}: no such run in the {}study (ids are the `id` column of \
@@ -130,14 +131,14 @@ fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError
         Path::new("packings"),
         std::slice::from_ref(&spec.packing),
     )?;
-    let text = dem_validation::slope::scene::scene_text(spec, &packings[&spec.packing]);
+    let text = dem_validation::scenes::slope::scene::scene_text(spec, &packings[&spec.packing]);
     write_atomically(file, &text)?;
     println!("dem slopes: wrote the scene of {id} to {}", file.display());
     Ok(())
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
-    dem_validation::slope::study::parse_shard(s)
+    dem_validation::study::slope::study::parse_shard(s)
 }
 
 /// Runs the subcommand: the packings (made first if their files are missing), then the study.

@@ -1,7 +1,8 @@
 //! Development probe of the slope runs: timing and stability at several steps on a synthetic
 //! heap. `cargo run --release -p dem-validation --example slope_probe -- COUNT T_END SLOPE
 //! scheme:dt:kr:pattern:seed ...` (scheme t|s, pattern none|net|25s|25d|50s, seed 0 = none).
-use dem_validation::slope::*;
+use dem_validation::scenes::slope::*;
+use dem_validation::study::slope::synthetic;
 use std::time::Instant;
 
 fn main() {

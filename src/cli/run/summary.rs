@@ -2,8 +2,8 @@
 //! is the same from run to run and for any `--threads`.
 
 use dem_kernel::{Failure, MassModel};
-use dem_validation::run::{output_time, Outcome};
-use dem_validation::scene::{
+use dem_validation::scenes::run::{output_time, Outcome};
+use dem_validation::scenes::scene::{
     advice, DampingName, OnsetName, Scene, Scheme, SlidingSplit, Start, TangentialHistory,
 };
 use serde::Serialize;
@@ -50,7 +50,7 @@ pub struct Summary {
 }
 
 /// Where and why a run stopped, with a time step to retry with (`null` when the cause is not
-/// the time step, and `cause` says what it is: `dem_validation::scene::advice`).
+/// the time step, and `cause` says what it is: `dem_validation::scenes::scene::advice`).
 #[derive(Serialize)]
 struct FailureSummary {
     reason: &'static str,
@@ -127,6 +127,6 @@ impl Summary {
 /// prints): every warning of a run, in `summary.json`.
 pub fn warnings(scene: &Scene) -> Vec<String> {
     let mut all = scene.warnings().to_vec();
-    all.extend(dem_validation::stability::predict_scene(scene).warnings(scene.dt()));
+    all.extend(dem_validation::scenes::limits::predict_scene(scene).warnings(scene.dt()));
     all
 }

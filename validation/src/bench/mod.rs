@@ -16,8 +16,8 @@ use dem_kernel::{
     Simulation, Vec2,
 };
 
-use crate::detection::{detector, Detector};
-use crate::packing::box_walls;
+use crate::common::detection::{detector, Detector};
+use crate::scenes::packing::box_walls;
 use lammps::{DataDisk, DataFile};
 
 /// The composition timed: NBS behind a Verlet skin, the Coulomb law, no external forces, no
@@ -285,7 +285,7 @@ where
 
 /// The small scenes of `benches/timestep.rs`: name and median ns per step.
 pub fn small_scenes(samples: usize) -> Vec<(&'static str, f64)> {
-    use crate::cases::{wall, CaseOptions};
+    use crate::verify::cases::{wall, CaseOptions};
     use dem_kernel::external::ConstantForces;
     use dem_kernel::{AllPairs, Ledger};
     let opt = CaseOptions::thesis(1e-5, 0.01, 0.0);

@@ -1,8 +1,8 @@
 //! The table of `dem bench` and the scaling page `reports/scaling.md`.
 
-use crate::markdown::Table;
-use crate::plot::{LinePlot, Scale, Series, Style};
-use crate::report::{Page, Section};
+use crate::common::markdown::Table;
+use crate::common::page::{Page, Section};
+use crate::common::plot::{LinePlot, Scale, Series, Style};
 
 use super::lammps::LammpsTiming;
 use super::SizeResult;
@@ -254,7 +254,7 @@ pub fn small_figure(res: &Results) -> String {
 }
 
 /// `reports/scaling.md`.
-pub fn page(res: &Results, prov: &crate::report::Provenance) -> Page {
+pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     let mut s = Section::new("Measured");
     s.push(&format!(
         "Medians of repeated batches of about 2·10^6 particle-steps each, on this machine \
@@ -269,7 +269,7 @@ pub fn page(res: &Results, prov: &crate::report::Provenance) -> Page {
         res.load.as_deref().unwrap_or("unknown"),
         super::DT,
         super::TILE_GAP,
-        crate::detection::SKIN * 1e3,
+        crate::common::detection::SKIN * 1e3,
     ));
     s.push(&table(res));
     if !res.lammps {

@@ -1,0 +1,216 @@
+//! Scene files (DESIGN.md, "Scene file (TOML)"): parsing, the defaults of Table 4-1,
+//! validation with messages that name the offending key or particle, and what a valid scene
+//! needs from the kernel (its [`Setup`] and its compile-time [`Composition`]).
+
+mod bodies;
+mod error;
+mod file;
+mod material;
+mod overlap;
+mod placement;
+mod saved;
+mod slope_table;
+mod stability;
+#[cfg(test)]
+mod strict_tests;
+#[cfg(test)]
+mod tests;
+mod time;
+mod wall_load;
+
+use dem_kernel::{SavedContacts, SchemeOptions, Setup};
+
+pub use error::SceneError;
+pub use file::{DampingName, OnsetName, Scheme, SlidingSplit, Start, TangentialHistory};
+pub use saved::FORMAT_VERSION;
+pub use slope_table::{PatternName, SlopeTable, SurfaceRuleName};
+pub use stability::{advice, Advice};
+
+/// A validated scene: everything a run needs, in SI units.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    setup: Setup,
+    steps: u64,
+    output_steps: u64,
+    scheme: Scheme,
+    start: Start,
+    history: TangentialHistory,
+    onset: OnsetName,
+    damping: DampingName,
+    sliding: SlidingSplit,
+    saved: Option<SavedContacts>,
+    slope: Option<SlopeTable>,
+    warnings: Vec<String>,
+}
+
+/// Which compile-time composition of the kernel a scene needs; the run dispatches on it once.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Composition {
+    /// Disk-disk contact detection: needed iff there is more than one particle.
+    pub pairs: bool,
+    /// The Coulomb tangential law: needed iff `kt > 0` and (`tan(phi) > 0` or `cohesion > 0`).
+    /// Otherwise the tangential force is identically zero and the frictionless law is exact.
+    pub friction: bool,
+    /// With friction: the energy-consistent sliding split (`material.sliding = "dissipative"`,
+    /// the default).
+    pub dissipative: bool,
+}
+
+impl Scene {
+    /// Parses and validates the bytes of a scene file: UTF-8 text (an invalid byte is a
+    /// [`SceneError::Syntax`] naming its line and column), then [`Scene::from_toml_str`].
+    pub fn from_toml_bytes(bytes: &[u8]) -> Result<Self, SceneError> {
+        let text = std::str::from_utf8(bytes).map_err(|e| {
+            let (line, column) = error::line_column(bytes, e.valid_up_to());
+            let byte = bytes[e.valid_up_to()];
+            SceneError::Syntax(format!(
+                "not UTF-8 text: invalid byte 0x{byte:02x} at line {line}, column {column}"
+            ))
+        })?;
+        Self::from_toml_str(text)
+    }
+
+    /// Parses and validates the text of a scene file.
+    pub fn from_toml_str(text: &str) -> Result<Self, SceneError> {
+        let file: file::SceneFile = toml::from_str(text).map_err(|e| {
+            placement::misplaced_key(text, &e)
+                .unwrap_or_else(|| SceneError::Syntax(e.to_string().trim().into()))
+        })?;
+        let is_saved = saved::is_saved_state(&file)?;
+        let mut warnings = Vec::new();
+        let material = material::material(&file.material, &mut warnings)?;
+        let timing = time::timing(&file.time)?;
+        let slope = file
+            .slope
+            .as_ref()
+            .map(|t| slope_table::slope_table(t, is_saved, &file.time))
+            .transpose()?;
+        let gravity = match &file.gravity {
+            Some(g) => error::Key::top("gravity").vector(g)?,
+            None => dem_kernel::Vec2::new(0.0, -9.81),
+        };
+        let walls = bodies::walls(&file.walls)?;
+        let particles = bodies::particles(&file.particles, &material, &walls)?;
+        let saved = is_saved
+            .then(|| saved::saved_history(&file.contacts, particles.len(), walls.len()))
+            .transpose()?;
+        if saved.is_none() {
+            let (kn, g) = (material.kn, gravity);
+            warnings.extend(wall_load::unexplained_wall_overlaps(
+                &particles, &walls, kn, g,
+            ));
+        }
+        Ok(Scene {
+            setup: Setup {
+                particles,
+                walls,
+                material,
+                gravity,
+                dt: timing.dt,
+                options: SchemeOptions {
+                    start: timing.start.into(),
+                    history: timing.history.into(),
+                    onset: timing.onset.into(),
+                    damping: timing.damping.into(),
+                },
+            },
+            steps: timing.steps,
+            output_steps: timing.output_steps,
+            scheme: timing.scheme,
+            start: timing.start,
+            history: timing.history,
+            onset: timing.onset,
+            damping: timing.damping,
+            sliding: file.material.sliding.unwrap_or_default(),
+            saved,
+            slope,
+            warnings,
+        })
+    }
+
+    /// The kernel's starting point: particles with `v(0)`, walls, material, gravity, dt and the
+    /// scheme options.
+    pub fn setup(&self) -> &Setup {
+        &self.setup
+    }
+
+    /// The time step dT, s.
+    pub fn dt(&self) -> f64 {
+        self.setup.dt
+    }
+
+    /// The number of steps of the run, `t_end / dt`.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The output interval in steps, `output_every / dt`.
+    pub fn output_steps(&self) -> u64 {
+        self.output_steps
+    }
+
+    /// The time-integration scheme.
+    pub fn scheme(&self) -> Scheme {
+        self.scheme
+    }
+
+    /// How the first half-step velocity is set.
+    pub fn start(&self) -> Start {
+        self.start
+    }
+
+    /// How the stored spring force follows a turning contact.
+    pub fn tangential_history(&self) -> TangentialHistory {
+        self.history
+    }
+
+    /// `time.onset` (after the scheme's default).
+    pub fn onset(&self) -> OnsetName {
+        self.onset
+    }
+
+    /// `time.damping` (after the scheme's default).
+    pub fn damping(&self) -> DampingName {
+        self.damping
+    }
+
+    /// `material.sliding`.
+    pub fn sliding(&self) -> SlidingSplit {
+        self.sliding
+    }
+
+    /// The saved contact history of a packing file (`format_version` given), to be loaded
+    /// with [`dem_kernel::Simulation::load_history`] so the run resumes exactly; `None` for a
+    /// plain scene, whose initial contacts start from their overlaps.
+    pub fn saved_history(&self) -> Option<&SavedContacts> {
+        self.saved.as_ref()
+    }
+
+    /// The `[slope]` table: this scene is a run of the slope study (see
+    /// [`crate::scenes::slope::scene`]); `None` for a plain scene.
+    pub fn slope(&self) -> Option<&SlopeTable> {
+        self.slope.as_ref()
+    }
+
+    /// Notes about keys that were accepted but have no effect, and about particles that start
+    /// deeper in a wall than their load explains (see `wall_load`).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The kernel composition the scene needs (see [`Composition`]).
+    pub fn composition(&self) -> Composition {
+        let m = &self.setup.material;
+        Composition {
+            pairs: self.setup.particles.len() > 1,
+            friction: m.kt > 0.0 && (m.friction_angle_deg > 0.0 || m.cohesion > 0.0),
+            dissipative: self.sliding == SlidingSplit::Dissipative,
+        }
+    }
+
+    /// The time step to retry an unstable run with, s: half the predicted stable limit (see the
+    /// `stability` module). Reported with a run that went unstable.
+    pub fn suggested_dt(&self) -> f64 {
+        stability::suggested_dt(self)
+    }
+}

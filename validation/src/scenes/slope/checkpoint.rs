@@ -1,0 +1,421 @@
+//! Checkpoints of a running slope run: everything needed to continue it bit for bit —
+//! particle state (positions, half-step velocities, angles), the contact history of the last
+//! step, the surface set, the springs' states, the accumulated measurements, and the energy
+//! ledger's running sums, which the resumed run goes on adding to
+//! ([`dem_kernel::Ledger::resume`]).
+//! Floats are stored as their IEEE-754 bit patterns (JSON integers), so a resumed run is
+//! identical to an uninterrupted one, every figure of its result included.
+//!
+//! A checkpoint is read only after [`Checkpoint::check`] has found it consistent with the run
+//! it is to continue (particle and wall counts, contact keys in range and sorted, finite
+//! state), so a damaged or foreign file restarts the run instead of crashing it.
+
+use dem_kernel::contact::SpringHistory;
+use dem_kernel::{LedgerTotals, Particles, SavedContacts, Vec2};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use super::springs::{Spring, Springs};
+
+/// An f64 stored as its bit pattern.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bits(pub f64);
+
+impl Serialize for Bits {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_u64(self.0.to_bits())
+    }
+}
+
+impl<'de> Deserialize<'de> for Bits {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        u64::deserialize(d).map(|b| Bits(f64::from_bits(b)))
+    }
+}
+
+fn b2(v: Vec2) -> [Bits; 2] {
+    [Bits(v.x), Bits(v.y)]
+}
+
+fn v2(b: [Bits; 2]) -> Vec2 {
+    Vec2::new(b[0].0, b[1].0)
+}
+
+fn hist(h: &SpringHistory) -> [Bits; 4] {
+    [Bits(h.f_n), Bits(h.f_t), Bits(h.n.x), Bits(h.n.y)]
+}
+
+fn unhist(b: [Bits; 4]) -> SpringHistory {
+    SpringHistory {
+        f_n: b[0].0,
+        f_t: b[1].0,
+        n: Vec2::new(b[2].0, b[3].0),
+    }
+}
+
+/// The accumulated measurements of a run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Tally {
+    /// Delta-S so far, m.
+    pub ds: f64,
+    /// Integral of Delta-S dt so far, m s.
+    pub ds_integral: f64,
+    /// Drag work so far, J.
+    pub drag_work: f64,
+    /// `(t, Delta-S, n)` samples so far.
+    pub series: Vec<[f64; 3]>,
+    /// Contact spring energy at t = 0, J.
+    pub contact_energy_initial: f64,
+}
+
+/// A saved run state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// [`super::spec::RunSpec::key`] of the run it belongs to (0 in older files).
+    #[serde(default)]
+    pub key: u64,
+    /// Steps taken.
+    pub steps: u64,
+    pos: Vec<[Bits; 2]>,
+    vel: Vec<[Bits; 2]>,
+    theta: Vec<Bits>,
+    omega: Vec<Bits>,
+    pairs: Vec<(usize, usize, [Bits; 4])>,
+    walls: Vec<(usize, usize, [Bits; 4])>,
+    surface: Vec<usize>,
+    springs: Vec<(usize, usize, bool, [Bits; 3])>,
+    broken_energy: Bits,
+    tally: [Bits; 4],
+    series: Vec<[Bits; 3]>,
+    ledger: [Bits; 9],
+}
+
+/// What a checkpoint restores.
+pub struct Restored {
+    /// Steps taken.
+    pub steps: u64,
+    /// Positions, velocities, angles (masses and radii are not stored: they come from the
+    /// packing).
+    pub pos: Vec<Vec2>,
+    /// Half-step velocities.
+    pub vel: Vec<Vec2>,
+    /// Angles.
+    pub theta: Vec<f64>,
+    /// Half-step angular velocities.
+    pub omega: Vec<f64>,
+    /// Contact histories.
+    pub contacts: SavedContacts,
+    /// Surface set.
+    pub surface: Vec<usize>,
+    /// Spring states (law from the run's spec).
+    pub springs: Vec<Spring>,
+    /// Broken-spring energy.
+    pub broken_energy: f64,
+    /// Measurements.
+    pub tally: Tally,
+    /// The ledger's running sums.
+    pub ledger: LedgerTotals,
+}
+
+impl Checkpoint {
+    /// Captures a state; `ledger` holds the ledger's running sums.
+    #[allow(clippy::too_many_arguments)]
+    pub fn capture<'a>(
+        key: u64,
+        steps: u64,
+        p: &Particles,
+        pairs: impl Iterator<Item = (usize, usize, &'a SpringHistory)>,
+        walls: impl Iterator<Item = (usize, usize, &'a SpringHistory)>,
+        surface: &[usize],
+        springs: &Springs,
+        tally: &Tally,
+        ledger: LedgerTotals,
+    ) -> Self {
+        let l = ledger;
+        Checkpoint {
+            key,
+            steps,
+            pos: p.pos.iter().map(|&v| b2(v)).collect(),
+            vel: p.vel.iter().map(|&v| b2(v)).collect(),
+            theta: p.theta.iter().map(|&x| Bits(x)).collect(),
+            omega: p.omega.iter().map(|&x| Bits(x)).collect(),
+            pairs: pairs.map(|(i, j, h)| (i, j, hist(h))).collect(),
+            walls: walls.map(|(i, j, h)| (i, j, hist(h))).collect(),
+            surface: surface.to_vec(),
+            springs: springs
+                .list
+                .iter()
+                .map(|s| {
+                    (
+                        s.i,
+                        s.j,
+                        s.broken,
+                        [Bits(s.rest), Bits(s.broke_at), Bits(s.max_tension)],
+                    )
+                })
+                .collect(),
+            broken_energy: Bits(springs.broken_energy),
+            tally: [
+                Bits(tally.ds),
+                Bits(tally.ds_integral),
+                Bits(tally.drag_work),
+                Bits(tally.contact_energy_initial),
+            ],
+            series: tally
+                .series
+                .iter()
+                .map(|s| [Bits(s[0]), Bits(s[1]), Bits(s[2])])
+                .collect(),
+            ledger: [
+                l.kinetic,
+                l.kinetic_initial,
+                l.work_body,
+                l.work_external,
+                l.work_spring,
+                l.dissipated_dashpot,
+                l.dissipated_global,
+                l.dissipated_friction,
+                l.carried,
+            ]
+            .map(Bits),
+        }
+    }
+
+    /// The state it holds.
+    pub fn restore(&self) -> Restored {
+        let l = self.ledger.map(|b| b.0);
+        Restored {
+            steps: self.steps,
+            pos: self.pos.iter().map(|&b| v2(b)).collect(),
+            vel: self.vel.iter().map(|&b| v2(b)).collect(),
+            theta: self.theta.iter().map(|b| b.0).collect(),
+            omega: self.omega.iter().map(|b| b.0).collect(),
+            contacts: SavedContacts {
+                pairs: self
+                    .pairs
+                    .iter()
+                    .map(|&(i, j, h)| (i, j, unhist(h)))
+                    .collect(),
+                walls: self
+                    .walls
+                    .iter()
+                    .map(|&(i, j, h)| (i, j, unhist(h)))
+                    .collect(),
+            },
+            surface: self.surface.clone(),
+            springs: self
+                .springs
+                .iter()
+                .map(|&(i, j, broken, f)| Spring {
+                    i,
+                    j,
+                    rest: f[0].0,
+                    broken,
+                    broke_at: f[1].0,
+                    max_tension: f[2].0,
+                })
+                .collect(),
+            broken_energy: self.broken_energy.0,
+            tally: Tally {
+                ds: self.tally[0].0,
+                ds_integral: self.tally[1].0,
+                drag_work: self.tally[2].0,
+                contact_energy_initial: self.tally[3].0,
+                series: self
+                    .series
+                    .iter()
+                    .map(|s| [s[0].0, s[1].0, s[2].0])
+                    .collect(),
+            },
+            ledger: LedgerTotals {
+                kinetic: l[0],
+                kinetic_initial: l[1],
+                work_body: l[2],
+                work_external: l[3],
+                work_spring: l[4],
+                dissipated_dashpot: l[5],
+                dissipated_global: l[6],
+                dissipated_friction: l[7],
+                carried: l[8],
+            },
+        }
+    }
+
+    /// Whether the checkpoint can continue a run of `steps` steps on `particles` disks and
+    /// `walls` walls with `springs` reinforcement springs: a state of that size taken after a
+    /// step before the last, every contact key in range and the contact lists strictly sorted
+    /// (as the kernel's contact store needs them), the surface set sorted and in range, and
+    /// every quantity of the state finite (a spring's `broke_at` is NaN while it is intact).
+    /// The error says what is wrong.
+    pub fn check(
+        &self,
+        particles: usize,
+        walls: usize,
+        springs: usize,
+        steps: u64,
+    ) -> Result<(), String> {
+        if self.steps == 0 || self.steps >= steps {
+            return Err(format!(
+                "taken after step {} of a run of {steps} steps",
+                self.steps
+            ));
+        }
+        for (what, len) in [
+            ("positions", self.pos.len()),
+            ("velocities", self.vel.len()),
+            ("angles", self.theta.len()),
+            ("angular velocities", self.omega.len()),
+        ] {
+            if len != particles {
+                return Err(format!("{len} {what} for {particles} particles"));
+            }
+        }
+        if self.springs.len() != springs {
+            return Err(format!(
+                "{} reinforcement springs, the run has {springs}",
+                self.springs.len()
+            ));
+        }
+        contacts("pair", &self.pairs, particles, particles)?;
+        contacts("wall", &self.walls, walls, particles)?;
+        if let Some(pair) = self.pairs.iter().find(|(i, j, _)| i >= j) {
+            return Err(format!("pair contact {pair:?} has i >= j"));
+        }
+        if !strictly_sorted(self.surface.iter()) || self.surface.last() >= Some(&particles) {
+            return Err("surface set unsorted or out of range".into());
+        }
+        if let Some(s) = self
+            .springs
+            .iter()
+            .find(|(i, j, _, _)| *i >= particles || *j >= particles || i == j)
+        {
+            return Err(format!("spring {s:?} out of range"));
+        }
+        let finite = self
+            .pos
+            .iter()
+            .chain(&self.vel)
+            .flatten()
+            .chain(&self.theta)
+            .chain(&self.omega)
+            .chain(self.pairs.iter().chain(&self.walls).flat_map(|c| &c.2))
+            .chain(self.springs.iter().flat_map(|s| [&s.3[0], &s.3[2]]))
+            .chain([&self.broken_energy])
+            .chain(&self.tally)
+            .chain(self.series.iter().flatten())
+            .chain(&self.ledger)
+            .all(|b| b.0.is_finite());
+        if !finite {
+            return Err("a non-finite number in the state".into());
+        }
+        Ok(())
+    }
+}
+
+/// Whether the items are in strictly increasing order.
+fn strictly_sorted<T: PartialOrd>(items: impl Iterator<Item = T>) -> bool {
+    let mut items = items.peekable();
+    while let Some(a) = items.next() {
+        if items.peek().is_some_and(|b| a >= *b) {
+            return false;
+        }
+    }
+    true
+}
+
+/// Checks a contact list `(a, b, history)`: `a < a_count`, `b < b_count`, strictly sorted.
+fn contacts(
+    what: &str,
+    list: &[(usize, usize, [Bits; 4])],
+    a_count: usize,
+    b_count: usize,
+) -> Result<(), String> {
+    if let Some(c) = list.iter().find(|c| c.0 >= a_count || c.1 >= b_count) {
+        return Err(format!("{what} contact ({}, {}) out of range", c.0, c.1));
+    }
+    if !strictly_sorted(list.iter().map(|c| (c.0, c.1))) {
+        return Err(format!("{what} contacts unsorted or repeated"));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::common::detection::{detector, Detector};
+    use crate::scenes::packing::PackingState;
+    use crate::study::slope::synthetic;
+    use dem_kernel::{
+        DissipativeCoulomb, EnergyLedger, Ledger, NoExternal, SchemeOptions, Setup, Simulation,
+    };
+
+    fn bits(t: LedgerTotals) -> [u64; 9] {
+        [
+            t.kinetic,
+            t.kinetic_initial,
+            t.work_body,
+            t.work_external,
+            t.work_spring,
+            t.dissipated_dashpot,
+            t.dissipated_global,
+            t.dissipated_friction,
+            t.carried,
+        ]
+        .map(f64::to_bits)
+    }
+
+    /// A run of `steps` steps from `state` (a fresh start when `resumed` is `None`, else the
+    /// history loaded after `resumed.0` steps), booked by `ledger`.
+    fn steps<L: EnergyLedger>(
+        state: &PackingState,
+        (options, dt): (SchemeOptions, f64),
+        ledger: L,
+        resumed: Option<u64>,
+        steps: u64,
+    ) -> Simulation<Detector, DissipativeCoulomb, NoExternal, L> {
+        let setup = Setup {
+            particles: state.particles.clone(),
+            walls: state.walls.clone(),
+            material: state.material,
+            gravity: state.gravity,
+            dt,
+            options,
+        };
+        let mut sim = Simulation::builder(setup)
+            .detector(detector())
+            .law(DissipativeCoulomb)
+            .ledger(ledger)
+            .build();
+        if let Some(done) = resumed {
+            sim.load_history(done, &state.contacts);
+        }
+        for _ in 0..steps {
+            sim.step().expect("the heap stays stable");
+        }
+        sim
+    }
+
+    /// A run whose ledger is resumed from the running sums of its first leg ends with the
+    /// sums of the run in one piece, bit for bit.
+    #[test]
+    fn a_resumed_ledger_ends_with_the_sums_of_the_run_in_one_piece() {
+        let mut heap = synthetic::heap(170, 9.0, 5, 0.2).expect("synthetic heap");
+        // Shaken, so that contacts slide, open and close.
+        for (k, v) in heap.particles.vel.iter_mut().enumerate() {
+            *v += Vec2::new(0.05 * (k % 3) as f64, -0.04 * (k % 2) as f64);
+        }
+        // Each scheme at a step it is stable at (the thesis's lagged dashpots need 1e-5 s).
+        for options in [
+            (SchemeOptions::thesis(), 1e-5),
+            (SchemeOptions::second_order(), 1e-4),
+        ] {
+            let whole = steps(&heap, options, Ledger::default(), Some(0), 400);
+            assert!(whole.ledger().dissipated_friction > 0.0);
+            let first = steps(&heap, options, Ledger::default(), Some(0), 150);
+            let mid = PackingState::capture(&first, heap.gravity);
+            let resumed = Ledger::resume(first.ledger());
+            let rest = steps(&mid, options, resumed, Some(150), 250);
+            assert_eq!(rest.particles().pos, whole.particles().pos, "{options:?}");
+            assert_eq!(bits(rest.ledger()), bits(whole.ledger()));
+        }
+    }
+}

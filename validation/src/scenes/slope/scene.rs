@@ -1,0 +1,104 @@
+//! A run of the study as a scene file, and back: [`scene_text`] writes the packing of a
+//! [`RunSpec`] with the `[slope]` table, `[time]` and `material.sliding` that say the rest of
+//! the spec; [`spec_of`] reads a scene with a `[slope]` table back into the spec and the
+//! packing state that [`super::run`] runs. The round trip is exact (every figure of the run
+//! is bitwise the study's: `tests/slope_scenes.rs`).
+
+use std::fmt::Write;
+
+use super::pattern::Pattern;
+use super::spec::{Perturbation, RunSpec, Scheme};
+use super::surface::SurfaceRule;
+use crate::scenes::packing::file::{saved_state, to_toml_with, SceneExtras};
+use crate::scenes::packing::PackingState;
+use crate::scenes::scene::{self, PatternName, Scene, SlidingSplit, SurfaceRuleName};
+
+/// Output interval of an exported study run, s.
+pub const OUTPUT_EVERY: f64 = 0.05;
+
+/// The scene file of `spec` on its packing `packing`: a packing file (format_version 2) whose
+/// `[time]` is the spec's dt, run length and scheme, with its sliding split and a `[slope]`
+/// table for the rest. The packing's half-step velocities are written as they are: the study
+/// starts from them at the spec's dt.
+pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
+    let mut state = packing.clone();
+    state.dt = spec.dt;
+    let mut tail = format!(
+        "\n[slope]\nid = \"{}\"\nsurface_rule = \"{}\"\npattern = \"{}\"\nkr_over_kn = {:?}\n\
+         breakable = {}\nresists_compression = {}\ndrag_h = {:?}\n",
+        spec.id,
+        spec.rule.name(),
+        spec.pattern.name(),
+        spec.kr_over_kn,
+        spec.breakable,
+        spec.resists_compression,
+        spec.h
+    );
+    if let Some(p) = spec.perturbation {
+        let _ = writeln!(
+            tail,
+            "perturbation_seed = {}\nperturbation_amplitude = {:?}",
+            p.seed, p.amplitude
+        );
+    }
+    let extras = SceneExtras {
+        t_end: spec.t_end,
+        output_every: dem_kernel::interval_steps(OUTPUT_EVERY, spec.dt) as f64 * spec.dt,
+        scheme: Some(match spec.scheme {
+            Scheme::Thesis => "thesis",
+            Scheme::SecondOrder => "second_order",
+        }),
+        sliding: Some(match spec.sliding {
+            SlidingSplit::Spring => "spring",
+            SlidingSplit::Dissipative => "dissipative",
+        }),
+        tail: &tail,
+    };
+    let comment = format!(
+        "Slope study run {} (set {}) on {}: written by `dem slopes --scene {}`; `dem run` of \
+         this file reproduces the run (README, \"Scene files\", [slope]).",
+        spec.id, spec.set, spec.packing, spec.id
+    );
+    to_toml_with(&state, &comment, &extras)
+}
+
+/// The spec and the packing state of a scene with a `[slope]` table (`None` without one).
+/// The spec's `set` is `"scene"` and its `packing` the table's id (both only name the run).
+pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState)> {
+    let table = scene.slope()?;
+    let id = table.id.clone().unwrap_or_else(|| "scene".into());
+    let spec = RunSpec {
+        packing: id.clone(),
+        id,
+        set: "scene".into(),
+        rule: match table.surface_rule {
+            SurfaceRuleName::LinearFixed => SurfaceRule::LinearFixed,
+            SurfaceRuleName::LinearEveryStep => SurfaceRule::LinearEveryStep,
+            SurfaceRuleName::Envelope => SurfaceRule::Envelope,
+        },
+        pattern: match table.pattern {
+            PatternName::None => Pattern::None,
+            PatternName::Net => Pattern::Net,
+            PatternName::Shallow25 => Pattern::Shallow25,
+            PatternName::Deep25 => Pattern::Deep25,
+            PatternName::Shallow50 => Pattern::Shallow50,
+        },
+        kr_over_kn: table.kr_over_kn,
+        breakable: table.breakable,
+        resists_compression: table.resists_compression,
+        h: table.drag_h,
+        t_end: scene.steps() as f64 * scene.dt(),
+        dt: scene.dt(),
+        scheme: match scene.scheme() {
+            scene::Scheme::Thesis => Scheme::Thesis,
+            scene::Scheme::SecondOrder => Scheme::SecondOrder,
+        },
+        perturbation: table
+            .perturbation()
+            .map(|(seed, amplitude)| Perturbation { seed, amplitude }),
+        sliding: scene.sliding(),
+        readings: Default::default(),
+    };
+    let state = saved_state(scene)?;
+    Some((spec, state))
+}

@@ -1,0 +1,508 @@
+//! Ablations of the choices the study makes where the thesis is silent: each choice replaced
+//! by one alternative reading, the affected runs rerun (or, for a choice of measure, the
+//! stored runs re-read), and every finding of the side-by-side table computed again
+//! ([`super::findings`]), so the page can say how far each choice moves each finding and
+//! which readings bring which findings to the thesis's numbers.
+//!
+//! The reruns are of the identical-envelope set, both drags (30 runs, or fewer where the
+//! alternative leaves a run unchanged): it carries the eight envelope-rule findings, the
+//! ones with perturbed-copy uncertainties, against which a shift is read.
+
+use super::findings::{findings, format, over_copies, study_runs, Finding};
+use crate::common::markdown::Table;
+use crate::scenes::scene::SlidingSplit;
+use crate::scenes::slope::pattern::Pattern;
+use crate::scenes::slope::spec::{RunResult, RunSpec};
+use crate::scenes::slope::surface::SurfaceRule;
+
+/// The set whose runs the ablations rerun.
+pub const SET: &str = "identical-envelope";
+/// Prefix of an ablation rerun's set name (`ablation-<name>`) and suffix of its id
+/// (`<id>_ablation-<name>`), so no table of the study's own runs takes it for one.
+pub const PREFIX: &str = "ablation-";
+
+/// The silent choices of the page's list that have no column, and why.
+const NOT_ABLATED: &str = "\nNot ablated here: **the breaking speed** (the envelope set's \
+springs do not break, as 5.2.2 has them; it acts on the linear-rule and random sets, which \
+the ablations do not rerun); **which surface particles get springs** (the 25 % and 50 % \
+patterns take every fourth or second one along x; another spread is another pattern, not \
+another reading of one); **sphere versus disk mass** (the packings were settled with sphere \
+mass, so disk mass needs packings settled anew; `reports/errata.md` gives what each mass \
+implies for the thesis's quoted numbers); **the scheme and dt** (the page's \"Time step\" \
+section and the ensemble check, `reports/ensemble_a1e-4.md`, which compares the study's scheme \
+and dt with the thesis's scheme at small steps on copies); **when the surface is evaluated** \
+(every 0.01 s, as 5.2.2 says; the `linear-rule` column changes the rule and evaluates it every \
+step).\n";
+
+/// How an alternative enters the runs.
+#[derive(Clone, Copy)]
+enum Change {
+    /// The run is made again with the spec changed in place; `false`: the alternative does
+    /// not touch this run, which is then the study's own.
+    Rerun(fn(&mut RunSpec) -> bool),
+    /// The stored run is read differently.
+    Measure(fn(&mut RunResult)),
+}
+
+/// One silent choice, the study's reading and one alternative.
+pub struct Ablation {
+    /// Short name, in the run ids and `--ablation NAME`.
+    pub name: &'static str,
+    /// The study's choice.
+    pub study: &'static str,
+    /// The alternative reading run here.
+    pub alternative: &'static str,
+    change: Change,
+}
+
+impl Ablation {
+    /// The set name of its reruns.
+    fn set(&self) -> String {
+        format!("{PREFIX}{}", self.name)
+    }
+
+    /// Whether the alternative needs runs of its own.
+    pub fn reruns(&self) -> bool {
+        matches!(self.change, Change::Rerun(_))
+    }
+}
+
+/// The ablations, in the order of the page's list of choices.
+pub fn ablations() -> Vec<Ablation> {
+    vec![
+        Ablation {
+            name: "linear-rule",
+            study: "surface by the upper envelope, every 0.01 s",
+            alternative: "the linear rule of 5.2.2's first set, every step",
+            change: Change::Rerun(|a| {
+                a.rule = SurfaceRule::LinearEveryStep;
+                true
+            }),
+        },
+        Ablation {
+            name: "end-value",
+            study: "`<dS>` the time average of Delta-S(t) over the run",
+            alternative: "Delta-S at t = 3 s",
+            change: Change::Measure(|r| r.ds_time_avg = r.ds_end),
+        },
+        Ablation {
+            name: "all-particles",
+            study: "Delta-S over the surface set of each step (5.2.1's definition)",
+            alternative: "Delta-S over every particle (the captions of Figs. 5-27 and 5-30)",
+            change: Change::Rerun(|a| {
+                a.readings.all_particles = true;
+                true
+            }),
+        },
+        Ablation {
+            name: "drag-per-cm",
+            study: "H in N/m, as 4.4 and 5.2 print it",
+            alternative:
+                "H in N/cm (100 x the force), the reading that gives 4.4's flow velocities",
+            change: Change::Rerun(|a| {
+                a.h *= 100.0;
+                true
+            }),
+        },
+        Ablation {
+            name: "springs-push",
+            study: "springs resist tension only (cables)",
+            alternative: "springs that also push (resist compression)",
+            change: Change::Rerun(|a| {
+                a.resists_compression = true;
+                a.pattern != Pattern::None
+            }),
+        },
+        Ablation {
+            name: "deeper-anchors",
+            study: "a deep anchor the disk nearest 6 cm below (about four diameters)",
+            alternative: "nearest 10 cm below (about seven diameters)",
+            change: Change::Rerun(|a| {
+                a.readings.deep_depth = Some(0.10);
+                a.pattern == Pattern::Deep25
+            }),
+        },
+        Ablation {
+            name: "wider-net",
+            study: "the net ties surface particles whose surfaces are within 2.5 mm",
+            alternative: "within 5 mm (one smallest radius)",
+            change: Change::Rerun(|a| {
+                a.readings.net_gap = Some(5e-3);
+                a.pattern == Pattern::Net
+            }),
+        },
+        Ablation {
+            name: "spring-split",
+            study: "sliding: the spring unloads to the limit, the dashpot takes the rest",
+            alternative: "the Cundall-Strack split (the whole limit in the spring, dashpot off)",
+            change: Change::Rerun(|a| {
+                a.sliding = SlidingSplit::Spring;
+                true
+            }),
+        },
+    ]
+}
+
+/// The rerun of `spec` under `ab`, renamed into the ablation's set (`None`: not rerun).
+fn rerun_of(ab: &Ablation, spec: &RunSpec) -> Option<RunSpec> {
+    let Change::Rerun(alter) = ab.change else {
+        return None;
+    };
+    if spec.set != SET || spec.perturbation.is_some() {
+        return None;
+    }
+    let mut a = spec.clone();
+    if !alter(&mut a) {
+        return None;
+    }
+    a.id = format!("{}_{PREFIX}{}", spec.id, ab.name);
+    a.set = ab.set();
+    Some(a)
+}
+
+/// The reruns of the ablations named in `names` (all when empty) for the study's `specs`.
+pub fn reruns(specs: &[RunSpec], names: &[String]) -> Vec<RunSpec> {
+    ablations()
+        .iter()
+        .filter(|ab| names.is_empty() || names.iter().any(|n| n == ab.name))
+        .flat_map(|ab| specs.iter().filter_map(|s| rerun_of(ab, s)))
+        .collect()
+}
+
+/// Whether `spec` is an ablation rerun rather than a run of the study.
+pub fn is_rerun(spec: &RunSpec) -> bool {
+    spec.set.starts_with(PREFIX)
+}
+
+/// The study's runs of `all` with the alternative of `ab`: each run it changes replaced by its
+/// rerun, renamed back into the study's set (`None` when a rerun is missing).
+fn with_alternative(all: &[RunResult], ab: &Ablation) -> Option<Vec<RunResult>> {
+    let mut runs = study_runs(all);
+    runs.retain(|r| !is_rerun(&r.spec));
+    for r in runs.iter_mut() {
+        match ab.change {
+            Change::Measure(read) => read(r),
+            Change::Rerun(_) => {
+                if let Some(spec) = rerun_of(ab, &r.spec) {
+                    let mut alt = all.iter().find(|x| x.spec == spec)?.clone();
+                    alt.spec = r.spec.clone();
+                    *r = alt;
+                }
+            }
+        }
+    }
+    Some(runs)
+}
+
+/// With any rerun of `ab` stopped by the kernel: how many of those present, and the first
+/// one's reason (a finding over partial runs would mislead, so none is computed).
+fn stopped_reruns(all: &[RunResult], ab: &Ablation) -> Option<String> {
+    let set = ab.set();
+    let mine: Vec<&RunResult> = all.iter().filter(|r| r.spec.set == set).collect();
+    let failed: Vec<&RunResult> = mine
+        .iter()
+        .copied()
+        .filter(|r| r.failure.is_some())
+        .collect();
+    let first = failed.first()?;
+    Some(format!(
+        "{} of {} reruns stopped by the kernel (first: {} at H = {}: {})",
+        failed.len(),
+        mine.len(),
+        first.spec.packing,
+        first.spec.h,
+        first.failure.as_deref().unwrap_or_default()
+    ))
+}
+
+/// The findings the ablations can move: those that read only the rerun set.
+fn affected() -> Vec<Finding> {
+    findings()
+        .into_iter()
+        .filter(|f| f.reads.iter().all(|&(set, _)| set == SET))
+        .collect()
+}
+
+/// How far `v` is from the thesis's numbers `t` in units `sd`: the largest
+/// `|v_i - t_i| / sd_i`.
+fn distance(v: &[f64], t: &[f64], sd: &[f64]) -> f64 {
+    v.iter()
+        .zip(t)
+        .zip(sd)
+        .map(|((v, t), sd)| (v - t).abs() / sd)
+        .fold(0.0, f64::max)
+}
+
+/// One finding under one alternative.
+enum Cell {
+    /// Some rerun of the alternative was stopped by the kernel.
+    Stopped,
+    /// Its reruns are not all there.
+    Missing,
+    /// The alternative does not change this finding.
+    Unchanged,
+    /// The finding with the alternative: its distance from the thesis and its shift from the
+    /// study's run, in sd of one realisation.
+    Moved {
+        value: Vec<f64>,
+        to_thesis: f64,
+        shift: f64,
+    },
+    /// The finding with the alternative, with no copies to measure it against.
+    Bare(Vec<f64>),
+}
+
+/// Shifts below this many sd of one realisation are within what one realisation moves.
+const NOISE_SD: f64 = 2.0;
+
+/// The ablation table (a row per affected finding, a column per ablation: the finding with
+/// the alternative, its distance from the thesis and its shift from the study's run in sd of
+/// one realisation) and the conclusions drawn from it.
+pub fn section(all: &[RunResult]) -> String {
+    let abs = ablations();
+    let alternatives: Vec<Option<Vec<RunResult>>> =
+        abs.iter().map(|ab| with_alternative(all, ab)).collect();
+    let stopped: Vec<Option<String>> = abs.iter().map(|ab| stopped_reruns(all, ab)).collect();
+    let mut head = vec![
+        "finding".to_string(),
+        "thesis".to_string(),
+        "the study's run (sd from the thesis); its copies (mean ± SE)".to_string(),
+    ];
+    head.extend(abs.iter().map(|ab| format!("`{}`", ab.name)));
+    let head: Vec<&str> = head.iter().map(String::as_str).collect();
+    let mut t = Table::new(&head);
+    let base = study_runs(all);
+    let mut conclusions = Vec::new();
+    let mut unreproduced = Vec::new();
+    for f in affected() {
+        let copies = over_copies(all, &f);
+        // The spread of one realisation: the copies' sd, SE x sqrt(n).
+        let sd: Option<Vec<f64>> = copies
+            .as_ref()
+            .map(|(_, se, n)| se.iter().map(|e| e * (*n as f64).sqrt()).collect());
+        let own = (f.values)(&base);
+        // One run per case on both sides: the study's own run and the rerun.
+        let own_distance = own
+            .as_ref()
+            .zip(sd.as_ref())
+            .map(|(v, sd)| distance(v, &f.thesis, sd));
+        let cells: Vec<Cell> = alternatives
+            .iter()
+            .zip(&stopped)
+            .map(|(runs, stop)| {
+                let value = runs.as_ref().and_then(|r| (f.values)(r));
+                match (value, &sd, &own) {
+                    _ if stop.is_some() => Cell::Stopped,
+                    (None, ..) => Cell::Missing,
+                    (Some(v), _, Some(o)) if v == *o => Cell::Unchanged,
+                    (Some(v), Some(sd), Some(o)) => Cell::Moved {
+                        to_thesis: distance(&v, &f.thesis, sd),
+                        shift: distance(&v, o, sd),
+                        value: v,
+                    },
+                    (Some(v), ..) => Cell::Bare(v),
+                }
+            })
+            .collect();
+        let mut row = vec![
+            f.name.to_string(),
+            f.quote.clone(),
+            match (&own, &copies, own_distance) {
+                (Some(v), Some((mean, se, n)), Some(d)) => format!(
+                    "{} ({d:.1} sd); copies {} ({n})",
+                    format(f.shape, v, None),
+                    format(f.shape, mean, Some(se)),
+                ),
+                (Some(v), ..) => format(f.shape, v, None),
+                (None, ..) => "–".into(),
+            },
+        ];
+        row.extend(cells.iter().map(|c| match c {
+            Cell::Stopped => "runs stopped (below)".into(),
+            Cell::Missing => "not run yet".into(),
+            Cell::Unchanged => "unchanged".into(),
+            Cell::Moved {
+                value,
+                to_thesis,
+                shift,
+            } => format!(
+                "{}; {to_thesis:.1} sd from the thesis, moved {shift:.1} sd",
+                format(f.shape, value, None)
+            ),
+            Cell::Bare(v) => format(f.shape, v, None),
+        }));
+        t.row(row);
+        let Some(now) = own_distance else { continue };
+        let best = abs
+            .iter()
+            .zip(&cells)
+            .filter_map(|(ab, c)| match c {
+                Cell::Moved {
+                    to_thesis, shift, ..
+                } => Some((*to_thesis, *shift, ab.name)),
+                _ => None,
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let moved: Vec<String> = abs
+            .iter()
+            .zip(&cells)
+            .filter_map(|(ab, c)| match c {
+                Cell::Moved { shift, .. } if *shift > NOISE_SD => {
+                    Some(format!("`{}` ({shift:.1} sd)", ab.name))
+                }
+                _ => None,
+            })
+            .collect();
+        let moved = if moved.is_empty() {
+            "no alternative moves it beyond one realisation's spread".to_string()
+        } else {
+            format!(
+                "moved beyond one realisation's spread by {}",
+                moved.join(", ")
+            )
+        };
+        let nearest = match best {
+            _ if now <= NOISE_SD => format!("the study's run is within 2 sd already ({now:.1} sd)"),
+            Some((d, shift, name)) if d <= NOISE_SD => format!(
+                "`{name}` brings it within 2 sd ({d:.1} sd; the study's run {now:.1} sd; a move \
+                 of {shift:.1} sd)"
+            ),
+            Some((d, _, name)) if d < now => {
+                format!("nearest with `{name}`, {d:.1} sd (the study's run {now:.1} sd)")
+            }
+            _ => format!("no alternative comes nearer than the study's run ({now:.1} sd)"),
+        };
+        if now > NOISE_SD && best.is_none_or(|(d, ..)| d > NOISE_SD) {
+            unreproduced.push(f.name);
+        }
+        conclusions.push(format!("- {}: {nearest}; {moved}.", f.name));
+    }
+    let mut out = String::from(
+        "Each choice the study makes where the thesis is silent, replaced by one alternative \
+         reading; the identical-envelope runs (both drags) are made again with it (`dem slopes \
+         --ablation [NAME...]`), or, for a choice of measure, the stored runs are read \
+         differently, and every envelope-rule finding is computed again. Distances are in \
+         standard deviations of one realisation (the sd of the finding over the study's \
+         perturbed copies, SE x sqrt(n); the largest over the finding's numbers). Like the \
+         study's own run, an alternative is one run per case, so it is compared with the \
+         study's run, not with the copies' mean: a cell gives the finding with the \
+         alternative, its distance from the thesis's numbers and how far it moved from the \
+         study's run. A reading reproduces a thesis number when within 2 sd of it, and moves a \
+         finding when by more than 2 sd; one alternative at a time (no combinations run). An \
+         alternative that changes the measure (`end-value`, `all-particles`) has a spread of \
+         its own, which the study's copies do not give: its distances are read in the \
+         surface measure's sd.\n\n",
+    );
+    let mut list = Table::new(&["name", "the study's choice", "the alternative run"]);
+    for ab in &abs {
+        list.row(vec![
+            format!("`{}`", ab.name),
+            ab.study.into(),
+            ab.alternative.into(),
+        ]);
+    }
+    out.push_str(&list.render());
+    out.push_str(NOT_ABLATED);
+    out.push('\n');
+    out.push_str(&t.render());
+    for (ab, stop) in abs.iter().zip(&stopped) {
+        if let Some(why) = stop {
+            out.push_str(&format!("\n`{}`: {why}.\n", ab.name));
+        }
+    }
+    if !conclusions.is_empty() {
+        out.push_str("\nWhat each reading does to each finding:\n\n");
+        out.push_str(&conclusions.join("\n"));
+        out.push('\n');
+        out.push_str(&if unreproduced.is_empty() {
+            "\nEvery finding is within 2 sd of the thesis under the study's reading or one \
+             alternative.\n"
+                .to_string()
+        } else {
+            format!(
+                "\nReproduced by no single reading run here (the study's and every alternative \
+                 more than 2 sd from the thesis): {}.\n",
+                unreproduced.join("; ")
+            )
+        });
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::slope::findings::synthetic_envelope_study;
+
+    fn named(name: &str) -> Ablation {
+        ablations()
+            .into_iter()
+            .find(|ab| ab.name == name)
+            .expect("an ablation of that name")
+    }
+
+    #[test]
+    fn reruns_are_renamed_and_skip_what_the_alternative_leaves_alone() {
+        let all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, _, s, _| {
+            (seed == 0).then_some(0.01 * s)
+        });
+        let specs: Vec<RunSpec> = all.iter().map(|r| r.spec.clone()).collect();
+        let push = reruns(&specs, &["springs-push".into()]);
+        assert_eq!(push.len(), 3, "only the three net runs have springs");
+        assert!(push.iter().all(|s| s.resists_compression && is_rerun(s)));
+        assert!(push[0].id.ends_with("_ablation-springs-push"));
+        assert_eq!(reruns(&specs, &["end-value".into()]).len(), 0);
+        // linear-rule, all-particles, drag-per-cm, spring-split: every run; springs-push,
+        // wider-net: the net runs; deeper-anchors: none here.
+        assert_eq!(reruns(&specs, &[]).len(), 4 * 6 + 3 + 3);
+    }
+
+    #[test]
+    fn an_alternative_replaces_the_runs_it_changes_and_nothing_else() {
+        let mut all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, _, s, _| {
+            (seed == 0).then_some(0.01 * s)
+        });
+        let ab = &named("springs-push");
+        assert!(with_alternative(&all, ab).is_none(), "reruns missing");
+        let specs: Vec<RunSpec> = all.iter().map(|r| r.spec.clone()).collect();
+        for spec in reruns(&specs, &["springs-push".into()]) {
+            let mut r = all[0].clone();
+            r.spec = spec;
+            r.ds_time_avg = 1.0;
+            all.push(r);
+        }
+        let alt = with_alternative(&all, ab).expect("every rerun present");
+        assert_eq!(alt.len(), 6);
+        for r in &alt {
+            let expect = if r.spec.pattern == Pattern::Net {
+                1.0
+            } else {
+                0.01 * r.slope_deg
+            };
+            assert_eq!(r.ds_time_avg, expect, "{}", r.spec.id);
+            assert_eq!(r.spec.set, SET);
+        }
+        // A choice of measure reads the stored runs: the end value in place of the average.
+        let end = with_alternative(&all, &named("end-value")).expect("no reruns needed");
+        assert!(end.iter().all(|r| r.ds_time_avg == r.ds_end));
+        // A rerun the kernel stopped voids the column: no finding over partial runs.
+        all.last_mut().expect("a rerun").failure = Some("overlap at t = 0.2 s".into());
+        let page = section(&all);
+        let row = page
+            .lines()
+            .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))
+            .expect("the H = 3.2 fit row");
+        assert!(row.contains("| runs stopped (below) |"), "{row}");
+        assert!(
+            page.contains(
+                "`springs-push`: 1 of 3 reruns stopped by the kernel (first: packing_j at H = 3.2: overlap at t = 0.2 s)."
+            ),
+            "{page}"
+        );
+    }
+
+    #[test]
+    fn distance_is_the_largest_in_standard_errors() {
+        assert_eq!(distance(&[1.0, 5.0], &[0.0, 1.0], &[0.5, 1.0]), 4.0);
+    }
+}
