@@ -128,6 +128,31 @@ fn an_unknown_study_id_is_bad_input() {
     assert!(String::from_utf8_lossy(&output.stderr).contains("no_such_run"));
 }
 
+/// A misspelt ablation is refused before any run starts, naming it and the known ones.
+#[test]
+fn an_unknown_ablation_is_bad_input() {
+    let out = std::env::temp_dir().join("dem_unknown_ablation");
+    let output = Command::new(env!("CARGO_BIN_EXE_dem"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args([
+            "slopes",
+            "--ablation",
+            "all-particles+endvalue",
+            "--study-out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("--ablation all-particles+endvalue:"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("all-particles+end-value"), "{stderr}");
+    assert!(!out.exists(), "nothing written");
+}
+
 #[test]
 fn a_slope_table_is_validated_with_the_key_named() {
     use dem_validation::scenes::scene::{Scene, SceneError};

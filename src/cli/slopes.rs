@@ -78,9 +78,11 @@ pub struct Args {
     uncertainty: Option<Vec<String>>,
     /// Study: also run the ablation reruns of the named silent choices (`linear-rule`,
     /// `all-particles`, `drag-per-cm`, `springs-push`, `deeper-anchors`, `wider-net`,
-    /// `spring-split`; every one when none is named): the
-    /// identical-envelope runs made again with the alternative reading, resumable like the
-    /// study; the page's ablation table shows the reruns present in the study directory.
+    /// `spring-split`, and the combinations `all-particles+end-value`,
+    /// `all-particles+springs-push`, `all-particles+spring-split`; every one when none is
+    /// named): the identical-envelope runs made again with the alternative reading, resumable
+    /// like the study; the page's ablation table shows the reruns present in the study
+    /// directory.
     #[arg(long, value_name = "NAME", num_args = 0..,
           conflicts_with_all = ["packings_only", "merge", "ensemble_check", "scene"])]
     ablation: Option<Vec<String>>,

@@ -34,14 +34,20 @@ and dt with the thesis's scheme at small steps on copies); **when the surface is
 (every 0.01 s, as 5.2.2 says; the `linear-rule` column changes the rule and evaluates it every \
 step).\n";
 
+/// Changes a spec in place; `false` when the alternative leaves the run alone.
+type Alter = fn(&mut RunSpec) -> bool;
+
 /// How an alternative enters the runs.
 #[derive(Clone, Copy)]
 enum Change {
     /// The run is made again with the spec changed in place; `false`: the alternative does
     /// not touch this run, which is then the study's own.
-    Rerun(fn(&mut RunSpec) -> bool),
+    Rerun(Alter),
     /// The stored run is read differently.
     Measure(fn(&mut RunResult)),
+    /// Several of the single readings together (their names): the reruns apply every
+    /// rerun part, then every measure part reads them.
+    Together(&'static [&'static str]),
 }
 
 /// One silent choice, the study's reading and one alternative.
@@ -56,19 +62,84 @@ pub struct Ablation {
 }
 
 impl Ablation {
-    /// The set name of its reruns.
+    /// The single readings it is made of: itself, or the parts of a combination.
+    fn parts(&self) -> Vec<Ablation> {
+        match self.change {
+            Change::Together(names) => singles()
+                .into_iter()
+                .filter(|ab| names.contains(&ab.name))
+                .collect(),
+            Change::Rerun(alter) => vec![self.single(Change::Rerun(alter))],
+            Change::Measure(read) => vec![self.single(Change::Measure(read))],
+        }
+    }
+
+    fn single(&self, change: Change) -> Ablation {
+        Ablation {
+            name: self.name,
+            study: self.study,
+            alternative: self.alternative,
+            change,
+        }
+    }
+
+    /// The alterations of the spec its reruns make (none: it only reads stored runs).
+    fn alterations(&self) -> Vec<(&'static str, Alter)> {
+        self.parts()
+            .iter()
+            .filter_map(|p| match p.change {
+                Change::Rerun(alter) => Some((p.name, alter)),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// The set name of its reruns: named by its rerun parts, so a combination with one rerun
+    /// part (and measure parts) reads that part's reruns instead of making them again.
     fn set(&self) -> String {
-        format!("{PREFIX}{}", self.name)
+        let names: Vec<&str> = self.alterations().iter().map(|a| a.0).collect();
+        format!("{PREFIX}{}", names.join("+"))
     }
 
     /// Whether the alternative needs runs of its own.
     pub fn reruns(&self) -> bool {
-        matches!(self.change, Change::Rerun(_))
+        !self.alterations().is_empty()
     }
 }
 
-/// The ablations, in the order of the page's list of choices.
+/// The combinations run, each of readings that moved findings towards the thesis alone.
+fn combinations() -> Vec<Ablation> {
+    vec![
+        Ablation {
+            name: "all-particles+end-value",
+            study: "the surface set, time-averaged",
+            alternative: "every particle, Delta-S at t = 3 s",
+            change: Change::Together(&["all-particles", "end-value"]),
+        },
+        Ablation {
+            name: "all-particles+springs-push",
+            study: "the surface set; cables",
+            alternative: "every particle; springs that also push",
+            change: Change::Together(&["all-particles", "springs-push"]),
+        },
+        Ablation {
+            name: "all-particles+spring-split",
+            study: "the surface set; the spring unloads to the limit",
+            alternative: "every particle; the Cundall-Strack split",
+            change: Change::Together(&["all-particles", "spring-split"]),
+        },
+    ]
+}
+
+/// The ablations: the single readings, then their combinations.
 pub fn ablations() -> Vec<Ablation> {
+    let mut all = singles();
+    all.extend(combinations());
+    all
+}
+
+/// The single readings, in the order of the page's list of choices.
+fn singles() -> Vec<Ablation> {
     vec![
         Ablation {
             name: "linear-rule",
@@ -145,28 +216,44 @@ pub fn ablations() -> Vec<Ablation> {
 
 /// The rerun of `spec` under `ab`, renamed into the ablation's set (`None`: not rerun).
 fn rerun_of(ab: &Ablation, spec: &RunSpec) -> Option<RunSpec> {
-    let Change::Rerun(alter) = ab.change else {
-        return None;
-    };
-    if spec.set != SET || spec.perturbation.is_some() {
+    let alterations = ab.alterations();
+    if alterations.is_empty() || spec.set != SET || spec.perturbation.is_some() {
         return None;
     }
+    // Each part alters the runs it touches (and leaves the others alone); the run is redone
+    // when any part changes it.
     let mut a = spec.clone();
-    if !alter(&mut a) {
+    let mut changed = false;
+    for (_, alter) in &alterations {
+        let mut trial = a.clone();
+        if alter(&mut trial) {
+            a = trial;
+            changed = true;
+        }
+    }
+    if !changed {
         return None;
     }
-    a.id = format!("{}_{PREFIX}{}", spec.id, ab.name);
     a.set = ab.set();
+    a.id = format!("{}_{}", spec.id, a.set);
     Some(a)
 }
 
 /// The reruns of the ablations named in `names` (all when empty) for the study's `specs`.
+/// A rerun shared by several ablations (a combination with one rerun part) is listed once.
 pub fn reruns(specs: &[RunSpec], names: &[String]) -> Vec<RunSpec> {
-    ablations()
+    let mut out: Vec<RunSpec> = Vec::new();
+    for ab in ablations()
         .iter()
         .filter(|ab| names.is_empty() || names.iter().any(|n| n == ab.name))
-        .flat_map(|ab| specs.iter().filter_map(|s| rerun_of(ab, s)))
-        .collect()
+    {
+        for rerun in specs.iter().filter_map(|s| rerun_of(ab, s)) {
+            if !out.contains(&rerun) {
+                out.push(rerun);
+            }
+        }
+    }
+    out
 }
 
 /// Whether `spec` is an ablation rerun rather than a run of the study.
@@ -179,15 +266,16 @@ pub fn is_rerun(spec: &RunSpec) -> bool {
 fn with_alternative(all: &[RunResult], ab: &Ablation) -> Option<Vec<RunResult>> {
     let mut runs = study_runs(all);
     runs.retain(|r| !is_rerun(&r.spec));
+    let parts = ab.parts();
     for r in runs.iter_mut() {
-        match ab.change {
-            Change::Measure(read) => read(r),
-            Change::Rerun(_) => {
-                if let Some(spec) = rerun_of(ab, &r.spec) {
-                    let mut alt = all.iter().find(|x| x.spec == spec)?.clone();
-                    alt.spec = r.spec.clone();
-                    *r = alt;
-                }
+        if let Some(spec) = rerun_of(ab, &r.spec) {
+            let mut alt = all.iter().find(|x| x.spec == spec)?.clone();
+            alt.spec = r.spec.clone();
+            *r = alt;
+        }
+        for p in &parts {
+            if let Change::Measure(read) = p.change {
+                read(r);
             }
         }
     }
@@ -388,8 +476,9 @@ pub fn section(all: &[RunResult]) -> String {
          study's run, not with the copies' mean: a cell gives the finding with the \
          alternative, its distance from the thesis's numbers and how far it moved from the \
          study's run. A reading reproduces a thesis number when within 2 sd of it, and moves a \
-         finding when by more than 2 sd; one alternative at a time (no combinations run). An \
-         alternative that changes the measure (`end-value`, `all-particles`) has a spread of \
+         finding when by more than 2 sd. The single readings come first, then combinations \
+         (`a+b`: both at once) of the readings that moved findings towards the thesis alone. \
+         An alternative that changes the measure (`end-value`, `all-particles`) has a spread of \
          its own, which the study's copies do not give: its distances are read in the \
          surface measure's sd.\n\n",
     );
@@ -416,12 +505,12 @@ pub fn section(all: &[RunResult]) -> String {
         out.push('\n');
         out.push_str(&if unreproduced.is_empty() {
             "\nEvery finding is within 2 sd of the thesis under the study's reading or one \
-             alternative.\n"
+             alternative or combination.\n"
                 .to_string()
         } else {
             format!(
-                "\nReproduced by no single reading run here (the study's and every alternative \
-                 more than 2 sd from the thesis): {}.\n",
+                "\nReproduced by no reading run here, alone or combined (the study's and every \
+                 alternative more than 2 sd from the thesis): {}.\n",
                 unreproduced.join("; ")
             )
         });
@@ -453,8 +542,50 @@ mod tests {
         assert!(push[0].id.ends_with("_ablation-springs-push"));
         assert_eq!(reruns(&specs, &["end-value".into()]).len(), 0);
         // linear-rule, all-particles, drag-per-cm, spring-split: every run; springs-push,
-        // wider-net: the net runs; deeper-anchors: none here.
-        assert_eq!(reruns(&specs, &[]).len(), 4 * 6 + 3 + 3);
+        // wider-net: the net runs; deeper-anchors: none here; the combinations with
+        // all-particles: every run, once each (all-particles+end-value reads all-particles's).
+        assert_eq!(reruns(&specs, &[]).len(), 4 * 6 + 3 + 3 + 2 * 6);
+    }
+
+    /// A combination applies every part: both alterations in one rerun, named by its rerun
+    /// parts; a measure part reads the reruns of its rerun part, made once.
+    #[test]
+    fn a_combination_applies_every_part() {
+        let all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, _, s, _| {
+            (seed == 0).then_some(0.01 * s)
+        });
+        let specs: Vec<RunSpec> = all.iter().map(|r| r.spec.clone()).collect();
+        let both = reruns(&specs, &["all-particles+springs-push".into()]);
+        assert_eq!(both.len(), 6, "all-particles changes every run");
+        for s in &both {
+            assert!(s.readings.all_particles);
+            assert_eq!(s.resists_compression, s.pattern == Pattern::Net, "{}", s.id);
+            assert!(
+                s.id.ends_with("_ablation-all-particles+springs-push"),
+                "{}",
+                s.id
+            );
+        }
+        let single = reruns(&specs, &["all-particles".into()]);
+        let shared = reruns(&specs, &["all-particles+end-value".into()]);
+        assert_eq!(
+            shared, single,
+            "the measure part reads the single reading's reruns"
+        );
+        let mut with_reruns = all.clone();
+        for spec in single {
+            let mut r = all[0].clone();
+            r.spec = spec;
+            r.ds_time_avg = 1.0;
+            r.ds_end = 2.0;
+            with_reruns.push(r);
+        }
+        let alt = with_alternative(&with_reruns, &named("all-particles+end-value"))
+            .expect("the all-particles reruns are there");
+        assert!(
+            alt.iter().all(|r| r.ds_time_avg == 2.0),
+            "end values of the reruns"
+        );
     }
 
     #[test]
