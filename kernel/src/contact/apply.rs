@@ -20,7 +20,7 @@ pub enum Other {
 /// Adds the force `f_n n + f_t t` (`frame` = `(n, t)`, `f` = `(f_n, f_t)`) to `force[i]` and
 /// its reaction to the other particle, and the torques `-f_t r` to each (`torque` empty: a
 /// frictionless composition, no torques).
-#[inline]
+#[inline(always)]
 pub fn apply(
     force: &mut [Vec2],
     torque: &mut [f64],
