@@ -6,7 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
-use dem_validation::bench::{self, lammps, page, Base, SizeResult};
+use dem_validation::bench::{self, lammps, page, user_path, Base, SizeResult};
 use dem_validation::common::page::Provenance;
 
 use super::error::CliError;
@@ -28,6 +28,10 @@ pub struct Args {
     /// Directory with settled_10000.data, W_10000.txt and in.dem2d.
     #[arg(long, value_name = "DIR", default_value = "bench-data")]
     data: PathBuf,
+    /// Also time `dem run` of each packing up to this size written as a packing file (the
+    /// user's path: 1000 steps, one thread and --threads; 0 skips it).
+    #[arg(long, value_name = "N", default_value_t = 100_000)]
+    run_max: usize,
     /// Skip LAMMPS even where `lmp` is installed.
     #[arg(long)]
     no_lammps: bool,
@@ -67,6 +71,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
         eprintln!("  {name:<42} {ns:>8.1} ns/step");
     }
     let mut rows: Vec<(SizeResult, Option<lammps::LammpsTiming>)> = Vec::new();
+    let mut user = Vec::new();
     for &n in &args.sizes {
         let r = bench::measure_size(&base, n, args.samples.max(1), threads);
         let l = match (&lmp, n >= 10_000) {
@@ -81,6 +86,24 @@ pub fn main(args: Args) -> Result<(), CliError> {
         };
         eprintln!("{}", page::row_text(&r, l.as_ref()));
         rows.push((r, l));
+        if n <= args.run_max {
+            let one = user_path(&base, n, 1);
+            let many = (threads > 1)
+                .then(|| user_path(&base, n, threads))
+                .flatten();
+            if let Some(o) = one {
+                eprintln!(
+                    "  dem run of the packing file: {:.1} ns/particle-step (process {:.1}){}",
+                    o.run_ns,
+                    o.process_ns,
+                    many.map_or(String::new(), |m| format!(
+                        "; {} threads {:.1}",
+                        m.threads, m.run_ns
+                    ))
+                );
+            }
+            user.push((n, one, many));
+        }
     }
     let command = format!(
         "cargo run --release -- bench --threads {threads}{}",
@@ -93,6 +116,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     let results = page::Results {
         small,
         sizes: rows,
+        user,
         lammps: lmp.is_some(),
         load,
     };
@@ -103,6 +127,25 @@ pub fn main(args: Args) -> Result<(), CliError> {
         eprintln!("wrote {}", args.out.join("scaling.md").display());
     }
     Ok(())
+}
+
+/// Steps of the timed `dem run` (the 1000 steps at 10^5 disks).
+const USER_PATH_STEPS: u64 = 1000;
+
+/// `dem run` (this executable) of the packing of `n` disks on `threads` threads; `None`, with
+/// the reason on stderr, when it could not be run.
+fn user_path(base: &Base, n: usize, threads: usize) -> Option<user_path::UserPath> {
+    let scratch = std::env::temp_dir().join(format!("dem-bench-run-{}", std::process::id()));
+    let measured = std::env::current_exe()
+        .map_err(|e| e.to_string())
+        .and_then(|exe| {
+            std::fs::create_dir_all(&scratch).map_err(|e| e.to_string())?;
+            user_path::measure(&exe, base, n, USER_PATH_STEPS, threads, &scratch)
+        });
+    let _ = std::fs::remove_dir_all(&scratch);
+    measured
+        .map_err(|e| eprintln!("dem run at n = {n}: {e}"))
+        .ok()
 }
 
 /// Writes the packing of `n` disks for LAMMPS and times `in.dem2d` on it (one rank, same dt,

@@ -7,6 +7,7 @@
 pub mod lammps;
 pub mod memory;
 pub mod page;
+pub mod user_path;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;

@@ -5,6 +5,7 @@ use crate::common::page::{Page, Section};
 use crate::common::plot::{LinePlot, Scale, Series, Style};
 
 use super::lammps::LammpsTiming;
+use super::user_path::UserPath;
 use super::SizeResult;
 
 /// Everything one `dem bench` run measured.
@@ -14,6 +15,9 @@ pub struct Results {
     pub small: Vec<(&'static str, f64)>,
     /// Packing sizes with the LAMMPS timing of the same packing where run.
     pub sizes: Vec<(SizeResult, Option<LammpsTiming>)>,
+    /// `dem run` of each size's packing file, one thread and the bench's thread count
+    /// (where run): the user's path.
+    pub user: Vec<(usize, Option<UserPath>, Option<UserPath>)>,
     /// Whether `lmp` was found.
     pub lammps: bool,
     /// `/proc/loadavg` at the start (1, 5, 15 minutes).
@@ -95,6 +99,10 @@ pub fn table(res: &Results) -> String {
         ]);
     }
     let mut s = t.render();
+    if !res.user.is_empty() {
+        s.push('\n');
+        s.push_str(&user_table(res));
+    }
     let mut small = Table::new(&["small scene", "ns/step"]);
     for (name, ns) in &res.small {
         small.row(vec![name.to_string(), f1(*ns)]);
@@ -102,6 +110,44 @@ pub fn table(res: &Results) -> String {
     s.push('\n');
     s.push_str(&small.render());
     s
+}
+
+/// The user's path beside the bench's own composition and LAMMPS (Markdown).
+pub fn user_table(res: &Results) -> String {
+    let mut t = Table::new(&[
+        "n",
+        "steps",
+        "`dem run`, 1 thread: summary's wall_clock_s per particle-step, ns",
+        "the whole process, ns",
+        "bench composition, ns",
+        "dem run / bench",
+        "`dem run --threads`, ns",
+        "speed-up",
+        "LAMMPS / dem run",
+    ]);
+    for (n, one, many) in &res.user {
+        let bench = at(res, *n);
+        let lmp = bench.and_then(|(_, l)| l.map(|l| l.ns_per_particle_step()));
+        t.row(vec![
+            n.to_string(),
+            one.map_or("–".into(), |u| u.steps.to_string()),
+            opt(one.map(|u| u.run_ns), 1),
+            opt(one.map(|u| u.process_ns), 1),
+            opt(bench.map(|(r, _)| r.total), 1),
+            opt(one.zip(bench).map(|(u, (r, _))| u.run_ns / r.total), 2),
+            many.map_or("–".into(), |m| {
+                format!("{:.1} ({} threads)", m.run_ns, m.threads)
+            }),
+            opt(one.zip(*many).map(|(o, m)| o.run_ns / m.run_ns), 2),
+            opt(one.zip(lmp).map(|(u, l)| l / u.run_ns), 1),
+        ]);
+    }
+    t.render()
+}
+
+/// The user's path at `n`, one thread.
+fn user_at(res: &Results, n: usize) -> Option<UserPath> {
+    res.user.iter().find(|u| u.0 == n).and_then(|u| u.1)
 }
 
 fn at(res: &Results, n: usize) -> Option<&(SizeResult, Option<LammpsTiming>)> {
@@ -119,9 +165,20 @@ fn verdict(ok: bool) -> &'static str {
 /// The targets of issue 6 beside the measured figures.
 pub fn targets(res: &Results) -> String {
     let mut t = Table::new(&["target", "measured", ""]);
+    if let Some(u) = user_at(res, 100_000) {
+        t.row(vec![
+            "`dem run` of the packing file, 1 thread, n = 10^5: <= 30 ns/particle-step \
+             (summary.json's wall_clock_s)"
+                .into(),
+            format!("{:.1}", u.run_ns),
+            verdict(u.run_ns <= 30.0).into(),
+        ]);
+    }
     if let Some((r, _)) = at(res, 100_000) {
         t.row(vec![
-            "dense packing, 1 thread, n = 10^5: <= 30 ns/particle-step".into(),
+            "the bench's own composition (no ledger, no guard, no output), 1 thread, n = 10^5: \
+             <= 30 ns/particle-step"
+                .into(),
             format!("{:.1}", r.total),
             verdict(r.total <= 30.0).into(),
         ]);
@@ -142,17 +199,34 @@ pub fn targets(res: &Results) -> String {
     }
     for n in [10_000, 100_000, 1_000_000] {
         if let Some((r, l)) = at(res, n) {
+            // Through `dem run` where it was run, else the bench's composition (said so).
+            let (ours, which) = user_at(res, n).map_or((r.total, "the bench's composition"), |u| {
+                (u.run_ns, "`dem run`")
+            });
             let (m, ok) = match l {
                 Some(l) => {
-                    let ratio = l.ns_per_particle_step() / r.total;
+                    let ratio = l.ns_per_particle_step() / ours;
                     (format!("{ratio:.1}x"), verdict(ratio >= 5.0))
                 }
                 None => ("LAMMPS not run".into(), "–"),
             };
             t.row(vec![
-                format!("at least 5x faster than LAMMPS one rank, n = {n}"),
+                format!("at least 5x faster than LAMMPS one rank, n = {n} ({which})"),
                 m,
                 ok.into(),
+            ]);
+        }
+    }
+    for (n, one, many) in &res.user {
+        if let (Some(o), Some(m), true) = (one, many, *n >= 100_000) {
+            let s = o.run_ns / m.run_ns;
+            t.row(vec![
+                format!(
+                    "`dem run --threads {}` >= 1.7x one thread, n = {n}",
+                    m.threads
+                ),
+                format!("{s:.2}x"),
+                verdict(s >= 1.7).into(),
             ]);
         }
     }
@@ -197,7 +271,7 @@ pub fn scaling_figure(res: &Results) -> String {
                 .collect(),
         };
     let mut series = vec![
-        line("total, 1 thread", &|r, _| Some(r.total)),
+        line("bench composition, 1 thread", &|r, _| Some(r.total)),
         line("contact forces", &|r, _| Some(r.forces)),
         line("integration", &|r, _| Some(r.integration)),
         line("detection (skin rebuilds)", &|r, _| {
@@ -208,6 +282,14 @@ pub fn scaling_figure(res: &Results) -> String {
         series.push(line(&format!("total, {k} threads"), &|r, _| {
             r.multi.map(|m| m.1)
         }));
+    }
+    if res.user.iter().any(|u| u.1.is_some()) {
+        series.insert(
+            0,
+            line("dem run of the packing file, 1 thread", &|r, _| {
+                user_at(res, r.n).map(|u| u.run_ns)
+            }),
+        );
     }
     if res.sizes.iter().any(|(_, l)| l.is_some()) {
         series.push(line("LAMMPS, 1 rank", &|_, l| {
@@ -331,3 +413,58 @@ the multi-thread column measures contention as much as the code.\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
 for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
 the effective mass, and it has no global damping.";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn size(n: usize, total: f64) -> SizeResult {
+        SizeResult {
+            n,
+            contacts_per_particle: 2.4,
+            total,
+            detection: 1.0,
+            forces: total - 6.0,
+            integration: 5.0,
+            multi: None,
+            bytes_per_particle: Some(1000.0),
+            rebuilds: (1, 10),
+            nbs_call: 100.0,
+        }
+    }
+
+    /// The 10^5 target is judged on `dem run`'s figure, not the bench's composition, and the
+    /// user's path table sets the two side by side.
+    #[test]
+    fn the_target_reads_the_users_path() {
+        let user = |run_ns| UserPath {
+            steps: 1000,
+            threads: 1,
+            run_ns,
+            process_ns: run_ns + 10.0,
+        };
+        let res = Results {
+            small: Vec::new(),
+            sizes: vec![(size(100_000, 25.0), None)],
+            user: vec![(100_000, Some(user(120.0)), None)],
+            lammps: false,
+            load: None,
+        };
+        let targets = targets(&res);
+        let row = |needle: &str| {
+            targets
+                .lines()
+                .find(|l| l.contains(needle))
+                .unwrap_or_else(|| panic!("{needle} in {targets}"))
+                .to_string()
+        };
+        assert!(row("`dem run` of the packing file").ends_with("| 120.0 | not met |"));
+        assert!(row("the bench's own composition").ends_with("| 25.0 | met |"));
+        assert!(row("LAMMPS one rank, n = 100000 (`dem run`)").contains("LAMMPS not run"));
+        let table = user_table(&res);
+        assert!(
+            table.contains("| 100000 | 1000 | 120.0 | 130.0 | 25.0 | 4.80 |"),
+            "{table}"
+        );
+    }
+}
