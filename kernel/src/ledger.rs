@@ -150,9 +150,10 @@ impl SplitForces {
     }
 }
 
-/// The ledger that records every term.
+/// The books of a run: every term with `CONTACT_WORK` ([`Ledger`]), or all but the contact
+/// springs' and dashpots' work ([`GuardLedger`]).
 #[derive(Clone, Debug, Default)]
-pub struct Ledger {
+pub struct Books<const CONTACT_WORK: bool> {
     totals: LedgerTotals,
     started: bool,
     old_vel: Vec<Vec2>,
@@ -163,15 +164,49 @@ pub struct Ledger {
     wbar: Vec<f64>,
 }
 
-impl Ledger {
+/// The ledger that records every term (the books close: [`LedgerTotals::kinetic_residual`]).
+pub type Ledger = Books<true>;
+
+/// The ledger of what the run-layer energy guard reads: kinetic energy, the work of body and
+/// external forces, global damping, friction and carried energy. The contact springs' and
+/// dashpots' work (two more force sums per contact, about a fifth of a `dem run` step on a
+/// dense packing) is left out: `work_spring` and `dissipated_dashpot` stay 0, so its books do
+/// not close.
+pub type GuardLedger = Books<false>;
+
+impl<const CONTACT_WORK: bool> Books<CONTACT_WORK> {
+    /// Adds a contact's spring and dashpot forces to their accumulators ([`apply`]).
+    #[inline(always)]
+    fn contact_work(
+        &mut self,
+        i: (usize, f64),
+        other: Other,
+        geo: &ContactGeometry,
+        f: &ContactForces,
+    ) {
+        for (acc, fn_, ft) in [
+            (&mut self.spring, f.spring_n, f.spring_t),
+            (&mut self.dashpot, f.dashpot_n, f.dashpot_t),
+        ] {
+            apply(
+                &mut acc.force,
+                &mut acc.torque,
+                i,
+                other,
+                (geo.n, geo.t),
+                (fn_, ft),
+            );
+        }
+    }
+
     /// A ledger that goes on from the running sums `totals` of an earlier leg of a run (a
     /// checkpoint's): every term is added to them exactly as it would have been without the
     /// interruption, so a resumed run's totals are bit for bit those of the run in one piece.
     pub fn resume(totals: LedgerTotals) -> Self {
-        Ledger {
+        Books {
             totals,
             started: true,
-            ..Ledger::default()
+            ..Books::default()
         }
     }
 }
@@ -184,7 +219,7 @@ fn kinetic(p: &Particles) -> f64 {
     k
 }
 
-impl EnergyLedger for Ledger {
+impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
     const ACTIVE: bool = true;
 
     fn begin_step(&mut self, p: &Particles) {
@@ -194,8 +229,10 @@ impl EnergyLedger for Ledger {
         }
         self.old_vel.clone_from(&p.vel);
         self.old_omega.clone_from(&p.omega);
-        self.spring.reset(p.len());
-        self.dashpot.reset(p.len());
+        if CONTACT_WORK {
+            self.spring.reset(p.len());
+            self.dashpot.reset(p.len());
+        }
     }
 
     fn pair(
@@ -207,36 +244,15 @@ impl EnergyLedger for Ledger {
         ri: f64,
         rj: f64,
     ) {
-        for (acc, fn_, ft) in [
-            (&mut self.spring, f.spring_n, f.spring_t),
-            (&mut self.dashpot, f.dashpot_n, f.dashpot_t),
-        ] {
-            let other = Other::Particle(j, rj);
-            apply(
-                &mut acc.force,
-                &mut acc.torque,
-                (i, ri),
-                other,
-                (geo.n, geo.t),
-                (fn_, ft),
-            );
+        if CONTACT_WORK {
+            self.contact_work((i, ri), Other::Particle(j, rj), geo, f);
         }
         self.totals.dissipated_friction += f.slip_loss;
     }
 
     fn wall(&mut self, i: usize, geo: &ContactGeometry, f: &ContactForces, ri: f64) {
-        for (acc, fn_, ft) in [
-            (&mut self.spring, f.spring_n, f.spring_t),
-            (&mut self.dashpot, f.dashpot_n, f.dashpot_t),
-        ] {
-            apply(
-                &mut acc.force,
-                &mut acc.torque,
-                (i, ri),
-                Other::Wall,
-                (geo.n, geo.t),
-                (fn_, ft),
-            );
+        if CONTACT_WORK {
+            self.contact_work((i, ri), Other::Wall, geo, f);
         }
         self.totals.dissipated_friction += f.slip_loss;
     }
@@ -262,8 +278,10 @@ impl EnergyLedger for Ledger {
             self.wbar.push(0.5 * (self.old_omega[i] + p.omega[i]));
         }
         let t = &mut self.totals;
-        t.work_spring += self.spring.work(&self.vbar, &self.wbar, h);
-        t.dissipated_dashpot -= self.dashpot.work(&self.vbar, &self.wbar, h);
+        if CONTACT_WORK {
+            t.work_spring += self.spring.work(&self.vbar, &self.wbar, h);
+            t.dissipated_dashpot -= self.dashpot.work(&self.vbar, &self.wbar, h);
+        }
         let (mut body, mut ext, mut global) = (0.0, 0.0, 0.0);
         for i in 0..n {
             let vb = self.vbar[i];
@@ -285,5 +303,71 @@ impl EnergyLedger for Ledger {
 
     fn totals(&self) -> LedgerTotals {
         self.totals
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{AllPairs, Coulomb, Material, SchemeOptions, Setup, Simulation, Wall};
+
+    /// Three disks dropping onto a floor with friction and global damping: the guard's
+    /// ledger books every term it keeps bit for bit as the full ledger does, and leaves the
+    /// contact work at zero.
+    #[test]
+    fn the_guard_ledger_keeps_the_full_ledgers_terms() {
+        let material = Material::table_4_1();
+        let mut particles = Particles::new();
+        for (k, (x, y)) in [(0.0, 0.0105), (0.0195, 0.0099), (0.01, 0.028)]
+            .into_iter()
+            .enumerate()
+        {
+            let v = Vec2::new(0.05 * k as f64, -0.2);
+            particles.push(
+                Vec2::new(x, y),
+                v,
+                1.0,
+                0.01,
+                material.density,
+                material.mass_model,
+            );
+        }
+        let setup = Setup {
+            particles,
+            walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap()],
+            material,
+            gravity: Vec2::new(0.0, -9.81),
+            dt: 1e-5,
+            options: SchemeOptions::default(),
+        };
+        let mut full = Simulation::builder(setup.clone())
+            .detector(AllPairs)
+            .law(Coulomb)
+            .ledger(Ledger::default())
+            .build();
+        let mut guard = Simulation::builder(setup)
+            .detector(AllPairs)
+            .law(Coulomb)
+            .ledger(GuardLedger::default())
+            .build();
+        for _ in 0..2000 {
+            full.step().unwrap();
+            guard.step().unwrap();
+        }
+        let (f, g) = (full.ledger(), guard.ledger());
+        assert!(f.work_spring != 0.0 && f.dissipated_dashpot > 0.0 && f.dissipated_global > 0.0);
+        assert_eq!(
+            LedgerTotals {
+                work_spring: 0.0,
+                dissipated_dashpot: 0.0,
+                ..f
+            },
+            g
+        );
+        assert_eq!(
+            full.particles(),
+            guard.particles(),
+            "a ledger never acts on the run"
+        );
     }
 }

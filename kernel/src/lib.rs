@@ -44,7 +44,7 @@ pub use contact::tangential::{Coulomb, DissipativeCoulomb, Frictionless, Tangent
 pub use detect::{AllPairs, NoPairs, PairDetector};
 pub use external::{ExternalForces, NoExternal};
 pub use guard::Failure;
-pub use ledger::{EnergyLedger, GlobalDamping, Ledger, LedgerTotals, NoLedger};
+pub use ledger::{Books, EnergyLedger, GlobalDamping, GuardLedger, Ledger, LedgerTotals, NoLedger};
 pub use material::{ContactPhysics, MassModel, Material};
 pub use math::Vec2;
 pub use nbs::Nbs;

@@ -13,7 +13,7 @@ use std::time::Instant;
 
 use dem_kernel::{
     AllPairs, Coulomb, DissipativeCoulomb, EnergyLedger, ExternalForces, Failure, Frictionless,
-    Ledger, NoExternal, NoPairs, PairDetector, Particles, Simulation, TangentialLaw, Vec2,
+    GuardLedger, NoExternal, NoPairs, PairDetector, Particles, Simulation, TangentialLaw, Vec2,
 };
 
 use crate::common::detection::{detector, Detection};
@@ -334,7 +334,7 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
     let mut sim = Simulation::builder(scene.setup().clone())
         .detector(detector)
         .law(T::default())
-        .ledger(Ledger::default())
+        .ledger(GuardLedger::default())
         .threads(options.threads)
         .build();
     if let Some(saved) = scene.saved_history() {

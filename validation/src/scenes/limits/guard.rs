@@ -6,7 +6,8 @@
 //! the stored energy the springs gained when their history was carried onto a turned contact
 //! frame (`LedgerTotals::carried`: with projection and `K_t != K_n` a turn moves force between
 //! the two springs, `F_n F_t dtheta (1/K_t - 1/K_n)` to first order, which no force works for;
-//! a prestressed packing at rest drifts by that much), all from the kernel's [`Ledger`]. For
+//! a prestressed packing at rest drifts by that much), all from the kernel's ledger
+//! ([`dem_kernel::GuardLedger`] keeps just these terms; [`dem_kernel::Ledger`] all). For
 //! one linear spring with overlap `x_n`, `F_n = -k x_n`, the ledger's spring work per step is `h F_n (u_n + u_{n+1})/2` and `x_{n+1} - x_n = dt u_{n+1}`; the sum
 //! telescopes, `sum_n x_n (x_{n+1} - x_{n-1}) = x_{N-1} x_N - x_{-1} x_0`, so that exactly
 //!
@@ -27,10 +28,13 @@
 //! `openings` counts the decreases of the contact count between checks (contacts that open and
 //! close again between two checks are not counted: a small gap in the bound).
 //!
-//! Cost: the ledger works every step (about the cost of the force loop's bookkeeping: measured
-//! in the report), the check every [`CHECK_EVERY`] steps, O(n + contacts).
+//! Cost: the ledger works every step (with [`dem_kernel::GuardLedger`], which leaves out the
+//! contact work the guard does not read: O(n) per step), the check every [`CHECK_EVERY`]
+//! steps, O(n + contacts).
 
-use dem_kernel::{ExternalForces, Failure, Ledger, PairDetector, Simulation, TangentialLaw, Vec2};
+use dem_kernel::{
+    EnergyLedger, ExternalForces, Failure, PairDetector, Simulation, TangentialLaw, Vec2,
+};
 
 /// Steps between two checks.
 pub const CHECK_EVERY: u64 = 64;
@@ -48,8 +52,8 @@ pub struct EnergyGuard {
 }
 
 /// The boundary term `B` of the current state and the number of contacts.
-fn state<D: PairDetector, T: TangentialLaw, E: ExternalForces>(
-    sim: &Simulation<D, T, E, Ledger>,
+fn state<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
+    sim: &Simulation<D, T, E, L>,
 ) -> (f64, f64) {
     let p = sim.particles();
     let half = 0.5 * sim.dt();
@@ -79,8 +83,8 @@ fn kinetic(p: &dem_kernel::Particles) -> f64 {
 
 impl EnergyGuard {
     /// The guard of `sim` before its first step; `omega` is the scene's predicted top frequency.
-    pub fn new<D: PairDetector, T: TangentialLaw, E: ExternalForces>(
-        sim: &Simulation<D, T, E, Ledger>,
+    pub fn new<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
+        sim: &Simulation<D, T, E, L>,
         omega: f64,
     ) -> Self {
         let k = kinetic(sim.particles());
@@ -99,9 +103,9 @@ impl EnergyGuard {
 
     /// Checks after a step (every [`CHECK_EVERY`] steps); a failure names the particle with the
     /// largest kinetic energy.
-    pub fn check<D: PairDetector, T: TangentialLaw, E: ExternalForces>(
+    pub fn check<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
         &mut self,
-        sim: &Simulation<D, T, E, Ledger>,
+        sim: &Simulation<D, T, E, L>,
     ) -> Option<Failure> {
         if !sim.steps_done().is_multiple_of(CHECK_EVERY) {
             return None;
