@@ -259,45 +259,28 @@ pub fn targets(res: &Results) -> String {
     t.render()
 }
 
-/// The scaling figure: ns per particle-step against n, log axes.
-pub fn scaling_figure(res: &Results) -> String {
-    let line =
-        |label: &str, f: &dyn Fn(&SizeResult, Option<&LammpsTiming>) -> Option<f64>| Series {
-            label: label.into(),
+/// One curve of a figure against n: its label and its value at a size (`None`: not drawn).
+type Curve<'a> = (
+    &'a str,
+    &'a dyn Fn(&SizeResult, Option<&LammpsTiming>) -> Option<f64>,
+);
+
+/// ns per particle-step against n, log axes, of the curves `series`.
+fn per_n_figure(res: &Results, title: &str, series: &[Curve]) -> String {
+    let series = series
+        .iter()
+        .map(|(label, f)| Series {
+            label: label.to_string(),
             points: res
                 .sizes
                 .iter()
                 .filter_map(|(r, l)| f(r, l.as_ref()).map(|y| (r.n as f64, y)))
                 .collect(),
-        };
-    let mut series = vec![
-        line("bench composition, 1 thread", &|r, _| Some(r.total)),
-        line("contact forces", &|r, _| Some(r.forces)),
-        line("integration", &|r, _| Some(r.integration)),
-        line("detection (skin rebuilds)", &|r, _| {
-            (r.detection > 0.0).then_some(r.detection)
-        }),
-    ];
-    if let Some(k) = res.sizes.iter().find_map(|(r, _)| r.multi.map(|m| m.0)) {
-        series.push(line(&format!("total, {k} threads"), &|r, _| {
-            r.multi.map(|m| m.1)
-        }));
-    }
-    if res.user.iter().any(|u| u.1.is_some()) {
-        series.insert(
-            0,
-            line("dem run of the packing file, 1 thread", &|r, _| {
-                user_at(res, r.n).map(|u| u.run_ns)
-            }),
-        );
-    }
-    if res.sizes.iter().any(|(_, l)| l.is_some()) {
-        series.push(line("LAMMPS, 1 rank", &|_, l| {
-            l.map(|l| l.ns_per_particle_step())
-        }));
-    }
+        })
+        .filter(|s| !s.points.is_empty())
+        .collect();
     LinePlot {
-        title: "Cost of one step on dense settled packings".into(),
+        title: title.into(),
         x_label: "n (disks)".into(),
         y_label: "ns per particle-step".into(),
         x_scale: Scale::Log,
@@ -310,32 +293,42 @@ pub fn scaling_figure(res: &Results) -> String {
     })
 }
 
-/// The small-scene figure: ns per step of each composition.
-pub fn small_figure(res: &Results) -> String {
-    let series = res
-        .small
-        .iter()
-        .enumerate()
-        .map(|(k, (name, ns))| Series {
-            label: name.to_string(),
-            points: vec![(k as f64 + 1.0, *ns)],
-        })
-        .collect();
-    LinePlot {
-        title: "One step of a small scene: what it uses is what it pays".into(),
-        x_label: "scene".into(),
-        y_label: "ns per step".into(),
-        x_scale: Scale::Linear,
-        y_scale: Scale::Linear,
-        series,
-    }
-    .to_svg_styled(&Style {
-        markers: true,
-        ..Style::default()
-    })
+/// The cost of a step against n: `dem run`, the bench's composition on one and more threads,
+/// LAMMPS.
+pub fn scaling_figure(res: &Results) -> String {
+    let threads = res.sizes.iter().find_map(|(r, _)| r.multi.map(|m| m.0));
+    let many = format!("bench composition, {} threads", threads.unwrap_or(2));
+    per_n_figure(
+        res,
+        "Cost of one step on dense settled packings",
+        &[
+            ("dem run of the packing file, 1 thread", &|r, _| {
+                user_at(res, r.n).map(|u| u.run_ns)
+            }),
+            ("bench composition, 1 thread", &|r, _| Some(r.total)),
+            (&many, &|r, _| r.multi.map(|m| m.1)),
+            ("LAMMPS, 1 rank", &|_, l| {
+                l.map(|l| l.ns_per_particle_step())
+            }),
+        ],
+    )
 }
 
-/// `reports/scaling.md`.
+/// The bench composition's step split into its phases against n.
+pub fn phases_figure(res: &Results) -> String {
+    per_n_figure(
+        res,
+        "Where a step of the bench composition goes",
+        &[
+            ("contact forces", &|r, _| Some(r.forces)),
+            ("integration", &|r, _| Some(r.integration)),
+            ("detection (skin tests and rebuilds)", &|r, _| {
+                (r.detection > 0.0).then_some(r.detection)
+            }),
+        ],
+    )
+}
+
 pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     let mut s = Section::new("Measured");
     s.push(&format!(
@@ -354,6 +347,15 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
         crate::common::detection::SKIN * 1e3,
     ));
     s.push(&table(res));
+    s.push(
+        "The second table is the user's path: each packing written as a packing file (the \
+         state above with the contacts started from its overlaps) and run by `dem run` for \
+         1000 steps, one output at the end, timed by its `summary.json` (`wall_clock_s`: set-up, \
+         the scene's stability prediction, the steps with the energy guard's ledger, the \
+         output) and as a whole process (reading and validating the file too). It differs from \
+         the bench's composition by the guard's ledger and check, the energy-consistent \
+         sliding split of scenes (`DissipativeCoulomb`) and the walls' pass over every disk.",
+    );
     if !res.lammps {
         s.push("LAMMPS (`lmp`) was not installed: its column is skipped.");
     } else {
@@ -366,15 +368,15 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     }
     s.figure(
         "figures/scaling_packing.svg",
-        "ns per particle-step against n (log axes), split into phases",
+        "ns per particle-step against n (log axes): dem run, the bench composition, LAMMPS",
         scaling_figure(res),
     );
     s.figure(
-        "figures/scaling_small.svg",
-        "One step of the small scenes",
-        small_figure(res),
+        "figures/scaling_phases.svg",
+        "The bench composition's step split into phases (log axes)",
+        phases_figure(res),
     );
-    let mut t = Section::new("Targets of issue 6");
+    let mut t = Section::new("Targets of issue 14");
     t.push(&targets(res));
     t.push(NOTES);
     let intro = "Cost of one time step: dense settled packings from 350 to 10^6 disks, the \
