@@ -311,6 +311,14 @@ fn affected() -> Vec<Finding> {
         .collect()
 }
 
+/// Counts one finding judged (`.1`) and whether it is within 2 sd of the thesis (`.0`).
+fn tally(count: &mut (usize, usize), distance: f64) {
+    count.1 += 1;
+    if distance <= NOISE_SD {
+        count.0 += 1;
+    }
+}
+
 /// How far `v` is from the thesis's numbers `t` in units `sd`: the largest
 /// `|v_i - t_i| / sd_i`.
 fn distance(v: &[f64], t: &[f64], sd: &[f64]) -> f64 {
@@ -361,6 +369,9 @@ pub fn section(all: &[RunResult]) -> String {
     let mut t = Table::new(&head);
     let base = study_runs(all);
     let mut conclusions = Vec::new();
+    // Per reading (the study's first, then each column): findings within 2 sd of the thesis,
+    // of those it was judged on.
+    let mut within = vec![(0usize, 0usize); abs.len() + 1];
     let mut unreproduced = Vec::new();
     for f in affected() {
         let copies = over_copies(all, &f);
@@ -421,6 +432,14 @@ pub fn section(all: &[RunResult]) -> String {
         }));
         t.row(row);
         let Some(now) = own_distance else { continue };
+        tally(&mut within[0], now);
+        for (w, c) in within[1..].iter_mut().zip(&cells) {
+            match c {
+                Cell::Moved { to_thesis, .. } => tally(w, *to_thesis),
+                Cell::Unchanged => tally(w, now),
+                _ => {}
+            }
+        }
         let best = abs
             .iter()
             .zip(&cells)
@@ -503,6 +522,24 @@ pub fn section(all: &[RunResult]) -> String {
         out.push_str("\nWhat each reading does to each finding:\n\n");
         out.push_str(&conclusions.join("\n"));
         out.push('\n');
+        let counts: Vec<String> = std::iter::once("the study's reading")
+            .chain(abs.iter().map(|ab| ab.name))
+            .zip(&within)
+            .filter(|(_, (_, of))| *of > 0)
+            .map(|(name, (k, of))| {
+                let name = if name.starts_with("the ") {
+                    name.to_string()
+                } else {
+                    format!("`{name}`")
+                };
+                format!("{name} {k} of {of}")
+            })
+            .collect();
+        out.push_str(&format!(
+            "\nFindings within 2 sd of the thesis at once, under each reading (of those it was \
+             judged on): {}.\n",
+            counts.join(", ")
+        ));
         out.push_str(&if unreproduced.is_empty() {
             "\nEvery finding is within 2 sd of the thesis under the study's reading or one \
              alternative or combination.\n"
@@ -630,6 +667,16 @@ mod tests {
             ),
             "{page}"
         );
+    }
+
+    /// A reading is counted on the findings it was judged on: within 2 sd or not.
+    #[test]
+    fn tally_counts_within_two_sd() {
+        let mut c = (0, 0);
+        for d in [0.5, 2.0, 2.1, 40.0] {
+            tally(&mut c, d);
+        }
+        assert_eq!(c, (2, 4));
     }
 
     #[test]
