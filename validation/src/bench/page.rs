@@ -2,7 +2,7 @@
 
 use crate::common::markdown::Table;
 use crate::common::page::{Page, Section};
-use crate::common::plot::{LinePlot, Scale, Series, Style};
+use crate::common::plot::{Legend, LinePlot, Scale, Series, Style};
 
 use super::lammps::LammpsTiming;
 use super::user_path::UserPath;
@@ -266,7 +266,7 @@ type Curve<'a> = (
 );
 
 /// ns per particle-step against n, log axes, of the curves `series`.
-fn per_n_figure(res: &Results, title: &str, series: &[Curve]) -> String {
+fn per_n_figure(res: &Results, title: &str, series: &[Curve], legend: Legend) -> String {
     let series = series
         .iter()
         .map(|(label, f)| Series {
@@ -288,6 +288,7 @@ fn per_n_figure(res: &Results, title: &str, series: &[Curve]) -> String {
         series,
     }
     .to_svg_styled(&Style {
+        legend,
         markers: true,
         ..Style::default()
     })
@@ -311,6 +312,7 @@ pub fn scaling_figure(res: &Results) -> String {
                 l.map(|l| l.ns_per_particle_step())
             }),
         ],
+        Legend::Auto,
     )
 }
 
@@ -326,6 +328,9 @@ pub fn phases_figure(res: &Results) -> String {
                 (r.detection > 0.0).then_some(r.detection)
             }),
         ],
+        // Forces along the top, detection along the bottom: every corner holds a curve, the
+        // gap between them none.
+        Legend::MiddleRight,
     )
 }
 

@@ -64,6 +64,9 @@ pub enum Legend {
     LowerLeft,
     /// Lower right corner.
     LowerRight,
+    /// Right edge, half way up: for a figure whose curves fill every corner (none of the
+    /// [`Legend::Auto`] candidates).
+    MiddleRight,
 }
 
 impl Legend {
@@ -73,6 +76,7 @@ impl Legend {
             Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
             Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
             Legend::LowerRight => SeriesLabelPosition::LowerRight,
+            Legend::MiddleRight => SeriesLabelPosition::MiddleRight,
         }
     }
 }
