@@ -265,8 +265,14 @@ type Curve<'a> = (
     &'a dyn Fn(&SizeResult, Option<&LammpsTiming>) -> Option<f64>,
 );
 
-/// ns per particle-step against n, log axes, of the curves `series`.
-fn per_n_figure(res: &Results, title: &str, series: &[Curve], legend: Legend) -> String {
+/// ns per particle-step against n (log axis) of the curves `series`, on the y axis and
+/// legend given.
+fn per_n_figure(
+    res: &Results,
+    title: &str,
+    series: &[Curve],
+    (y_scale, legend): (Scale, Legend),
+) -> String {
     let series = series
         .iter()
         .map(|(label, f)| Series {
@@ -284,7 +290,7 @@ fn per_n_figure(res: &Results, title: &str, series: &[Curve], legend: Legend) ->
         x_label: "n (disks)".into(),
         y_label: "ns per particle-step".into(),
         x_scale: Scale::Log,
-        y_scale: Scale::Log,
+        y_scale,
         series,
     }
     .to_svg_styled(&Style {
@@ -312,7 +318,7 @@ pub fn scaling_figure(res: &Results) -> String {
                 l.map(|l| l.ns_per_particle_step())
             }),
         ],
-        Legend::Auto,
+        (Scale::Log, Legend::Auto),
     )
 }
 
@@ -328,9 +334,9 @@ pub fn phases_figure(res: &Results) -> String {
                 (r.detection > 0.0).then_some(r.detection)
             }),
         ],
-        // Forces along the top, detection along the bottom: every corner holds a curve, the
-        // gap between them none.
-        Legend::MiddleRight,
+        // On a linear axis, as shares of the step: forces along the top, the rest along the
+        // bottom, the legend in the empty middle.
+        (Scale::Linear, Legend::MiddleRight),
     )
 }
 
@@ -378,7 +384,7 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     );
     s.figure(
         "figures/scaling_phases.svg",
-        "The bench composition's step split into phases (log axes)",
+        "The bench composition's step split into phases (log n, linear ns)",
         phases_figure(res),
     );
     let mut t = Section::new("Targets of issue 14");
