@@ -318,7 +318,7 @@ pub fn scaling_figure(res: &Results) -> String {
                 l.map(|l| l.ns_per_particle_step())
             }),
         ],
-        (Scale::Log, Legend::Auto),
+        (Scale::LinearFromZero, Legend::Auto),
     )
 }
 
@@ -336,7 +336,7 @@ pub fn phases_figure(res: &Results) -> String {
         ],
         // On a linear axis, as shares of the step: forces along the top, the rest along the
         // bottom, the legend in the empty middle.
-        (Scale::Linear, Legend::MiddleRight),
+        (Scale::LinearFromZero, Legend::MiddleRight),
     )
 }
 
@@ -379,7 +379,8 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     }
     s.figure(
         "figures/scaling_packing.svg",
-        "ns per particle-step against n (log axes): dem run, the bench composition, LAMMPS",
+        "ns per particle-step against n (log n, linear ns from 0): dem run, the bench \
+         composition, LAMMPS",
         scaling_figure(res),
     );
     s.figure(

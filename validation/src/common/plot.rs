@@ -18,6 +18,9 @@ pub enum Scale {
     Linear,
     /// Base-10 logarithmic axis (non-positive values are dropped).
     Log,
+    /// Linear axis that reaches down to zero: sizes read as shares of the largest, and curves
+    /// bunched in a narrow band leave a free corner for the legend.
+    LinearFromZero,
 }
 
 /// A line plot specification.
@@ -161,7 +164,7 @@ fn legend_size(labels: &[&str]) -> (f64, f64) {
 
 fn transform(v: f64, s: Scale) -> Option<f64> {
     match s {
-        Scale::Linear => v.is_finite().then_some(v),
+        Scale::Linear | Scale::LinearFromZero => v.is_finite().then_some(v),
         Scale::Log => (v > 0.0 && v.is_finite()).then(|| v.log10()),
     }
 }
@@ -313,7 +316,8 @@ impl LinePlot {
             })
             .collect();
         let xs = bounds(data.iter().flatten().map(|p| p.0));
-        let ys = bounds(data.iter().flatten().map(|p| p.1));
+        let zero = (self.y_scale == Scale::LinearFromZero).then_some(0.0);
+        let ys = bounds(data.iter().flatten().map(|p| p.1).chain(zero));
         (data, xs, ys)
     }
 
@@ -427,7 +431,7 @@ impl LinePlot {
             chosen => chosen,
         };
         let label = |l: &str, s: Scale| match s {
-            Scale::Linear => l.to_string(),
+            Scale::Linear | Scale::LinearFromZero => l.to_string(),
             Scale::Log => format!("log10 {l}"),
         };
         let mut chart = ChartBuilder::on(&root)
@@ -529,6 +533,17 @@ mod tests {
                 })
                 .collect(),
         }
+    }
+
+    /// A linear axis from zero reaches below zero's pad; a plain one fits the data only.
+    #[test]
+    fn linear_from_zero_includes_zero() {
+        let mut p = plot(vec![(1.0, 75.0), (2.0, 120.0)], 1);
+        let (_, _, (lo, hi)) = p.transformed();
+        assert!(lo > 70.0 && hi < 125.0, "{lo} {hi}");
+        p.y_scale = Scale::LinearFromZero;
+        let (_, _, (lo, hi)) = p.transformed();
+        assert!(lo < 0.0 && lo > -10.0 && hi > 120.0, "{lo} {hi}");
     }
 
     /// Narrow ranges far from zero, tiny and huge values, and ranges across zero print
