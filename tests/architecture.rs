@@ -36,6 +36,21 @@ fn groups_named(code: &str) -> Vec<&'static str> {
         .collect()
 }
 
+/// `text` up to its inline test module (`#[cfg(test)]` then `mod NAME {`, which runs to the
+/// end of the file by this crate's layout); a `#[cfg(test)] mod NAME;` line names a test file,
+/// which is read on its own, so the code after it stays.
+fn without_test_module(text: &str) -> &str {
+    let inline = text.match_indices("#[cfg(test)]").find(|(i, m)| {
+        let next = text[i + m.len()..]
+            .trim_start()
+            .lines()
+            .next()
+            .unwrap_or_default();
+        next.starts_with("mod ") && next.trim_end().ends_with('{')
+    });
+    inline.map_or(text, |(i, _)| &text[..i])
+}
+
 #[test]
 fn each_group_imports_only_the_groups_before_it() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/src");
@@ -56,7 +71,7 @@ fn each_group_imports_only_the_groups_before_it() {
             .unwrap_or_else(|| panic!("{} is in no group of lib.rs", rel.display()));
         seen[group] += 1;
         let text = std::fs::read_to_string(file).expect("a readable file");
-        let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+        let code = without_test_module(&text);
         for named in groups_named(code) {
             let dep = GROUPS.iter().position(|g| *g == named).expect("a group");
             if dep > group {
@@ -79,9 +94,12 @@ fn each_group_imports_only_the_groups_before_it() {
     );
 }
 
-/// The check sees an import against the chain, and not one in a comment.
+/// The check sees an import against the chain, and not one in a comment; it leaves out an
+/// inline test module but not the code after a `#[cfg(test)] mod file;` line.
 #[test]
 fn the_check_reads_code_not_comments() {
+    let file = "#[cfg(test)]\nmod strict;\nuse crate::study::x;\n#[cfg(test)]\nmod tests {\n    use crate::bench::y;\n}\n";
+    assert_eq!(groups_named(without_test_module(file)), vec!["study"]);
     assert_eq!(groups_named("use crate::verify::cases;\n"), vec!["verify"]);
     assert_eq!(
         groups_named("    //! see [`crate::study::slope`]\n"),
