@@ -50,7 +50,7 @@ pub use math::Vec2;
 pub use nbs::Nbs;
 pub use particles::Particles;
 pub use saved::SavedContacts;
-pub use scheme::{Damping, HistoryUpdate, Onset, SchemeOptions, StartVelocity, NUMERICS};
+pub use scheme::{Damping, HistoryUpdate, Named, Onset, SchemeOptions, StartVelocity, NUMERICS};
 pub use simulation::{PhaseTimes, Setup, Simulation};
 pub use skin::Skin;
 pub use wall::Wall;

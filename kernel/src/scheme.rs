@@ -7,6 +7,33 @@
 pub const NUMERICS: &str =
     "2026-12-17b: l_stable dashpots; sliding forces corrected once at the solved velocity";
 
+/// A scheme option whose values have names: the spelling of scene files, `summary.json` and
+/// the pages (`time.start = "half_step"`), owned here so that every reader and writer uses
+/// the same.
+pub trait Named: Copy + PartialEq + 'static {
+    /// Every value's name, in the order of [`Named::VALUES`].
+    const NAMES: &'static [&'static str];
+    /// Every value.
+    const VALUES: &'static [Self];
+    /// Earlier names still read, with the value each now means.
+    const FORMER: &'static [(&'static str, Self)] = &[];
+
+    /// The value's name.
+    fn name(self) -> &'static str {
+        let k = Self::VALUES.iter().position(|v| *v == self);
+        Self::NAMES[k.expect("every value is listed")]
+    }
+
+    /// The value of a name or a former name; `None` for any other text.
+    fn from_name(name: &str) -> Option<Self> {
+        Self::NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|k| Self::VALUES[k])
+            .or_else(|| Self::FORMER.iter().find(|f| f.0 == name).map(|f| f.1))
+    }
+}
+
 /// How the first half-step velocity is obtained from the scene's `v(0)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum StartVelocity {
@@ -69,6 +96,28 @@ impl Damping {
     }
 }
 
+impl Named for StartVelocity {
+    const NAMES: &'static [&'static str] = &["thesis", "half_step"];
+    const VALUES: &'static [Self] = &[StartVelocity::Thesis, StartVelocity::HalfStep];
+}
+
+impl Named for HistoryUpdate {
+    const NAMES: &'static [&'static str] = &["project", "rotate"];
+    const VALUES: &'static [Self] = &[HistoryUpdate::Project, HistoryUpdate::Rotate];
+}
+
+impl Named for Onset {
+    const NAMES: &'static [&'static str] = &["increment", "overlap"];
+    const VALUES: &'static [Self] = &[Onset::Increment, Onset::Overlap];
+}
+
+impl Named for Damping {
+    const NAMES: &'static [&'static str] = &["lagged", "trapezoidal", "l_stable"];
+    const VALUES: &'static [Self] = &[Damping::Lagged, Damping::Trapezoidal, Damping::LStable];
+    /// `implicit`: the trapezoidal rule's name before the L-stable method existed.
+    const FORMER: &'static [(&'static str, Self)] = &[("implicit", Damping::Trapezoidal)];
+}
+
 /// Options of the central-difference scheme.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct SchemeOptions {
@@ -97,5 +146,29 @@ impl SchemeOptions {
             onset: Onset::Overlap,
             damping: Damping::LStable,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn round_trip<T: Named + std::fmt::Debug>() {
+        assert_eq!(T::NAMES.len(), T::VALUES.len());
+        for &v in T::VALUES {
+            assert_eq!(T::from_name(v.name()), Some(v), "{v:?}");
+        }
+        assert_eq!(T::from_name("no such name"), None);
+    }
+
+    /// Every value has one name that reads back as itself; a former name still reads.
+    #[test]
+    fn names_read_back() {
+        round_trip::<StartVelocity>();
+        round_trip::<HistoryUpdate>();
+        round_trip::<Onset>();
+        round_trip::<Damping>();
+        assert_eq!(Damping::from_name("implicit"), Some(Damping::Trapezoidal));
+        assert_eq!(Damping::LStable.name(), "l_stable");
     }
 }

@@ -1,11 +1,9 @@
 //! `summary.json` (DESIGN.md, "summary.json"). Everything but `wall_clock_s` (the last field)
 //! is the same from run to run and for any `--threads`.
 
-use dem_kernel::{Failure, MassModel};
+use dem_kernel::{Failure, MassModel, Named};
 use dem_validation::scenes::run::{output_time, Outcome};
-use dem_validation::scenes::scene::{
-    advice, DampingName, OnsetName, Scene, Scheme, SlidingSplit, Start, TangentialHistory,
-};
+use dem_validation::scenes::scene::{advice, Scene, Scheme, SlidingSplit};
 use serde::Serialize;
 
 /// What contacts present at t = 0 start with (DESIGN.md, "Contacts").
@@ -16,10 +14,10 @@ const INITIAL_CONTACTS_NOTE: &str =
 #[derive(Serialize)]
 pub struct Summary {
     scheme: Scheme,
-    start: Start,
-    tangential_history: TangentialHistory,
-    onset: OnsetName,
-    damping: DampingName,
+    start: &'static str,
+    tangential_history: &'static str,
+    onset: &'static str,
+    damping: &'static str,
     sliding: SlidingSplit,
     dt: f64,
     steps: u64,
@@ -70,10 +68,10 @@ impl Summary {
         let composition = scene.composition();
         Summary {
             scheme: scene.scheme(),
-            start: scene.start(),
-            tangential_history: scene.tangential_history(),
-            onset: scene.onset(),
-            damping: scene.damping(),
+            start: scene.start().name(),
+            tangential_history: scene.tangential_history().name(),
+            onset: scene.onset().name(),
+            damping: scene.damping().name(),
             sliding: scene.sliding(),
             dt: scene.dt(),
             steps: scene.steps(),

@@ -18,10 +18,12 @@ mod tests;
 mod time;
 mod wall_load;
 
-use dem_kernel::{SavedContacts, SchemeOptions, Setup};
+use dem_kernel::{
+    Damping, HistoryUpdate, Onset, SavedContacts, SchemeOptions, Setup, StartVelocity,
+};
 
 pub use error::SceneError;
-pub use file::{DampingName, OnsetName, Scheme, SlidingSplit, Start, TangentialHistory};
+pub use file::{Scheme, SlidingSplit};
 pub use saved::FORMAT_VERSION;
 pub use slope_table::{PatternName, SlopeTable, SurfaceRuleName};
 pub use stability::{advice, Advice};
@@ -33,10 +35,6 @@ pub struct Scene {
     steps: u64,
     output_steps: u64,
     scheme: Scheme,
-    start: Start,
-    history: TangentialHistory,
-    onset: OnsetName,
-    damping: DampingName,
     sliding: SlidingSplit,
     saved: Option<SavedContacts>,
     slope: Option<SlopeTable>,
@@ -108,19 +106,15 @@ impl Scene {
                 gravity,
                 dt: timing.dt,
                 options: SchemeOptions {
-                    start: timing.start.into(),
-                    history: timing.history.into(),
-                    onset: timing.onset.into(),
-                    damping: timing.damping.into(),
+                    start: timing.start,
+                    history: timing.history,
+                    onset: timing.onset,
+                    damping: timing.damping,
                 },
             },
             steps: timing.steps,
             output_steps: timing.output_steps,
             scheme: timing.scheme,
-            start: timing.start,
-            history: timing.history,
-            onset: timing.onset,
-            damping: timing.damping,
             sliding: file.material.sliding.unwrap_or_default(),
             saved,
             slope,
@@ -155,23 +149,23 @@ impl Scene {
     }
 
     /// How the first half-step velocity is set.
-    pub fn start(&self) -> Start {
-        self.start
+    pub fn start(&self) -> StartVelocity {
+        self.setup.options.start
     }
 
     /// How the stored spring force follows a turning contact.
-    pub fn tangential_history(&self) -> TangentialHistory {
-        self.history
+    pub fn tangential_history(&self) -> HistoryUpdate {
+        self.setup.options.history
     }
 
     /// `time.onset` (after the scheme's default).
-    pub fn onset(&self) -> OnsetName {
-        self.onset
+    pub fn onset(&self) -> Onset {
+        self.setup.options.onset
     }
 
     /// `time.damping` (after the scheme's default).
-    pub fn damping(&self) -> DampingName {
-        self.damping
+    pub fn damping(&self) -> Damping {
+        self.setup.options.damping
     }
 
     /// `material.sliding`.

@@ -2,8 +2,8 @@
 //! ("Scene file (TOML)"). Every table rejects unknown keys; optional keys are `Option`s so the
 //! validator can tell "given" from "defaulted" (and warn about keys that have no effect).
 
-use dem_kernel::{Damping, HistoryUpdate, Onset, StartVelocity};
-use serde::{Deserialize, Serialize};
+use dem_kernel::{Damping, HistoryUpdate, Named, Onset, StartVelocity};
+use serde::{Deserialize, Deserializer, Serialize};
 
 /// The whole file. Only `particles` is required.
 #[derive(Debug, Deserialize)]
@@ -51,10 +51,25 @@ pub(super) struct TimeFile {
     pub t_end: Option<f64>,
     pub output_every: Option<f64>,
     pub scheme: Option<Scheme>,
-    pub start: Option<Start>,
-    pub tangential_history: Option<TangentialHistory>,
-    pub onset: Option<OnsetName>,
-    pub damping: Option<DampingName>,
+    #[serde(default, deserialize_with = "named")]
+    pub start: Option<StartVelocity>,
+    #[serde(default, deserialize_with = "named")]
+    pub tangential_history: Option<HistoryUpdate>,
+    #[serde(default, deserialize_with = "named")]
+    pub onset: Option<Onset>,
+    #[serde(default, deserialize_with = "named")]
+    pub damping: Option<Damping>,
+}
+
+/// A kernel scheme option read by its name ([`Named`]); any other text is serde's "unknown
+/// variant" error, which lists the names.
+fn named<'de, D: Deserializer<'de>, T: Named>(d: D) -> Result<Option<T>, D::Error> {
+    let Some(text) = Option::<String>::deserialize(d)? else {
+        return Ok(None);
+    };
+    T::from_name(&text)
+        .map(Some)
+        .ok_or_else(|| serde::de::Error::unknown_variant(&text, T::NAMES))
 }
 
 /// One `[[walls]]` entry.
@@ -145,90 +160,4 @@ pub enum Scheme {
     /// The same cycle with every first-order ingredient removed: defaults
     /// `start = "half_step"`, `onset = "overlap"`, `damping = "implicit"`.
     SecondOrder,
-}
-
-/// `time.onset`: the first spring force of a new contact (kernel [`Onset`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum OnsetName {
-    /// The spring starts at zero; its first increment includes the gap closed in the step.
-    Increment,
-    /// The normal spring starts at `-k_n overlap`; the dashpot acts from the estimated touch.
-    Overlap,
-}
-
-impl From<OnsetName> for Onset {
-    fn from(o: OnsetName) -> Self {
-        match o {
-            OnsetName::Increment => Onset::Increment,
-            OnsetName::Overlap => Onset::Overlap,
-        }
-    }
-}
-
-/// `time.damping`: how the dashpots and the global damping act over a step (kernel
-/// [`Damping`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum DampingName {
-    /// At the lagged half-step velocity, explicitly (the thesis reading).
-    Lagged,
-    /// At the mean velocity of the step, solved implicitly (A-stable, not L-stable). `implicit`,
-    /// its name before the L-stable method existed, is still read.
-    #[serde(alias = "implicit")]
-    Trapezoidal,
-    /// The three-stage L-stable SDIRK method, solved implicitly (the second-order scheme's).
-    LStable,
-}
-
-impl From<DampingName> for Damping {
-    fn from(d: DampingName) -> Self {
-        match d {
-            DampingName::Lagged => Damping::Lagged,
-            DampingName::Trapezoidal => Damping::Trapezoidal,
-            DampingName::LStable => Damping::LStable,
-        }
-    }
-}
-
-/// `time.start`: how the first half-step velocity follows from `v(0)` (kernel
-/// [`StartVelocity`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Start {
-    /// `v(0)` is taken as `V^{-dT/2}` (the thesis reading).
-    #[default]
-    Thesis,
-    /// `V^{dT/2} = v(0) + a(0) dT/2`.
-    HalfStep,
-}
-
-impl From<Start> for StartVelocity {
-    fn from(s: Start) -> Self {
-        match s {
-            Start::Thesis => StartVelocity::Thesis,
-            Start::HalfStep => StartVelocity::HalfStep,
-        }
-    }
-}
-
-/// `time.tangential_history`: how the stored spring force follows a turning contact (kernel
-/// [`HistoryUpdate`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TangentialHistory {
-    /// Projected onto the new normal and tangent (thesis 3.5 as written).
-    #[default]
-    Project,
-    /// Magnitudes kept and re-attached to the new normal and tangent.
-    Rotate,
-}
-
-impl From<TangentialHistory> for HistoryUpdate {
-    fn from(h: TangentialHistory) -> Self {
-        match h {
-            TangentialHistory::Project => HistoryUpdate::Project,
-            TangentialHistory::Rotate => HistoryUpdate::Rotate,
-        }
-    }
 }

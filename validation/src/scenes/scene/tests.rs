@@ -64,8 +64,11 @@ fn defaults_are_table_4_1() {
     assert_eq!(scene.steps(), 1_000_000);
     assert_eq!(scene.output_steps(), 10_000);
     assert_eq!(scene.scheme(), Scheme::Thesis);
-    assert_eq!(scene.start(), Start::Thesis);
-    assert_eq!(scene.tangential_history(), TangentialHistory::Project);
+    assert_eq!(scene.start(), dem_kernel::StartVelocity::Thesis);
+    assert_eq!(
+        scene.tangential_history(),
+        dem_kernel::HistoryUpdate::Project
+    );
     assert_eq!(setup.options, dem_kernel::SchemeOptions::default());
     assert!(setup.walls.is_empty());
     assert!(scene.warnings().is_empty());
@@ -84,7 +87,7 @@ fn every_key_is_read() {
     );
     assert_eq!(setup.walls[0].normal, Vec2::new(0.0, 1.0));
     assert_eq!((scene.steps(), scene.output_steps()), (1000, 100));
-    assert_eq!(scene.start(), Start::HalfStep);
+    assert_eq!(scene.start(), dem_kernel::StartVelocity::HalfStep);
     assert_eq!(setup.options.history, dem_kernel::HistoryUpdate::Rotate);
     assert_eq!(setup.particles.vel[0], Vec2::new(0.01, 0.0));
     assert_eq!(setup.particles.omega[0], 1.0);

@@ -4,7 +4,9 @@
 use dem_kernel::StepsError;
 
 use super::error::{Key, SceneError};
-use super::file::{DampingName, OnsetName, Scheme, Start, TangentialHistory, TimeFile};
+use dem_kernel::{Damping, HistoryUpdate, Onset, StartVelocity};
+
+use super::file::{Scheme, TimeFile};
 
 /// The validated `[time]` table.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -13,10 +15,10 @@ pub(super) struct Timing {
     pub steps: u64,
     pub output_steps: u64,
     pub scheme: Scheme,
-    pub start: Start,
-    pub history: TangentialHistory,
-    pub onset: OnsetName,
-    pub damping: DampingName,
+    pub start: StartVelocity,
+    pub history: HistoryUpdate,
+    pub onset: Onset,
+    pub damping: Damping,
 }
 
 /// Defaults: dt = 1e-6 s, t_end = 1 s, output_every = 0.01 s, the thesis readings.
@@ -25,8 +27,8 @@ pub(super) fn timing(file: &TimeFile) -> Result<Timing, SceneError> {
     let dt = key("dt").positive(file.dt.unwrap_or(1e-6))?;
     let scheme = file.scheme.unwrap_or_default();
     let (start, onset, damping) = match scheme {
-        Scheme::Thesis => (Start::Thesis, OnsetName::Increment, DampingName::Lagged),
-        Scheme::SecondOrder => (Start::HalfStep, OnsetName::Overlap, DampingName::LStable),
+        Scheme::Thesis => (StartVelocity::Thesis, Onset::Increment, Damping::Lagged),
+        Scheme::SecondOrder => (StartVelocity::HalfStep, Onset::Overlap, Damping::LStable),
     };
     Ok(Timing {
         dt,
