@@ -127,3 +127,26 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::testing::on_floor;
+    use crate::{AllPairs, Simulation, Vec2};
+
+    /// The thread count a simulation reports is the pool it runs on: 1 without one.
+    #[test]
+    fn threads_reports_the_pool() {
+        let setup = on_floor(&[(Vec2::new(0.0, 0.01), Vec2::zeros(), 0.0)]);
+        let serial = Simulation::builder(setup.clone())
+            .detector(AllPairs)
+            .build();
+        assert_eq!(serial.threads(), 1);
+        let one = Simulation::builder(setup.clone()).threads(1).build();
+        assert_eq!(one.threads(), 1);
+        let three = Simulation::builder(setup)
+            .detector(AllPairs)
+            .threads(3)
+            .build();
+        assert_eq!(three.threads(), 3);
+    }
+}

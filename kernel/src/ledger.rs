@@ -309,37 +309,20 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{AllPairs, Coulomb, Material, SchemeOptions, Setup, Simulation, Wall};
+    use crate::testing::on_floor;
+    use crate::{AllPairs, Coulomb, Simulation};
 
     /// Three disks dropping onto a floor with friction and global damping: the guard's
     /// ledger books every term it keeps bit for bit as the full ledger does, and leaves the
     /// contact work at zero.
     #[test]
     fn the_guard_ledger_keeps_the_full_ledgers_terms() {
-        let material = Material::table_4_1();
-        let mut particles = Particles::new();
-        for (k, (x, y)) in [(0.0, 0.0105), (0.0195, 0.0099), (0.01, 0.028)]
+        let disks: Vec<(Vec2, Vec2, f64)> = [(0.0, 0.0105), (0.0195, 0.0099), (0.01, 0.028)]
             .into_iter()
             .enumerate()
-        {
-            let v = Vec2::new(0.05 * k as f64, -0.2);
-            particles.push(
-                Vec2::new(x, y),
-                v,
-                1.0,
-                0.01,
-                material.density,
-                material.mass_model,
-            );
-        }
-        let setup = Setup {
-            particles,
-            walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap()],
-            material,
-            gravity: Vec2::new(0.0, -9.81),
-            dt: 1e-5,
-            options: SchemeOptions::default(),
-        };
+            .map(|(k, (x, y))| (Vec2::new(x, y), Vec2::new(0.05 * k as f64, -0.2), 1.0))
+            .collect();
+        let setup = on_floor(&disks);
         let mut full = Simulation::builder(setup.clone())
             .detector(AllPairs)
             .law(Coulomb)

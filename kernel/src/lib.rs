@@ -36,6 +36,8 @@ pub mod saved;
 pub mod scheme;
 pub mod simulation;
 pub mod skin;
+#[cfg(test)]
+mod testing;
 pub mod wall;
 
 pub use builder::Builder;

@@ -27,41 +27,29 @@ impl SavedContacts {
 
 #[cfg(test)]
 mod tests {
-    use crate::{
-        AllPairs, Coulomb, Material, Particles, SchemeOptions, Setup, Simulation, Vec2, Wall,
-    };
+    use crate::testing::on_floor;
+    use crate::{AllPairs, Coulomb, Particles, Setup, Simulation, Vec2};
 
     /// A run saved after 40 steps and resumed in a new simulation from its particles and
     /// [`super::SavedContacts`] continues to the bit as the run that was never stopped.
     #[test]
     fn a_saved_history_resumes_bitwise() {
-        let material = Material::table_4_1();
-        let mut particles = Particles::new();
-        for (k, y) in [0.0099, 0.0297, 0.0494].into_iter().enumerate() {
-            let x = 0.001 * k as f64;
-            particles.push(
-                Vec2::new(x, y),
-                Vec2::zeros(),
-                0.0,
-                0.01,
-                material.density,
-                material.mass_model,
-            );
-        }
-        let setup = |particles: Particles| Setup {
-            particles,
-            walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap()],
-            material,
-            gravity: Vec2::new(0.0, -9.81),
-            dt: 1e-5,
-            options: SchemeOptions::default(),
+        let stack: Vec<(Vec2, Vec2, f64)> = [0.0099, 0.0297, 0.0494]
+            .into_iter()
+            .enumerate()
+            .map(|(k, y)| (Vec2::new(0.001 * k as f64, y), Vec2::zeros(), 0.0))
+            .collect();
+        let setup = on_floor(&stack);
+        let build = |particles: Particles| {
+            Simulation::builder(Setup {
+                particles,
+                ..setup.clone()
+            })
+            .detector(AllPairs)
+            .law(Coulomb)
+            .build()
         };
-        let build = |p| {
-            Simulation::builder(setup(p))
-                .detector(AllPairs)
-                .law(Coulomb)
-                .build()
-        };
+        let particles = setup.particles.clone();
         let mut whole = build(particles);
         for _ in 0..40 {
             whole.step().unwrap();

@@ -91,7 +91,6 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
     /// The damped update's factors for a full step, formed once (two divisions per step saved;
     /// with the skipped 0 / I below, a one-disk step went from 471 to 452 instructions).
     full_step: DampedUpdate,
-    threads: usize,
     pool: Option<PairPool>,
     _law: PhantomData<T>,
 }
@@ -127,7 +126,6 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             },
             implicit: ImplicitDamping::default(),
             full_step: DampedUpdate::new(setup.material.alpha, setup.dt),
-            threads: 1,
             pool: None,
             _law: PhantomData,
         };
@@ -145,14 +143,14 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
     /// Sets the contact pass's thread count ([`crate::Builder::threads`], which documents
     /// why the results do not depend on it).
     pub(crate) fn with_threads(mut self, threads: usize) -> Self {
-        self.threads = threads.max(1);
-        self.pool = PairPool::new(self.threads);
+        self.pool = PairPool::new(threads);
         self
     }
 
-    /// The thread count of [`crate::Builder::threads`].
+    /// The threads of the contact pass: [`crate::Builder::threads`]'s count, or 1 where no
+    /// pool could be started (the pass then runs serially, with the same results).
     pub fn threads(&self) -> usize {
-        self.threads
+        self.pool.as_ref().map_or(1, PairPool::threads)
     }
 
     /// Advances one step from `T` to `T + dT`: the Cundall cycle.

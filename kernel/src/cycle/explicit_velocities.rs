@@ -52,8 +52,8 @@ pub(crate) fn explicit_velocities<T: TangentialLaw, E: ExternalForces>(
 mod tests {
     use super::*;
     use crate::contact::tangential::{Coulomb, Frictionless};
-    use crate::cycle::testing::two_disks;
     use crate::external::NoExternal;
+    use crate::testing::two_disks;
 
     /// Without damping, one update is `V + h (F/m + g)` and `omega + h tau / I`; a
     /// frictionless law ignores the torques.

@@ -191,8 +191,8 @@ mod tests {
     use super::*;
     use crate::contact::tangential::Coulomb;
     use crate::cycle::pairs;
-    use crate::cycle::testing::{input, two_disks, Scratch};
     use crate::external::NoExternal;
+    use crate::testing::{input, two_disks, Scratch};
 
     /// Two disks closing head-on, without gravity or global damping: the update conserves
     /// their momentum to round-off and slows their approach (spring and dashpot both push them

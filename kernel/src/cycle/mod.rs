@@ -19,6 +19,3 @@ pub(crate) mod positions;
 pub(crate) mod record;
 pub(crate) mod start;
 pub(crate) mod walls;
-
-#[cfg(test)]
-pub(crate) mod testing;

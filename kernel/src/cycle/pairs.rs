@@ -103,6 +103,11 @@ impl PairPool {
         })
     }
 
+    /// Its worker count.
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
     /// Returns what [`serial`] returns, bitwise (explicit scheme only).
     fn run<T: TangentialLaw, L: EnergyLedger>(
         &mut self,
@@ -188,8 +193,8 @@ fn too_deep_member(p: &Particles, i: usize, j: usize, geo: &ContactGeometry) -> 
 mod tests {
     use super::*;
     use crate::contact::tangential::Coulomb;
-    use crate::cycle::testing::{cluster, input, Scratch};
     use crate::detect::{AllPairs, PairDetector};
+    use crate::testing::{cluster, input, Scratch};
 
     /// The threaded pass gives the serial pass's forces, torques and histories to the bit, on
     /// a cluster with dozens of contacts and on the step after (histories carried).

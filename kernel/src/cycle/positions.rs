@@ -52,8 +52,8 @@ pub(crate) fn advance_positions(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cycle::testing::two_disks;
     use crate::math::Vec2;
+    use crate::testing::two_disks;
 
     /// A sound step moves every disk by `V dT`; a disk faster than a quarter radius per step
     /// and a non-finite velocity are each named, the non-finite one first, at the step's end.

@@ -176,7 +176,7 @@ mod tests {
     use super::*;
     use crate::contact::store::pair_key;
     use crate::contact::tangential::Coulomb;
-    use crate::cycle::testing::{input, two_disks, Scratch};
+    use crate::testing::{input, two_disks, Scratch};
 
     /// A committed pair contact applies equal and opposite forces, equal torques `-F_t r`
     /// (equal radii), and keeps its history; a deferred one applies nothing and leaves the

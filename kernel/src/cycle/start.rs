@@ -5,6 +5,7 @@
 //! Inputs: the detector, the particles and walls, `K_n`. Outputs: the histories and the
 //! number of contacts started.
 
+use super::walls::each_touching;
 use crate::contact::store::{pair_key, wall_key, Histories};
 use crate::contact::{ContactGeometry, SpringHistory};
 use crate::detect::PairDetector;
@@ -39,13 +40,9 @@ pub(crate) fn start_contacts<D: PairDetector>(
         histories.pairs.finish();
     }
     histories.walls.begin();
-    for (w, wall) in walls.iter().enumerate() {
-        for i in 0..p.len() {
-            if let Some(geo) = ContactGeometry::wall(p.pos[i], p.radius[i], wall) {
-                histories.walls.keep(wall_key(w, i), initial(&geo));
-            }
-        }
-    }
+    each_touching(p, walls, |w, i, geo| {
+        histories.walls.keep(wall_key(w, i), initial(&geo))
+    });
     histories.walls.finish();
     histories.len()
 }
@@ -53,9 +50,9 @@ pub(crate) fn start_contacts<D: PairDetector>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cycle::testing::two_disks;
     use crate::detect::{AllPairs, NoPairs};
     use crate::math::Vec2;
+    use crate::testing::two_disks;
 
     /// Two overlapping disks on a floor that one of them presses into: two contacts, each
     /// compressed by `K_n` times its own overlap, with no tangential force; without a pair

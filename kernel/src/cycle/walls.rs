@@ -12,6 +12,7 @@ use crate::contact::tangential::TangentialLaw;
 use crate::contact::{ContactGeometry, Motion, RelativeVelocity};
 use crate::guard::MAX_OVERLAP_FRACTION;
 use crate::ledger::EnergyLedger;
+use crate::particles::Particles;
 use crate::wall::Wall;
 
 /// The wall contacts, recorded into `out`; returns the first disk (in key order) of a contact
@@ -24,36 +25,48 @@ pub(crate) fn pass<T: TangentialLaw, L: EnergyLedger, const DEFERRED: bool>(
     let p = input.particles;
     let mut too_deep = None;
     out.histories.walls.begin();
-    for (w, wall) in walls.iter().enumerate() {
-        for i in 0..p.len() {
-            let r = p.radius[i];
-            let Some(geo) = ContactGeometry::wall(p.pos[i], r, wall) else {
-                continue;
-            };
-            if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * r {
-                too_deep = Some(i);
-            }
-            let disk = Motion {
-                vel: p.vel[i],
-                omega: p.omega[i],
-                r,
-            };
-            let dv = RelativeVelocity::between(disk, Motion::AT_REST, (geo.n, geo.t), T::ACTIVE);
-            let key = wall_key(w, i);
-            let previous = out.histories.walls.previous(key);
-            out.record::<T, DEFERRED>(input, i, Other::Wall, &geo, dv, previous, key);
+    each_touching(p, walls, |w, i, geo| {
+        let r = p.radius[i];
+        if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * r {
+            too_deep = Some(i);
         }
-    }
+        let disk = Motion {
+            vel: p.vel[i],
+            omega: p.omega[i],
+            r,
+        };
+        let dv = RelativeVelocity::between(disk, Motion::AT_REST, (geo.n, geo.t), T::ACTIVE);
+        let key = wall_key(w, i);
+        let previous = out.histories.walls.previous(key);
+        out.record::<T, DEFERRED>(input, i, Other::Wall, &geo, dv, previous, key);
+    });
     out.histories.walls.finish();
     too_deep
+}
+
+/// Calls `f(w, i, geometry)` for every disk `i` touching wall `w`, in key order (wall, then
+/// disk): the wall pass and the contacts started at t = 0 ([`super::start`]).
+#[inline(always)]
+pub(crate) fn each_touching(
+    p: &Particles,
+    walls: &[Wall],
+    mut f: impl FnMut(usize, usize, ContactGeometry),
+) {
+    for (w, wall) in walls.iter().enumerate() {
+        for i in 0..p.len() {
+            if let Some(geo) = ContactGeometry::wall(p.pos[i], p.radius[i], wall) {
+                f(w, i, geo);
+            }
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::contact::tangential::Frictionless;
-    use crate::cycle::testing::{input, two_disks, Scratch};
     use crate::math::Vec2;
+    use crate::testing::{input, two_disks, Scratch};
 
     /// Two disks on a floor, one pressing in: only it gets a force, straight up, and its
     /// history is kept under the floor's key; a disk whose centre is below the floor is

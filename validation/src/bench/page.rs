@@ -360,12 +360,12 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     s.push(&table(res));
     s.push(
         "The second table is the user's path: each packing written as a packing file (the \
-         state above with the contacts started from its overlaps) and run by `dem run` for \
-         1000 steps, one output at the end, timed by its `summary.json` (`wall_clock_s`: set-up, \
-         the scene's stability prediction, the steps with the energy guard's ledger, the \
-         output) and as a whole process (reading and validating the file too). It differs from \
-         the bench's composition by the guard's ledger and check, the energy-consistent \
-         sliding split of scenes (`DissipativeCoulomb`) and the walls' pass over every disk.",
+         state above with the contacts started from its overlaps) and run by `dem run` for the \
+         steps its column gives, one output at the end, timed by its `summary.json` \
+         (`wall_clock_s`: set-up, the scene's stability prediction, the steps with the energy \
+         guard's ledger, the output) and as a whole process (reading and validating the file \
+         too). It differs from the bench's composition by the guard's ledger and check and by \
+         the energy-consistent sliding split of scenes (`DissipativeCoulomb`).",
     );
     if !res.lammps {
         s.push("LAMMPS (`lmp`) was not installed: its column is skipped.");

@@ -1,13 +1,15 @@
-//! Small states and scratch outputs for the stages' tests.
+//! Small states and scratch outputs for the kernel's tests.
 
-use super::record::{ContactInput, ContactOutput};
 use crate::contact::store::Histories;
+use crate::cycle::record::{ContactInput, ContactOutput};
 use crate::implicit::DampedContact;
 use crate::ledger::NoLedger;
 use crate::material::{ContactPhysics, Material};
 use crate::math::Vec2;
 use crate::particles::Particles;
 use crate::scheme::SchemeOptions;
+use crate::simulation::Setup;
+use crate::wall::Wall;
 
 /// Two Table 4-1 disks of radius 1 cm at rest, centres `distance` apart on the x axis.
 pub(crate) fn two_disks(distance: f64) -> (Particles, ContactPhysics) {
@@ -45,6 +47,24 @@ pub(crate) fn cluster(n: usize) -> (Particles, ContactPhysics) {
         );
     }
     (p, m.contact_physics())
+}
+
+/// Table 4-1 disks of radius 1 cm at `(position, velocity, omega)` above a floor at y = 0,
+/// under gravity, dT = 1e-5 s, the thesis scheme.
+pub(crate) fn on_floor(disks: &[(Vec2, Vec2, f64)]) -> Setup {
+    let material = Material::table_4_1();
+    let mut particles = Particles::new();
+    for &(pos, vel, omega) in disks {
+        particles.push(pos, vel, omega, 0.01, material.density, material.mass_model);
+    }
+    Setup {
+        particles,
+        walls: vec![Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).expect("a floor")],
+        material,
+        gravity: Vec2::new(0.0, -9.81),
+        dt: 1e-5,
+        options: SchemeOptions::default(),
+    }
 }
 
 /// The input of a contact pass over `p` at the default scheme and a 1e-5 s increment.
