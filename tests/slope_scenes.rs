@@ -171,9 +171,11 @@ fn a_slope_table_is_validated_with_the_key_named() {
         Err(SceneError::Invalid { key, problem }) => format!("{key}: {problem}"),
         other => panic!("{other:?}"),
     };
-    // Not in a plain scene: a slope run continues a settled packing.
+    // A plain scene needs the box [0, W] the surface rules read.
     let plain = "[[particles]]\nx = 0.0\ny = 0.0\nr = 0.01\n";
-    assert!(error(format!("{plain}{table}")).starts_with("slope: a slope run continues"));
+    assert!(error(format!("{plain}{table}")).starts_with("slope: the surface rules read the box"));
+    let no_right_wall = packing.replacen("normal = [-1.0, 0.0]", "normal = [0.0, -1.0]", 1);
+    assert!(error(format!("{no_right_wall}{table}")).starts_with("slope: the surface rules"));
     assert!(error(format!(
         "{packing}{}",
         table.replace("drag_h = 4.0", "drag_h = -1.0")
@@ -191,4 +193,90 @@ fn a_slope_table_is_validated_with_the_key_named() {
         Err(e) => assert!(e.to_string().contains("25s"), "{e}"),
         Ok(_) => panic!("accepted"),
     }
+}
+
+/// The `[slope]` table of a run with drag coefficient `h` and no reinforcement.
+fn drag_only(rule: &str, h: f64) -> String {
+    format!(
+        "\n[slope]\nsurface_rule = \"{rule}\"\npattern = \"none\"\nkr_over_kn = 0.0\n\
+         breakable = false\nresists_compression = false\ndrag_h = {h:?}\n"
+    )
+}
+
+/// Every frame of a scene's run, and its outcome.
+fn run_frames(
+    text: &str,
+) -> (
+    Vec<dem_validation::scenes::run::Frame>,
+    dem_validation::scenes::run::Outcome,
+) {
+    use dem_validation::scenes::{run, scene::Scene};
+    let scene = Scene::from_toml_str(text).unwrap();
+    let mut frames = Vec::new();
+    let outcome = run::run(&scene, |f| {
+        frames.push(f.clone());
+        Ok::<_, std::convert::Infallible>(())
+    })
+    .unwrap();
+    assert!(outcome.stable(), "{:?}", outcome.failure);
+    (frames, outcome)
+}
+
+/// A plain scene (no packing file) with a `[slope]` table starts as `dem run` starts any plain
+/// scene: contacts from their overlaps, the scheme's start rule. With no drag and no springs
+/// the study's loop then gives the plain run's frames bit for bit, although it composes its
+/// own external forces and ledger.
+#[test]
+fn a_plain_scene_with_a_slope_table_starts_as_a_plain_run() {
+    let heap = dem_validation::common::heap::heap_scene(60, 2e-5, 0.1, 0.025);
+    let (plain, outcome) = run_frames(&heap);
+    assert!(outcome.slope.is_none() && outcome.initial_contacts > 0);
+    for scheme in ["", "scheme = \"second_order\"\n"] {
+        let heap = heap.replace("[time]\n", &format!("[time]\n{scheme}"));
+        let (plain, _) = run_frames(&heap);
+        let (slope, outcome) = run_frames(&format!("{heap}{}", drag_only("envelope", 0.0)));
+        let result = outcome.slope.expect("a slope run's figures");
+        assert!(result.ds_end > 0.0 && result.failure.is_none());
+        assert_eq!(slope.len(), plain.len());
+        for (a, b) in slope.iter().zip(&plain) {
+            assert!(a == b, "{scheme}: the frame at step {} differs", a.step);
+        }
+    }
+    // The heap does move: the first and last frames differ.
+    assert_ne!(plain[0].pos, plain.last().unwrap().pos);
+}
+
+/// The drag of a plain `[slope]` scene on a lone disk in the box without gravity: the
+/// envelope rule makes it the surface, and the ramp `H r t / 1 s` along +x against the
+/// global damping `-alpha m v` gives, from rest, `v' + alpha v = k t` with `k = H r / m`:
+/// `x(t) = x0 + (k/alpha) (t^2/2 - t/alpha) + (k/alpha^3) (1 - exp(-alpha t))` (the leapfrog
+/// reproduces it to O(dt^2)). Delta-S, the path length of the surface, is that displacement.
+#[test]
+fn drag_on_a_lone_disk_follows_its_closed_form() {
+    let (x0, r, h, t): (f64, f64, f64, f64) = (0.06, 0.01, 4.0, 0.3);
+    let text = format!(
+        "gravity = [0.0, 0.0]\n[time]\ndt = 1e-4\nt_end = {t}\noutput_every = 0.1\n\
+         [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\
+         [[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\n\
+         [[walls]]\npoint = [0.12, 0.0]\nnormal = [-1.0, 0.0]\n\
+         [[particles]]\nx = {x0}\ny = 0.05\nr = {r}\n{}",
+        drag_only("envelope", h)
+    );
+    let scene = dem_validation::scenes::scene::Scene::from_toml_str(&text).unwrap();
+    let (m, alpha) = (
+        scene.setup().particles.mass[0],
+        scene.setup().material.alpha,
+    );
+    assert!(alpha > 0.0);
+    let (frames, outcome) = run_frames(&text);
+    let k = h * r / m;
+    let dx = k / alpha * (t * t / 2.0 - t / alpha) + k / alpha.powi(3) * (1.0 - (-alpha * t).exp());
+    // Far from the right wall at x = 0.11.
+    assert!(x0 + dx < 0.09, "{dx}");
+    let last = frames.last().unwrap();
+    let moved = last.pos[0].x - x0;
+    assert!((moved / dx - 1.0).abs() < 1e-5, "{moved} vs {dx}");
+    assert_eq!(last.pos[0].y, 0.05);
+    let ds = outcome.slope.unwrap().ds_end;
+    assert!((ds / dx - 1.0).abs() < 1e-5, "Delta-S {ds} vs {dx}");
 }

@@ -371,12 +371,12 @@ fn drive_slope<E>(
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
     let clock = Instant::now();
-    let (spec, packing) = spec_of(scene).expect("a [slope] scene is a saved state");
+    let (spec, initial, start) = spec_of(scene).expect("a scene with a [slope] table");
     let mut recorder = FrameRecorder::new(scene, options, sink);
     let threads = options.threads.max(1);
     let result = run_observed(
         &spec,
-        &packing,
+        (&initial, start),
         Checkpointing::none(),
         threads,
         &mut recorder,

@@ -78,16 +78,16 @@ impl Scene {
         let mut warnings = Vec::new();
         let material = material::material(&file.material, &mut warnings)?;
         let timing = time::timing(&file.time)?;
-        let slope = file
-            .slope
-            .as_ref()
-            .map(|t| slope_table::slope_table(t, is_saved, &file.time))
-            .transpose()?;
         let gravity = match &file.gravity {
             Some(g) => error::Key::top("gravity").vector(g)?,
             None => dem_kernel::Vec2::new(0.0, -9.81),
         };
         let walls = bodies::walls(&file.walls)?;
+        let slope = file
+            .slope
+            .as_ref()
+            .map(|t| slope_table::slope_table(t, &file.time, &walls))
+            .transpose()?;
         let particles = bodies::particles(&file.particles, &material, &walls)?;
         let saved = is_saved
             .then(|| saved::saved_history(&file.contacts, particles.len(), walls.len()))

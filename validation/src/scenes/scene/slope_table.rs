@@ -1,10 +1,12 @@
-//! `[slope]`: a run of the slope study of thesis 5.2 as a scene. A packing file (a saved state,
-//! `format_version`) with this table runs the study's loop on it: the drag of thesis 5.2.1 on
+//! `[slope]`: a run of the slope study of thesis 5.2 as a scene. A scene with this table runs
+//! the study's loop, from a packing file's saved state (`format_version`, resumed) or from a
+//! plain scene's t = 0 (started fresh): the drag of thesis 5.2.1 on
 //! the surface set the rule picks (ramped over its first second), the reinforcement springs of
 //! the pattern, and the Delta-S measure, with `[time]` and `material.sliding` giving the
 //! study's dt, run length, scheme and sliding split. `dem slopes --scene ID --out FILE` writes
 //! the scene of one study run; `dem run FILE` reproduces it.
 
+use dem_kernel::{Vec2, Wall};
 use serde::Deserialize;
 
 use super::error::{Key, SceneError};
@@ -75,18 +77,27 @@ impl SlopeTable {
     }
 }
 
-/// Validates `[slope]`: only in a saved state (the study continues a settled packing), with
-/// the plain scheme of `[time]` (no per-ingredient overrides), finite non-negative numbers and
-/// both perturbation keys or neither.
+/// Validates `[slope]`: the box the surface rules read (a wall `x = 0` with normal `[1, 0]`
+/// and a wall `x = W > 0` with normal `[-1, 0]`), the plain scheme of `[time]` (no
+/// per-ingredient overrides), finite non-negative numbers and both perturbation keys or
+/// neither.
 pub(super) fn slope_table(
     file: &SlopeTable,
-    is_saved: bool,
     time: &TimeFile,
+    walls: &[Wall],
 ) -> Result<SlopeTable, SceneError> {
-    if !is_saved {
+    let left = walls
+        .iter()
+        .any(|w| w.normal == Vec2::new(1.0, 0.0) && w.point.x == 0.0);
+    // The box width is read from the first wall facing -x (`surface::box_width`).
+    let right = walls
+        .iter()
+        .find(|w| w.normal.x < -0.5)
+        .is_some_and(|w| w.normal == Vec2::new(-1.0, 0.0) && w.point.x > 0.0);
+    if !(left && right) {
         return Err(Key::of("slope", "").error(
-            "a slope run continues a settled packing: [slope] needs a packing file \
-             (format_version, particles with their half-step velocities, [[contacts]])",
+            "the surface rules read the box [0, W] (thesis 4.1): [slope] needs a wall at \
+             x = 0 with normal [1, 0] and one at x = W > 0 with normal [-1, 0]",
         ));
     }
     let overrides = [

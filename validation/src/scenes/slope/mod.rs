@@ -20,7 +20,7 @@ pub mod surface;
 pub use drag::{flow_velocity, Drag};
 pub use forces::SlopeForces;
 pub use pattern::Pattern;
-pub use run::{run, Checkpointing, RunError};
+pub use run::{run, Checkpointing, RunError, Start};
 pub use spec::{EnergyBook, Perturbation, RunResult, RunSpec, Scheme};
 pub use springs::{SpringLaw, Springs};
 pub use surface::SurfaceRule;

@@ -11,8 +11,11 @@
 //! Composition: NBS detection, the tangential law the spec's `sliding` names (default
 //! [`DissipativeCoulomb`]), [`SlopeForces`], the kernel's [`Ledger`] (resumed from
 //! a checkpoint's running sums with [`Ledger::resume`]).
-//! The packing's contact history is loaded (`load_history`), so the first step continues the
-//! settled packing and the velocity step is `h = dT` throughout.
+//! A run starts in one of two ways ([`Start`]): from a packing, whose contact history is
+//! loaded (`load_history`), so the first step continues the settled packing and the velocity
+//! step is `h = dT` throughout (the study's runs, and a `[slope]` packing file); or fresh, from
+//! a plain scene's t = 0, whose contacts start from their overlaps and whose first velocity
+//! step follows the scheme's start rule, exactly as `dem run` starts any plain scene.
 
 use crate::common::detection::{detector, Detector};
 use std::path::Path;
@@ -60,6 +63,18 @@ impl Checkpointing<'_> {
             stop_after: None,
         }
     }
+}
+
+/// How a run's initial state is read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Start {
+    /// A saved state (a packing): half-step velocities `V^{-dT/2}`, the contact history
+    /// loaded.
+    Resume,
+    /// A plain scene's t = 0: velocities `v(0)`, contacts started from their overlaps
+    /// (`F_n = -K_n overlap`, `F_t = 0`), the first velocity step by the scheme's start rule.
+    /// Not checkpointed.
+    Fresh,
 }
 
 /// Why a run returned without a result.
@@ -131,7 +146,7 @@ pub fn reinforcement(spec: &RunSpec, state: &PackingState) -> (Vec<usize>, Sprin
 /// Builds the simulation at t = 0 (or from a checkpoint).
 fn build<T: TangentialLaw>(
     spec: &RunSpec,
-    state: &PackingState,
+    (state, start): (&PackingState, Start),
     ck: Option<&Checkpoint>,
     threads: usize,
 ) -> (SlopeSim<T>, Tally, u64) {
@@ -180,7 +195,9 @@ fn build<T: TangentialLaw>(
         .ledger(ledger)
         .threads(threads)
         .build();
-    sim.load_history(steps, &contacts);
+    if ck.is_some() || start == Start::Resume {
+        sim.load_history(steps, &contacts);
+    }
     if ck.is_none() {
         tally.contact_energy_initial = sim.stored_spring_energy();
         tally
@@ -251,35 +268,43 @@ impl StepObserver for Unobserved {
     }
 }
 
-/// Runs (or resumes) one run, with the tangential law its `sliding` names.
+/// Runs (or resumes from its checkpoint) one run of the study on its packing, with the
+/// tangential law its `sliding` names.
 pub fn run(
     spec: &RunSpec,
     packing: &PackingState,
     ck: Checkpointing,
 ) -> Result<RunResult, RunError> {
-    run_observed(spec, packing, ck, 1, &mut Unobserved)
+    run_observed(spec, (packing, Start::Resume), ck, 1, &mut Unobserved)
 }
 
-/// [`run`] with the contact pass on `threads` threads (results bitwise the same for any
-/// count, [`dem_kernel::Builder::threads`]) and an observer of every step.
+/// [`run`] from either [`Start`], with the contact pass on `threads` threads (results bitwise
+/// the same for any count, [`dem_kernel::Builder::threads`]) and an observer of every step.
+/// A [`Start::Fresh`] run takes no checkpoints (its key names a packing, not a scene).
 pub fn run_observed<O: StepObserver>(
     spec: &RunSpec,
-    packing: &PackingState,
+    initial: (&PackingState, Start),
     ck: Checkpointing,
     threads: usize,
     observer: &mut O,
 ) -> Result<RunResult, RunError> {
+    if initial.1 == Start::Fresh && ck.path.is_some() {
+        return Err(RunError::Other(format!(
+            "slope run {}: a fresh run is not checkpointed",
+            spec.id
+        )));
+    }
     match spec.sliding {
-        SlidingSplit::Spring => run_with::<Coulomb, O>(spec, packing, ck, threads, observer),
+        SlidingSplit::Spring => run_with::<Coulomb, O>(spec, initial, ck, threads, observer),
         SlidingSplit::Dissipative => {
-            run_with::<DissipativeCoulomb, O>(spec, packing, ck, threads, observer)
+            run_with::<DissipativeCoulomb, O>(spec, initial, ck, threads, observer)
         }
     }
 }
 
 fn run_with<T: TangentialLaw, O: StepObserver>(
     spec: &RunSpec,
-    packing: &PackingState,
+    (packing, how): (&PackingState, Start),
     ck: Checkpointing,
     threads: usize,
     observer: &mut O,
@@ -288,7 +313,7 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
     let state = initial(spec, packing);
     let key = spec.key(packing);
     let saved = ck.path.and_then(|p| load(p, spec, key, &state));
-    let (mut sim, mut tally, start) = build::<T>(spec, &state, saved.as_ref(), threads);
+    let (mut sim, mut tally, start) = build::<T>(spec, (&state, how), saved.as_ref(), threads);
     let n_steps = spec.steps();
     let dt = spec.dt;
     let sample = dem_kernel::interval_steps(SAMPLE_EVERY, dt);

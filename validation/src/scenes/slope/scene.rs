@@ -1,12 +1,14 @@
 //! A run of the study as a scene file, and back: [`scene_text`] writes the packing of a
 //! [`RunSpec`] with the `[slope]` table, `[time]` and `material.sliding` that say the rest of
 //! the spec; [`spec_of`] reads a scene with a `[slope]` table back into the spec and the
-//! packing state that [`super::run`] runs. The round trip is exact (every figure of the run
-//! is bitwise the study's: `tests/slope_scenes.rs`).
+//! initial state that [`super::run`] runs. The round trip is exact (every figure of the run
+//! is bitwise the study's: `tests/slope_scenes.rs`). A plain scene (no `format_version`) with
+//! a `[slope]` table runs the same loop from its t = 0 ([`Start::Fresh`]).
 
 use std::fmt::Write;
 
 use super::pattern::Pattern;
+use super::run::Start;
 use super::spec::{Perturbation, RunSpec, Scheme};
 use super::surface::SurfaceRule;
 use crate::scenes::packing::file::{saved_state, to_toml_with, SceneExtras};
@@ -62,9 +64,11 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
     to_toml_with(&state, &comment, &extras)
 }
 
-/// The spec and the packing state of a scene with a `[slope]` table (`None` without one).
-/// The spec's `set` is `"scene"` and its `packing` the table's id (both only name the run).
-pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState)> {
+/// The spec and the initial state of a scene with a `[slope]` table (`None` without one): a
+/// packing file's saved state, resumed, or a plain scene's particles at t = 0 with no
+/// history, started fresh. The spec's `set` is `"scene"` and its `packing` the table's id
+/// (both only name the run).
+pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState, Start)> {
     let table = scene.slope()?;
     let id = table.id.clone().unwrap_or_else(|| "scene".into());
     let spec = RunSpec {
@@ -99,6 +103,20 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState)> {
         sliding: scene.sliding(),
         readings: Default::default(),
     };
-    let state = saved_state(scene)?;
-    Some((spec, state))
+    let start = match saved_state(scene) {
+        Some(state) => (state, Start::Resume),
+        None => {
+            let setup = scene.setup();
+            let state = PackingState {
+                particles: setup.particles.clone(),
+                walls: setup.walls.clone(),
+                material: setup.material,
+                gravity: setup.gravity,
+                dt: setup.dt,
+                contacts: Default::default(),
+            };
+            (state, Start::Fresh)
+        }
+    };
+    Some((spec, start.0, start.1))
 }
