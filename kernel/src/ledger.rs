@@ -150,8 +150,8 @@ impl SplitForces {
     }
 }
 
-/// The books of a run: every term with `CONTACT_WORK` ([`Ledger`]), or all but the contact
-/// springs' and dashpots' work ([`GuardLedger`]).
+/// The books of a run: every term with `CONTACT_WORK` ([`Ledger`]), or only what the
+/// run-layer energy guard reads ([`GuardLedger`]).
 #[derive(Clone, Debug, Default)]
 pub struct Books<const CONTACT_WORK: bool> {
     totals: LedgerTotals,
@@ -167,11 +167,12 @@ pub struct Books<const CONTACT_WORK: bool> {
 /// The ledger that records every term (the books close: [`LedgerTotals::kinetic_residual`]).
 pub type Ledger = Books<true>;
 
-/// The ledger of what the run-layer energy guard reads: kinetic energy, the work of body and
-/// external forces, global damping, friction and carried energy. The contact springs' and
+/// The ledger of what the run-layer energy guard reads: the work of body and external forces
+/// and the carried energy, in one pass over the particles per step. The contact springs' and
 /// dashpots' work (two more force sums per contact, about a fifth of a `dem run` step on a
-/// dense packing) is left out: `work_spring` and `dissipated_dashpot` stay 0, so its books do
-/// not close.
+/// dense packing), the losses (global damping, friction), which the guard needs only to be
+/// losses, and the current kinetic energy, which the guard computes when it checks, are left
+/// out: those terms stay 0, so its books do not close.
 pub type GuardLedger = Books<false>;
 
 impl<const CONTACT_WORK: bool> Books<CONTACT_WORK> {
@@ -228,8 +229,8 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
             self.started = true;
         }
         self.old_vel.clone_from(&p.vel);
-        self.old_omega.clone_from(&p.omega);
         if CONTACT_WORK {
+            self.old_omega.clone_from(&p.omega);
             self.spring.reset(p.len());
             self.dashpot.reset(p.len());
         }
@@ -246,15 +247,15 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
     ) {
         if CONTACT_WORK {
             self.contact_work((i, ri), Other::Particle(j, rj), geo, f);
+            self.totals.dissipated_friction += f.slip_loss;
         }
-        self.totals.dissipated_friction += f.slip_loss;
     }
 
     fn wall(&mut self, i: usize, geo: &ContactGeometry, f: &ContactForces, ri: f64) {
         if CONTACT_WORK {
             self.contact_work((i, ri), Other::Wall, geo, f);
+            self.totals.dissipated_friction += f.slip_loss;
         }
-        self.totals.dissipated_friction += f.slip_loss;
     }
 
     fn carried(&mut self, energy: f64) {
@@ -269,6 +270,21 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
         global_damping: GlobalDamping,
         h: f64,
     ) {
+        if !CONTACT_WORK {
+            // The guard's terms only: the work of gravity and of the external forces over the
+            // mean velocity, as below (the same sums in the same order, so the same bits).
+            let (mut body, mut ext) = (0.0, 0.0);
+            for i in 0..p.len() {
+                let vb = (self.old_vel[i] + p.vel[i]) * 0.5;
+                body += p.mass[i] * gravity.dot(&vb);
+                if let Some(fe) = external.get(i) {
+                    ext += fe.dot(&vb);
+                }
+            }
+            self.totals.work_body += h * body;
+            self.totals.work_external += h * ext;
+            return;
+        }
         let alpha = global_damping.alpha;
         let n = p.len();
         self.vbar.clear();
@@ -278,10 +294,8 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
             self.wbar.push(0.5 * (self.old_omega[i] + p.omega[i]));
         }
         let t = &mut self.totals;
-        if CONTACT_WORK {
-            t.work_spring += self.spring.work(&self.vbar, &self.wbar, h);
-            t.dissipated_dashpot -= self.dashpot.work(&self.vbar, &self.wbar, h);
-        }
+        t.work_spring += self.spring.work(&self.vbar, &self.wbar, h);
+        t.dissipated_dashpot -= self.dashpot.work(&self.vbar, &self.wbar, h);
         let (mut body, mut ext, mut global) = (0.0, 0.0, 0.0);
         for i in 0..n {
             let vb = self.vbar[i];
@@ -314,7 +328,7 @@ mod tests {
 
     /// Three disks dropping onto a floor with friction and global damping: the guard's
     /// ledger books every term it keeps bit for bit as the full ledger does, and leaves the
-    /// contact work at zero.
+    /// contact work and the losses at zero.
     #[test]
     fn the_guard_ledger_keeps_the_full_ledgers_terms() {
         let disks: Vec<(Vec2, Vec2, f64)> = [(0.0, 0.0105), (0.0195, 0.0099), (0.01, 0.028)]
@@ -339,10 +353,14 @@ mod tests {
         }
         let (f, g) = (full.ledger(), guard.ledger());
         assert!(f.work_spring != 0.0 && f.dissipated_dashpot > 0.0 && f.dissipated_global > 0.0);
+        assert!(f.work_body != 0.0);
         assert_eq!(
             LedgerTotals {
                 work_spring: 0.0,
                 dissipated_dashpot: 0.0,
+                dissipated_global: 0.0,
+                dissipated_friction: 0.0,
+                kinetic: 0.0,
                 ..f
             },
             g

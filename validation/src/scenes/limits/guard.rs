@@ -1,8 +1,10 @@
-//! Energy growth in a run that can only lose energy (no external forces, `beta, alpha >= 0`):
-//! the run-layer guard that complements the kernel's (kernel/src/guard.rs).
+//! Energy growth in a run that can only lose energy (`beta, alpha >= 0`; what external forces
+//! put in is booked as their work): the run-layer guard that complements the kernel's
+//! (kernel/src/guard.rs).
 //!
-//! Derivation. Write `E = K + S - W_body - C` with `K` the half-step kinetic energy, `S` the
-//! energy stored in the contact springs (their history), `W_body` the work of gravity and `C`
+//! Derivation. Write `E = K + S - W_body - W_ext - C` with `K` the half-step kinetic energy,
+//! `S` the energy stored in the contact springs (their history), `W_body` the work of gravity,
+//! `W_ext` that of the scene's external forces (a `[body_force]`; zero otherwise) and `C`
 //! the stored energy the springs gained when their history was carried onto a turned contact
 //! frame (`LedgerTotals::carried`: with projection and `K_t != K_n` a turn moves force between
 //! the two springs, `F_n F_t dtheta (1/K_t - 1/K_n)` to first order, which no force works for;
@@ -28,9 +30,9 @@
 //! `openings` counts the decreases of the contact count between checks (contacts that open and
 //! close again between two checks are not counted: a small gap in the bound).
 //!
-//! Cost: the ledger works every step (with [`dem_kernel::GuardLedger`], which leaves out the
-//! contact work the guard does not read: O(n) per step), the check every [`CHECK_EVERY`]
-//! steps, O(n + contacts).
+//! Cost: the ledger works every step (with [`dem_kernel::GuardLedger`], which books only the
+//! work of gravity and of the external forces and the carried energy: one O(n) pass per
+//! step), the check every [`CHECK_EVERY`] steps, O(n + contacts), with `K` computed there.
 
 use dem_kernel::{
     EnergyLedger, ExternalForces, Failure, PairDetector, Simulation, TangentialLaw, Vec2,
@@ -111,14 +113,17 @@ impl EnergyGuard {
             return None;
         }
         let totals = sim.ledger();
+        let k = kinetic(sim.particles());
         let s = sim.stored_spring_energy();
         let (b, contacts) = state(sim);
         let contacts = contacts as usize;
         self.openings += self.contacts.saturating_sub(contacts);
         self.contacts = contacts;
-        self.k_peak = self.k_peak.max(totals.kinetic);
-        let e = totals.kinetic + s - totals.work_body - totals.carried;
-        self.scale = self.scale.max(totals.kinetic + s + totals.work_body.abs());
+        self.k_peak = self.k_peak.max(k);
+        let work = totals.work_body + totals.work_external;
+        let e = k + s - work - totals.carried;
+        let works = totals.work_body.abs() + totals.work_external.abs();
+        self.scale = self.scale.max(k + s + works);
         let tolerance = b.abs()
             + self.b0.abs()
             + self.omega_dt2 * self.k_peak * (1 + self.openings) as f64
