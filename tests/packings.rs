@@ -10,13 +10,13 @@ use dem_validation::scenes::packing::measure::{
     regression, surface_particles, void_ratio, GeometricContacts, Region,
 };
 use dem_validation::scenes::packing::{
-    box_walls, file, particles_at_rest, settling_sim, PackingState,
+    box_walls, file, particles_at_rest, residual, settling_sim, Criterion, PackingState, Verdict,
 };
+use dem_validation::scenes::run;
 use dem_validation::scenes::scene::Scene;
 use dem_validation::study::packing::design::{self, Target};
-use dem_validation::study::packing::{
-    generate, settle, Criterion, Domain, GenerationSpec, Specimen,
-};
+use dem_validation::study::packing::study::settling_scene;
+use dem_validation::study::packing::{generate, Domain, GenerationSpec, Specimen};
 
 const WIDTH: f64 = 0.12;
 
@@ -86,9 +86,32 @@ fn impossible_requests_are_errors_not_panics() {
         .contains("r_min < r_max"));
 }
 
-/// The small specimen settled in its box by the packing criterion.
+/// The small specimen settled in its box by the packing criterion, as the packings are: a
+/// scene with a `[settle]` table run by the run layer.
 fn settled_small() -> (Specimen, PackingState, f64) {
     let s = generate(&small_spec(11)).unwrap();
+    let text = settling_scene(
+        (&s, WIDTH),
+        &Material::table_4_1(),
+        design::DT,
+        None,
+        &Criterion::packing(0.2, 6.0),
+    );
+    let outcome = run::run(&Scene::from_toml_str(&text).unwrap(), |_| {
+        Ok::<_, std::convert::Infallible>(())
+    })
+    .unwrap();
+    assert!(outcome.stable());
+    let (k, state) = outcome.settling.unwrap().settled.expect("at rest by 6 s");
+    (s, *state, dem_kernel::StepClock::at(k, design::DT).t)
+}
+
+/// The settling scene is the settling composition: stepping the kernel's settling simulation
+/// by hand (no ledger, no energy guard, no frames) and checking the criterion every 0.01 s
+/// reaches the same state at the same time, to the bit.
+#[test]
+fn a_settling_scene_is_the_settling_composition() {
+    let (s, state, t) = settled_small();
     let m = Material::table_4_1();
     let g = Vec2::new(0.0, -9.81);
     let setup = Setup {
@@ -100,8 +123,21 @@ fn settled_small() -> (Specimen, PackingState, f64) {
         options: SchemeOptions::default(),
     };
     let mut sim = settling_sim(setup, NoExternal);
-    let settled = settle(&mut sim, g, &Criterion::packing(0.2, 6.0), |_, _| {}).unwrap();
-    (s, PackingState::capture(&sim, g), settled.t)
+    let criterion = Criterion::packing(0.2, 6.0);
+    let per_check = dem_kernel::interval_steps(criterion.check_every, design::DT);
+    let by_hand = loop {
+        for _ in 0..per_check {
+            sim.step().unwrap();
+        }
+        let r = residual(&sim, g);
+        match criterion.judge(&r, design::DT) {
+            Verdict::Settled => break r.t,
+            Verdict::GiveUp => panic!("not at rest: {r:?}"),
+            Verdict::Continue => {}
+        }
+    };
+    assert_eq!(by_hand.to_bits(), t.to_bits());
+    assert_eq!(PackingState::capture(&sim, g), state);
 }
 
 #[test]

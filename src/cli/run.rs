@@ -1,6 +1,7 @@
 //! `dem run SCENE.toml --out DIR [--threads N] [--vtk]`: runs one scene and writes
 //! `DIR/trajectory.csv` and `DIR/summary.json` (DESIGN.md, "Command line contract"), with
-//! `--vtk` also a ParaView series in `DIR/vtk/`.
+//! `--vtk` also a ParaView series in `DIR/vtk/`. A `[settle]` scene that comes to rest also
+//! writes its state then as the packing file `DIR/packing.toml` (`dem run` resumes it).
 //!
 //! Bad input (status 2) is detected before anything is written. A run that goes unstable
 //! (status 3) leaves `summary.json` with `stable = false` and its `failure`, and the rows before
@@ -16,7 +17,8 @@ use std::fs;
 use std::io;
 use std::path::PathBuf;
 
-use dem_validation::scenes::run::{run_with, Frame, RunOptions};
+use dem_validation::scenes::packing::file::to_toml;
+use dem_validation::scenes::run::{output_time, run_with, Frame, RunOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
@@ -154,6 +156,16 @@ pub fn main(args: Args) -> Result<(), CliError> {
     if !outcome.stable() {
         let partial = staged.path().join("trajectory.partial.csv");
         fs::rename(&csv, &partial).map_err(|e| CliError::io("renaming", &csv, e))?;
+    }
+    if let Some((k, state)) = outcome.settling.as_ref().and_then(|s| s.settled.as_ref()) {
+        let packing = staged.path().join("packing.toml");
+        let comment = format!(
+            "Settled by `dem run {}` at t = {} s ([settle] criterion).",
+            path.display(),
+            output_time(*k, dt)
+        );
+        fs::write(&packing, to_toml(state, &comment))
+            .map_err(|e| CliError::io("writing", &packing, e))?;
     }
     let summary_path = staged.path().join("summary.json");
     fs::write(&summary_path, Summary::new(&scene, &outcome).to_json())

@@ -44,7 +44,21 @@ pub struct Summary {
     /// A `[slope]` scene's Delta-S at `t_end`, m.
     #[serde(skip_serializing_if = "Option::is_none")]
     ds_end_m: Option<f64>,
+    /// A `[settle]` scene's verdict.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    settle: Option<SettleSummary>,
     wall_clock_s: f64,
+}
+
+/// How a `[settle]` scene ended: whether and when it came to rest (`packing.toml` then holds
+/// that state) and the residuals of its last check.
+#[derive(Serialize)]
+struct SettleSummary {
+    settled: bool,
+    settled_t: Option<f64>,
+    checks: usize,
+    last_force_ratio: Option<f64>,
+    last_max_speed_m_s: Option<f64>,
 }
 
 /// Where and why a run stopped, with a time step to retry with (`null` when the cause is not
@@ -109,6 +123,16 @@ impl Summary {
             warnings: warnings(scene),
             ds_time_avg_m: outcome.slope.as_ref().map(|r| r.ds_time_avg),
             ds_end_m: outcome.slope.as_ref().map(|r| r.ds_end),
+            settle: outcome.settling.as_ref().map(|s| {
+                let last = s.history.last();
+                SettleSummary {
+                    settled: s.settled.is_some(),
+                    settled_t: s.settled.as_ref().map(|(k, _)| output_time(*k, scene.dt())),
+                    checks: s.history.len(),
+                    last_force_ratio: last.map(|r| r.force_ratio),
+                    last_max_speed_m_s: last.map(|r| r.max_speed),
+                }
+            }),
             wall_clock_s: outcome.wall_clock_s,
         }
     }

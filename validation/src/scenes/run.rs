@@ -4,6 +4,9 @@
 //! Besides the kernel's guard rails, the loop stops a run whose mechanical energy grows
 //! ([`crate::scenes::limits::guard`], checked every 64 steps).
 //!
+//! A scene with `[settle]` stops at the first check at which it is at rest; its last frame is
+//! then that time, and the outcome carries the settled state ([`Settling`]).
+//!
 //! Output times are t = 0, every `output_every`, and `t_end`; `t` is (step number) x dT. The
 //! velocities of a frame are time-synchronous: the scene's `v(0)` at t = 0, and later the mean of
 //! the half-step velocities around `t`, i.e. the particle's velocity before and after the step
@@ -19,6 +22,7 @@ use dem_kernel::{
 use crate::common::detection::{detector, Detection};
 use crate::scenes::limits::guard::EnergyGuard;
 use crate::scenes::limits::predict_scene;
+use crate::scenes::packing::{residual, HorizontalBodyForce, PackingState, Residual, Verdict};
 use crate::scenes::scene::Scene;
 use crate::scenes::slope::run::{run_observed, SlopeSim, StepObserver};
 use crate::scenes::slope::scene::spec_of;
@@ -72,6 +76,12 @@ pub trait Bonds {
 }
 
 impl Bonds for NoExternal {
+    fn bonds(&self, out: &mut Vec<(usize, usize)>) {
+        out.clear();
+    }
+}
+
+impl Bonds for HorizontalBodyForce {
     fn bonds(&self, out: &mut Vec<(usize, usize)>) {
         out.clear();
     }
@@ -167,6 +177,19 @@ pub struct Outcome {
     pub failure: Option<Failure>,
     /// The study's figures of a `[slope]` scene (Delta-S and the rest of a study result).
     pub slope: Option<Box<RunResult>>,
+    /// How a `[settle]` scene settled.
+    pub settling: Option<Settling>,
+}
+
+/// How a `[settle]` scene ended: the residuals at every check and, if it came to rest, when
+/// and in what state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settling {
+    /// The residuals at every check, in time order.
+    pub history: Vec<Residual>,
+    /// The step at which the criterion first held and the state then (`None`: not at rest by
+    /// `t_end`, or the run failed).
+    pub settled: Option<(u64, Box<PackingState>)>,
 }
 
 impl Outcome {
@@ -196,18 +219,22 @@ pub fn run_with<E>(
         Some(d) if particles > 1 && d != Detection::None => d,
         _ => Detection::for_particles(particles),
     };
+    macro_rules! with_external {
+        ($detector:expr, $law:ty) => {
+            match scene.body_force() {
+                None => {
+                    drive::<_, $law, _, E>(scene, ($detector, detection, NoExternal), options, sink)
+                }
+                Some(&f) => drive::<_, $law, _, E>(scene, ($detector, detection, f), options, sink),
+            }
+        };
+    }
     macro_rules! with_law {
         ($detector:expr) => {
             match (c.friction, c.dissipative) {
-                (false, _) => {
-                    drive::<_, Frictionless, E>(scene, ($detector, detection), options, sink)
-                }
-                (true, false) => {
-                    drive::<_, Coulomb, E>(scene, ($detector, detection), options, sink)
-                }
-                (true, true) => {
-                    drive::<_, DissipativeCoulomb, E>(scene, ($detector, detection), options, sink)
-                }
+                (false, _) => with_external!($detector, Frictionless),
+                (true, false) => with_external!($detector, Coulomb),
+                (true, true) => with_external!($detector, DissipativeCoulomb),
             }
         };
     }
@@ -305,6 +332,7 @@ impl<'a, S: FnMut(&Frame) -> Result<(), E>, E> FrameRecorder<'a, S, E> {
             wall_clock_s: clock.elapsed().as_secs_f64(),
             failure: self.failure,
             slope: None,
+            settling: None,
         })
     }
 }
@@ -324,9 +352,9 @@ impl<S: FnMut(&Frame) -> Result<(), E>, E> StepObserver for FrameRecorder<'_, S,
 }
 
 /// The step loop for one composition.
-fn drive<D: PairDetector, T: TangentialLaw, E>(
+fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
     scene: &Scene,
-    (detector, detection): (D, Detection),
+    (detector, detection, external): (D, Detection, X),
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
@@ -334,6 +362,7 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
     let mut sim = Simulation::builder(scene.setup().clone())
         .detector(detector)
         .law(T::default())
+        .external(external)
         .ledger(GuardLedger::default())
         .threads(options.threads)
         .build();
@@ -345,6 +374,10 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
     // beta, alpha >= 0): see `stability::guard` for the tolerance and the cost.
     let mut guard = EnergyGuard::new(&sim, predict_scene(scene).limit.omega);
     let mut recorder = FrameRecorder::new(scene, options, sink);
+    let mut settling = scene.settle().map(|_| Settling {
+        history: Vec::new(),
+        settled: None,
+    });
     recorder.observe(&sim);
     // One step past the last output time, for its synchronous velocities.
     for _ in 0..=scene.steps() {
@@ -355,12 +388,32 @@ fn drive<D: PairDetector, T: TangentialLaw, E>(
             recorder.failure = Some(f);
             break;
         }
+        let k = sim.steps_done();
+        if let (Some(s), Some(settling)) = (scene.settle(), settling.as_mut()) {
+            if settling.settled.is_some() {
+                // The extra step of the settled frame is taken: stop.
+                recorder.observe(&sim);
+                break;
+            }
+            if k.is_multiple_of(s.check_steps) && k <= scene.steps() {
+                let r = residual(&sim, scene.setup().gravity);
+                settling.history.push(r);
+                if s.criterion.judge(&r, sim.dt()) == Verdict::Settled {
+                    let state = PackingState::capture(&sim, scene.setup().gravity);
+                    settling.settled = Some((k, Box::new(state)));
+                    // This is the last output time.
+                    recorder.steps = k;
+                }
+            }
+        }
         recorder.observe(&sim);
         if recorder.error.is_some() {
             break;
         }
     }
-    recorder.finish(detection, clock)
+    let mut outcome = recorder.finish(detection, clock)?;
+    outcome.settling = settling;
+    Ok(outcome)
 }
 
 /// A `[slope]` scene: the study's own run loop ([`crate::scenes::slope::run`]) with the recorder

@@ -9,6 +9,7 @@ mod material;
 mod overlap;
 mod placement;
 mod saved;
+mod settle_table;
 mod slope_table;
 mod stability;
 #[cfg(test)]
@@ -22,9 +23,12 @@ use dem_kernel::{
     Damping, HistoryUpdate, Onset, SavedContacts, SchemeOptions, Setup, StartVelocity,
 };
 
+use crate::scenes::packing::HorizontalBodyForce;
+
 pub use error::SceneError;
 pub use file::{Scheme, SlidingSplit};
 pub use saved::FORMAT_VERSION;
+pub use settle_table::Settle;
 pub use slope_table::{PatternName, SlopeTable, SurfaceRuleName};
 pub use stability::{advice, Advice};
 
@@ -38,6 +42,8 @@ pub struct Scene {
     sliding: SlidingSplit,
     saved: Option<SavedContacts>,
     slope: Option<SlopeTable>,
+    settle: Option<Settle>,
+    body_force: Option<HorizontalBodyForce>,
     warnings: Vec<String>,
 }
 
@@ -83,6 +89,31 @@ impl Scene {
             None => dem_kernel::Vec2::new(0.0, -9.81),
         };
         let walls = bodies::walls(&file.walls)?;
+        if file.slope.is_some() {
+            for (table, given) in [
+                ("settle", file.settle.is_some()),
+                ("body_force", file.body_force.is_some()),
+            ] {
+                if given {
+                    return Err(error::Key::of(table, "").error(
+                        "not with [slope]: a slope run has its own external forces and runs to \
+                         time.t_end",
+                    ));
+                }
+            }
+        }
+        // As written (`timing` holds it as whole steps).
+        let t_end = file.time.t_end.unwrap_or(1.0);
+        let settle = file
+            .settle
+            .as_ref()
+            .map(|t| settle_table::settle(t, timing.dt, t_end))
+            .transpose()?;
+        let body_force = file
+            .body_force
+            .as_ref()
+            .map(|t| settle_table::body_force(t, gravity))
+            .transpose()?;
         let slope = file
             .slope
             .as_ref()
@@ -118,6 +149,8 @@ impl Scene {
             sliding: file.material.sliding.unwrap_or_default(),
             saved,
             slope,
+            settle,
+            body_force,
             warnings,
         })
     }
@@ -184,6 +217,16 @@ impl Scene {
     /// [`crate::scenes::slope::scene`]); `None` for a plain scene.
     pub fn slope(&self) -> Option<&SlopeTable> {
         self.slope.as_ref()
+    }
+
+    /// The `[settle]` table: the run stops once the packing is at rest; `None` without one.
+    pub fn settle(&self) -> Option<&Settle> {
+        self.settle.as_ref()
+    }
+
+    /// The `[body_force]` table: the horizontal body force of thesis 4.1; `None` without one.
+    pub fn body_force(&self) -> Option<&HorizontalBodyForce> {
+        self.body_force.as_ref()
     }
 
     /// Notes about keys that were accepted but have no effect, and about particles that start

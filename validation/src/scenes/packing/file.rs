@@ -12,13 +12,13 @@
 use std::fmt::Write;
 
 use dem_kernel::contact::SpringHistory;
-use dem_kernel::{MassModel, Vec2};
+use dem_kernel::{MassModel, Material, Vec2, Wall};
 
 use super::state::PackingState;
 use crate::scenes::scene::{Scene, SceneError, FORMAT_VERSION};
 
 /// A number in shortest round-trip form (valid TOML: `0.1`, `1e-7`, `-0.0`).
-fn num(x: f64) -> String {
+pub fn num(x: f64) -> String {
     format!("{x:?}")
 }
 
@@ -62,25 +62,10 @@ impl SceneExtras<'_> {
     }
 }
 
-/// Writes the packing file. `comment` lines (what the packing is, how it was made) go at the
-/// top as TOML comments.
-pub fn to_toml(state: &PackingState, comment: &str) -> String {
-    to_toml_with(state, comment, &SceneExtras::packing(state.dt))
-}
-
-/// Writes the state as a scene file with the given extras ([`to_toml`] for a packing file).
-pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -> String {
-    let mut s = String::new();
-    for line in comment.lines() {
-        let _ = writeln!(s, "# {line}");
-    }
-    let m = &state.material;
-    let _ = writeln!(s, "format_version = {FORMAT_VERSION}");
-    let _ = writeln!(s, "particle_count = {}", state.particles.len());
-    let contacts = state.contacts.len();
-    let _ = writeln!(s, "contact_count = {contacts}");
-    let _ = writeln!(s, "gravity = {}\n", pair(state.gravity));
-    let _ = writeln!(s, "[material]");
+/// The `[material]` table of `m` (every key, numbers in shortest round-trip form, so the
+/// scene's material is `m` to the bit), with `sliding` when given.
+pub fn material_table(m: &Material, sliding: Option<&str>) -> String {
+    let mut s = String::from("[material]\n");
     for (k, v) in [
         ("density", m.density),
         ("kn", m.kn),
@@ -100,9 +85,70 @@ pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -
             let _ = writeln!(s, "mass_model = \"disk\"\nthickness = {}", num(thickness));
         }
     }
-    if let Some(sliding) = extras.sliding {
+    if let Some(sliding) = sliding {
         let _ = writeln!(s, "sliding = \"{sliding}\"");
     }
+    s
+}
+
+/// A plain scene (no `format_version`: it starts at t = 0, its contacts from their overlaps)
+/// of disks `(centre, radius)` at rest between `walls`, with `material` and `gravity`
+/// written to the bit ([`material_table`]), `time` the lines of its `[time]` table and
+/// `tables` further tables (e.g. `[settle]`), after `comment` lines.
+pub fn scene_at_rest(
+    disks: &[(Vec2, f64)],
+    walls: &[Wall],
+    (material, gravity): (&Material, Vec2),
+    (time, tables): (&str, &str),
+    comment: &str,
+) -> String {
+    let mut s = String::new();
+    for line in comment.lines() {
+        let _ = writeln!(s, "# {line}");
+    }
+    let _ = writeln!(s, "gravity = {}\n", pair(gravity));
+    s.push_str(&material_table(material, None));
+    let _ = writeln!(s, "\n[time]\n{time}");
+    s.push_str(tables);
+    for w in walls {
+        let _ = writeln!(
+            s,
+            "\n[[walls]]\npoint = {}\nnormal = {}",
+            pair(w.point),
+            pair(w.normal)
+        );
+    }
+    for (c, r) in disks {
+        let _ = writeln!(
+            s,
+            "\n[[particles]]\nx = {}\ny = {}\nr = {}",
+            num(c.x),
+            num(c.y),
+            num(*r)
+        );
+    }
+    s
+}
+
+/// Writes the packing file. `comment` lines (what the packing is, how it was made) go at the
+/// top as TOML comments.
+pub fn to_toml(state: &PackingState, comment: &str) -> String {
+    to_toml_with(state, comment, &SceneExtras::packing(state.dt))
+}
+
+/// Writes the state as a scene file with the given extras ([`to_toml`] for a packing file).
+pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -> String {
+    let mut s = String::new();
+    for line in comment.lines() {
+        let _ = writeln!(s, "# {line}");
+    }
+    let m = &state.material;
+    let _ = writeln!(s, "format_version = {FORMAT_VERSION}");
+    let _ = writeln!(s, "particle_count = {}", state.particles.len());
+    let contacts = state.contacts.len();
+    let _ = writeln!(s, "contact_count = {contacts}");
+    let _ = writeln!(s, "gravity = {}\n", pair(state.gravity));
+    s.push_str(&material_table(m, extras.sliding));
     let _ = writeln!(
         s,
         "\n[time]\ndt = {}\nt_end = {}\noutput_every = {}",

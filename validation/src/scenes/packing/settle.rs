@@ -1,17 +1,17 @@
 //! Settling under gravity until the packing is at rest, by a stated criterion instead of the
-//! thesis's fixed 4 s.
+//! thesis's fixed 4 s: what a scene's `[settle]` table asks for (the packings of thesis 4.1
+//! are settled as such scenes; [`crate::scenes::run`] checks the criterion).
 //!
 //! Criterion, checked every `check_every` of simulated time once `t >= t_min`: both
 //! - the unbalanced-force ratio `R = sum_i |F_c(i) + m(i) g| / sum_i m(i) |g|` (the resultant of
 //!   the contact forces of the last step and gravity, relative to the total weight), and
 //! - the largest particle speed `max_i |V(i)|` (half-step velocities)
 //!
-//! are below their thresholds. A run that has not met it by `t_max` is an error that says how
-//! far it was; a kernel failure (blow-up, a centre inside another disk) is passed on.
+//! are below their thresholds. A run that has not met it by `t_max` (the scene's `t_end`) says
+//! how far it was; a kernel failure (blow-up, a centre inside another disk) is passed on.
 
-use dem_kernel::{ExternalForces, Failure, Particles, Vec2};
-
-use crate::scenes::packing::state::PackingSim;
+use dem_kernel::Vec2;
+use dem_kernel::{EnergyLedger, ExternalForces, Failure, PairDetector, Simulation, TangentialLaw};
 
 /// When a packing counts as settled.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -89,7 +89,10 @@ impl std::fmt::Display for SettleError {
 impl std::error::Error for SettleError {}
 
 /// The residuals of the simulation's current state.
-pub fn residual<E: ExternalForces>(sim: &PackingSim<E>, gravity: Vec2) -> Residual {
+pub fn residual<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
+    sim: &Simulation<D, T, E, L>,
+    gravity: Vec2,
+) -> Residual {
     let p = sim.particles();
     let mut unbalanced = 0.0;
     let mut weight = 0.0;
@@ -105,31 +108,27 @@ pub fn residual<E: ExternalForces>(sim: &PackingSim<E>, gravity: Vec2) -> Residu
     }
 }
 
-/// Steps `sim` until the criterion holds. `observe(t, particles)` is called at t = 0 and at
-/// every check time (for snapshots and VTK frames).
-pub fn settle<E: ExternalForces>(
-    sim: &mut PackingSim<E>,
-    gravity: Vec2,
-    criterion: &Criterion,
-    mut observe: impl FnMut(f64, &Particles),
-) -> Result<Settled, SettleError> {
-    let dt = sim.dt();
-    let per_check = dem_kernel::interval_steps(criterion.check_every, dt);
-    let mut history = Vec::new();
-    observe(sim.time(), sim.particles());
-    loop {
-        for _ in 0..per_check {
-            sim.step().map_err(SettleError::Unstable)?;
-        }
-        let r = residual(sim, gravity);
-        history.push(r);
-        observe(r.t, sim.particles());
-        let due = r.t >= criterion.t_min - 0.5 * dt;
-        if due && r.force_ratio < criterion.force_ratio && r.max_speed < criterion.max_speed {
-            return Ok(Settled { t: r.t, history });
-        }
-        if r.t >= criterion.t_max - 0.5 * dt {
-            return Err(SettleError::NotSettled(r));
+/// What a check of the criterion decides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// At rest: the run stops here.
+    Settled,
+    /// Not yet; go on.
+    Continue,
+    /// Not at rest by `t_max`.
+    GiveUp,
+}
+
+impl Criterion {
+    /// The verdict of residual `r` at a check of a run with time step `dt`.
+    pub fn judge(&self, r: &Residual, dt: f64) -> Verdict {
+        let due = r.t >= self.t_min - 0.5 * dt;
+        if due && r.force_ratio < self.force_ratio && r.max_speed < self.max_speed {
+            Verdict::Settled
+        } else if r.t >= self.t_max - 0.5 * dt {
+            Verdict::GiveUp
+        } else {
+            Verdict::Continue
         }
     }
 }

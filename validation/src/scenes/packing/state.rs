@@ -4,8 +4,8 @@
 use crate::common::detection::{detector, Detector};
 use dem_kernel::SavedContacts;
 use dem_kernel::{
-    DissipativeCoulomb, EnergyLedger, ExternalForces, Material, NoExternal, NoLedger, Particles,
-    SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
+    DissipativeCoulomb, EnergyLedger, ExternalForces, Material, NoExternal, NoLedger, PairDetector,
+    Particles, SchemeOptions, Setup, Simulation, TangentialLaw, Vec2, Wall,
 };
 
 /// The tangential law of the settling runs: the Coulomb limit with the energy-consistent
@@ -46,8 +46,8 @@ pub struct PackingState {
 
 impl PackingState {
     /// Captures a running simulation's state after its last step.
-    pub fn capture<T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
-        sim: &Simulation<Detector, T, E, L>,
+    pub fn capture<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
+        sim: &Simulation<D, T, E, L>,
         gravity: Vec2,
     ) -> Self {
         PackingState {

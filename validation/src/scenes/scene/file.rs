@@ -23,6 +23,8 @@ pub(super) struct SceneFile {
     #[serde(default)]
     pub contacts: Vec<ContactFile>,
     pub slope: Option<super::slope_table::SlopeTable>,
+    pub settle: Option<super::settle_table::SettleFile>,
+    pub body_force: Option<super::settle_table::BodyForceFile>,
 }
 
 /// `[material]`.

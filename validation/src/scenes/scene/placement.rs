@@ -9,6 +9,7 @@ use serde::de::{self, Deserialize, Deserializer, Visitor};
 
 use super::error::{line_column, SceneError};
 use super::file::{ContactFile, MaterialFile, ParticleFile, SceneFile, TimeFile, WallFile};
+use super::settle_table::{BodyForceFile, SettleFile};
 use super::slope_table::SlopeTable;
 
 /// A table of the scene file and the keys it accepts.
@@ -33,7 +34,7 @@ impl Place {
 }
 
 /// Every table of the scene file, in the order of the README.
-pub(super) fn places() -> [Place; 7] {
+pub(super) fn places() -> [Place; 9] {
     let place = |name, array, keys| Place { name, array, keys };
     [
         place("", false, fields_of::<SceneFile>()),
@@ -43,6 +44,8 @@ pub(super) fn places() -> [Place; 7] {
         place("particles", true, fields_of::<ParticleFile>()),
         place("contacts", true, fields_of::<ContactFile>()),
         place("slope", false, fields_of::<SlopeTable>()),
+        place("settle", false, fields_of::<SettleFile>()),
+        place("body_force", false, fields_of::<BodyForceFile>()),
     ]
 }
 

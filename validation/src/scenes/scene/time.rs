@@ -44,7 +44,7 @@ pub(super) fn timing(file: &TimeFile) -> Result<Timing, SceneError> {
 
 /// `span / dt` when it is a whole number of at least one step ([`dem_kernel::whole_steps`]),
 /// or the error naming the key.
-fn whole_steps(key: Key, span: f64, dt: f64) -> Result<u64, SceneError> {
+pub(super) fn whole_steps(key: Key, span: f64, dt: f64) -> Result<u64, SceneError> {
     let span = key.positive(span)?;
     dem_kernel::whole_steps(span, dt).map_err(|e| {
         key.error(match e {

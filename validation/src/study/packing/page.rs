@@ -5,11 +5,11 @@ use dem_oracles::thesis_quotes::{LARGEST_RADIUS, QUOTED_DEFLECTION_RATIO, TIME_S
 
 use super::design::{self, BOX_WIDTH, R_MAX, R_MIN, SLOPE_RETENTION, SPACING};
 use super::figures;
-use super::settle::Criterion;
 use super::study::{Packing, Study, BODY_FORCES, FRAME_EVERY};
 use crate::common::markdown::Table;
 use crate::common::page::{Figure, Page, Provenance};
 use crate::scenes::packing::measure::{percentile_diameter, VoidRatio};
+use crate::scenes::packing::Criterion;
 use crate::study::slope::analysis::range;
 
 /// Thesis quote (4.1): the ten packings' slopes range from 7.6 to 16.5 degrees.

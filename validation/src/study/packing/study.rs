@@ -9,11 +9,14 @@ use rayon::prelude::*;
 
 use super::design::{self, Target, BOX_WIDTH, SLOPE_RETENTION, SLOPE_TOLERANCE_DEG};
 use super::generate::Specimen;
-use super::settle::{residual, settle, Criterion, Settled};
 use crate::scenes::packing::body_force::HorizontalBodyForce;
+use crate::scenes::packing::file;
 use crate::scenes::packing::measure::{self, GeometricContacts, Line, Region, VoidRatio};
 use crate::scenes::packing::state::{box_walls, particles_at_rest, settling_sim, PackingState};
-use dem_kernel::ExternalForces;
+use crate::scenes::packing::{residual, Criterion, SettleError, Settled};
+use crate::scenes::run;
+use crate::scenes::scene::Scene;
+use std::fmt::Write;
 
 /// Gravity, m/s^2.
 pub const GRAVITY: Vec2 = Vec2::new(0.0, -9.81);
@@ -215,32 +218,96 @@ fn setup(specimen: &Specimen, material: Material, dt: f64) -> Setup {
     }
 }
 
-/// Settles a specimen (optionally under a body force), recording frames if asked.
-fn settle_specimen<E: ExternalForces>(
+/// The scene of one settling run: the specimen's disks at rest in the box of width `width`
+/// ([`BOX_WIDTH`] for the packings), `[settle]` with `criterion` (`time.t_end` its `t_max`),
+/// frames every [`FRAME_EVERY`], and the body force if there is one. `dem run` of it settles
+/// the packing as [`settle_specimen`] does.
+pub fn settling_scene(
+    (specimen, width): (&Specimen, f64),
+    material: &Material,
+    dt: f64,
+    body_force: Option<&HorizontalBodyForce>,
+    criterion: &Criterion,
+) -> String {
+    let num = file::num;
+    let time = format!(
+        "dt = {}\nt_end = {}\noutput_every = {}",
+        num(dt),
+        num(criterion.t_max),
+        num(FRAME_EVERY)
+    );
+    let mut tables = format!(
+        "\n[settle]\ncheck_every = {}\nforce_ratio = {}\nmax_speed = {}\nt_min = {}\n",
+        num(criterion.check_every),
+        num(criterion.force_ratio),
+        num(criterion.max_speed),
+        num(criterion.t_min)
+    );
+    if let Some(f) = body_force {
+        let _ = write!(
+            tables,
+            "\n[body_force]\nline_slope = {}\nline_intercept = {}\npeak = {}\nramp = {}\n",
+            num(f.slope),
+            num(f.intercept),
+            num(f.peak),
+            num(f.ramp)
+        );
+    }
+    let disks: Vec<_> = specimen.disks.iter().map(|d| (d.centre, d.r)).collect();
+    file::scene_at_rest(
+        &disks,
+        &box_walls(width),
+        (material, GRAVITY),
+        (&time, &tables),
+        "A settling run of the packings of thesis 4.1 (`dem slopes --packings-only`): \
+         `dem run` of this file settles it and writes the packing file.",
+    )
+}
+
+/// Settles a specimen (optionally under a body force) by running its [`settling_scene`],
+/// keeping the frames every [`FRAME_EVERY`] if asked (time-synchronous velocities).
+fn settle_specimen(
     specimen: &Specimen,
     material: Material,
     dt: f64,
-    external: E,
+    body_force: Option<&HorizontalBodyForce>,
     criterion: &Criterion,
     mut frames: Option<&mut Vec<Frame>>,
 ) -> Result<(Settled, PackingState), String> {
-    let mut sim = settling_sim(setup(specimen, material, dt), external);
-    let every = (FRAME_EVERY / criterion.check_every).round() as usize;
-    let mut k = 0;
-    let settled = settle(&mut sim, GRAVITY, criterion, |t, p| {
-        if let Some(f) = frames.as_deref_mut() {
-            if k % every == 0 {
-                f.push(Frame {
-                    t,
-                    pos: p.pos.clone(),
-                    vel: p.vel.clone(),
+    let text = settling_scene((specimen, BOX_WIDTH), &material, dt, body_force, criterion);
+    let scene = Scene::from_toml_str(&text).map_err(|e| format!("settling scene: {e}"))?;
+    let every = scene.output_steps();
+    let outcome = run::run(&scene, |f| {
+        if let Some(out) = frames.as_deref_mut() {
+            // The frame at the settled time is not on the FRAME_EVERY grid.
+            if f.step.is_multiple_of(every) {
+                out.push(Frame {
+                    t: f.t,
+                    pos: f.pos.clone(),
+                    vel: f.vel.clone(),
                 });
             }
         }
-        k += 1;
+        Ok::<_, std::convert::Infallible>(())
     })
-    .map_err(|e| e.to_string())?;
-    Ok((settled, PackingState::capture(&sim, GRAVITY)))
+    .unwrap_or_else(|never| match never {});
+    let settling = outcome.settling.expect("a [settle] scene");
+    if let Some(failure) = outcome.failure {
+        return Err(SettleError::Unstable(failure).to_string());
+    }
+    match settling.settled {
+        Some((k, state)) => Ok((
+            Settled {
+                t: dem_kernel::StepClock::at(k, dt).t,
+                history: settling.history,
+            },
+            *state,
+        )),
+        None => {
+            let last = *settling.history.last().expect("checks up to t_end");
+            Err(SettleError::NotSettled(last).to_string())
+        }
+    }
 }
 
 /// Makes one heap: generate, settle, measure; while the settled slope misses the target
@@ -285,7 +352,7 @@ fn heap(
             &specimen,
             material,
             dt,
-            NoExternal,
+            None,
             &criterion,
             frames.is_some().then_some(&mut f),
         )?;
@@ -400,7 +467,8 @@ fn body_force_packing(
             g: GRAVITY.norm(),
             ramp: 1.0,
         };
-        let (settled, state) = settle_specimen(&j.specimen, material, dt, force, &criterion, None)?;
+        let (settled, state) =
+            settle_specimen(&j.specimen, material, dt, Some(&force), &criterion, None)?;
         let measured = Measured::of(&state.particles, &state.walls)?;
         let got = measured.line.angle_deg();
         trials.push(Trial {
