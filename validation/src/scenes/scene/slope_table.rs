@@ -58,8 +58,10 @@ pub struct SlopeTable {
     pub pattern: PatternName,
     /// Spring stiffness K_r as a multiple of `material.kn`.
     pub kr_over_kn: f64,
-    /// Whether a spring breaks when its ends separate faster than the breaking speed.
+    /// Whether a spring breaks when either end moves faster than the breaking speed.
     pub breakable: bool,
+    /// The breaking speed, m/s (`None`: thesis 4.3's 2 cm/s).
+    pub break_speed: Option<f64>,
     /// Whether the springs also push (resist compression), not only pull.
     pub resists_compression: bool,
     /// Drag coefficient H, N/m: the drag on a surface particle of radius r is H r.
@@ -127,6 +129,9 @@ pub(super) fn slope_table(
         (None, None) => {}
     }
     Key::of("slope", "kr_over_kn").non_negative(file.kr_over_kn)?;
+    if let Some(v) = file.break_speed {
+        Key::of("slope", "break_speed").positive(v)?;
+    }
     Key::of("slope", "drag_h").non_negative(file.drag_h)?;
     Ok(file.clone())
 }

@@ -31,7 +31,7 @@ use super::drag::Drag;
 use super::forces::SlopeForces;
 use super::pattern::Pattern;
 use super::spec::{EnergyBook, RunResult, RunSpec};
-use super::springs::{SpringLaw, Springs};
+use super::springs::{SpringLaw, Springs, BREAK_SPEED};
 use super::surface::{box_width, SurfaceRule};
 use crate::scenes::packing::measure::{regression, surface_particles};
 use crate::scenes::packing::PackingState;
@@ -130,6 +130,7 @@ pub fn reinforcement(spec: &RunSpec, state: &PackingState) -> (Vec<usize>, Sprin
         let law = SpringLaw {
             k: spec.kr_over_kn * state.material.kn,
             breakable: spec.breakable,
+            break_speed: spec.readings.break_speed.unwrap_or(BREAK_SPEED),
             resists_compression: spec.resists_compression,
         };
         Springs::new(

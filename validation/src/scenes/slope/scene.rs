@@ -9,7 +9,7 @@ use std::fmt::Write;
 
 use super::pattern::Pattern;
 use super::run::Start;
-use super::spec::{Perturbation, RunSpec, Scheme};
+use super::spec::{Perturbation, Readings, RunSpec, Scheme};
 use super::surface::SurfaceRule;
 use crate::scenes::packing::file::{saved_state, to_toml_with, SceneExtras};
 use crate::scenes::packing::PackingState;
@@ -36,6 +36,9 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
         spec.resists_compression,
         spec.h
     );
+    if let Some(v) = spec.readings.break_speed {
+        let _ = writeln!(tail, "break_speed = {v:?}");
+    }
     if let Some(p) = spec.perturbation {
         let _ = writeln!(
             tail,
@@ -101,7 +104,10 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState, Start)> {
             .perturbation()
             .map(|(seed, amplitude)| Perturbation { seed, amplitude }),
         sliding: scene.sliding(),
-        readings: Default::default(),
+        readings: Readings {
+            break_speed: table.break_speed,
+            ..Readings::default()
+        },
     };
     let start = match saved_state(scene) {
         Some(state) => (state, Start::Resume),

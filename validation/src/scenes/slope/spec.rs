@@ -96,6 +96,10 @@ pub struct Readings {
     /// (`None`: [`super::pattern::NET_GAP`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub net_gap: Option<f64>,
+    /// Speed of either end above which a breakable spring breaks, m/s (`None`:
+    /// [`super::springs::BREAK_SPEED`], thesis 4.3's 2 cm/s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub break_speed: Option<f64>,
 }
 
 impl Readings {

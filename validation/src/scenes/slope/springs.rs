@@ -16,8 +16,10 @@
 //! tension only, `T = K_r max(L - L_0, 0)` ([`SpringLaw::tension_only`]); the alternative that
 //! also resists compression is selectable. A breakable spring (K_r = 0.2 K_n) breaks for good
 //! at the first step at which the speed of either end, `|V(i)|` or `|V(j)|` (the half-step
-//! velocities the step starts from), exceeds 2 cm/s; its stored energy at that moment is
-//! booked as the broken-spring loss. The later variant K_r = 100 K_n never breaks.
+//! velocities the step starts from), exceeds the breaking speed (thesis 4.3: "the absolute
+//! velocity of either of the connected particles exceeded 2 cm/sec", a limit "arbitrarily
+//! selected and ... adjusted based on simulation results"); its stored energy at that moment
+//! is booked as the broken-spring loss. The later variant K_r = 100 K_n never breaks.
 
 use dem_kernel::{Particles, Vec2};
 
@@ -29,18 +31,21 @@ pub const BREAK_SPEED: f64 = 0.02;
 pub struct SpringLaw {
     /// Stiffness K_r, N/m.
     pub k: f64,
-    /// Whether the springs break at [`BREAK_SPEED`].
+    /// Whether the springs break.
     pub breakable: bool,
+    /// Speed of either end above which a breakable spring breaks, m/s ([`BREAK_SPEED`]).
+    pub break_speed: f64,
     /// Whether the springs push back when shortened (default: no, a root is a cable).
     pub resists_compression: bool,
 }
 
 impl SpringLaw {
-    /// Tension-only springs of stiffness `k`.
+    /// Tension-only springs of stiffness `k`, breaking (if at all) at [`BREAK_SPEED`].
     pub fn tension_only(k: f64, breakable: bool) -> Self {
         SpringLaw {
             k,
             breakable,
+            break_speed: BREAK_SPEED,
             resists_compression: false,
         }
     }
@@ -123,7 +128,7 @@ impl Springs {
     /// Breaks springs whose ends move too fast, then adds the forces of the intact ones.
     pub fn accumulate(&mut self, t: f64, p: &Particles, force: &mut [Vec2]) {
         let Some(law) = self.law else { return };
-        let limit2 = BREAK_SPEED * BREAK_SPEED;
+        let limit2 = law.break_speed * law.break_speed;
         for s in &mut self.list {
             if s.broken {
                 continue;
@@ -218,5 +223,25 @@ mod tests {
         assert!(s.list[0].broken && s.list[0].broke_at == 1.0);
         assert!((s.broken_energy - 2e-5).abs() < 1e-15);
         assert!((s.max_tension() - 0.04).abs() < 1e-12);
+    }
+
+    /// The breaking speed is the law's: an end at 3 cm/s breaks a spring of the thesis's
+    /// 2 cm/s and leaves one of 4 cm/s intact; an unbreakable spring never breaks.
+    #[test]
+    fn springs_break_above_their_own_breaking_speed() {
+        let p = two(0.03);
+        for (break_speed, breakable, broken) in [
+            (0.02, true, true),
+            (0.04, true, false),
+            (0.01, false, false),
+        ] {
+            let law = SpringLaw {
+                break_speed,
+                ..SpringLaw::tension_only(40.0, breakable)
+            };
+            let mut s = Springs::new(law, &[(0, 1)], &p.pos);
+            s.accumulate(0.0, &p, &mut [Vec2::zeros(); 2]);
+            assert_eq!(s.list[0].broken, broken, "{break_speed} {breakable}");
+        }
     }
 }

@@ -4,9 +4,11 @@
 //! ([`super::findings`]), so the page can say how far each choice moves each finding and
 //! which readings bring which findings to the thesis's numbers.
 //!
-//! The reruns are of the identical-envelope set, both drags (30 runs, or fewer where the
-//! alternative leaves a run unchanged): it carries the eight envelope-rule findings, the
-//! ones with perturbed-copy uncertainties, against which a shift is read.
+//! Most reruns are of the identical-envelope set, both drags (30 runs, or fewer where the
+//! alternative leaves a run unchanged): it carries the eight envelope-rule findings. The
+//! breaking speed acts only where springs break, so its reruns are of the random and
+//! identical-linear sets' breakable runs, and it is read on their findings. Every finding read
+//! has perturbed-copy uncertainties, against which a shift is read.
 
 use super::findings::{findings, format, over_copies, study_runs, Finding};
 use crate::common::markdown::Table;
@@ -15,16 +17,17 @@ use crate::scenes::slope::pattern::Pattern;
 use crate::scenes::slope::spec::{RunResult, RunSpec};
 use crate::scenes::slope::surface::SurfaceRule;
 
-/// The set whose runs the ablations rerun.
+/// The set whose runs most ablations rerun.
 pub const SET: &str = "identical-envelope";
+/// The sets with breakable springs, which the breaking-speed ablations rerun.
+const BREAKABLE_SETS: &[&str] = &["random", "identical-linear"];
 /// Prefix of an ablation rerun's set name (`ablation-<name>`) and suffix of its id
 /// (`<id>_ablation-<name>`), so no table of the study's own runs takes it for one.
 pub const PREFIX: &str = "ablation-";
 
 /// The silent choices of the page's list that have no column, and why.
-const NOT_ABLATED: &str = "\nNot ablated here: **the breaking speed** (the envelope set's \
-springs do not break, as 5.2.2 has them; it acts on the linear-rule and random sets, which \
-the ablations do not rerun); **which surface particles get springs** (the 25 % and 50 % \
+const NOT_ABLATED: &str =
+    "\nNot ablated here: **which surface particles get springs** (the 25 % and 50 % \
 patterns take every fourth or second one along x; another spread is another pattern, not \
 another reading of one); **sphere versus disk mass** (the packings were settled with sphere \
 mass, so disk mass needs packings settled anew; `reports/errata.md` gives what each mass \
@@ -54,6 +57,8 @@ enum Change {
 pub struct Ablation {
     /// Short name, in the run ids and `--ablation NAME`.
     pub name: &'static str,
+    /// The study's sets whose runs it reruns (and whose findings it is read on).
+    pub sets: &'static [&'static str],
     /// The study's choice.
     pub study: &'static str,
     /// The alternative reading run here.
@@ -77,6 +82,7 @@ impl Ablation {
     fn single(&self, change: Change) -> Ablation {
         Ablation {
             name: self.name,
+            sets: self.sets,
             study: self.study,
             alternative: self.alternative,
             change,
@@ -112,18 +118,21 @@ fn combinations() -> Vec<Ablation> {
     vec![
         Ablation {
             name: "all-particles+end-value",
+            sets: &[SET],
             study: "the surface set, time-averaged",
             alternative: "every particle, Delta-S at t = 3 s",
             change: Change::Together(&["all-particles", "end-value"]),
         },
         Ablation {
             name: "all-particles+springs-push",
+            sets: &[SET],
             study: "the surface set; cables",
             alternative: "every particle; springs that also push",
             change: Change::Together(&["all-particles", "springs-push"]),
         },
         Ablation {
             name: "all-particles+spring-split",
+            sets: &[SET],
             study: "the surface set; the spring unloads to the limit",
             alternative: "every particle; the Cundall-Strack split",
             change: Change::Together(&["all-particles", "spring-split"]),
@@ -143,6 +152,7 @@ fn singles() -> Vec<Ablation> {
     vec![
         Ablation {
             name: "linear-rule",
+            sets: &[SET],
             study: "surface by the upper envelope, every 0.01 s",
             alternative: "the linear rule of 5.2.2's first set, every step",
             change: Change::Rerun(|a| {
@@ -152,12 +162,14 @@ fn singles() -> Vec<Ablation> {
         },
         Ablation {
             name: "end-value",
+            sets: &[SET],
             study: "`<dS>` the time average of Delta-S(t) over the run",
             alternative: "Delta-S at t = 3 s",
             change: Change::Measure(|r| r.ds_time_avg = r.ds_end),
         },
         Ablation {
             name: "all-particles",
+            sets: &[SET],
             study: "Delta-S over the surface set of each step (5.2.1's definition)",
             alternative: "Delta-S over every particle (the captions of Figs. 5-27 and 5-30)",
             change: Change::Rerun(|a| {
@@ -167,6 +179,7 @@ fn singles() -> Vec<Ablation> {
         },
         Ablation {
             name: "drag-per-cm",
+            sets: &[SET],
             study: "H in N/m, as 4.4 and 5.2 print it",
             alternative:
                 "H in N/cm (100 x the force), the reading that gives 4.4's flow velocities",
@@ -177,6 +190,7 @@ fn singles() -> Vec<Ablation> {
         },
         Ablation {
             name: "springs-push",
+            sets: &[SET],
             study: "springs resist tension only (cables)",
             alternative: "springs that also push (resist compression)",
             change: Change::Rerun(|a| {
@@ -186,6 +200,7 @@ fn singles() -> Vec<Ablation> {
         },
         Ablation {
             name: "deeper-anchors",
+            sets: &[SET],
             study: "a deep anchor the disk nearest 6 cm below (about four diameters)",
             alternative: "nearest 10 cm below (about seven diameters)",
             change: Change::Rerun(|a| {
@@ -195,6 +210,7 @@ fn singles() -> Vec<Ablation> {
         },
         Ablation {
             name: "wider-net",
+            sets: &[SET],
             study: "the net ties surface particles whose surfaces are within 2.5 mm",
             alternative: "within 5 mm (one smallest radius)",
             change: Change::Rerun(|a| {
@@ -204,6 +220,7 @@ fn singles() -> Vec<Ablation> {
         },
         Ablation {
             name: "spring-split",
+            sets: &[SET],
             study: "sliding: the spring unloads to the limit, the dashpot takes the rest",
             alternative: "the Cundall-Strack split (the whole limit in the spring, dashpot off)",
             change: Change::Rerun(|a| {
@@ -211,13 +228,36 @@ fn singles() -> Vec<Ablation> {
                 true
             }),
         },
+        Ablation {
+            name: "slower-break",
+            sets: BREAKABLE_SETS,
+            study: "a breakable spring breaks when either end moves faster than 2 cm/s (4.3)",
+            alternative: "at 1 cm/s (4.3: the limit was \"adjusted based on simulation results\")",
+            change: Change::Rerun(|a| break_at(a, 0.01)),
+        },
+        Ablation {
+            name: "faster-break",
+            sets: BREAKABLE_SETS,
+            study: "a breakable spring breaks when either end moves faster than 2 cm/s (4.3)",
+            alternative: "at 4 cm/s",
+            change: Change::Rerun(|a| break_at(a, 0.04)),
+        },
     ]
+}
+
+/// Breakable springs break at `speed` (m/s); `false` for a run none of whose springs can break.
+fn break_at(a: &mut RunSpec, speed: f64) -> bool {
+    a.readings.break_speed = Some(speed);
+    a.breakable && a.pattern != Pattern::None
 }
 
 /// The rerun of `spec` under `ab`, renamed into the ablation's set (`None`: not rerun).
 fn rerun_of(ab: &Ablation, spec: &RunSpec) -> Option<RunSpec> {
     let alterations = ab.alterations();
-    if alterations.is_empty() || spec.set != SET || spec.perturbation.is_some() {
+    if alterations.is_empty()
+        || !ab.sets.contains(&spec.set.as_str())
+        || spec.perturbation.is_some()
+    {
         return None;
     }
     // Each part alters the runs it touches (and leaves the others alone); the run is redone
@@ -303,11 +343,16 @@ fn stopped_reruns(all: &[RunResult], ab: &Ablation) -> Option<String> {
     ))
 }
 
-/// The findings the ablations can move: those that read only the rerun set.
-fn affected() -> Vec<Finding> {
+/// Whether `ab` is read on finding `f`: every set the finding reads is one it reruns.
+fn reads_on(ab: &Ablation, f: &Finding) -> bool {
+    f.reads.iter().all(|(set, _)| ab.sets.contains(set))
+}
+
+/// The findings the ablations can move: those that some ablation is read on.
+fn affected(abs: &[Ablation]) -> Vec<Finding> {
     findings()
         .into_iter()
-        .filter(|f| f.reads.iter().all(|&(set, _)| set == SET))
+        .filter(|f| abs.iter().any(|ab| reads_on(ab, f)))
         .collect()
 }
 
@@ -331,6 +376,8 @@ fn distance(v: &[f64], t: &[f64], sd: &[f64]) -> f64 {
 
 /// One finding under one alternative.
 enum Cell {
+    /// The finding reads a set the alternative does not rerun.
+    OtherSet,
     /// Some rerun of the alternative was stopped by the kernel.
     Stopped,
     /// Its reruns are not all there.
@@ -373,7 +420,7 @@ pub fn section(all: &[RunResult]) -> String {
     // of those it was judged on.
     let mut within = vec![(0usize, 0usize); abs.len() + 1];
     let mut unreproduced = Vec::new();
-    for f in affected() {
+    for f in affected(&abs) {
         let copies = over_copies(all, &f);
         // The spread of one realisation: the copies' sd, SE x sqrt(n).
         let sd: Option<Vec<f64>> = copies
@@ -385,12 +432,13 @@ pub fn section(all: &[RunResult]) -> String {
             .as_ref()
             .zip(sd.as_ref())
             .map(|(v, sd)| distance(v, &f.thesis, sd));
-        let cells: Vec<Cell> = alternatives
+        let cells: Vec<Cell> = abs
             .iter()
-            .zip(&stopped)
-            .map(|(runs, stop)| {
+            .zip(alternatives.iter().zip(&stopped))
+            .map(|(ab, (runs, stop))| {
                 let value = runs.as_ref().and_then(|r| (f.values)(r));
                 match (value, &sd, &own) {
+                    _ if !reads_on(ab, &f) => Cell::OtherSet,
                     _ if stop.is_some() => Cell::Stopped,
                     (None, ..) => Cell::Missing,
                     (Some(v), _, Some(o)) if v == *o => Cell::Unchanged,
@@ -417,6 +465,7 @@ pub fn section(all: &[RunResult]) -> String {
             },
         ];
         row.extend(cells.iter().map(|c| match c {
+            Cell::OtherSet => "–".into(),
             Cell::Stopped => "runs stopped (below)".into(),
             Cell::Missing => "not run yet".into(),
             Cell::Unchanged => "unchanged".into(),
@@ -488,7 +537,10 @@ pub fn section(all: &[RunResult]) -> String {
         "Each choice the study makes where the thesis is silent, replaced by one alternative \
          reading; the identical-envelope runs (both drags) are made again with it (`dem slopes \
          --ablation [NAME...]`), or, for a choice of measure, the stored runs are read \
-         differently, and every envelope-rule finding is computed again. Distances are in \
+         differently, and every envelope-rule finding is computed again. The breaking speed \
+         acts only where springs break: its alternatives rerun the breakable runs of the random \
+         and identical-linear sets and are read on their findings (`–`: a finding a column's \
+         reruns do not reach). Distances are in \
          standard deviations of one realisation (the sd of the finding over the study's \
          perturbed copies, SE x sqrt(n); the largest over the finding's numbers). Like the \
          study's own run, an alternative is one run per case, so it is compared with the \
@@ -582,6 +634,54 @@ mod tests {
         // wider-net: the net runs; deeper-anchors: none here; the combinations with
         // all-particles: every run, once each (all-particles+end-value reads all-particles's).
         assert_eq!(reruns(&specs, &[]).len(), 4 * 6 + 3 + 3 + 2 * 6);
+    }
+
+    /// The breaking-speed ablations rerun the breakable reinforced runs of the random and
+    /// identical-linear sets only, and are read on those sets' findings alone.
+    #[test]
+    fn the_breaking_speed_reruns_only_runs_whose_springs_can_break() {
+        let mut specs: Vec<RunSpec> = Vec::new();
+        for (set, breakable) in [("random", true), ("identical-linear", true), (SET, false)] {
+            for pattern in [Pattern::None, Pattern::Net, Pattern::Deep25] {
+                let all = synthetic_envelope_study(&[pattern], |seed, _, s, _| {
+                    (seed == 0).then_some(0.01 * s)
+                });
+                specs.extend(all.into_iter().map(|r| RunSpec {
+                    set: set.into(),
+                    id: format!("{set}_{}", r.spec.id),
+                    breakable,
+                    ..r.spec
+                }));
+            }
+        }
+        let slower = reruns(&specs, &["slower-break".into()]);
+        let reinforced = |set: &str| {
+            specs
+                .iter()
+                .filter(|s| s.set == set && s.pattern != Pattern::None)
+                .count()
+        };
+        assert_eq!(
+            slower.len(),
+            reinforced("random") + reinforced("identical-linear")
+        );
+        assert!(slower
+            .iter()
+            .all(|s| s.readings.break_speed == Some(0.01) && s.breakable && is_rerun(s)));
+        let ab = named("faster-break");
+        let read: Vec<&str> = findings()
+            .iter()
+            .filter(|f| reads_on(&ab, f))
+            .map(|f| f.name)
+            .collect();
+        assert!(
+            read.iter().any(|n| n.starts_with("random packings")),
+            "{read:?}"
+        );
+        assert!(findings()
+            .iter()
+            .filter(|f| f.reads.iter().any(|(s, _)| *s == SET))
+            .all(|f| !reads_on(&ab, f)));
     }
 
     /// A combination applies every part: both alterations in one rerun, named by its rerun
