@@ -280,3 +280,68 @@ fn drag_on_a_lone_disk_follows_its_closed_form() {
     let ds = outcome.slope.unwrap().ds_end;
     assert!((ds / dx - 1.0).abs() < 1e-5, "Delta-S {ds} vs {dx}");
 }
+
+/// Every run the study makes (its own, the uncertainty copies, the ablation reruns with their
+/// alternative readings) is written as a scene that reads back as the same run: the same
+/// spec but for the names, and the same number of steps.
+#[test]
+fn every_study_run_round_trips_through_its_scene() {
+    use dem_validation::scenes::packing::file;
+    use dem_validation::scenes::scene::Scene;
+    use dem_validation::scenes::slope::scene::{scene_text, spec_of};
+    use dem_validation::study::slope::study::every_run;
+    let text =
+        fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/packing_a.toml"))
+            .unwrap();
+    // A few of packing (a)'s disks (the spec, not the packing, is what is checked).
+    let packing = file::from_toml(&text).unwrap();
+    let p = &packing.particles;
+    let disks = p.pos.iter().copied().zip(p.radius.iter().copied()).take(12);
+    let small = dem_validation::scenes::packing::PackingState {
+        particles: dem_validation::scenes::packing::particles_at_rest(disks, &packing.material),
+        contacts: Default::default(),
+        ..packing.clone()
+    };
+    let specs = every_run(false);
+    let with_readings = specs.iter().filter(|s| !s.readings.is_study()).count();
+    assert!(with_readings > 30, "{with_readings}");
+    for spec in &specs {
+        let scene = Scene::from_toml_str(&scene_text(spec, &small)).unwrap();
+        let (back, state, _) = spec_of(&scene).unwrap();
+        assert_eq!(back.steps(), spec.steps(), "{}", spec.id);
+        let names =
+            |s: &dem_validation::scenes::slope::RunSpec| dem_validation::scenes::slope::RunSpec {
+                set: String::new(),
+                packing: String::new(),
+                t_end: 0.0,
+                ..s.clone()
+            };
+        assert_eq!(names(&back), names(spec), "{}", spec.id);
+        assert_eq!(state.particles.len(), 12);
+    }
+}
+
+/// An ablation rerun with an alternative reading (the net's reach doubled, `net_gap`) is a
+/// scene too: `dem run` of its export gives its stored result's Delta-S to the last digit.
+#[test]
+fn an_ablation_rerun_is_reproduced_to_the_last_digit() {
+    let id = "identical-envelope_packing_j_net_H4.0_ablation-wider-net";
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("slope_scenes")
+        .join(id);
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    let (scene, out) = (dir.join("scene.toml"), dir.join("out"));
+    dem(&["slopes", "--scene", id, "--out", scene.to_str().unwrap()]);
+    assert!(fs::read_to_string(&scene).unwrap().contains("\nnet_gap = 0.005\n"));
+    dem(&["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let summary = fs::read_to_string(out.join("summary.json")).unwrap();
+    let stored = fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("slopes/runs/{id}.json")),
+    )
+    .unwrap();
+    for (key, field) in [("ds_end_m", "ds_end"), ("ds_time_avg_m", "ds_time_avg")] {
+        let (ours, theirs) = (summary_value(&summary, key), summary_value(&stored, field));
+        assert!(same_number(&ours, &theirs), "{key}: {ours} vs the stored {theirs}");
+    }
+}

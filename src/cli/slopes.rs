@@ -111,14 +111,16 @@ impl Args {
 }
 
 /// `--scene ID --out FILE`: the scene file of one run of the study (of the quick study with
-/// `--quick`), its packing read from `packings/`. An existing FILE is replaced only with
-/// `--force`; the file is written whole or not at all.
+/// `--quick`; its own runs, their uncertainty copies and the ablation reruns), its packing
+/// read from `packings/`. An existing FILE is replaced only with `--force`; the file is
+/// written whole or not at all.
 fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError> {
-    let specs = dem_validation::study::slope::study::runs(quick);
+    let specs = dem_validation::study::slope::study::every_run(quick);
     let Some(spec) = specs.iter().find(|s| s.id == id) else {
         return Err(CliError::bad_input(format!(
             "--scene {id}: no such run in the {}study (ids are the `id` column of \
-             reports/slopes.csv, e.g. {})",
+             reports/slopes.csv, e.g. {}, and the file stems of slopes/runs/: copies \
+             `<id>_a1e-4_copy<k>`, ablation reruns `<id>_ablation-<name>`)",
             if quick { "quick " } else { "" },
             specs[0].id
         )));

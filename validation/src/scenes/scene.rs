@@ -29,7 +29,7 @@ pub use error::SceneError;
 pub use file::{Scheme, SlidingSplit};
 pub use saved::FORMAT_VERSION;
 pub use settle_table::Settle;
-pub use slope_table::{PatternName, SlopeTable, SurfaceRuleName};
+pub use slope_table::{DeltaSOver, PatternName, SlopeTable, SurfaceRuleName};
 pub use stability::{advice, Advice};
 
 /// A validated scene: everything a run needs, in SI units.

@@ -46,6 +46,17 @@ pub enum PatternName {
     Shallow50,
 }
 
+/// `slope.delta_s_over`: the particles whose path Delta-S averages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum DeltaSOver {
+    /// The surface set of each step (thesis 5.2.1's definition).
+    #[serde(rename = "surface")]
+    Surface,
+    /// Every particle (the captions of Figs. 5-27 and 5-30).
+    #[serde(rename = "all")]
+    All,
+}
+
 /// `[slope]`, as written and, once [`slope_table`] has accepted it, validated.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -62,6 +73,13 @@ pub struct SlopeTable {
     pub breakable: bool,
     /// The breaking speed, m/s (`None`: thesis 4.3's 2 cm/s).
     pub break_speed: Option<f64>,
+    /// Over which particles Delta-S averages (`None`: the surface set).
+    pub delta_s_over: Option<DeltaSOver>,
+    /// Depth of a deep anchor below its surface particle's centre, m (`None`: 6 cm).
+    pub deep_anchor_depth: Option<f64>,
+    /// Largest gap between the surfaces of two surface particles the net ties, m (`None`:
+    /// 2.5 mm).
+    pub net_gap: Option<f64>,
     /// Whether the springs also push (resist compression), not only pull.
     pub resists_compression: bool,
     /// Drag coefficient H, N/m: the drag on a surface particle of radius r is H r.
@@ -129,8 +147,14 @@ pub(super) fn slope_table(
         (None, None) => {}
     }
     Key::of("slope", "kr_over_kn").non_negative(file.kr_over_kn)?;
-    if let Some(v) = file.break_speed {
-        Key::of("slope", "break_speed").positive(v)?;
+    for (name, v) in [
+        ("break_speed", file.break_speed),
+        ("deep_anchor_depth", file.deep_anchor_depth),
+        ("net_gap", file.net_gap),
+    ] {
+        if let Some(v) = v {
+            Key::of("slope", name).positive(v)?;
+        }
     }
     Key::of("slope", "drag_h").non_negative(file.drag_h)?;
     Ok(file.clone())

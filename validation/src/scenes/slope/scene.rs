@@ -13,7 +13,7 @@ use super::spec::{Perturbation, Readings, RunSpec, Scheme};
 use super::surface::SurfaceRule;
 use crate::scenes::packing::file::{saved_state, to_toml_with, SceneExtras};
 use crate::scenes::packing::PackingState;
-use crate::scenes::scene::{self, PatternName, Scene, SlidingSplit, SurfaceRuleName};
+use crate::scenes::scene::{self, DeltaSOver, PatternName, Scene, SlidingSplit, SurfaceRuleName};
 
 /// Output interval of an exported study run, s.
 pub const OUTPUT_EVERY: f64 = 0.05;
@@ -36,8 +36,18 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
         spec.resists_compression,
         spec.h
     );
-    if let Some(v) = spec.readings.break_speed {
-        let _ = writeln!(tail, "break_speed = {v:?}");
+    let r = &spec.readings;
+    if r.all_particles {
+        let _ = writeln!(tail, "delta_s_over = \"all\"");
+    }
+    for (key, value) in [
+        ("break_speed", r.break_speed),
+        ("deep_anchor_depth", r.deep_depth),
+        ("net_gap", r.net_gap),
+    ] {
+        if let Some(v) = value {
+            let _ = writeln!(tail, "{key} = {v:?}");
+        }
     }
     if let Some(p) = spec.perturbation {
         let _ = writeln!(
@@ -105,8 +115,10 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState, Start)> {
             .map(|(seed, amplitude)| Perturbation { seed, amplitude }),
         sliding: scene.sliding(),
         readings: Readings {
+            all_particles: table.delta_s_over == Some(DeltaSOver::All),
+            deep_depth: table.deep_anchor_depth,
+            net_gap: table.net_gap,
             break_speed: table.break_speed,
-            ..Readings::default()
         },
     };
     let start = match saved_state(scene) {

@@ -231,6 +231,16 @@ pub fn uncertainty_copies(specs: &[RunSpec], sets: &[String]) -> Vec<Vec<RunSpec
         .collect()
 }
 
+/// Every run the study makes: its own runs, the uncertainty copies of every set and the
+/// ablation reruns (what `dem slopes --scene ID` can export).
+pub fn every_run(quick: bool) -> Vec<RunSpec> {
+    let own = runs(quick);
+    let mut all = own.clone();
+    all.extend(uncertainty_copies(&own, &[]).into_iter().flatten());
+    all.extend(super::ablation::reruns(&own, &[]));
+    all
+}
+
 /// Whether `spec` is an uncertainty copy ([`uncertainty_copy`]) rather than a run of the
 /// study itself (the dt-check's perturbed copies are the study's own).
 pub fn is_uncertainty_copy(spec: &RunSpec) -> bool {
