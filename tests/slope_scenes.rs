@@ -247,38 +247,58 @@ fn a_plain_scene_with_a_slope_table_starts_as_a_plain_run() {
 }
 
 /// The drag of a plain `[slope]` scene on a lone disk in the box without gravity: the
-/// envelope rule makes it the surface, and the ramp `H r t / 1 s` along +x against the
-/// global damping `-alpha m v` gives, from rest, `v' + alpha v = k t` with `k = H r / m`:
-/// `x(t) = x0 + (k/alpha) (t^2/2 - t/alpha) + (k/alpha^3) (1 - exp(-alpha t))` (the leapfrog
-/// reproduces it to O(dt^2)). Delta-S, the path length of the surface, is that displacement.
+/// envelope rule makes it the surface, and the drag along +x against the global damping
+/// `-alpha m v` gives, from rest, with `k = H r / m`:
+/// - the thesis's 1 s ramp, `v' + alpha v = k t`:
+///   `x(t) = x0 + (k/alpha) (t^2/2 - t/alpha) + (k/alpha^3) (1 - exp(-alpha t))`;
+/// - `drag_ramp = 0`, `v' + alpha v = k`: `x(t) = x0 + (k/alpha) (t - (1 - exp(-alpha t))/alpha)`
+///   (run with the second-order scheme, whose half-step start keeps a force present at t = 0
+///   second order).
+///
+/// The run reproduces each to O(dt^2); Delta-S, the path length of the surface, is that
+/// displacement.
 #[test]
 fn drag_on_a_lone_disk_follows_its_closed_form() {
-    let (x0, r, h, t): (f64, f64, f64, f64) = (0.06, 0.01, 4.0, 0.3);
-    let text = format!(
-        "gravity = [0.0, 0.0]\n[time]\ndt = 1e-4\nt_end = {t}\noutput_every = 0.1\n\
-         [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\
-         [[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\n\
-         [[walls]]\npoint = [0.12, 0.0]\nnormal = [-1.0, 0.0]\n\
-         [[particles]]\nx = {x0}\ny = 0.05\nr = {r}\n{}",
-        drag_only("envelope", h)
-    );
-    let scene = dem_validation::scenes::scene::Scene::from_toml_str(&text).unwrap();
-    let (m, alpha) = (
-        scene.setup().particles.mass[0],
-        scene.setup().material.alpha,
-    );
-    assert!(alpha > 0.0);
-    let (frames, outcome) = run_frames(&text);
-    let k = h * r / m;
-    let dx = k / alpha * (t * t / 2.0 - t / alpha) + k / alpha.powi(3) * (1.0 - (-alpha * t).exp());
-    // Far from the right wall at x = 0.11.
-    assert!(x0 + dx < 0.09, "{dx}");
-    let last = frames.last().unwrap();
-    let moved = last.pos[0].x - x0;
-    assert!((moved / dx - 1.0).abs() < 1e-5, "{moved} vs {dx}");
-    assert_eq!(last.pos[0].y, 0.05);
-    let ds = outcome.slope.unwrap().ds_end;
-    assert!((ds / dx - 1.0).abs() < 1e-5, "Delta-S {ds} vs {dx}");
+    let (x0, r, t): (f64, f64, f64) = (0.06, 0.01, 0.3);
+    for (h, ramp, scheme) in [
+        (4.0, "", "thesis"),
+        (0.2, "drag_ramp = 0.0\n", "second_order"),
+    ] {
+        let text = format!(
+            "gravity = [0.0, 0.0]\n[time]\ndt = 1e-4\nt_end = {t}\noutput_every = 0.1\n\
+             scheme = \"{scheme}\"\n\
+             [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\
+             [[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\n\
+             [[walls]]\npoint = [0.12, 0.0]\nnormal = [-1.0, 0.0]\n\
+             [[particles]]\nx = {x0}\ny = 0.05\nr = {r}\n{}{ramp}",
+            drag_only("envelope", h)
+        );
+        let scene = dem_validation::scenes::scene::Scene::from_toml_str(&text).unwrap();
+        let (m, alpha) = (
+            scene.setup().particles.mass[0],
+            scene.setup().material.alpha,
+        );
+        assert!(alpha > 0.0);
+        let (frames, outcome) = run_frames(&text);
+        let k = h * r / m;
+        let decay = 1.0 - (-alpha * t).exp();
+        let dx = if ramp.is_empty() {
+            k / alpha * (t * t / 2.0 - t / alpha) + k / alpha.powi(3) * decay
+        } else {
+            k / alpha * (t - decay / alpha)
+        };
+        // Far from the right wall at x = 0.11.
+        assert!(x0 + dx < 0.09, "{dx}");
+        let last = frames.last().unwrap();
+        let moved = last.pos[0].x - x0;
+        assert!((moved / dx - 1.0).abs() < 1e-5, "{scheme}: {moved} vs {dx}");
+        assert_eq!(last.pos[0].y, 0.05);
+        let ds = outcome.slope.unwrap().ds_end;
+        assert!(
+            (ds / dx - 1.0).abs() < 1e-5,
+            "{scheme}: Delta-S {ds} vs {dx}"
+        );
+    }
 }
 
 /// Every run the study makes (its own, the uncertainty copies, the ablation reruns with their
@@ -333,8 +353,15 @@ fn an_ablation_rerun_is_reproduced_to_the_last_digit() {
     fs::create_dir_all(&dir).unwrap();
     let (scene, out) = (dir.join("scene.toml"), dir.join("out"));
     dem(&["slopes", "--scene", id, "--out", scene.to_str().unwrap()]);
-    assert!(fs::read_to_string(&scene).unwrap().contains("\nnet_gap = 0.005\n"));
-    dem(&["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(fs::read_to_string(&scene)
+        .unwrap()
+        .contains("\nnet_gap = 0.005\n"));
+    dem(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     let summary = fs::read_to_string(out.join("summary.json")).unwrap();
     let stored = fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("slopes/runs/{id}.json")),
@@ -342,6 +369,9 @@ fn an_ablation_rerun_is_reproduced_to_the_last_digit() {
     .unwrap();
     for (key, field) in [("ds_end_m", "ds_end"), ("ds_time_avg_m", "ds_time_avg")] {
         let (ours, theirs) = (summary_value(&summary, key), summary_value(&stored, field));
-        assert!(same_number(&ours, &theirs), "{key}: {ours} vs the stored {theirs}");
+        assert!(
+            same_number(&ours, &theirs),
+            "{key}: {ours} vs the stored {theirs}"
+        );
     }
 }

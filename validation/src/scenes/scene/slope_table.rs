@@ -73,6 +73,8 @@ pub struct SlopeTable {
     pub breakable: bool,
     /// The breaking speed, m/s (`None`: thesis 4.3's 2 cm/s).
     pub break_speed: Option<f64>,
+    /// Duration of the drag's linear ramp, s (`None`: thesis 4.4's 1 s).
+    pub drag_ramp: Option<f64>,
     /// Over which particles Delta-S averages (`None`: the surface set).
     pub delta_s_over: Option<DeltaSOver>,
     /// Depth of a deep anchor below its surface particle's centre, m (`None`: 6 cm).
@@ -157,5 +159,8 @@ pub(super) fn slope_table(
         }
     }
     Key::of("slope", "drag_h").non_negative(file.drag_h)?;
+    if let Some(v) = file.drag_ramp {
+        Key::of("slope", "drag_ramp").non_negative(v)?;
+    }
     Ok(file.clone())
 }

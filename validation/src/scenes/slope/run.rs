@@ -27,7 +27,7 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
 use super::checkpoint::{Checkpoint, Tally};
-use super::drag::Drag;
+use super::drag::{Drag, RAMP};
 use super::forces::SlopeForces;
 use super::pattern::Pattern;
 use super::spec::{EnergyBook, RunResult, RunSpec};
@@ -177,7 +177,10 @@ fn build<T: TangentialLaw>(
         spec.rule,
         width,
         spec.dt,
-        Drag::thesis(spec.h),
+        Drag {
+            h: spec.h,
+            ramp: spec.readings.drag_ramp.unwrap_or(RAMP),
+        },
         springs,
         surface,
     );

@@ -44,6 +44,7 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
         ("break_speed", r.break_speed),
         ("deep_anchor_depth", r.deep_depth),
         ("net_gap", r.net_gap),
+        ("drag_ramp", r.drag_ramp),
     ] {
         if let Some(v) = value {
             let _ = writeln!(tail, "{key} = {v:?}");
@@ -119,6 +120,7 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState, Start)> {
             deep_depth: table.deep_anchor_depth,
             net_gap: table.net_gap,
             break_speed: table.break_speed,
+            drag_ramp: table.drag_ramp,
         },
     };
     let start = match saved_state(scene) {

@@ -100,6 +100,10 @@ pub struct Readings {
     /// [`super::springs::BREAK_SPEED`], thesis 4.3's 2 cm/s).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub break_speed: Option<f64>,
+    /// Duration of the drag's linear ramp, s (`None`: [`super::drag::RAMP`], thesis 4.4's
+    /// 1 s; 0: the full drag from the first step).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_ramp: Option<f64>,
 }
 
 impl Readings {
