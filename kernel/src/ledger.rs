@@ -20,7 +20,9 @@
 //! A scene that does not switch the ledger on uses [`NoLedger`], whose methods are empty.
 
 use crate::contact::apply::{apply, Other};
+use crate::contact::law::CarriedChange;
 use crate::contact::{ContactForces, ContactGeometry};
+use crate::material::ContactPhysics;
 use crate::math::Vec2;
 use crate::particles::Particles;
 
@@ -77,8 +79,9 @@ pub trait EnergyLedger: Send {
     );
     /// The applied forces of a disk-wall contact on disk i.
     fn wall(&mut self, i: usize, geo: &ContactGeometry, f: &ContactForces, ri: f64);
-    /// The stored energy one contact's history gained by being carried onto its new frame.
-    fn carried(&mut self, energy: f64);
+    /// What carrying one contact's history onto its new frame changed (its stored energy,
+    /// [`CarriedChange::energy`], is the carried term).
+    fn carried(&mut self, change: CarriedChange, physics: &ContactPhysics);
     /// Called after the velocity update over `h` with the new half-step velocities.
     fn end_step(
         &mut self,
@@ -117,7 +120,7 @@ impl EnergyLedger for NoLedger {
     #[inline(always)]
     fn wall(&mut self, _: usize, _: &ContactGeometry, _: &ContactForces, _: f64) {}
     #[inline(always)]
-    fn carried(&mut self, _: f64) {}
+    fn carried(&mut self, _: CarriedChange, _: &ContactPhysics) {}
     #[inline(always)]
     fn end_step(&mut self, _: &Particles, _: &[Vec2], _: Vec2, _: GlobalDamping, _: f64) {}
     fn totals(&self) -> LedgerTotals {
@@ -162,13 +165,19 @@ pub struct Books<const CONTACT_WORK: bool> {
     dashpot: SplitForces,
     vbar: Vec<Vec2>,
     wbar: Vec<f64>,
+    /// Without `CONTACT_WORK`: the carried changes summed since the start (or the resume),
+    /// with the stiffnesses that turn them into energy once, when the totals are read.
+    carried_sum: Option<(CarriedChange, ContactPhysics)>,
 }
 
 /// The ledger that records every term (the books close: [`LedgerTotals::kinetic_residual`]).
 pub type Ledger = Books<true>;
 
 /// The ledger of what the run-layer energy guard reads: the work of body and external forces
-/// and the carried energy, in one pass over the particles per step. The contact springs' and
+/// and the carried energy, in one pass over the particles per step; the carried changes are
+/// summed and divided by the stiffnesses once, when the totals are read (two divisions per
+/// contact and step saved, about a tenth of a `dem run` step; the sum then differs from
+/// [`Ledger`]'s in its last bits). The contact springs' and
 /// dashpots' work (two more force sums per contact, about a fifth of a `dem run` step on a
 /// dense packing), the losses (global damping, friction), which the guard needs only to be
 /// losses, and the current kinetic energy, which the guard computes when it checks, are left
@@ -258,8 +267,16 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
         }
     }
 
-    fn carried(&mut self, energy: f64) {
-        self.totals.carried += energy;
+    #[inline(always)]
+    fn carried(&mut self, change: CarriedChange, physics: &ContactPhysics) {
+        if CONTACT_WORK {
+            self.totals.carried += change.energy(physics);
+        } else {
+            self.carried_sum
+                .get_or_insert((CarriedChange::default(), *physics))
+                .0
+                .add(change);
+        }
     }
 
     fn end_step(
@@ -316,7 +333,11 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
     }
 
     fn totals(&self) -> LedgerTotals {
-        self.totals
+        let mut t = self.totals;
+        if let Some((change, physics)) = &self.carried_sum {
+            t.carried += change.energy(physics);
+        }
+        t
     }
 }
 
@@ -327,8 +348,8 @@ mod tests {
     use crate::{AllPairs, Coulomb, Simulation};
 
     /// Three disks dropping onto a floor with friction and global damping: the guard's
-    /// ledger books every term it keeps bit for bit as the full ledger does, and leaves the
-    /// contact work and the losses at zero.
+    /// ledger books every term it keeps bit for bit as the full ledger does (the carried
+    /// energy to rounding), and leaves the contact work and the losses at zero.
     #[test]
     fn the_guard_ledger_keeps_the_full_ledgers_terms() {
         let disks: Vec<(Vec2, Vec2, f64)> = [(0.0, 0.0105), (0.0195, 0.0099), (0.01, 0.028)]
@@ -353,7 +374,13 @@ mod tests {
         }
         let (f, g) = (full.ledger(), guard.ledger());
         assert!(f.work_spring != 0.0 && f.dissipated_dashpot > 0.0 && f.dissipated_global > 0.0);
-        assert!(f.work_body != 0.0);
+        assert!(f.work_body != 0.0 && f.carried != 0.0);
+        // The carried energy is summed in another order (the changes first, divided once):
+        // the same to rounding.
+        assert!(
+            (g.carried - f.carried).abs() <= 1e-12 * f.carried.abs(),
+            "{g:?} {f:?}"
+        );
         assert_eq!(
             LedgerTotals {
                 work_spring: 0.0,
@@ -361,6 +388,7 @@ mod tests {
                 dissipated_global: 0.0,
                 dissipated_friction: 0.0,
                 kinetic: 0.0,
+                carried: g.carried,
                 ..f
             },
             g

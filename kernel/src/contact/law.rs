@@ -188,17 +188,58 @@ pub fn carried_energy<T: TangentialLaw>(
     geo: &ContactGeometry,
     update: HistoryUpdate,
 ) -> f64 {
+    carried_change::<T>(h, geo, update).energy(phys)
+}
+
+/// What carrying a history onto the current frame changes: `F_n'^2 - F_n^2` and
+/// `F_t'^2 - F_t^2`, N^2 (zero for [`HistoryUpdate::Rotate`]). Kept apart from the
+/// stiffnesses so a ledger can sum the changes of many contacts and divide once
+/// ([`CarriedChange::energy`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CarriedChange {
+    /// `F_n'^2 - F_n^2`, N^2.
+    pub normal: f64,
+    /// `F_t'^2 - F_t^2`, N^2.
+    pub tangential: f64,
+}
+
+impl CarriedChange {
+    /// The stored energy of the change, `normal / (2 K_n) + tangential / (2 K_t)`, J
+    /// (no tangential term without a tangential spring).
+    #[inline(always)]
+    pub fn energy(&self, phys: &ContactPhysics) -> f64 {
+        let normal = 0.5 * self.normal / phys.kn;
+        let tangential = if phys.kt > 0.0 {
+            0.5 * self.tangential / phys.kt
+        } else {
+            0.0
+        };
+        normal + tangential
+    }
+
+    /// The sum of two changes.
+    #[inline(always)]
+    pub fn add(&mut self, other: CarriedChange) {
+        self.normal += other.normal;
+        self.tangential += other.tangential;
+    }
+}
+
+/// The change [`carried_energy`] reads: history `h` carried onto the frame of `geo`.
+#[inline(always)]
+pub fn carried_change<T: TangentialLaw>(
+    h: &SpringHistory,
+    geo: &ContactGeometry,
+    update: HistoryUpdate,
+) -> CarriedChange {
     if update == HistoryUpdate::Rotate {
-        return 0.0;
+        return CarriedChange::default();
     }
     let (n, t) = carried_components::<T>(h, geo, update);
-    let normal = 0.5 * (n * n - h.f_n * h.f_n) / phys.kn;
-    let tangential = if phys.kt > 0.0 {
-        0.5 * (t * t - h.f_t * h.f_t) / phys.kt
-    } else {
-        0.0
-    };
-    normal + tangential
+    CarriedChange {
+        normal: n * n - h.f_n * h.f_n,
+        tangential: t * t - h.f_t * h.f_t,
+    }
 }
 
 /// The previous spring force re-expressed on the current normal and tangent.

@@ -156,7 +156,7 @@ impl PairPool {
             for c in &chunk.out {
                 let (i, j) = unpack_key(c.key);
                 let other = Other::Particle(j, p.radius[j]);
-                out.commit(p, i, other, &c.geo, &c.resolved, c.key);
+                out.commit(input, i, other, &c.geo, &c.resolved, c.key);
             }
         }
         too_deep

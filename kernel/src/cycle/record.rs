@@ -8,7 +8,7 @@
 //! function, [`resolve`], whichever path the step takes.
 
 use crate::contact::apply::{apply, Other};
-use crate::contact::law::{carried_energy, resolve, Resolved};
+use crate::contact::law::{carried_change, resolve, CarriedChange, Resolved};
 use crate::contact::store::Histories;
 use crate::contact::tangential::TangentialLaw;
 use crate::contact::{ContactGeometry, RelativeVelocity, SpringHistory};
@@ -46,14 +46,15 @@ pub(crate) struct ContactOutput<'a, L: EnergyLedger> {
     pub deferred: &'a mut Vec<DampedContact>,
 }
 
-/// One contact resolved by [`resolve`] and, for the energy ledger, the stored energy its
-/// history gained by being carried onto the current frame ([`carried_energy`]).
+/// One contact resolved by [`resolve`] and, for the energy ledger, what carrying its history
+/// onto the current frame changed ([`carried_change`]; its stored energy is the ledger's
+/// carried term).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct ResolvedContact {
     /// Forces, statuses and the new spring history.
     pub contact: Resolved,
     /// `Some` for a contact with a history when a ledger records it.
-    pub carried: Option<f64>,
+    pub carried: Option<CarriedChange>,
 }
 
 impl ResolvedContact {
@@ -69,7 +70,7 @@ impl ResolvedContact {
     ) -> Self {
         let o = input.options;
         let carried = match &previous {
-            Some(h) if ledger => Some(carried_energy::<T>(input.physics, h, geo, o.history)),
+            Some(h) if ledger => Some(carried_change::<T>(h, geo, o.history)),
             _ => None,
         };
         let contact = resolve::<T>(
@@ -102,11 +103,11 @@ impl<L: EnergyLedger> ContactOutput<'_, L> {
     ) {
         let resolved = ResolvedContact::new::<T>(input, geo, dv, previous, L::ACTIVE);
         if !DEFERRED {
-            self.commit(input.particles, i, other, geo, &resolved, key);
+            self.commit(input, i, other, geo, &resolved, key);
             return;
         }
-        if let Some(e) = resolved.carried {
-            self.ledger.carried(e);
+        if let Some(change) = resolved.carried {
+            self.ledger.carried(change, input.physics);
         }
         let (j, rj) = match other {
             Other::Particle(j, rj) => (j as u32, rj),
@@ -141,16 +142,17 @@ impl<L: EnergyLedger> ContactOutput<'_, L> {
     #[inline(always)]
     pub fn commit(
         &mut self,
-        particles: &Particles,
+        input: &ContactInput,
         i: usize,
         other: Other,
         geo: &ContactGeometry,
         resolved: &ResolvedContact,
         key: u64,
     ) {
-        if let Some(e) = resolved.carried {
-            self.ledger.carried(e);
+        if let Some(change) = resolved.carried {
+            self.ledger.carried(change, input.physics);
         }
+        let particles = input.particles;
         let f = &resolved.contact.forces;
         let ri = particles.radius[i];
         apply(
