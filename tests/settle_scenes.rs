@@ -153,3 +153,23 @@ fn settle_and_body_force_tables_are_validated_with_the_key_named() {
         Ok(_) => panic!("accepted"),
     }
 }
+
+/// The README's example settles: `examples/settling_heap.toml` comes to rest before its
+/// `t_end`, in a state at rest by its own criterion.
+#[test]
+fn the_settling_example_settles() {
+    let text = fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/settling_heap.toml"),
+    )
+    .unwrap();
+    let scene = Scene::from_toml_str(&text).unwrap();
+    let max_speed = scene.settle().unwrap().criterion.max_speed;
+    let outcome = run::run(&scene, |_| Ok::<_, std::convert::Infallible>(())).unwrap();
+    let (k, state) = outcome
+        .settling
+        .unwrap()
+        .settled
+        .expect("at rest before t_end");
+    assert!(k < scene.steps());
+    assert!(state.particles.vel.iter().all(|v| v.norm() < max_speed));
+}
