@@ -761,18 +761,17 @@ mod tests {
     /// Every quoted line is where the thesis has it: each text of [`lines::ALL`] and
     /// [`claim_lines::ALL`] occurs in
     /// its line of the thesis text, runs of spaces collapsed. The text lies outside this
-    /// repository (`../shared/thesis/`, DESIGN.md); where it is absent the check is skipped,
-    /// with a note on stderr.
+    /// repository (`../shared/thesis/`, DESIGN.md), and no test reads outside it unless asked:
+    /// the check runs when `DEM_THESIS_TEXT` names the file (README, "Tests") and is skipped,
+    /// with a note on stderr, otherwise. A named file that cannot be read fails the test.
     #[test]
     fn quoted_lines_are_where_the_thesis_has_them() {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../shared/thesis/000_8e79418228121302.txt"
-        );
-        let Ok(text) = std::fs::read_to_string(path) else {
-            eprintln!("thesis text not found at {path}: quoted lines not checked");
+        let Some(path) = std::env::var_os("DEM_THESIS_TEXT") else {
+            eprintln!("DEM_THESIS_TEXT not set: quoted lines not checked against the thesis");
             return;
         };
+        let text = std::fs::read_to_string(&path)
+            .unwrap_or_else(|e| panic!("DEM_THESIS_TEXT = {}: {e}", path.to_string_lossy()));
         let thesis: Vec<&str> = text.lines().collect();
         for q in lines::ALL.iter().chain(claim_lines::ALL) {
             let line = thesis[q.number - 1]
