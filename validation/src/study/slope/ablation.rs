@@ -10,12 +10,16 @@
 //! identical-linear sets' breakable runs, and it is read on their findings. Every finding read
 //! has perturbed-copy uncertainties, against which a shift is read.
 
+use dem_kernel::{MassModel, Material};
+
 use super::findings::{findings, format, over_copies, study_runs, Finding};
 use crate::common::markdown::Table;
 use crate::scenes::scene::SlidingSplit;
 use crate::scenes::slope::pattern::Pattern;
 use crate::scenes::slope::spec::{RunResult, RunSpec};
 use crate::scenes::slope::surface::SurfaceRule;
+use crate::study::packing::design;
+use crate::study::packing::study::GRAVITY;
 
 /// The set whose runs most ablations rerun.
 pub const SET: &str = "identical-envelope";
@@ -25,17 +29,64 @@ const BREAKABLE_SETS: &[&str] = &["random", "identical-linear"];
 /// (`<id>_ablation-<name>`), so no table of the study's own runs takes it for one.
 pub const PREFIX: &str = "ablation-";
 
-/// The silent choices of the page's list that have no column, and why.
-const NOT_ABLATED: &str =
-    "\nNot ablated here: **which surface particles get springs** (the 25 % and 50 % \
-patterns take every fourth or second one along x; another spread is another pattern, not \
-another reading of one); **sphere versus disk mass** (the packings were settled with sphere \
-mass, so disk mass needs packings settled anew; `reports/errata.md` gives what each mass \
-implies for the thesis's quoted numbers); **the scheme and dt** (the page's \"Time step\" \
-section and the ensemble check, `reports/ensemble_a1e-4.md`, which compares the study's scheme \
-and dt with the thesis's scheme at small steps on copies); **when the surface is evaluated** \
-(every 0.01 s, as 5.2.2 says; the `linear-rule` column changes the rule and evaluates it every \
-step).\n";
+/// The silent choices of the page's list that have no column, and why; the mass-model
+/// figures from [`mass_readings`].
+fn not_ablated() -> String {
+    let m = mass_readings();
+    format!(
+        "\nNot ablated here: **which surface particles get springs** (the 25 % and 50 % \
+         patterns take every fourth or second one along x; another spread is another pattern, \
+         not another reading of one); **sphere versus disk mass**: a disk 1 m thick (the \
+         plane-strain convention, and the mass 5.1's figures fit, `reports/errata.md`) of the \
+         largest radius, {r_mm} mm, would sink {disk_1m:.2} r into the floor under its own \
+         weight on Table 4-1's K_n = {kn} N/m (the sphere: {sphere:.4} r), so no heap of such \
+         disks holds; the disk weighs what the sphere does only {thick_mm:.1} mm thick (4 r / \
+         3), and then, with weight growing as r^2 instead of r^3, the heaps are other packings \
+         that would have to be settled anew (with their body-force searches) before any run \
+         could be compared, which the thesis, naming no thickness, gives no ground to choose; \
+         **the scheme and dt** (the page's \"Time step\" section and the ensemble check, \
+         `reports/ensemble_a1e-4.md`, which compares the study's scheme and dt with the \
+         thesis's scheme at small steps on copies); **when the surface is evaluated** (every \
+         0.01 s, as 5.2.2 says; the `linear-rule` column changes the rule and evaluates it \
+         every step).\n",
+        r_mm = m.radius * 1e3,
+        kn = m.kn,
+        disk_1m = m.disk_1m_deflection,
+        sphere = m.sphere_deflection,
+        thick_mm = m.equal_weight_thickness * 1e3,
+    )
+}
+
+/// What each mass model implies for the largest disk of the packings under Table 4-1's
+/// stiffness: its static deflection `m g / K_n` on the floor over its radius.
+struct MassReadings {
+    /// The radius, m ([`design::R_MAX`]).
+    radius: f64,
+    /// Table 4-1's K_n, N/m.
+    kn: f64,
+    /// The deflection over the radius with sphere mass.
+    sphere_deflection: f64,
+    /// The deflection over the radius with the mass of a disk 1 m thick.
+    disk_1m_deflection: f64,
+    /// The thickness at which the disk weighs what the sphere does, m.
+    equal_weight_thickness: f64,
+}
+
+fn mass_readings() -> MassReadings {
+    let m = Material::table_4_1();
+    let r = design::R_MAX;
+    let g = GRAVITY.norm();
+    let deflection = |model: MassModel| model.mass(r, m.density) * g / m.kn / r;
+    let disk_1m = MassModel::Disk { thickness: 1.0 };
+    MassReadings {
+        radius: r,
+        kn: m.kn,
+        sphere_deflection: deflection(MassModel::Sphere),
+        disk_1m_deflection: deflection(disk_1m),
+        // Mass is linear in the thickness.
+        equal_weight_thickness: MassModel::Sphere.mass(r, m.density) / disk_1m.mass(r, m.density),
+    }
+}
 
 /// Changes a spec in place; `false` when the alternative leaves the run alone.
 type Alter = fn(&mut RunSpec) -> bool;
@@ -562,7 +613,7 @@ pub fn section(all: &[RunResult]) -> String {
         ]);
     }
     out.push_str(&list.render());
-    out.push_str(NOT_ABLATED);
+    out.push_str(&not_ablated());
     out.push('\n');
     out.push_str(&t.render());
     for (ab, stop) in abs.iter().zip(&stopped) {
@@ -617,6 +668,28 @@ mod tests {
             .into_iter()
             .find(|ab| ab.name == name)
             .expect("an ablation of that name")
+    }
+
+    /// The mass figures of the page's note against their closed forms: `pi r^2 rho t = 4/3 pi
+    /// r^3 rho` gives `t = 4 r / 3`; a 1 m disk deflects `pi r rho g / K_n` radii, the sphere
+    /// `4/3 pi r^2 rho g / K_n`, and only the first exceeds one radius (no heap holds).
+    #[test]
+    fn mass_readings_follow_from_the_mass_models() {
+        let m = mass_readings();
+        let mat = Material::table_4_1();
+        let (r, g) = (design::R_MAX, 9.81);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(close(m.equal_weight_thickness, 4.0 * r / 3.0));
+        let disk = std::f64::consts::PI * r * mat.density * g / mat.kn;
+        assert!(
+            close(m.disk_1m_deflection, disk),
+            "{}",
+            m.disk_1m_deflection
+        );
+        let sphere = 4.0 / 3.0 * std::f64::consts::PI * r * r * mat.density * g / mat.kn;
+        assert!(close(m.sphere_deflection, sphere));
+        assert!(m.disk_1m_deflection > 1.0 && m.sphere_deflection < 0.1);
+        assert!(not_ablated().contains(&format!("{:.2} r", m.disk_1m_deflection)));
     }
 
     #[test]
