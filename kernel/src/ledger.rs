@@ -65,6 +65,9 @@ impl LedgerTotals {
 pub trait EnergyLedger: Send {
     /// Whether the ledger records anything.
     const ACTIVE: bool;
+    /// Whether [`Self::pair`] and [`Self::wall`] record anything (without, only
+    /// [`Self::carried`] reads the contacts: the threaded pass then keeps no more of them).
+    const BOOKS_CONTACTS: bool = Self::ACTIVE;
     /// Called before the step's forces, with the state at the start of the step.
     fn begin_step(&mut self, particles: &Particles);
     /// The applied forces of a disk-disk contact (forces on i; j receives the opposite).
@@ -231,6 +234,7 @@ fn kinetic(p: &Particles) -> f64 {
 
 impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
     const ACTIVE: bool = true;
+    const BOOKS_CONTACTS: bool = CONTACT_WORK;
 
     fn begin_step(&mut self, p: &Particles) {
         if !self.started {

@@ -19,7 +19,8 @@ pub enum Other {
 
 /// Adds the force `f_n n + f_t t` (`frame` = `(n, t)`, `f` = `(f_n, f_t)`) to `force[i]` and
 /// its reaction to the other particle, and the torques `-f_t r` to each (`torque` empty: a
-/// frictionless composition, no torques).
+/// frictionless composition, no torques). The two halves are [`load_first`] and
+/// [`load_second`], which the threaded pass calls on its own range of particles.
 #[inline(always)]
 pub fn apply(
     force: &mut [Vec2],
@@ -29,17 +30,37 @@ pub fn apply(
     (n, t): (Vec2, Vec2),
     (f_n, f_t): (f64, f64),
 ) {
-    let on_i = n * f_n + t * f_t;
-    force[i] += on_i;
+    let on_i = on_first(n, t, f_n, f_t);
     let turns = !torque.is_empty();
-    if turns {
-        torque[i] -= f_t * ri;
-    }
+    load_first(&mut force[i], turns.then(|| &mut torque[i]), on_i, f_t, ri);
     if let Other::Particle(j, rj) = other {
-        force[j] -= on_i;
-        if turns {
-            torque[j] -= f_t * rj;
-        }
+        load_second(&mut force[j], turns.then(|| &mut torque[j]), on_i, f_t, rj);
+    }
+}
+
+/// The force of a contact on its first body i, `f_n n + f_t t` (thesis 3.5).
+#[inline(always)]
+pub fn on_first(n: Vec2, t: Vec2, f_n: f64, f_t: f64) -> Vec2 {
+    n * f_n + t * f_t
+}
+
+/// Adds a contact's load on its first body i: the force `on_i` ([`on_first`]) and, with a
+/// torque sum, `-f_t r(i)`.
+#[inline(always)]
+pub fn load_first(force: &mut Vec2, torque: Option<&mut f64>, on_i: Vec2, f_t: f64, ri: f64) {
+    *force += on_i;
+    if let Some(tau) = torque {
+        *tau -= f_t * ri;
+    }
+}
+
+/// Adds a contact's load on its second particle j: the reaction `-on_i` and, with a torque
+/// sum, `-f_t r(j)` (the same sense as on i, 3.5).
+#[inline(always)]
+pub fn load_second(force: &mut Vec2, torque: Option<&mut f64>, on_i: Vec2, f_t: f64, rj: f64) {
+    *force -= on_i;
+    if let Some(tau) = torque {
+        *tau -= f_t * rj;
     }
 }
 

@@ -136,6 +136,23 @@ impl ContactStore {
         self.write = w + 1;
     }
 
+    /// The slots of all `len` contacts this pass keeps, to be filled at once in key order
+    /// instead of by [`Self::keep`] (the threaded pass, which reads every previous history
+    /// before it keeps any); [`Self::finish`] then ends the pass.
+    pub(crate) fn keep_all(&mut self, len: usize) -> (&mut [u64], &mut [SpringHistory]) {
+        debug_assert!(self.write == 0 && self.pending.is_empty());
+        let blank = SpringHistory {
+            f_n: 0.0,
+            f_t: 0.0,
+            n: Vec2::zeros(),
+        };
+        self.keys.resize(len, 0);
+        self.hist.resize(len, blank);
+        self.read = self.old_len;
+        self.write = len;
+        (&mut self.keys, &mut self.hist)
+    }
+
     /// Number of contacts kept so far in this pass (the slot the next [`Self::keep`] fills).
     #[inline(always)]
     pub fn kept(&self) -> usize {

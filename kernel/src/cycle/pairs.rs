@@ -7,7 +7,8 @@
 //! the first disk of a contact deeper than [`MAX_OVERLAP_FRACTION`] of the smaller radius.
 
 use super::record::{ContactInput, ContactOutput, ResolvedContact};
-use crate::contact::apply::Other;
+use crate::contact::apply::{load_first, load_second, on_first, Other};
+use crate::contact::law::CarriedChange;
 use crate::contact::store::{pair_key, unpack_key};
 use crate::contact::tangential::TangentialLaw;
 use crate::contact::{ContactGeometry, Motion, RelativeVelocity};
@@ -60,25 +61,47 @@ fn serial<T: TangentialLaw, L: EnergyLedger, const DEFERRED: bool>(
     too_deep
 }
 
-/// One pair contact of the threaded pass, resolved on a worker and committed on the calling
-/// thread in candidate order.
+/// One pair contact of the threaded pass as its two particles' workers load it: its key, its
+/// force on i (`on_first`), the tangential part for the torques and the history it keeps
+/// (64 bytes: what the pass writes and reads back per contact is most of its cost).
 #[derive(Clone, Copy, Debug)]
-struct PairOut {
+struct PairLoad {
     key: u64,
-    geo: ContactGeometry,
-    resolved: ResolvedContact,
+    on_i: crate::math::Vec2,
+    f_t: f64,
+    history: crate::contact::SpringHistory,
 }
 
-/// The contacts one worker found in its contiguous range of candidates, in candidate order.
+/// The candidates of one range of particles (every candidate whose i lies in it) and the
+/// contacts a worker found among them, in candidate order.
 #[derive(Clone, Debug, Default)]
 struct PairChunk {
-    out: Vec<PairOut>,
+    /// The range of particles, `first..end`.
+    first: usize,
+    end: usize,
+    /// The range of candidates.
+    candidates: std::ops::Range<usize>,
+    loads: Vec<PairLoad>,
+    /// With a ledger that books contacts, each contact's geometry and resolution.
+    booked: Vec<(ContactGeometry, ResolvedContact)>,
+    /// With a ledger that books only carried energy, the carried changes in order.
+    carried: Vec<CarriedChange>,
+    /// Positions in `loads` of the contacts whose j lies beyond `end`, in order.
+    outgoing: Vec<u32>,
     too_deep: Option<usize>,
 }
 
-/// A private thread pool for the explicit pair pass ([`crate::Builder::threads`]): contacts
-/// are resolved over fixed chunks of the candidate list and committed in candidate order, so
-/// every force is summed in the order of the serial pass.
+/// A private thread pool for the explicit pair pass ([`crate::Builder::threads`]), with the
+/// serial pass's results to the bit.
+///
+/// The particles are cut into ranges, each holding the candidates whose i lies in it (a
+/// contiguous run of the sorted list), about [`CHUNKS_PER_THREAD`] per worker. Each range is
+/// resolved on a worker; then each range's worker sums into its own particles, first the
+/// reactions of the contacts of earlier ranges whose j lies in it, then its own contacts, in
+/// candidate order. A particle's sum is the serial pass's in the serial order: every contact
+/// of an earlier range precedes in key order every contact whose i lies in the particle's
+/// range. The histories are written at their final slots, the ledger booked in candidate
+/// order on the calling thread.
 pub(crate) struct PairPool {
     pool: rayon::ThreadPool,
     threads: usize,
@@ -108,6 +131,33 @@ impl PairPool {
         self.threads
     }
 
+    /// Cuts the particles into ranges of about equal candidate counts (a range starts at the
+    /// first candidate of its i).
+    fn cut(&mut self, candidates: &[(u32, u32)], n: usize) {
+        let per = candidates
+            .len()
+            .div_ceil(self.threads * CHUNKS_PER_THREAD)
+            .max(1);
+        let mut starts = vec![(0usize, 0usize)];
+        let mut k = per;
+        while k < candidates.len() {
+            let i = candidates[k].0;
+            let s = candidates.partition_point(|c| c.0 < i);
+            if s > starts.last().map_or(0, |l| l.0) {
+                starts.push((s, i as usize));
+            }
+            k = s.max(k) + per;
+        }
+        self.chunks.resize_with(starts.len(), PairChunk::default);
+        for (c, chunk) in self.chunks.iter_mut().enumerate() {
+            let (s, first) = starts[c];
+            let (e, end) = starts.get(c + 1).copied().unwrap_or((candidates.len(), n));
+            chunk.first = first;
+            chunk.end = end;
+            chunk.candidates = s..e;
+        }
+    }
+
     /// Returns what [`serial`] returns, bitwise (explicit scheme only).
     fn run<T: TangentialLaw, L: EnergyLedger>(
         &mut self,
@@ -115,48 +165,109 @@ impl PairPool {
         candidates: &[(u32, u32)],
         out: &mut ContactOutput<L>,
     ) -> Option<usize> {
-        let per = candidates
-            .len()
-            .div_ceil(self.threads * CHUNKS_PER_THREAD)
-            .max(1);
-        // Exactly one chunk per slice of candidates: a chunk left over from a step with more
-        // candidates would otherwise be applied again with its stale contacts.
-        self.chunks
-            .resize_with(candidates.len().div_ceil(per), PairChunk::default);
-        let (p, pairs) = (input.particles, &out.histories.pairs);
+        let p = input.particles;
+        self.cut(candidates, p.len());
+        let pairs = &out.histories.pairs;
         let chunks = &mut self.chunks;
+        // Resolve every range's contacts from the previous histories.
         self.pool.install(|| {
-            chunks
-                .par_iter_mut()
-                .zip(candidates.par_chunks(per))
-                .for_each(|(chunk, cands)| {
-                    chunk.out.clear();
-                    chunk.too_deep = None;
-                    let Some(&(i0, j0)) = cands.first() else {
-                        return;
+            chunks.par_iter_mut().for_each(|chunk| {
+                chunk.loads.clear();
+                chunk.booked.clear();
+                chunk.carried.clear();
+                chunk.outgoing.clear();
+                chunk.too_deep = None;
+                let cands = &candidates[chunk.candidates.clone()];
+                let Some(&(i0, j0)) = cands.first() else {
+                    return;
+                };
+                let mut history = pairs.reader_from(pair_key(i0 as usize, j0 as usize));
+                for &(i, j) in cands {
+                    let (i, j) = (i as usize, j as usize);
+                    let Some((geo, dv)) = pair_contact::<T>(p, i, j) else {
+                        continue;
                     };
-                    let mut history = pairs.reader_from(pair_key(i0 as usize, j0 as usize));
-                    for &(i, j) in cands {
-                        let (i, j) = (i as usize, j as usize);
-                        let Some((geo, dv)) = pair_contact::<T>(p, i, j) else {
-                            continue;
-                        };
-                        chunk.too_deep = chunk.too_deep.or_else(|| too_deep_member(p, i, j, &geo));
-                        let key = pair_key(i, j);
-                        let previous = history.previous(key);
-                        let resolved =
-                            ResolvedContact::new::<T>(input, &geo, dv, previous, L::ACTIVE);
-                        chunk.out.push(PairOut { key, geo, resolved });
+                    chunk.too_deep = chunk.too_deep.or_else(|| too_deep_member(p, i, j, &geo));
+                    let key = pair_key(i, j);
+                    let previous = history.previous(key);
+                    let resolved = ResolvedContact::new::<T>(input, &geo, dv, previous, L::ACTIVE);
+                    if j >= chunk.end {
+                        chunk.outgoing.push(chunk.loads.len() as u32);
+                    }
+                    let f = &resolved.contact.forces;
+                    let f_t = f.tangential();
+                    chunk.loads.push(PairLoad {
+                        key,
+                        on_i: on_first(geo.n, geo.t, f.normal(), f_t),
+                        f_t,
+                        history: resolved.contact.history(&geo),
+                    });
+                    if L::BOOKS_CONTACTS {
+                        chunk.booked.push((geo, resolved));
+                    } else if let Some(change) = resolved.carried {
+                        chunk.carried.push(change);
+                    }
+                }
+            });
+        });
+        // Sum into each range's particles and keep its histories at their slots.
+        let kept: usize = self.chunks.iter().map(|c| c.loads.len()).sum();
+        let (keys, hist) = out.histories.pairs.keep_all(kept);
+        let turns = !out.torque.is_empty();
+        let mut views = Vec::with_capacity(self.chunks.len());
+        let (mut force, mut torque) = (&mut out.force[..], &mut out.torque[..]);
+        let (mut keys, mut hist) = (keys, hist);
+        for chunk in &self.chunks {
+            let len = chunk.end - chunk.first;
+            let (f, rest_f) = force.split_at_mut(len);
+            let (t, rest_t) = torque.split_at_mut(if turns { len } else { 0 });
+            let (k, rest_k) = keys.split_at_mut(chunk.loads.len());
+            let (h, rest_h) = hist.split_at_mut(chunk.loads.len());
+            views.push((f, t, k, h));
+            (force, torque, keys, hist) = (rest_f, rest_t, rest_k, rest_h);
+        }
+        let chunks = &self.chunks;
+        self.pool.install(|| {
+            views
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(c, (force, torque, keys, hist))| {
+                    let chunk = &chunks[c];
+                    let at = |k: usize| k - chunk.first;
+                    for earlier in &chunks[..c] {
+                        for &o in &earlier.outgoing {
+                            let c = &earlier.loads[o as usize];
+                            let j = unpack_key(c.key).1;
+                            if j < chunk.first || j >= chunk.end {
+                                continue;
+                            }
+                            let tau = turns.then(|| &mut torque[at(j)]);
+                            load_second(&mut force[at(j)], tau, c.on_i, c.f_t, p.radius[j]);
+                        }
+                    }
+                    for (s, c) in chunk.loads.iter().enumerate() {
+                        let (i, j) = unpack_key(c.key);
+                        let tau = turns.then(|| &mut torque[at(i)]);
+                        load_first(&mut force[at(i)], tau, c.on_i, c.f_t, p.radius[i]);
+                        if j < chunk.end {
+                            let tau = turns.then(|| &mut torque[at(j)]);
+                            load_second(&mut force[at(j)], tau, c.on_i, c.f_t, p.radius[j]);
+                        }
+                        keys[s] = c.key;
+                        hist[s] = c.history;
                     }
                 });
         });
         let mut too_deep = None;
         for chunk in &self.chunks {
             too_deep = too_deep.or(chunk.too_deep);
-            for c in &chunk.out {
+            // In candidate order, as the serial pass books them.
+            for ((geo, resolved), c) in chunk.booked.iter().zip(&chunk.loads) {
                 let (i, j) = unpack_key(c.key);
-                let other = Other::Particle(j, p.radius[j]);
-                out.commit(input, i, other, &c.geo, &c.resolved, c.key);
+                out.book(input, i, Other::Particle(j, p.radius[j]), geo, resolved);
+            }
+            for &change in &chunk.carried {
+                out.ledger.carried(change, input.physics);
             }
         }
         too_deep
@@ -194,6 +305,7 @@ mod tests {
     use super::*;
     use crate::contact::tangential::Coulomb;
     use crate::detect::{AllPairs, PairDetector};
+    use crate::particles::Particles;
     use crate::testing::{cluster, input, Scratch};
 
     /// The threaded pass gives the serial pass's forces, torques and histories to the bit, on
@@ -234,6 +346,100 @@ mod tests {
             );
             assert_eq!(contacts(&serial), contacts(&threaded));
         }
+    }
+
+    /// `cluster(n)` with its particles renumbered by a fixed shuffle, so most contacts join
+    /// particles of distant ranges (the threaded pass's cross-range reactions).
+    fn shuffled_cluster(n: usize) -> (Particles, crate::material::ContactPhysics) {
+        let (p, physics) = cluster(n);
+        let order: Vec<usize> = (0..n).map(|k| (k * 37 + 11) % n).collect();
+        let mut q = Particles::new();
+        for &k in &order {
+            q.pos.push(p.pos[k]);
+            q.vel.push(p.vel[k]);
+            q.theta.push(p.theta[k]);
+            q.omega.push(p.omega[k]);
+            q.radius.push(p.radius[k]);
+            q.mass.push(p.mass[k]);
+            q.inertia.push(p.inertia[k]);
+        }
+        (q, physics)
+    }
+
+    /// With the particles shuffled (contacts across ranges everywhere) and on 2 to 5 threads,
+    /// the threaded pass still sums every particle's forces in the serial order, to the bit.
+    #[test]
+    fn threaded_pass_equals_serial_across_ranges() {
+        let (p, physics) = shuffled_cluster(96);
+        let mut candidates = Vec::new();
+        AllPairs.candidates(&p.pos, &p.radius, &mut candidates);
+        let inp = input(&p, &physics);
+        let mut serial = Scratch::new(p.len());
+        pass::<Coulomb, _, false>(&inp, &candidates, None, &mut serial.output());
+        assert!(serial.histories.pairs.len() > 150);
+        for threads in 2..=5 {
+            let mut pool = PairPool::new(threads).expect("a pool");
+            let mut threaded = Scratch::new(p.len());
+            pass::<Coulomb, _, false>(&inp, &candidates, Some(&mut pool), &mut threaded.output());
+            assert!(pool.chunks.len() > 2, "{} ranges", pool.chunks.len());
+            let crossing: usize = pool.chunks.iter().map(|c| c.outgoing.len()).sum();
+            assert!(crossing > 50, "{crossing} contacts across ranges");
+            assert_eq!(serial.force, threaded.force, "{threads} threads");
+            assert_eq!(serial.torque, threaded.torque, "{threads} threads");
+            assert!(serial
+                .histories
+                .pairs
+                .iter()
+                .eq(threaded.histories.pairs.iter()));
+        }
+    }
+
+    /// A simulation with the full energy ledger, and one with the guard's, on 1 and 3
+    /// threads: the same particles and the same ledger totals to the bit after steps with
+    /// contacts starting and ending.
+    #[test]
+    fn threaded_steps_keep_state_and_ledger_bitwise() {
+        let (p, _) = shuffled_cluster(64);
+        let disks: Vec<_> = (0..p.len())
+            .map(|k| {
+                (
+                    p.pos[k] + crate::math::Vec2::new(0.0, 0.011),
+                    p.vel[k],
+                    p.omega[k],
+                )
+            })
+            .collect();
+        let setup = crate::testing::on_floor(&disks);
+        fn run<L: EnergyLedger + Default>(
+            setup: &crate::Setup,
+            threads: usize,
+        ) -> (Particles, crate::LedgerTotals) {
+            let mut sim = crate::Simulation::builder(setup.clone())
+                .detector(AllPairs)
+                .law(Coulomb)
+                .ledger(L::default())
+                .threads(threads)
+                .build();
+            for _ in 0..200 {
+                sim.step().expect("stable");
+            }
+            (sim.particles().clone(), sim.ledger())
+        }
+        let (one, three) = (
+            run::<crate::Ledger>(&setup, 1),
+            run::<crate::Ledger>(&setup, 3),
+        );
+        assert_eq!(one, three);
+        assert_ne!(one.1.work_spring, 0.0);
+        let (one, three) = (
+            run::<crate::ledger::GuardLedger>(&setup, 1),
+            run::<crate::ledger::GuardLedger>(&setup, 3),
+        );
+        assert_eq!(one, three);
+        assert_ne!(
+            one.1.carried, 0.0,
+            "contacts turned and carried their springs"
+        );
     }
 
     /// A contact deeper than the smaller radius names its smaller disk.

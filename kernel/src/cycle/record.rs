@@ -137,8 +137,9 @@ impl<L: EnergyLedger> ContactOutput<'_, L> {
     }
 
     /// Keeps a resolved contact's history, applies its force and torque to `i` and `other`
-    /// ([`apply`]) and books it in the ledger: the one place where the explicit scheme's
-    /// contact forces enter the force sum, for the serial and the threaded pass.
+    /// ([`apply`]) and books it in the ledger ([`Self::book`]): the one place where the
+    /// serial explicit pass's contact forces enter the force sum (the threaded pass loads the
+    /// same two halves of [`apply`] per range of particles).
     #[inline(always)]
     pub fn commit(
         &mut self,
@@ -149,16 +150,11 @@ impl<L: EnergyLedger> ContactOutput<'_, L> {
         resolved: &ResolvedContact,
         key: u64,
     ) {
-        if let Some(change) = resolved.carried {
-            self.ledger.carried(change, input.physics);
-        }
-        let particles = input.particles;
         let f = &resolved.contact.forces;
-        let ri = particles.radius[i];
         apply(
             self.force,
             self.torque,
-            (i, ri),
+            (i, input.particles.radius[i]),
             other,
             (geo.n, geo.t),
             (f.normal(), f.tangential()),
@@ -166,6 +162,25 @@ impl<L: EnergyLedger> ContactOutput<'_, L> {
         self.histories
             .with(other)
             .keep(key, resolved.contact.history(geo));
+        self.book(input, i, other, geo, resolved);
+    }
+
+    /// Books a committed contact in the ledger: the stored energy its history carried onto
+    /// the current frame, and its spring, dashpot and slip work.
+    #[inline(always)]
+    pub fn book(
+        &mut self,
+        input: &ContactInput,
+        i: usize,
+        other: Other,
+        geo: &ContactGeometry,
+        resolved: &ResolvedContact,
+    ) {
+        if let Some(change) = resolved.carried {
+            self.ledger.carried(change, input.physics);
+        }
+        let f = &resolved.contact.forces;
+        let ri = input.particles.radius[i];
         match other {
             Other::Particle(j, rj) => self.ledger.pair(i, j, geo, f, ri, rj),
             Other::Wall => self.ledger.wall(i, geo, f, ri),
