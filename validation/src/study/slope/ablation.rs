@@ -16,10 +16,11 @@ use super::findings::{findings, format, over_copies, study_runs, Finding};
 use crate::common::markdown::Table;
 use crate::scenes::scene::SlidingSplit;
 use crate::scenes::slope::pattern::Pattern;
-use crate::scenes::slope::spec::{RunResult, RunSpec};
+use crate::scenes::slope::spec::{RunResult, RunSpec, Scheme};
 use crate::scenes::slope::surface::SurfaceRule;
 use crate::study::packing::design;
 use crate::study::packing::study::GRAVITY;
+use crate::study::slope::ensemble::DT_THESIS;
 
 /// The set whose runs most ablations rerun.
 pub const SET: &str = "identical-envelope";
@@ -44,9 +45,7 @@ fn not_ablated() -> String {
          3), and then, with weight growing as r^2 instead of r^3, the heaps are other packings \
          that would have to be settled anew (with their body-force searches) before any run \
          could be compared, which the thesis, naming no thickness, gives no ground to choose; \
-         **the scheme and dt** (the page's \"Time step\" section and the ensemble check, \
-         `reports/ensemble_a1e-4.md`, which compares the study's scheme and dt with the \
-         thesis's scheme at small steps on copies); **when the surface is evaluated** (every \
+         **when the surface is evaluated** (every \
          0.01 s, as 5.2.2 says; the `linear-rule` column changes the rule and evaluates it \
          every step).\n",
         r_mm = m.radius * 1e3,
@@ -276,6 +275,18 @@ fn singles() -> Vec<Ablation> {
             alternative: "the Cundall-Strack split (the whole limit in the spring, dashpot off)",
             change: Change::Rerun(|a| {
                 a.sliding = SlidingSplit::Spring;
+                true
+            }),
+        },
+        Ablation {
+            name: "thesis-scheme",
+            sets: &[SET],
+            study: "the second-order scheme (implicit centred dashpots) at dt = 1e-4 s",
+            alternative: "the thesis's explicit scheme (lagged dashpots, v(0) start, springs \
+                from zero) at its dt = 1e-6 s",
+            change: Change::Rerun(|a| {
+                a.scheme = Scheme::Thesis;
+                a.dt = DT_THESIS;
                 true
             }),
         },
@@ -703,10 +714,16 @@ mod tests {
         assert!(push.iter().all(|s| s.resists_compression && is_rerun(s)));
         assert!(push[0].id.ends_with("_ablation-springs-push"));
         assert_eq!(reruns(&specs, &["end-value".into()]).len(), 0);
-        // linear-rule, all-particles, drag-per-cm, spring-split: every run; springs-push,
-        // wider-net: the net runs; deeper-anchors: none here; the combinations with
-        // all-particles: every run, once each (all-particles+end-value reads all-particles's).
-        assert_eq!(reruns(&specs, &[]).len(), 4 * 6 + 3 + 3 + 2 * 6);
+        let thesis = reruns(&specs, &["thesis-scheme".into()]);
+        assert_eq!(thesis.len(), 6, "every run");
+        assert!(thesis
+            .iter()
+            .all(|s| s.scheme == Scheme::Thesis && s.dt == 1e-6 && s.steps() == 3_000_000));
+        // linear-rule, all-particles, drag-per-cm, spring-split, thesis-scheme: every run;
+        // springs-push, wider-net: the net runs; deeper-anchors: none here; the combinations
+        // with all-particles: every run, once each (all-particles+end-value reads
+        // all-particles's).
+        assert_eq!(reruns(&specs, &[]).len(), 5 * 6 + 3 + 3 + 2 * 6);
     }
 
     /// The breaking-speed ablations rerun the breakable reinforced runs of the random and
