@@ -21,6 +21,13 @@ use rayon::prelude::*;
 /// cost of starting each chunk's history cursor, a binary search).
 const CHUNKS_PER_THREAD: usize = 8;
 
+/// Below this many candidates the pass stays on the calling thread (the same results): the
+/// pool's two round trips per step cost more than they save. On 2 shared cores (2026-12-21)
+/// two threads ran 350-disk packings (about 900 candidates) at 0.43-0.53x of one thread and
+/// 1000-disk ones (about 2600) at 0.74-0.91x in four runs of five; from 10^4 disks on they were
+/// 0.8-1.3x, the host's noise hiding the crossover in between.
+const MIN_THREADED_CANDIDATES: usize = 4096;
+
 /// The pair contacts of `candidates`, recorded into `out`; on `pool` when one is given and
 /// the scheme is explicit (`DEFERRED = false`). Returns the first particle (in candidate
 /// order) of a contact deeper than allowed.
@@ -32,7 +39,9 @@ pub(crate) fn pass<T: TangentialLaw, L: EnergyLedger, const DEFERRED: bool>(
 ) -> Option<usize> {
     out.histories.pairs.begin();
     let too_deep = match pool {
-        Some(pool) if !DEFERRED => pool.run::<T, L>(input, candidates, out),
+        Some(pool) if !DEFERRED && candidates.len() >= pool.min_candidates => {
+            pool.run::<T, L>(input, candidates, out)
+        }
         _ => serial::<T, L, DEFERRED>(input, candidates, out),
     };
     out.histories.pairs.finish();
@@ -106,6 +115,8 @@ pub(crate) struct PairPool {
     pool: rayon::ThreadPool,
     threads: usize,
     chunks: Vec<PairChunk>,
+    /// Fewer candidates than this run serially ([`MIN_THREADED_CANDIDATES`]).
+    min_candidates: usize,
 }
 
 impl PairPool {
@@ -123,6 +134,7 @@ impl PairPool {
             pool,
             threads,
             chunks: Vec::new(),
+            min_candidates: MIN_THREADED_CANDIDATES,
         })
     }
 
@@ -319,6 +331,7 @@ mod tests {
         let mut serial = Scratch::new(p.len());
         let mut threaded = Scratch::new(p.len());
         let mut pool = PairPool::new(3).expect("a pool of 3 threads");
+        pool.min_candidates = 0;
         for _ in 0..2 {
             serial.force.fill(Default::default());
             threaded.force.fill(Default::default());
@@ -379,6 +392,7 @@ mod tests {
         assert!(serial.histories.pairs.len() > 150);
         for threads in 2..=5 {
             let mut pool = PairPool::new(threads).expect("a pool");
+            pool.min_candidates = 0;
             let mut threaded = Scratch::new(p.len());
             pass::<Coulomb, _, false>(&inp, &candidates, Some(&mut pool), &mut threaded.output());
             assert!(pool.chunks.len() > 2, "{} ranges", pool.chunks.len());
@@ -399,7 +413,9 @@ mod tests {
     /// contacts starting and ending.
     #[test]
     fn threaded_steps_keep_state_and_ledger_bitwise() {
-        let (p, _) = shuffled_cluster(64);
+        // All pairs of 96 disks are enough candidates for the pool to be used.
+        let (p, _) = shuffled_cluster(96);
+        const { assert!(96 * 95 / 2 >= MIN_THREADED_CANDIDATES) };
         let disks: Vec<_> = (0..p.len())
             .map(|k| {
                 (
