@@ -420,10 +420,13 @@ Detection drops from one NBS call per step (the column \"NBS call without skin\"
 displacement test (the \"detection\" column); the settled packings never rebuild.\n\
 - The skin lends its list to the step instead of copying it (`PairDetector::lend`).\n\
 - The contact store merges each step's sorted contacts into its one list in place (an unread old entry in the way of a new contact waits in a short queue) instead of building a second list (the bytes/particle column measures the result).\n\
-- Threads (`Builder::threads`): pair contacts are computed in parallel over contiguous \
-chunks of the sorted candidate list and applied on one thread in candidate order, so each force \
-is summed in the serial order. On this shared two-core machine the second core is rarely free, so \
-the multi-thread column measures contention as much as the code.\n\n\
+- Threads (`Builder::threads`): the particles are cut into ranges, each holding the candidates \
+whose first disk lies in it; a worker resolves each range's contacts, then sums into its own \
+particles the reactions of earlier ranges' contacts and then its own contacts, in candidate \
+order, so each force is summed in the serial order; below 4096 candidates the pass stays on one \
+thread. The walls, the velocity and position updates and the guard are serial. On this shared \
+two-core machine the second core is rarely free, so the multi-thread column measures contention \
+as much as the code.\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
 for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
 the effective mass, and it has no global damping.";
