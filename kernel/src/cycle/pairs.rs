@@ -23,9 +23,10 @@ const CHUNKS_PER_THREAD: usize = 8;
 
 /// Below this many candidates the pass stays on the calling thread (the same results): the
 /// pool's two round trips per step cost more than they save. On 2 shared cores (2026-12-21)
-/// two threads ran 350-disk packings (about 900 candidates) at 0.43-0.53x of one thread and
-/// 1000-disk ones (about 2600) at 0.74-0.91x in four runs of five; from 10^4 disks on they were
-/// 0.8-1.3x, the host's noise hiding the crossover in between.
+/// two threads ran the 350-disk bench packing (860 candidates behind the 1 mm skin) at
+/// 0.43-0.53x of one thread and the 1000-disk one (2478) at 0.74-0.91x in four runs of five;
+/// from 10^4 disks (24981) on they were 0.8-1.3x, the host's noise hiding the crossover in
+/// between. The bench packings have 2.5 candidates per disk: the bound is about 1650 disks.
 const MIN_THREADED_CANDIDATES: usize = 4096;
 
 /// The pair contacts of `candidates`, recorded into `out`; on `pool` when one is given and
@@ -144,29 +145,29 @@ impl PairPool {
     }
 
     /// Cuts the particles into ranges of about equal candidate counts (a range starts at the
-    /// first candidate of its i).
+    /// first candidate of its i; the last one ends at particle `n`).
     fn cut(&mut self, candidates: &[(u32, u32)], n: usize) {
         let per = candidates
             .len()
             .div_ceil(self.threads * CHUNKS_PER_THREAD)
             .max(1);
-        let mut starts = vec![(0usize, 0usize)];
-        let mut k = per;
-        while k < candidates.len() {
+        // (first candidate, first particle) of each range.
+        let mut starts = vec![(0, 0)];
+        for k in (per..candidates.len()).step_by(per) {
             let i = candidates[k].0;
             let s = candidates.partition_point(|c| c.0 < i);
-            if s > starts.last().map_or(0, |l| l.0) {
+            if s > starts[starts.len() - 1].0 {
                 starts.push((s, i as usize));
             }
-            k = s.max(k) + per;
         }
+        let ends = starts
+            .iter()
+            .skip(1)
+            .copied()
+            .chain([(candidates.len(), n)]);
         self.chunks.resize_with(starts.len(), PairChunk::default);
-        for (c, chunk) in self.chunks.iter_mut().enumerate() {
-            let (s, first) = starts[c];
-            let (e, end) = starts.get(c + 1).copied().unwrap_or((candidates.len(), n));
-            chunk.first = first;
-            chunk.end = end;
-            chunk.candidates = s..e;
+        for ((chunk, &(s, first)), (e, end)) in self.chunks.iter_mut().zip(&starts).zip(ends) {
+            (chunk.first, chunk.end, chunk.candidates) = (first, end, s..e);
         }
     }
 
@@ -224,11 +225,10 @@ impl PairPool {
         });
         // Sum into each range's particles and keep its histories at their slots.
         let kept: usize = self.chunks.iter().map(|c| c.loads.len()).sum();
-        let (keys, hist) = out.histories.pairs.keep_all(kept);
+        let (mut keys, mut hist) = out.histories.pairs.keep_all(kept);
         let turns = !out.torque.is_empty();
         let mut views = Vec::with_capacity(self.chunks.len());
         let (mut force, mut torque) = (&mut out.force[..], &mut out.torque[..]);
-        let (mut keys, mut hist) = (keys, hist);
         for chunk in &self.chunks {
             let len = chunk.end - chunk.first;
             let (f, rest_f) = force.split_at_mut(len);
@@ -320,91 +320,64 @@ mod tests {
     use crate::particles::Particles;
     use crate::testing::{cluster, input, Scratch};
 
-    /// The threaded pass gives the serial pass's forces, torques and histories to the bit, on
-    /// a cluster with dozens of contacts and on the step after (histories carried).
-    #[test]
-    fn threaded_pass_equals_serial_bitwise() {
-        let (p, physics) = cluster(40);
-        let mut candidates = Vec::new();
-        AllPairs.candidates(&p.pos, &p.radius, &mut candidates);
-        let inp = input(&p, &physics);
-        let mut serial = Scratch::new(p.len());
-        let mut threaded = Scratch::new(p.len());
-        let mut pool = PairPool::new(3).expect("a pool of 3 threads");
-        pool.min_candidates = 0;
-        for _ in 0..2 {
-            serial.force.fill(Default::default());
-            threaded.force.fill(Default::default());
-            let a = pass::<Coulomb, _, false>(&inp, &candidates, None, &mut serial.output());
-            let b = pass::<Coulomb, _, false>(
-                &inp,
-                &candidates,
-                Some(&mut pool),
-                &mut threaded.output(),
-            );
-            assert_eq!(a, b);
-            assert_eq!(serial.force, threaded.force);
-            assert_eq!(serial.torque, threaded.torque);
-            let contacts = |s: &Scratch| {
-                s.histories
-                    .pairs
-                    .iter()
-                    .map(|(k, h)| (k, *h))
-                    .collect::<Vec<_>>()
-            };
-            assert!(
-                contacts(&serial).len() > 40,
-                "{} contacts",
-                contacts(&serial).len()
-            );
-            assert_eq!(contacts(&serial), contacts(&threaded));
-        }
-    }
-
     /// `cluster(n)` with its particles renumbered by a fixed shuffle, so most contacts join
     /// particles of distant ranges (the threaded pass's cross-range reactions).
     fn shuffled_cluster(n: usize) -> (Particles, crate::material::ContactPhysics) {
         let (p, physics) = cluster(n);
         let order: Vec<usize> = (0..n).map(|k| (k * 37 + 11) % n).collect();
-        let mut q = Particles::new();
-        for &k in &order {
-            q.pos.push(p.pos[k]);
-            q.vel.push(p.vel[k]);
-            q.theta.push(p.theta[k]);
-            q.omega.push(p.omega[k]);
-            q.radius.push(p.radius[k]);
-            q.mass.push(p.mass[k]);
-            q.inertia.push(p.inertia[k]);
+        fn pick<T: Copy>(v: &[T], order: &[usize]) -> Vec<T> {
+            order.iter().map(|&k| v[k]).collect()
         }
+        let q = Particles {
+            pos: pick(&p.pos, &order),
+            vel: pick(&p.vel, &order),
+            theta: pick(&p.theta, &order),
+            omega: pick(&p.omega, &order),
+            radius: pick(&p.radius, &order),
+            mass: pick(&p.mass, &order),
+            inertia: pick(&p.inertia, &order),
+        };
         (q, physics)
     }
 
-    /// With the particles shuffled (contacts across ranges everywhere) and on 2 to 5 threads,
-    /// the threaded pass still sums every particle's forces in the serial order, to the bit.
+    /// The threaded pass gives the serial pass's forces, torques, histories and deepest
+    /// contact to the bit on 2 to 5 threads, on the step after too (histories carried): on a
+    /// cluster in grid order and on one shuffled so that most contacts cross ranges.
     #[test]
-    fn threaded_pass_equals_serial_across_ranges() {
-        let (p, physics) = shuffled_cluster(96);
-        let mut candidates = Vec::new();
-        AllPairs.candidates(&p.pos, &p.radius, &mut candidates);
-        let inp = input(&p, &physics);
-        let mut serial = Scratch::new(p.len());
-        pass::<Coulomb, _, false>(&inp, &candidates, None, &mut serial.output());
-        assert!(serial.histories.pairs.len() > 150);
-        for threads in 2..=5 {
-            let mut pool = PairPool::new(threads).expect("a pool");
-            pool.min_candidates = 0;
-            let mut threaded = Scratch::new(p.len());
-            pass::<Coulomb, _, false>(&inp, &candidates, Some(&mut pool), &mut threaded.output());
-            assert!(pool.chunks.len() > 2, "{} ranges", pool.chunks.len());
-            let crossing: usize = pool.chunks.iter().map(|c| c.outgoing.len()).sum();
-            assert!(crossing > 50, "{crossing} contacts across ranges");
-            assert_eq!(serial.force, threaded.force, "{threads} threads");
-            assert_eq!(serial.torque, threaded.torque, "{threads} threads");
-            assert!(serial
-                .histories
-                .pairs
-                .iter()
-                .eq(threaded.histories.pairs.iter()));
+    fn threaded_pass_equals_serial_bitwise() {
+        for (p, physics) in [cluster(40), shuffled_cluster(96)] {
+            let mut candidates = Vec::new();
+            AllPairs.candidates(&p.pos, &p.radius, &mut candidates);
+            let inp = input(&p, &physics);
+            for threads in 2..=5 {
+                let mut pool = PairPool::new(threads).expect("a pool");
+                pool.min_candidates = 0;
+                let (mut serial, mut threaded) = (Scratch::new(p.len()), Scratch::new(p.len()));
+                for _ in 0..2 {
+                    serial.force.fill(Default::default());
+                    threaded.force.fill(Default::default());
+                    let a =
+                        pass::<Coulomb, _, false>(&inp, &candidates, None, &mut serial.output());
+                    let b = pass::<Coulomb, _, false>(
+                        &inp,
+                        &candidates,
+                        Some(&mut pool),
+                        &mut threaded.output(),
+                    );
+                    assert_eq!(a, b);
+                    assert_eq!(serial.force, threaded.force, "{threads} threads");
+                    assert_eq!(serial.torque, threaded.torque, "{threads} threads");
+                    assert!(serial.histories.pairs.len() > p.len());
+                    assert!(serial
+                        .histories
+                        .pairs
+                        .iter()
+                        .eq(threaded.histories.pairs.iter()));
+                }
+                assert!(pool.chunks.len() > 2, "{} ranges", pool.chunks.len());
+                let crossing: usize = pool.chunks.iter().map(|c| c.outgoing.len()).sum();
+                assert!(crossing > 40, "{crossing} contacts across ranges");
+            }
         }
     }
 

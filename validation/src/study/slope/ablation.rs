@@ -48,8 +48,8 @@ fn not_ablated() -> String {
          **when the surface is evaluated** (every \
          0.01 s, as 5.2.2 says; the `linear-rule` column changes the rule and evaluates it \
          every step).\n",
-        r_mm = m.radius * 1e3,
-        kn = m.kn,
+        r_mm = design::R_MAX * 1e3,
+        kn = Material::table_4_1().kn,
         disk_1m = m.disk_1m_deflection,
         sphere = m.sphere_deflection,
         thick_mm = m.equal_weight_thickness * 1e3,
@@ -59,10 +59,6 @@ fn not_ablated() -> String {
 /// What each mass model implies for the largest disk of the packings under Table 4-1's
 /// stiffness: its static deflection `m g / K_n` on the floor over its radius.
 struct MassReadings {
-    /// The radius, m ([`design::R_MAX`]).
-    radius: f64,
-    /// Table 4-1's K_n, N/m.
-    kn: f64,
     /// The deflection over the radius with sphere mass.
     sphere_deflection: f64,
     /// The deflection over the radius with the mass of a disk 1 m thick.
@@ -78,8 +74,6 @@ fn mass_readings() -> MassReadings {
     let deflection = |model: MassModel| model.mass(r, m.density) * g / m.kn / r;
     let disk_1m = MassModel::Disk { thickness: 1.0 };
     MassReadings {
-        radius: r,
-        kn: m.kn,
         sphere_deflection: deflection(MassModel::Sphere),
         disk_1m_deflection: deflection(disk_1m),
         // Mass is linear in the thickness.
@@ -714,6 +708,12 @@ mod tests {
         assert!(push.iter().all(|s| s.resists_compression && is_rerun(s)));
         assert!(push[0].id.ends_with("_ablation-springs-push"));
         assert_eq!(reruns(&specs, &["end-value".into()]).len(), 0);
+        let ts = named("thesis-scheme");
+        // Its texts name the steps the study and the reruns take.
+        assert!(ts
+            .study
+            .contains(&format!("dt = {:e} s", crate::study::slope::study::DT)));
+        assert!(ts.alternative.contains(&format!("dt = {DT_THESIS:e} s")));
         let thesis = reruns(&specs, &["thesis-scheme".into()]);
         assert_eq!(thesis.len(), 6, "every run");
         assert!(thesis
