@@ -1,7 +1,7 @@
 //! The figures of the report pages are readable: no text off its canvas, no tick label printed
 //! twice along an axis (`dem_validation::common::plot::svg_text_defects`). Checked on the committed
 //! figures that `validation.md`, `stability.md`, `errata.md` (written by `dem report`),
-//! `slopes.md` and `packings.md` (written by `dem slopes`) link to; a failing figure is fixed
+//! `slopes.md`, `packings.md` and `packings_disk.md` (written by `dem slopes`) link to; a failing figure is fixed
 //! in its plot code and regenerated. The ensemble pages' figures are not in the list: they are
 //! rewritten only by their checks (`dem slopes --ensemble-check`, an hour or more each).
 
@@ -9,12 +9,13 @@ use std::fs;
 use std::path::Path;
 
 /// The pages whose figures are checked.
-const PAGES: [&str; 5] = [
+const PAGES: [&str; 6] = [
     "validation.md",
     "stability.md",
     "errata.md",
     "slopes.md",
     "packings.md",
+    "packings_disk.md",
 ];
 
 #[test]

@@ -79,12 +79,15 @@ fn report_pages_are_what_head_generates() {
     }
 }
 
+/// The study's packings and the ablation reruns' own (the disk-mass packings of
+/// `packings-disk/`), as `dem slopes` loads them.
 fn study_packings() -> BTreeMap<String, PackingState> {
-    study::needed_packings(&study::runs(false))
+    study::needed_packings(&study::every_run(false))
         .into_iter()
         .map(|n| {
-            let text = read(&root().join("packings").join(format!("{n}.toml")));
-            let state = file::from_toml(&text).expect("packing file");
+            let path =
+                dem_validation::study::packing::study::packing_file(&root().join("packings"), &n);
+            let state = file::from_toml(&read(&path)).expect("packing file");
             (n, state)
         })
         .collect()

@@ -1,11 +1,13 @@
-//! `dem slopes --packings-only [--quick] [--stiff] [--seed N] [--threads N] [--out DIR]
-//! [--force] [--reports DIR]`: makes the twelve packings of thesis section 4.1 (DESIGN.md,
+//! `dem slopes --packings-only [--quick] [--stiff | --disk-mass] [--seed N] [--threads N]
+//! [--out DIR] [--force] [--reports DIR]`: makes the twelve packings of thesis section 4.1 (DESIGN.md,
 //! "Command line contract"), writes them as packing files to `DIR` (default `packings/`,
 //! replaced whole if dem wrote it; any other existing `DIR` is refused before the settling
 //! runs unless `--force`) with a VTK series of packing (j)'s settling under `DIR/vtk/`, and
 //! writes the packings page `packings.md` and its figures to `reports/` (`packings_stiff.md`
 //! with `--stiff`; with `--quick` the page goes to `DIR/report/` instead, so a smoke run never
-//! touches `reports/`). Same bytes for the same seed at any thread count (timings are printed,
+//! touches `reports/`). With `--disk-mass`, only packing (j) and its two body-force packings,
+//! settled with disk mass for the `disk-mass` ablation, to `packings-disk/` and
+//! `packings_disk.md`. Same bytes for the same seed at any thread count (timings are printed,
 //! not written).
 
 use std::path::{Path, PathBuf};
@@ -33,6 +35,11 @@ pub struct Args {
     /// The stiffness of the thesis's static-deflection claim instead of Table 4-1's K_n.
     #[arg(long)]
     stiff: bool,
+    /// Only packing (j) and its body-force packings, settled with disk mass at the thickness
+    /// that keeps (j)'s weight (the `disk-mass` ablation's packings; default --out
+    /// `packings-disk`).
+    #[arg(long, requires = "packings_only", conflicts_with_all = ["quick", "stiff"])]
+    disk_mass: bool,
     /// Base seed of the specimen generation (packing k uses seed + k).
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -102,11 +109,15 @@ pub struct Args {
 }
 
 impl Args {
-    /// The packing directory: `--out`, default `packings`.
+    /// The packing directory: `--out`, default `packings` (`packings-disk` with
+    /// `--disk-mass`).
     fn packing_dir(&self) -> PathBuf {
-        self.out
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("packings"))
+        let default = PathBuf::from("packings");
+        match &self.out {
+            Some(dir) => dir.clone(),
+            None if self.disk_mass => study::disk_dir(&default),
+            None => default,
+        }
     }
 }
 
@@ -135,6 +146,7 @@ fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError
         Path::new("packings"),
         std::slice::from_ref(&spec.packing),
     )?;
+
     let text = dem_validation::scenes::slope::scene::scene_text(spec, &packings[&spec.packing]);
     write_atomically(file, &text)?;
     println!("dem slopes: wrote the scene of {id} to {}", file.display());
@@ -201,6 +213,25 @@ pub fn main(args: Args) -> Result<(), CliError> {
             ..args_clone(&args)
         })?;
     }
+    let disk = study::disk_dir(&args.packing_dir());
+    if args.merge.is_empty()
+        && super::slopes_study::reruns_need(args.quick, args.ablation.as_deref(), &disk)
+    {
+        eprintln!(
+            "slopes: the disk-mass packings missing in {}; making them first",
+            disk.display()
+        );
+        packings(Args {
+            packings_only: true,
+            disk_mass: true,
+            out: Some(disk),
+            threads: None,
+            merge: Vec::new(),
+            shard: None,
+            study_out: None,
+            ..args_clone(&args)
+        })?;
+    }
     let quick = args.quick;
     let packings = args.packing_dir();
     super::slopes_study::main(super::slopes_study::StudyArgs {
@@ -222,6 +253,7 @@ fn args_clone(a: &Args) -> Args {
         packings_only: a.packings_only,
         quick: a.quick,
         stiff: a.stiff,
+        disk_mass: a.disk_mass,
         seed: a.seed,
         threads: a.threads,
         out: a.out.clone(),
@@ -249,7 +281,11 @@ fn packings(args: Args) -> Result<(), CliError> {
             .map_err(|e| CliError::bad_input(format!("--threads {n}: {e}")))?;
     }
     let mut command = String::from("cargo run --release -- slopes --packings-only");
-    for (on, flag) in [(args.quick, " --quick"), (args.stiff, " --stiff")] {
+    for (on, flag) in [
+        (args.quick, " --quick"),
+        (args.stiff, " --stiff"),
+        (args.disk_mass, " --disk-mass"),
+    ] {
         if on {
             command.push_str(flag);
         }
@@ -271,6 +307,7 @@ fn packings(args: Args) -> Result<(), CliError> {
         seed: args.seed,
         stiff: args.stiff,
         quick: args.quick,
+        disk_mass: args.disk_mass,
     };
     let study = study::run(options, &|name| {
         eprintln!(
@@ -301,6 +338,8 @@ fn packings(args: Args) -> Result<(), CliError> {
     }
     let (file, prefix) = if args.stiff {
         ("packings_stiff.md", "packing_stiff_")
+    } else if args.disk_mass {
+        ("packings_disk.md", "packing_disk_")
     } else {
         ("packings.md", "packing_")
     };

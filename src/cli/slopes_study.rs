@@ -21,6 +21,7 @@ use dem_validation::scenes::packing::file;
 use dem_validation::scenes::packing::PackingState;
 use dem_validation::scenes::scene::SlidingSplit;
 use dem_validation::scenes::slope::RunSpec;
+use dem_validation::study::packing::study as packing_study;
 use dem_validation::study::slope::{ablation, ensemble as check, page, study};
 
 use super::error::CliError;
@@ -53,7 +54,7 @@ pub fn load_packings(
 ) -> Result<BTreeMap<String, PackingState>, CliError> {
     let mut out = BTreeMap::new();
     for n in names {
-        let path = dir.join(format!("{n}.toml"));
+        let path = packing_study::packing_file(dir, n);
         let text = std::fs::read_to_string(&path).map_err(|e| CliError::io("reading", &path, e))?;
         let state = file::from_toml(&text)
             .map_err(|e| CliError::bad_input(format!("{}: {e}", path.display())))?;
@@ -66,7 +67,40 @@ pub fn load_packings(
 pub fn packings_present(dir: &Path, quick: bool) -> bool {
     study::needed_packings(&study::runs(quick))
         .iter()
-        .all(|n| dir.join(format!("{n}.toml")).exists())
+        .all(|n| packing_study::packing_file(dir, n).exists())
+}
+
+/// The packings the ablation reruns need that the study's runs do not (the disk-mass
+/// packings), sorted.
+fn rerun_packings(specs: &[RunSpec], names: &[String]) -> Vec<String> {
+    let own = study::needed_packings(specs);
+    let mut extra = study::needed_packings(&ablation::reruns(specs, names));
+    extra.retain(|n| !own.contains(n));
+    extra
+}
+
+/// Whether `--ablation NAMES` asks for reruns on packings of their own (the disk-mass
+/// packings) that are missing from `disk` (their directory, [`packing_study::disk_dir`]).
+pub fn reruns_need(quick: bool, names: Option<&[String]>, disk: &Path) -> bool {
+    let Some(names) = names else { return false };
+    rerun_packings(&study::runs(quick), names)
+        .iter()
+        .any(|n| !disk.join(format!("{n}.toml")).exists())
+}
+
+/// The study's packings (all must be there) and those of the ablation reruns that are
+/// present (a rerun on a packing not made yet is shown as not run).
+pub fn load_all_packings(
+    dir: &Path,
+    specs: &[RunSpec],
+) -> Result<BTreeMap<String, PackingState>, CliError> {
+    let mut packings = load_packings(dir, &study::needed_packings(specs))?;
+    let present: Vec<String> = rerun_packings(specs, &[])
+        .into_iter()
+        .filter(|n| packing_study::packing_file(dir, n).exists())
+        .collect();
+    packings.extend(load_packings(dir, &present)?);
+    Ok(packings)
 }
 
 /// Runs the study (or merges) and writes the report.
@@ -75,7 +109,7 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     let revision = revision();
     let clock = Instant::now();
     let specs = study::runs(a.quick);
-    let packings = load_packings(&a.packings, &study::needed_packings(&specs))?;
+    let packings = load_all_packings(&a.packings, &specs)?;
     let dirs = if a.merge.is_empty() {
         let mine = study::shard(specs.clone(), a.shard);
         let total = mine.len();

@@ -103,6 +103,14 @@ pub fn claimed_kn(m: &Material) -> f64 {
     mass * 9.81 / (4e-4 * R_MAX)
 }
 
+/// The disk thickness at which disks of radii `radii` weigh in total what spheres of them
+/// do (the `disk-mass` ablation's reading, which keeps a packing's weight and so its balance
+/// with the drag): `sum pi r^2 t rho = sum 4/3 pi r^3 rho`, so `t = 4/3 sum r^3 / sum r^2`, m.
+pub fn equal_weight_thickness(radii: impl Iterator<Item = f64>) -> f64 {
+    let (cubes, squares) = radii.fold((0.0, 0.0), |(c, s), r| (c + r * r * r, s + r * r));
+    4.0 / 3.0 * cubes / squares
+}
+
 /// Generates a heap of about `target.count` disks whose drop is `W tan(slope) / kappa`.
 pub fn heap_specimen(target: &Target, kappa: f64, seed: u64) -> Result<Specimen, GenerationError> {
     let drop = BOX_WIDTH * target.slope_deg.to_radians().tan() / kappa;
@@ -149,4 +157,28 @@ pub fn heap_specimen(target: &Target, kappa: f64, seed: u64) -> Result<Specimen,
         target.label,
         best.map_or(0, |s| s.disks.len())
     )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dem_kernel::MassModel;
+
+    #[test]
+    fn disks_at_the_equal_weight_thickness_weigh_what_spheres_do() {
+        let radii = [R_MIN, 0.0062, 0.0071, 0.0088, R_MAX];
+        let t = equal_weight_thickness(radii.iter().copied());
+        let total = |model: MassModel| radii.iter().map(|&r| model.mass(r, 2560.0)).sum::<f64>();
+        let (disk, sphere) = (
+            total(MassModel::Disk { thickness: t }),
+            total(MassModel::Sphere),
+        );
+        assert!(
+            (disk - sphere).abs() <= 1e-12 * sphere,
+            "{disk} vs {sphere}"
+        );
+        // One size: the disk of thickness 4 r / 3 has the sphere's mass.
+        let one = equal_weight_thickness([R_MAX; 3].into_iter());
+        assert!((one - 4.0 / 3.0 * R_MAX).abs() <= 1e-15, "{one}");
+    }
 }

@@ -45,10 +45,20 @@ pub fn page(study: &Study, prov: &Provenance, file: &str, prefix: &str) -> Page 
     } else {
         ""
     };
+    let disk = match m.mass_model {
+        dem_kernel::MassModel::Disk { thickness } if study.options.disk_mass => format!(
+            " **Disk mass (`--disk-mass`): packing (j) and its two body-force packings only, \
+             settled with the mass of disks {} mm thick, the thickness at which (j)'s first \
+             specimen weighs in total what it does with sphere mass; for the `disk-mass` \
+             ablation of `slopes.md`. No stability probe.**",
+            f(thickness * 1e3, 3)
+        ),
+        _ => String::new(),
+    };
     md.push_str(&format!(
         "Seed {}. Material: {} (K_n = {} N/m, K_t = {} N/m, phi = {} deg, beta = {} s, alpha = \
          {} 1/s, density {} kg/m^3, {} mass). Box {} m wide: floor and two side walls. Time \
-         step dt = {} s (the thesis: {} s, a thesis value).{quick}\n\n",
+         step dt = {} s (the thesis: {} s, a thesis value).{quick}{disk}\n\n",
         study.options.seed,
         if study.options.stiff {
             "stiff (`--stiff`)"

@@ -3,6 +3,11 @@
 //! (j), flattened by the horizontal body-force procedure to about 12.9 and 8.7 degrees
 //! (Fig. 4-4). Packings are made in parallel (rayon); each is computed sequentially from its
 //! seed, so the results do not depend on the thread count.
+//!
+//! With [`Options::disk_mass`], only the identical-particle packings of the `disk-mass`
+//! ablation: packing (j) and its two body-force packings settled anew with disk mass, at the
+//! thickness that gives (j)'s first specimen its sphere weight ([`design::equal_weight_thickness`]),
+//! named with [`DISK_SUFFIX`].
 
 use dem_kernel::{Failure, Material, NoExternal, Particles, SchemeOptions, Setup, Vec2};
 use rayon::prelude::*;
@@ -17,6 +22,7 @@ use crate::scenes::packing::{residual, Criterion, SettleError, Settled};
 use crate::scenes::run;
 use crate::scenes::scene::Scene;
 use std::fmt::Write;
+use std::path::{Path, PathBuf};
 
 /// Gravity, m/s^2.
 pub const GRAVITY: Vec2 = Vec2::new(0.0, -9.81);
@@ -40,6 +46,30 @@ pub struct Options {
     pub stiff: bool,
     /// Only packings (a) and (j), one try each, no stability probe.
     pub quick: bool,
+    /// Only packing (j) and its body-force packings, with disk mass (no stability probe).
+    pub disk_mass: bool,
+}
+
+/// Suffix of the names of the disk-mass packings ([`Options::disk_mass`]).
+pub const DISK_SUFFIX: &str = "_disk";
+
+/// The directory of the disk-mass packings beside the packing directory `dir`: `<dir>-disk`
+/// (`packings-disk/` beside `packings/`), so that remaking either set leaves the other alone.
+pub fn disk_dir(dir: &Path) -> PathBuf {
+    let mut name = dir.file_name().unwrap_or_default().to_os_string();
+    name.push("-disk");
+    dir.with_file_name(name)
+}
+
+/// The file of packing `name` under the packing directory `dir`: a disk-mass packing's in
+/// [`disk_dir`], every other one's in `dir`.
+pub fn packing_file(dir: &Path, name: &str) -> PathBuf {
+    let home = if name.ends_with(DISK_SUFFIX) {
+        disk_dir(dir)
+    } else {
+        dir.to_path_buf()
+    };
+    home.join(format!("{name}.toml"))
 }
 
 /// The measurements of a settled packing.
@@ -573,9 +603,14 @@ pub fn probe_stability(
     })
 }
 
+/// The seed of a heap: the base seed plus its panel's place in (a)..(j).
+fn heap_seed(base: u64, target: &Target) -> u64 {
+    base + (target.label as u64 - b'a' as u64)
+}
+
 /// Makes the packings. `progress` is told the name of each finished packing.
 pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, StudyError> {
-    let material = design::material(options.stiff);
+    let mut material = design::material(options.stiff);
     let dt = if options.stiff {
         design::DT_STIFF
     } else {
@@ -585,6 +620,14 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
     if options.quick {
         targets = vec![targets[0], targets[9]];
     }
+    if options.disk_mass {
+        let j = targets[9];
+        let first = design::heap_specimen(&j, SLOPE_RETENTION, heap_seed(options.seed, &j))
+            .map_err(|e| StudyError(format!("packing (j): {e}")))?;
+        let thickness = design::equal_weight_thickness(first.disks.iter().map(|d| d.r));
+        material.mass_model = dem_kernel::MassModel::Disk { thickness };
+        targets = vec![j];
+    }
     let last = targets.len() - 1;
     let mut frames = Vec::new();
     let results: Vec<Result<(Packing, Vec<Frame>), String>> = targets
@@ -593,7 +636,7 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
         .map(|(k, t)| {
             let mut f = Vec::new();
             let record = (k == last).then_some(&mut f);
-            let seed = options.seed + (t.label as u64 - b'a' as u64);
+            let seed = heap_seed(options.seed, t);
             let p = heap(t, seed, material, dt, options.quick, record)
                 .map_err(|e| format!("packing ({}): {e}", t.label))?;
             progress(&p.name);
@@ -624,7 +667,7 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
             .collect()
     };
     let probe = || {
-        (!options.quick).then(|| {
+        (!options.quick && !options.disk_mass).then(|| {
             let trial = if options.stiff { 0.3 } else { 1.0 };
             probe_stability(&j.specimen, material, dt, trial)
         })
@@ -634,6 +677,12 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
         packings.push(r.map_err(StudyError)?);
     }
     let stability = stability.transpose().map_err(StudyError)?;
+    if options.disk_mass {
+        for p in &mut packings {
+            p.name.push_str(DISK_SUFFIX);
+            p.label.push_str(", disk mass");
+        }
+    }
     Ok(Study {
         options,
         material,
@@ -643,4 +692,23 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
         frames,
         stability,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn disk_mass_packings_lie_beside_the_packing_directory() {
+        let dir = Path::new("some/packings");
+        assert_eq!(disk_dir(dir), Path::new("some/packings-disk"));
+        assert_eq!(
+            packing_file(dir, "packing_j_bf025_disk"),
+            Path::new("some/packings-disk/packing_j_bf025_disk.toml")
+        );
+        assert_eq!(
+            packing_file(dir, "packing_j_bf025"),
+            Path::new("some/packings/packing_j_bf025.toml")
+        );
+    }
 }

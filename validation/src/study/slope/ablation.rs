@@ -19,7 +19,7 @@ use crate::scenes::slope::pattern::Pattern;
 use crate::scenes::slope::spec::{RunResult, RunSpec, Scheme};
 use crate::scenes::slope::surface::SurfaceRule;
 use crate::study::packing::design;
-use crate::study::packing::study::GRAVITY;
+use crate::study::packing::study::{DISK_SUFFIX, GRAVITY};
 use crate::study::slope::ensemble::DT_THESIS;
 
 /// The set whose runs most ablations rerun.
@@ -31,23 +31,24 @@ const BREAKABLE_SETS: &[&str] = &["random", "identical-linear"];
 pub const PREFIX: &str = "ablation-";
 
 /// The silent choices of the page's list that have no column, and why; the mass-model
-/// figures from [`mass_readings`].
+/// figures behind the `disk-mass` column's thickness, from [`mass_readings`].
 fn not_ablated() -> String {
     let m = mass_readings();
     format!(
         "\nNot ablated here: **which surface particles get springs** (the 25 % and 50 % \
          patterns take every fourth or second one along x; another spread is another pattern, \
-         not another reading of one); **sphere versus disk mass**: a disk 1 m thick (the \
-         plane-strain convention, and the mass 5.1's figures fit, `reports/errata.md`) of the \
-         largest radius, {r_mm} mm, would sink {disk_1m:.2} r into the floor under its own \
-         weight on Table 4-1's K_n = {kn} N/m (the sphere: {sphere:.4} r), so no heap of such \
-         disks holds; the disk weighs what the sphere does only {thick_mm:.1} mm thick (4 r / \
-         3), and then, with weight growing as r^2 instead of r^3, the heaps are other packings \
-         that would have to be settled anew (with their body-force searches) before any run \
-         could be compared, which the thesis, naming no thickness, gives no ground to choose; \
-         **when the surface is evaluated** (every \
-         0.01 s, as 5.2.2 says; the `linear-rule` column changes the rule and evaluates it \
-         every step).\n",
+         not another reading of one); **when the surface is evaluated** (every 0.01 s, as \
+         5.2.2 says; the `linear-rule` column changes the rule and evaluates it every \
+         step).\n\nThe `disk-mass` column's thickness: a disk 1 m thick (the plane-strain \
+         convention, and the mass 5.1's figures fit, `reports/errata.md`) of the largest \
+         radius, {r_mm} mm, would sink {disk_1m:.2} r into the floor under its own weight on \
+         Table 4-1's K_n = {kn} N/m (the sphere: {sphere:.4} r), so no heap of such disks \
+         holds. A disk of one size weighs what its sphere does {thick_mm:.1} mm thick (4 r / \
+         3); over a packing's sizes the thickness that keeps its total weight, and so its \
+         balance with the drag, is 4/3 sum r^3 / sum r^2 (`packings_disk.md` gives it for \
+         packing (j)). The thesis names no thickness; with it the weights grow as r^2 instead \
+         of r^3, so the packings are settled anew (with their body-force searches) before \
+         the runs are made on them.\n",
         r_mm = design::R_MAX * 1e3,
         kn = Material::table_4_1().kn,
         disk_1m = m.disk_1m_deflection,
@@ -260,6 +261,19 @@ fn singles() -> Vec<Ablation> {
             change: Change::Rerun(|a| {
                 a.readings.net_gap = Some(5e-3);
                 a.pattern == Pattern::Net
+            }),
+        },
+        Ablation {
+            name: "disk-mass",
+            sets: &[SET],
+            study: "sphere mass, m = 4/3 pi r^3 rho (the thesis's numbers), on packings settled \
+                with it",
+            alternative: "disk mass, m = pi r^2 t rho, at the thickness t that gives packing (j) \
+                its sphere weight, on packings (j), (j) + 0.25 m g and (j) + 0.57 m g settled \
+                anew with it (`packings_disk.md`)",
+            change: Change::Rerun(|a| {
+                a.packing.push_str(DISK_SUFFIX);
+                true
             }),
         },
         Ablation {
@@ -719,11 +733,26 @@ mod tests {
         assert!(thesis
             .iter()
             .all(|s| s.scheme == Scheme::Thesis && s.dt == 1e-6 && s.steps() == 3_000_000));
-        // linear-rule, all-particles, drag-per-cm, spring-split, thesis-scheme: every run;
-        // springs-push, wider-net: the net runs; deeper-anchors: none here; the combinations
-        // with all-particles: every run, once each (all-particles+end-value reads
-        // all-particles's).
-        assert_eq!(reruns(&specs, &[]).len(), 5 * 6 + 3 + 3 + 2 * 6);
+        // The disk-mass reruns are the same runs on the disk-mass packings of the same names.
+        let disk = reruns(&specs, &["disk-mass".into()]);
+        assert_eq!(disk.len(), 6, "every run");
+        for (d, s) in disk.iter().zip(&specs) {
+            assert_eq!(d.packing, format!("{}_disk", s.packing));
+            assert_eq!(
+                RunSpec {
+                    packing: s.packing.clone(),
+                    id: s.id.clone(),
+                    set: s.set.clone(),
+                    ..d.clone()
+                },
+                *s
+            );
+        }
+        // linear-rule, all-particles, drag-per-cm, disk-mass, spring-split, thesis-scheme:
+        // every run; springs-push, wider-net: the net runs; deeper-anchors: none here; the
+        // combinations with all-particles: every run, once each (all-particles+end-value
+        // reads all-particles's).
+        assert_eq!(reruns(&specs, &[]).len(), 6 * 6 + 3 + 3 + 2 * 6);
     }
 
     /// The breaking-speed ablations rerun the breakable reinforced runs of the random and

@@ -255,7 +255,9 @@ pub fn is_study_run(spec: &RunSpec) -> bool {
 
 /// What the study page shows: the finished results of `specs` ([`collect`]: all must be
 /// there) and the uncertainty copies and ablation reruns ([`super::ablation::reruns`]) of them
-/// present in any of `dirs`, which the page shows as far as they have run.
+/// present in any of `dirs`, which the page shows as far as they have run (a rerun on a
+/// packing of its own that is not loaded, the disk-mass packings not made yet, counts as not
+/// run).
 pub fn collect_with_copies(
     specs: &[RunSpec],
     packings: &BTreeMap<String, PackingState>,
@@ -266,7 +268,11 @@ pub fn collect_with_copies(
         .into_iter()
         .flatten()
         .collect();
-    copies.extend(super::ablation::reruns(specs, &[]));
+    copies.extend(
+        super::ablation::reruns(specs, &[])
+            .into_iter()
+            .filter(|r| packings.contains_key(&r.packing)),
+    );
     out.extend(
         keyed(&copies, packings)?
             .into_iter()
