@@ -47,10 +47,12 @@ pub fn page(study: &Study, prov: &Provenance, file: &str, prefix: &str) -> Page 
     };
     let disk = match m.mass_model {
         dem_kernel::MassModel::Disk { thickness } if study.options.disk_mass => format!(
-            " **Disk mass (`--disk-mass`): packing (j) and its two body-force packings only, \
-             settled with the mass of disks {} mm thick, the thickness at which (j)'s first \
-             specimen weighs in total what it does with sphere mass; for the `disk-mass` \
-             ablation of `slopes.md`. No stability probe.**",
+            " **Disk mass (`--disk-mass`), for the `disk-mass` ablation of `slopes.md`: the \
+             specimen of the study's packing (j) (its heap search made again with sphere mass, \
+             so the same disks at the same start) settled once with the mass of disks {} mm \
+             thick, the thickness at which it weighs in total what it does with sphere mass, \
+             and its two body-force packings searched anew with that mass. No stability \
+             probe.**",
             f(thickness * 1e3, 3)
         ),
         _ => String::new(),

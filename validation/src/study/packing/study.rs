@@ -5,9 +5,9 @@
 //! seed, so the results do not depend on the thread count.
 //!
 //! With [`Options::disk_mass`], only the identical-particle packings of the `disk-mass`
-//! ablation: packing (j) and its two body-force packings settled anew with disk mass, at the
-//! thickness that gives (j)'s first specimen its sphere weight ([`design::equal_weight_thickness`]),
-//! named with [`DISK_SUFFIX`].
+//! ablation: packing (j)'s specimen and its two body-force packings settled anew with disk
+//! mass, at the thickness that keeps (j)'s weight ([`disk_mass_heap`]), named with
+//! [`DISK_SUFFIX`].
 
 use dem_kernel::{Failure, Material, NoExternal, Particles, SchemeOptions, Setup, Vec2};
 use rayon::prelude::*;
@@ -433,6 +433,54 @@ fn heap(
     Ok(packing)
 }
 
+/// Packing (j) with disk mass ([`Options::disk_mass`]): the study's heap (j) made again (its
+/// search with sphere mass, so the very specimen of `packings/packing_j.toml`), then that
+/// specimen settled once with the mass of disks of the thickness that keeps its total weight
+/// ([`design::equal_weight_thickness`]), so that mass is all that differs.
+fn disk_mass_heap(
+    target: &Target,
+    seed: u64,
+    dt: f64,
+    frames: Option<&mut Vec<Frame>>,
+) -> Result<Packing, String> {
+    let sphere = heap(target, seed, design::material(false), dt, false, None)?;
+    let thickness = design::equal_weight_thickness(sphere.specimen.disks.iter().map(|d| d.r));
+    let material = Material {
+        mass_model: dem_kernel::MassModel::Disk { thickness },
+        ..design::material(false)
+    };
+    let criterion = Criterion::packing(HEAP_T_MIN, T_MAX);
+    let mut f = Vec::new();
+    let (settled, state) = settle_specimen(
+        &sphere.specimen,
+        material,
+        dt,
+        None,
+        &criterion,
+        frames.is_some().then_some(&mut f),
+    )?;
+    if let Some(out) = frames {
+        *out = f;
+    }
+    let measured = Measured::of(&state.particles, &state.walls)?;
+    let kept = *sphere
+        .trials
+        .iter()
+        .find(|t| t.slope_deg == sphere.measured.line.angle_deg())
+        .expect("the kept try is one of the tries");
+    Ok(Packing {
+        tries: 1,
+        trials: vec![Trial {
+            slope_deg: measured.line.angle_deg(),
+            ..kept
+        }],
+        settled,
+        state,
+        measured,
+        ..sphere
+    })
+}
+
 /// The next kappa of a heap from its tries (kappa, settled slope), in terms of the generated
 /// tangent `g = tan(target) / kappa`: once tries lie on both sides of the target, the secant
 /// (regula falsi) on `tan(settled)` against `g` between the closest try above and the closest
@@ -621,12 +669,7 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
         targets = vec![targets[0], targets[9]];
     }
     if options.disk_mass {
-        let j = targets[9];
-        let first = design::heap_specimen(&j, SLOPE_RETENTION, heap_seed(options.seed, &j))
-            .map_err(|e| StudyError(format!("packing (j): {e}")))?;
-        let thickness = design::equal_weight_thickness(first.disks.iter().map(|d| d.r));
-        material.mass_model = dem_kernel::MassModel::Disk { thickness };
-        targets = vec![j];
+        targets = vec![targets[9]];
     }
     let last = targets.len() - 1;
     let mut frames = Vec::new();
@@ -637,8 +680,12 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
             let mut f = Vec::new();
             let record = (k == last).then_some(&mut f);
             let seed = heap_seed(options.seed, t);
-            let p = heap(t, seed, material, dt, options.quick, record)
-                .map_err(|e| format!("packing ({}): {e}", t.label))?;
+            let p = if options.disk_mass {
+                disk_mass_heap(t, seed, dt, record)
+            } else {
+                heap(t, seed, material, dt, options.quick, record)
+            }
+            .map_err(|e| format!("packing ({}): {e}", t.label))?;
             progress(&p.name);
             Ok((p, f))
         })
@@ -652,6 +699,8 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
         packings.push(p);
     }
     let j = packings.last().expect("packing (j)").clone();
+    // The disk-mass heap chose its thickness; the body-force packings settle with it.
+    material = j.state.material;
     let body_forces = || -> Vec<Result<Packing, String>> {
         if options.quick {
             return Vec::new();
