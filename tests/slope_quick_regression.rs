@@ -29,6 +29,7 @@ fn quick_packings() -> &'static BTreeMap<String, PackingState> {
             seed: 1,
             stiff: false,
             quick: true,
+            disk_mass: false,
         };
         let made = packing_study::run(options, &|_| {}).expect("quick packings settle");
         made.packings

@@ -3,6 +3,7 @@
 //! needs from the kernel (its [`Setup`] and its compile-time [`Composition`]).
 
 mod bodies;
+mod bulk;
 mod error;
 mod file;
 mod material;
@@ -60,6 +61,23 @@ pub struct Composition {
     pub dissipative: bool,
 }
 
+/// The file read by the fast path for its bulk ([`bulk::split`]): the entries by the bulk
+/// reader, everything else by the TOML parser, with `particles = []` put first so that the
+/// rest is a whole file and any `particles` or `contacts` it still holds makes the fast path
+/// give up; `None` when anything is not in the fast path's form (the caller then parses the
+/// text whole, which gives the same result or the TOML parser's error).
+fn fast_parse(text: &str) -> Option<file::SceneFile> {
+    let bulk = bulk::split(text)?;
+    let mut file: file::SceneFile =
+        toml::from_str(&format!("particles = []\n{}", bulk.rest)).ok()?;
+    if !file.particles.is_empty() || !file.contacts.is_empty() {
+        return None;
+    }
+    file.particles = bulk.particles;
+    file.contacts = bulk.contacts;
+    Some(file)
+}
+
 impl Scene {
     /// Parses and validates the bytes of a scene file: UTF-8 text (an invalid byte is a
     /// [`SceneError::Syntax`] naming its line and column), then [`Scene::from_toml_str`].
@@ -76,10 +94,13 @@ impl Scene {
 
     /// Parses and validates the text of a scene file.
     pub fn from_toml_str(text: &str) -> Result<Self, SceneError> {
-        let file: file::SceneFile = toml::from_str(text).map_err(|e| {
-            placement::misplaced_key(text, &e)
-                .unwrap_or_else(|| SceneError::Syntax(e.to_string().trim().into()))
-        })?;
+        let file = match fast_parse(text) {
+            Some(file) => file,
+            None => toml::from_str(text).map_err(|e| {
+                placement::misplaced_key(text, &e)
+                    .unwrap_or_else(|| SceneError::Syntax(e.to_string().trim().into()))
+            })?,
+        };
         let is_saved = saved::is_saved_state(&file)?;
         let mut warnings = Vec::new();
         let material = material::material(&file.material, &mut warnings)?;

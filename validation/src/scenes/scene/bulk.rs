@@ -1,0 +1,389 @@
+//! A fast reader for the bulk of a packing file: the `[[particles]]` and `[[contacts]]` entries
+//! as `dem` writes them ([`crate::scenes::packing::file::to_toml`]), one `key = number` per
+//! line (`n = [a, b]` for a contact normal). A general TOML parser spends about 35 us per disk
+//! of a 10^5-disk packing file on them (a quarter of what `dem run` of it takes over 1000
+//! steps); this reader takes a small fraction of that.
+//!
+//! It is a shortcut, never a second grammar: it reads the section only when every line of it is
+//! in the plain form above (a bare key of the entry, a decimal number in TOML's own syntax,
+//! blank lines and whole-line comments), each entry with its required keys once, and the rest
+//! of the file (everything before the first entry and every table after the section) is left
+//! to the TOML parser. Anything else (an inline comment, underscores in a number, `inf`, a
+//! duplicate or unknown key, a missing one, another table between the entries) gives `None`,
+//! and the whole file is then parsed as before, so errors and their messages are the TOML
+//! parser's. Decimal numbers are parsed by Rust's correctly rounded `str::parse`, as the TOML
+//! parser does, so both paths give the same bits (checked in the tests).
+
+use super::file::{ContactFile, Pair, ParticleFile};
+
+/// A file split for the fast path: the text the TOML parser still reads, and the entries.
+pub(super) struct Bulk {
+    /// The file without the entries: the part before them, then any tables after them.
+    pub rest: String,
+    /// The `[[particles]]` entries, in order.
+    pub particles: Vec<ParticleFile>,
+    /// The `[[contacts]]` entries, in order.
+    pub contacts: Vec<ContactFile>,
+}
+
+/// The entry being read.
+enum Entry {
+    Particle(ParticleKeys),
+    Contact(ContactKeys),
+}
+
+/// The keys of a `[[particles]]` entry as read (`None`: not given).
+#[derive(Default)]
+struct ParticleKeys {
+    x: Option<f64>,
+    y: Option<f64>,
+    r: Option<f64>,
+    vx: Option<f64>,
+    vy: Option<f64>,
+    omega: Option<f64>,
+    theta: Option<f64>,
+}
+
+/// The keys of a `[[contacts]]` entry as read.
+#[derive(Default)]
+struct ContactKeys {
+    i: Option<usize>,
+    j: Option<usize>,
+    wall: Option<usize>,
+    f_n: Option<f64>,
+    f_t: Option<f64>,
+    n: Option<[toml::Value; 2]>,
+}
+
+/// Sets `slot` once; `None` for a key given twice.
+fn once<T>(slot: &mut Option<T>, value: T) -> Option<()> {
+    slot.is_none().then(|| *slot = Some(value))
+}
+
+impl Entry {
+    /// Reads `key = value` into the entry; `None` for anything the fast path does not take.
+    fn set(&mut self, key: &str, value: &str) -> Option<()> {
+        match self {
+            Entry::Particle(p) => {
+                let slot = match key {
+                    "x" => &mut p.x,
+                    "y" => &mut p.y,
+                    "r" => &mut p.r,
+                    "vx" => &mut p.vx,
+                    "vy" => &mut p.vy,
+                    "omega" => &mut p.omega,
+                    "theta" => &mut p.theta,
+                    _ => return None,
+                };
+                once(slot, number(value)?)
+            }
+            Entry::Contact(c) => match key {
+                "i" => once(&mut c.i, index(value)?),
+                "j" => once(&mut c.j, index(value)?),
+                "wall" => once(&mut c.wall, index(value)?),
+                "f_n" => once(&mut c.f_n, number(value)?),
+                "f_t" => once(&mut c.f_t, number(value)?),
+                "n" => once(&mut c.n, pair(value)?),
+                _ => None,
+            },
+        }
+    }
+
+    /// The finished entry, or `None` when a required key is missing.
+    fn finish(self, bulk: &mut Bulk) -> Option<()> {
+        match self {
+            Entry::Particle(p) => bulk.particles.push(ParticleFile {
+                x: p.x?,
+                y: p.y?,
+                r: p.r?,
+                vx: p.vx.unwrap_or_default(),
+                vy: p.vy.unwrap_or_default(),
+                omega: p.omega.unwrap_or_default(),
+                theta: p.theta.unwrap_or_default(),
+            }),
+            Entry::Contact(c) => bulk.contacts.push(ContactFile {
+                i: c.i?,
+                j: c.j,
+                wall: c.wall,
+                f_n: c.f_n?,
+                f_t: c.f_t?,
+                n: Pair(c.n?.into()),
+            }),
+        }
+        Some(())
+    }
+}
+
+/// Whether `s` is one or more ASCII digits.
+fn digits(s: &str) -> bool {
+    !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit())
+}
+
+/// Whether `s` is a TOML decimal integer without sign or underscores: `0` or no leading zero.
+fn plain_integer(s: &str) -> bool {
+    digits(s) && (s == "0" || !s.starts_with('0'))
+}
+
+/// A TOML number in the plain decimal forms, as its integer (`.0` false) or float (`.0`
+/// true) reading: `[+-]? int (. digits)? ([eE] [+-]? digits)?`, int without leading zeros.
+/// `None` for every other form (underscores, `inf`, `nan`, hexadecimal) and for integers the
+/// TOML parser would read as i64 but might overflow.
+fn lex(s: &str) -> Option<(f64, bool)> {
+    let unsigned = s.strip_prefix(['+', '-']).unwrap_or(s);
+    let (mantissa, exponent) = match unsigned.find(['e', 'E']) {
+        Some(k) => (&unsigned[..k], Some(&unsigned[k + 1..])),
+        None => (unsigned, None),
+    };
+    let (int, frac) = match mantissa.split_once('.') {
+        Some((int, frac)) => (int, Some(frac)),
+        None => (mantissa, None),
+    };
+    let exponent_ok = exponent.is_none_or(|e| digits(e.strip_prefix(['+', '-']).unwrap_or(e)));
+    if !plain_integer(int) || !frac.is_none_or(digits) || !exponent_ok {
+        return None;
+    }
+    let float = frac.is_some() || exponent.is_some();
+    // An integer of up to 15 digits fits i64 and converts to f64 exactly as it parses.
+    if !float && int.len() > 15 {
+        return None;
+    }
+    Some((s.parse().ok()?, float))
+}
+
+/// A float key's value (TOML integers read as floats, as serde does).
+fn number(s: &str) -> Option<f64> {
+    lex(s).map(|(x, _)| x)
+}
+
+/// An index key's value: a plain non-negative integer.
+fn index(s: &str) -> Option<usize> {
+    (plain_integer(s) && s.len() <= 15).then(|| s.parse().ok())?
+}
+
+/// `[a, b]` as the two TOML values the validator reads ([`Pair`]): integers stay integers.
+fn pair(s: &str) -> Option<[toml::Value; 2]> {
+    let inner = s.strip_prefix('[')?.strip_suffix(']')?;
+    let (a, b) = inner.split_once(',')?;
+    let value = |t: &str| {
+        let t = t.trim_matches([' ', '\t']);
+        lex(t).map(|(x, float)| {
+            if float {
+                toml::Value::Float(x)
+            } else {
+                toml::Value::Integer(x as i64)
+            }
+        })
+    };
+    Some([value(a)?, value(b)?])
+}
+
+/// Splits `text` for the fast path (see the module documentation); `None`: parse it whole.
+pub(super) fn split(text: &str) -> Option<Bulk> {
+    let header = |line: &str| matches!(line, "[[particles]]" | "[[contacts]]");
+    let mut offset = 0;
+    let mut start = None;
+    for line in text.split_inclusive('\n') {
+        if header(line.trim_end_matches(['\n', '\r'])) {
+            start = Some(offset);
+            break;
+        }
+        offset += line.len();
+    }
+    let start = start?;
+    let mut bulk = Bulk {
+        rest: text[..start].to_string(),
+        particles: Vec::new(),
+        contacts: Vec::new(),
+    };
+    let mut entry: Option<Entry> = None;
+    let mut offset = start;
+    for line in text[start..].split_inclusive('\n') {
+        let plain = line.trim_end_matches(['\n', '\r']);
+        let trimmed = plain.trim_matches([' ', '\t']);
+        if trimmed.is_empty() || trimmed.starts_with('#') {
+            offset += line.len();
+            continue;
+        }
+        let next = match plain {
+            "[[particles]]" => Some(Entry::Particle(ParticleKeys::default())),
+            "[[contacts]]" => Some(Entry::Contact(ContactKeys::default())),
+            _ => None,
+        };
+        if let Some(next) = next {
+            if let Some(done) = entry.replace(next) {
+                done.finish(&mut bulk)?;
+            }
+        } else if trimmed.starts_with('[') {
+            // Another table: it and everything after it go to the TOML parser.
+            break;
+        } else {
+            let (key, value) = trimmed.split_once('=')?;
+            entry.as_mut()?.set(
+                key.trim_matches([' ', '\t']),
+                value.trim_matches([' ', '\t']),
+            )?;
+        }
+        offset += line.len();
+    }
+    if let Some(done) = entry {
+        done.finish(&mut bulk)?;
+    }
+    bulk.rest.push_str(&text[offset..]);
+    Some(bulk)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{fast_parse, file::SceneFile};
+    use proptest::prelude::*;
+
+    /// A small packing file in the writer's form: the head, three particles, a pair and a wall
+    /// contact, and a table after them.
+    fn packing(particles: &str, contacts: &str, tail: &str) -> String {
+        format!(
+            "# a packing\nformat_version = 2\nparticle_count = 3\ncontact_count = 2\n\
+             gravity = [0.0, -9.81]\n\n[material]\nkn = 200.0\n\n[time]\ndt = 1e-5\n\n\
+             [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\n{particles}{contacts}{tail}"
+        )
+    }
+
+    fn particle(x: &str) -> String {
+        format!("[[particles]]\nx = {x}\ny = 0.02\nr = 0.01\nvx = 0.0\nvy = -1.5e-5\nomega = 0.0\ntheta = 0.0\n\n")
+    }
+
+    const CONTACTS: &str = "[[contacts]]\ni = 0\nj = 1\nf_n = -0.5\nf_t = 0.0\nn = [1.0, -0.0]\n\n\
+                            [[contacts]]\ni = 2\nwall = 0\nf_n = -0.25\nf_t = 0.125\nn = [0.0, 1.0]\n";
+
+    fn standard(x: &str, tail: &str) -> String {
+        let ps: String = [x, "0.05", "0.08"].iter().map(|x| particle(x)).collect();
+        packing(&ps, CONTACTS, tail)
+    }
+
+    /// When the fast path reads `text`, it reads what the TOML parser reads, to the bit
+    /// (`Debug` of an f64 is its shortest round-trip form, and tells -0.0 from 0.0).
+    fn agree(text: &str) -> bool {
+        let Some(fast) = fast_parse(text) else {
+            return false;
+        };
+        let whole: SceneFile = toml::from_str(text)
+            .unwrap_or_else(|e| panic!("the fast path read what TOML rejects ({e}):\n{text}"));
+        assert_eq!(format!("{fast:?}"), format!("{whole:?}"), "{text}");
+        true
+    }
+
+    #[test]
+    fn the_writers_form_takes_the_fast_path_and_reads_as_toml_does() {
+        assert!(agree(&standard("0.019320099302471722", "")));
+        assert!(agree(&standard("0.02", "\n[settle]\ncheck_every = 0.01\n")));
+        // TOML's other plain number forms, integers read as floats, and CRLF line ends.
+        for x in [
+            "1",
+            "+1.5",
+            "-0.0",
+            "1e5",
+            "1E-05",
+            "2.5e+3",
+            "0",
+            "123456789012345",
+        ] {
+            assert!(agree(&standard(x, "")), "{x}");
+        }
+        assert!(agree(&standard("0.02", "").replace('\n', "\r\n")));
+        assert!(agree(&standard("0.02", "").replace("\ny = ", "\n  y  =  ")));
+        assert!(agree(
+            &standard("0.02", "").replace("n = [1.0, -0.0]", "n = [1, 0]")
+        ));
+        assert!(agree(
+            &standard("0.02", "").replace("f_t = 0.0\n", "# c\nf_t = 0.0\n")
+        ));
+        // Entries of both arrays in any order.
+        assert!(agree(&standard(
+            "0.02",
+            "\n[[particles]]\nx = 1.0\ny = 1.0\nr = 0.01\n"
+        )));
+    }
+
+    /// Every form the fast path does not take is left to the TOML parser: the fast path gives
+    /// up (and never reads a value the TOML parser would not).
+    #[test]
+    fn other_forms_are_left_to_the_toml_parser() {
+        let base = standard("0.02", "");
+        let declined = [
+            base.replace("x = 0.02", "x = 0.0_2"),
+            base.replace("x = 0.02", "x = 0.02 # inline"),
+            base.replace("x = 0.02", "x = 01.5"),
+            base.replace("x = 0.02", "x = .5"),
+            base.replace("x = 0.02", "x = 5."),
+            base.replace("x = 0.02", "x = inf"),
+            base.replace("x = 0.02", "x = nan"),
+            base.replace("x = 0.02", "x = \"0.02\""),
+            base.replace("x = 0.02", "x = 1234567890123456"),
+            base.replace("x = 0.02", "x = 0.02\nx = 0.03"),
+            base.replace("x = 0.02", "z = 0.02"),
+            base.replacen("r = 0.01\n", "", 1),
+            base.replace("i = 0\n", "i = -1\n"),
+            base.replace("i = 0\n", "i = 0x1\n"),
+            base.replace("n = [1.0, -0.0]", "n = [1.0, -0.0, 2.0]"),
+            base.replace("n = [1.0, -0.0]", "n = [1.0]"),
+            // The entries split by another table: that table and all after it go to the TOML
+            // parser, which then holds entries too.
+            standard(
+                "0.02",
+                "\n[settle]\n\n[[particles]]\nx = 1.0\ny = 1.0\nr = 0.01\n",
+            ),
+            standard(
+                "0.02",
+                "\n[settle]\n\n[[contacts]]\ni = 0\nj = 2\nf_n = 0.0\nf_t = 0.0\nn = [1.0, 0.0]\n",
+            ),
+            base.replace("[material]", "particles = []\n[material]"),
+        ];
+        for text in &declined {
+            assert!(!agree(text), "taken by the fast path:\n{text}");
+        }
+        // Indented or spaced headers: either path, the same result.
+        for text in [
+            base.replacen("[[particles]]", "[[ particles ]]", 1),
+            base.replace("[[contacts]]", "  [[contacts]]"),
+        ] {
+            let _ = agree(&text);
+        }
+    }
+
+    /// The committed packing files (the study's, and the bench scene's form) take the fast
+    /// path and read as the TOML parser reads them.
+    #[test]
+    fn committed_packing_files_take_the_fast_path() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../packings");
+        let mut read = 0;
+        for entry in std::fs::read_dir(&dir).expect("packings/") {
+            let path = entry.expect("an entry").path();
+            if path.extension().is_some_and(|e| e == "toml") {
+                let text = std::fs::read_to_string(&path).expect("a packing file");
+                assert!(agree(&text), "{}", path.display());
+                read += 1;
+            }
+        }
+        assert_eq!(read, 12);
+    }
+
+    proptest! {
+        /// Any finite values in the writer's `{:?}` form read to the same bits on both paths.
+        #[test]
+        fn written_values_read_back_to_the_same_bits(
+            bits in proptest::collection::vec(any::<u64>(), 5),
+            i in 0usize..1_000_000,
+        ) {
+            let v: Vec<f64> = bits
+                .iter()
+                .map(|&b| f64::from_bits(b))
+                .map(|x| if x.is_finite() { x } else { 0.5 })
+                .collect();
+            let text = standard(&format!("{:?}", v[0]), "")
+                .replace("vy = -1.5e-5", &format!("vy = {:?}", v[1]))
+                .replace("f_n = -0.5", &format!("f_n = {:?}", v[2]))
+                .replace("n = [1.0, -0.0]", &format!("n = [{:?}, {:?}]", v[3], v[4]))
+                .replace("i = 2\n", &format!("i = {i}\n"));
+            prop_assert!(agree(&text));
+        }
+    }
+}
