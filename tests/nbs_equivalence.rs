@@ -2,9 +2,10 @@
 //! exactly the overlapping pairs that the all-pairs reference finds, over random polydisperse
 //! scenes, and a simulation driven by it is bitwise identical to one driven by all pairs.
 
+use dem_kernel::contact::store::SpringHistory;
 use dem_kernel::{
     AllPairs, Coulomb, Material, Nbs, PairDetector, Particles, SchemeOptions, Setup, Simulation,
-    Vec2, Wall,
+    Skin, Vec2, Wall,
 };
 use proptest::prelude::*;
 
@@ -283,4 +284,57 @@ fn simulation_with_nbs_is_bitwise_identical_to_all_pairs() {
         "the scene has lasting contacts ({max_pairs})"
     );
     assert!(sliding_or_sticking > 0, "tangential history was exercised");
+}
+
+/// Behind a skin the pair list and each wall's candidates are kept between rebuilds; the run
+/// is bitwise the one with every pair and every disk examined every step, wall contacts
+/// included, while disks fall onto the floor and sides (skins of 5 and 1 mm: lists kept for
+/// several steps, and for a few).
+#[test]
+fn simulation_behind_a_skin_is_bitwise_identical_to_all_pairs() {
+    fn state(p: &Particles) -> Vec<u64> {
+        (0..p.len())
+            .flat_map(|i| [p.pos[i].x, p.pos[i].y, p.vel[i].x, p.omega[i]].map(f64::to_bits))
+            .collect()
+    }
+    fn bits((w, i, h): (usize, usize, &SpringHistory)) -> (usize, usize, u64, u64) {
+        (w, i, h.f_n.to_bits(), h.f_t.to_bits())
+    }
+    for skin in [5e-3, 1e-3] {
+        let setup = settling_setup();
+        let mut a = Simulation::builder(setup.clone())
+            .detector(Skin::new(Nbs::default(), skin))
+            .law(Coulomb)
+            .build();
+        let mut b = Simulation::builder(setup)
+            .detector(AllPairs)
+            .law(Coulomb)
+            .build();
+        let mut wall_contacts = std::collections::BTreeSet::new();
+        for step in 0..2000 {
+            a.step().unwrap();
+            b.step().unwrap();
+            assert_eq!(
+                state(a.particles()),
+                state(b.particles()),
+                "skin {skin}: states differ after step {step}"
+            );
+            let wa: Vec<_> = a.wall_contact_list().map(bits).collect();
+            let wb: Vec<_> = b.wall_contact_list().map(bits).collect();
+            assert_eq!(
+                wa, wb,
+                "skin {skin}: wall contacts differ after step {step}"
+            );
+            wall_contacts.extend(wa.iter().map(|c| (c.0, c.1)));
+        }
+        let (builds, calls) = a.detector().builds_and_calls();
+        assert!(
+            builds > 1 && builds < calls / 2,
+            "{builds} builds in {calls} steps"
+        );
+        assert!(
+            wall_contacts.len() > 10,
+            "disks came onto the walls: {wall_contacts:?}"
+        );
+    }
 }

@@ -27,6 +27,14 @@ pub trait PairDetector: Send {
     fn give_back(&mut self, list: &mut Vec<(u32, u32)>) {
         let _ = list;
     }
+
+    /// For a detector that keeps its list between calls ([`crate::Skin`]): the number of the
+    /// last build and the skin `s`, a promise that since the positions of that build no
+    /// particle has moved by `s / 2` or more (as of the last call). The wall pass keeps its
+    /// candidates on the same promise. `None` (the default): no such promise.
+    fn kept_since(&self) -> Option<(u64, f64)> {
+        None
+    }
 }
 
 /// No disk-disk contacts: for scenes of one disk and walls.

@@ -15,7 +15,7 @@ use crate::cycle::pairs::{self, PairPool};
 use crate::cycle::positions::advance_positions;
 use crate::cycle::record::{ContactInput, ContactOutput};
 use crate::cycle::start::start_contacts;
-use crate::cycle::walls;
+use crate::cycle::walls::{self, WallCandidates};
 use crate::detect::PairDetector;
 use crate::external::ExternalForces;
 use crate::guard::Failure;
@@ -84,6 +84,7 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
     ledger: L,
     histories: Histories,
     candidates: Vec<(u32, u32)>,
+    wall_candidates: WallCandidates,
     force: Vec<Vec2>,
     torque: Vec<f64>,
     external_force: Vec<Vec2>,
@@ -117,6 +118,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             ledger,
             histories: Histories::default(),
             candidates: Vec::new(),
+            wall_candidates: WallCandidates::default(),
             force: vec![Vec2::zeros(); n],
             torque: if T::ACTIVE { vec![0.0; n] } else { Vec::new() },
             external_force: if E::ACTIVE {
@@ -304,7 +306,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             self.detector.give_back(&mut self.candidates);
         }
         if !self.walls.is_empty() {
-            too_deep = too_deep.or(walls::pass::<T, L, DEFERRED>(&input, &self.walls, &mut out));
+            let walls = (
+                &self.walls[..],
+                &mut self.wall_candidates,
+                self.detector.kept_since(),
+            );
+            too_deep = too_deep.or(walls::pass::<T, L, DEFERRED>(&input, walls, &mut out));
         }
         too_deep
     }

@@ -134,6 +134,12 @@ impl<D: PairDetector> PairDetector for Skin<D> {
             self.lent = false;
         }
     }
+
+    /// The list holds while no particle moved [`REBUILD_FRACTION`] `s` (< `s / 2`) since its
+    /// build.
+    fn kept_since(&self) -> Option<(u64, f64)> {
+        (self.builds > 0).then_some((self.builds, self.skin))
+    }
 }
 
 #[cfg(test)]

@@ -1,7 +1,12 @@
-//! Stage 2 for disk-wall contacts: every disk touching every wall (there are few walls, so no
-//! detection), resolved and recorded ([`super::record`]) in key order (wall, then disk).
+//! Stage 2 for disk-wall contacts: every disk touching every wall, resolved and recorded
+//! ([`super::record`]) in key order (wall, then disk). The disks examined are each wall's
+//! [`WallCandidates`]: behind the pair detector's skin, those within `r + s / 2` of the wall at
+//! the skin's last build (a wall's distance changes by at most a disk's displacement, which
+//! stays below `s / 2` until the skin rebuilds), so a settled packing scans its walls once
+//! instead of every step; without a skin, every disk, every step.
 //!
-//! Inputs: [`ContactInput`] and the walls. Outputs: [`ContactOutput`], with the wall
+//! Inputs: [`ContactInput`], the walls and the detector's promise
+//! ([`crate::detect::PairDetector::kept_since`]). Outputs: [`ContactOutput`], with the wall
 //! histories merged, and the first disk whose centre reached a wall (an overlap of
 //! [`MAX_OVERLAP_FRACTION`] of its radius).
 
@@ -15,17 +20,58 @@ use crate::ledger::EnergyLedger;
 use crate::particles::Particles;
 use crate::wall::Wall;
 
+/// The disks that may touch each wall, in increasing order, and the skin build they hold for.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct WallCandidates {
+    lists: Vec<Vec<u32>>,
+    /// The detector's build they were made at, for `particles` disks.
+    made_at: Option<(u64, usize)>,
+}
+
+impl WallCandidates {
+    /// Makes the lists anew unless they were made at the detector's current build (`kept`,
+    /// [`crate::detect::PairDetector::kept_since`]) for as many disks: with a skin `s`, every
+    /// disk within `r + s / 2` of each wall; without one, every disk.
+    fn refresh(&mut self, p: &Particles, walls: &[Wall], kept: Option<(u64, f64)>) {
+        let current = kept.map(|(build, _)| (build, p.len()));
+        if current.is_some() && current == self.made_at && self.lists.len() == walls.len() {
+            return;
+        }
+        self.made_at = current;
+        self.lists.resize_with(walls.len(), Vec::new);
+        for (list, wall) in self.lists.iter_mut().zip(walls) {
+            list.clear();
+            match kept {
+                Some((_, skin)) => list.extend(
+                    (0..p.len())
+                        .filter(|&i| wall.distance(p.pos[i]) < p.radius[i] + 0.5 * skin)
+                        .map(|i| i as u32),
+                ),
+                None => list.extend(0..p.len() as u32),
+            }
+        }
+    }
+}
+
 /// The wall contacts, recorded into `out`; returns the first disk (in key order) of a contact
-/// deeper than allowed.
+/// deeper than allowed. `kept` is the pair detector's promise, for `candidates`.
 pub(crate) fn pass<T: TangentialLaw, L: EnergyLedger, const DEFERRED: bool>(
     input: &ContactInput,
-    walls: &[Wall],
+    (walls, candidates, kept): (&[Wall], &mut WallCandidates, Option<(u64, f64)>),
     out: &mut ContactOutput<L>,
 ) -> Option<usize> {
     let p = input.particles;
     let mut too_deep = None;
     out.histories.walls.begin();
-    each_touching(p, walls, |w, i, geo| {
+    candidates.refresh(p, walls, kept);
+    let touching = walls.iter().zip(&candidates.lists).enumerate();
+    let touching = touching.flat_map(|(w, (wall, list))| {
+        list.iter().filter_map(move |&i| {
+            let i = i as usize;
+            ContactGeometry::wall(p.pos[i], p.radius[i], wall).map(|geo| (w, i, geo))
+        })
+    });
+    touching.for_each(|(w, i, geo)| {
         let r = p.radius[i];
         if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * r {
             too_deep = Some(i);
@@ -45,7 +91,7 @@ pub(crate) fn pass<T: TangentialLaw, L: EnergyLedger, const DEFERRED: bool>(
 }
 
 /// Calls `f(w, i, geometry)` for every disk `i` touching wall `w`, in key order (wall, then
-/// disk): the wall pass and the contacts started at t = 0 ([`super::start`]).
+/// disk), scanning every disk: the contacts started at t = 0 ([`super::start`]).
 #[inline(always)]
 pub(crate) fn each_touching(
     p: &Particles,
@@ -82,7 +128,11 @@ mod tests {
         let inp = input(&p, &physics);
         let mut s = Scratch::new(2);
         assert_eq!(
-            pass::<Frictionless, _, false>(&inp, &[floor], &mut s.output()),
+            pass::<Frictionless, _, false>(
+                &inp,
+                (&[floor], &mut WallCandidates::default(), None),
+                &mut s.output()
+            ),
             None
         );
         assert_eq!(s.force[0].x, 0.0);
@@ -96,7 +146,11 @@ mod tests {
         let inp = input(&q, &physics);
         let mut s = Scratch::new(2);
         assert_eq!(
-            pass::<Frictionless, _, false>(&inp, &[floor], &mut s.output()),
+            pass::<Frictionless, _, false>(
+                &inp,
+                (&[floor], &mut WallCandidates::default(), None),
+                &mut s.output()
+            ),
             Some(1)
         );
     }
