@@ -15,6 +15,7 @@ use crate::cycle::pairs::{self, PairPool};
 use crate::cycle::positions::advance_positions;
 use crate::cycle::record::{ContactInput, ContactOutput};
 use crate::cycle::start::start_contacts;
+use crate::cycle::threaded_update::{update_and_advance, MIN_THREADED_PARTICLES};
 use crate::cycle::walls::{self, WallCandidates};
 use crate::detect::PairDetector;
 use crate::external::ExternalForces;
@@ -215,6 +216,8 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 .accumulate(now, &self.particles, &mut self.external_force);
         }
         // 4. Newton's law, central difference with global damping.
+        let threaded_updates =
+            !implicit && self.pool.is_some() && self.particles.len() >= MIN_THREADED_PARTICLES;
         if implicit {
             let step = ImplicitStep {
                 external: &self.external_force,
@@ -245,10 +248,19 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 external: &self.external_force,
                 gravity: self.gravity,
             };
-            explicit_velocities::<T, E>(&mut self.particles, &loads, update);
+            match self.pool.as_ref().filter(|_| threaded_updates) {
+                Some(pool) => {
+                    // 4. and 5. together, by ranges of particles on the pool.
+                    let step = (update, self.dt, self.steps_done + 1);
+                    update_and_advance::<T, E>(pool, &mut self.particles, &loads, step)?;
+                }
+                None => explicit_velocities::<T, E>(&mut self.particles, &loads, update),
+            }
         }
         // 5. Positions and the guard rails.
-        advance_positions(&mut self.particles, self.dt, self.steps_done + 1)?;
+        if !threaded_updates {
+            advance_positions(&mut self.particles, self.dt, self.steps_done + 1)?;
+        }
         self.ledger.end_step(
             &self.particles,
             &self.external_force,

@@ -32,19 +32,43 @@ pub(crate) fn explicit_velocities<T: TangentialLaw, E: ExternalForces>(
     loads: &Loads,
     update: DampedUpdate,
 ) {
-    for i in 0..p.len() {
+    let inertial = Inertial {
+        mass: &p.mass,
+        inertia: &p.inertia,
+    };
+    update_range::<T, E>(&mut p.vel, &mut p.omega, &inertial, loads, update, 0);
+}
+
+/// The masses and moments of inertia, indexed by particle.
+pub(crate) struct Inertial<'a> {
+    pub mass: &'a [f64],
+    pub inertia: &'a [f64],
+}
+
+/// The update of the particles `first..first + vel.len()` (`vel` and `omega` their slices;
+/// `inertial` and `loads` indexed by particle).
+pub(crate) fn update_range<T: TangentialLaw, E: ExternalForces>(
+    vel: &mut [Vec2],
+    omega: &mut [f64],
+    inertial: &Inertial,
+    loads: &Loads,
+    update: DampedUpdate,
+    first: usize,
+) {
+    for (k, (v, w)) in vel.iter_mut().zip(omega.iter_mut()).enumerate() {
+        let i = first + k;
         let mut f = loads.force[i];
         if E::ACTIVE {
             f += loads.external[i];
         }
-        p.vel[i] = update.velocity(p.vel[i], f / p.mass[i] + loads.gravity);
+        *v = update.velocity(*v, f / inertial.mass[i] + loads.gravity);
         // Without a tangential law there is no torque (0 / I = 0: no division needed).
         let spin = if T::ACTIVE {
-            loads.torque[i] / p.inertia[i]
+            loads.torque[i] / inertial.inertia[i]
         } else {
             0.0
         };
-        p.omega[i] = update.spin(p.omega[i], spin);
+        *w = update.spin(*w, spin);
     }
 }
 

@@ -10,7 +10,10 @@
 //! 3. external forces: [`crate::external::ExternalForces::accumulate`];
 //! 4. velocities: [`explicit_velocities`] (the closed-form update of section 3.7) or
 //!    [`implicit_velocities`] (implicit dashpots with status rounds, [`crate::implicit`]);
-//! 5. positions and the guard rails on the new state: [`positions`].
+//! 5. positions and the guard rails on the new state: [`positions`];
+//!
+//! with a pool and enough particles, stages 4 and 5 of the explicit scheme run together by
+//! ranges of particles on it ([`threaded_update`]).
 
 pub(crate) mod explicit_velocities;
 pub(crate) mod implicit_velocities;
@@ -18,4 +21,5 @@ pub(crate) mod pairs;
 pub(crate) mod positions;
 pub(crate) mod record;
 pub(crate) mod start;
+pub(crate) mod threaded_update;
 pub(crate) mod walls;

@@ -144,6 +144,12 @@ impl PairPool {
         self.threads
     }
 
+    /// Runs `work` on the pool (for the other stages that share it,
+    /// [`super::threaded_update`]).
+    pub fn install<R: Send>(&self, work: impl FnOnce() -> R + Send) -> R {
+        self.pool.install(work)
+    }
+
     /// Cuts the particles into ranges of about equal candidate counts (a range starts at the
     /// first candidate of its i; the last one ends at particle `n`).
     fn cut(&mut self, candidates: &[(u32, u32)], n: usize) {

@@ -6,6 +6,7 @@
 //! orientations, or the failure.
 
 use crate::guard::{Failure, MAX_STEP_FRACTION};
+use crate::math::Vec2;
 use crate::particles::Particles;
 
 /// Advances `p` by `dt`; `steps_after` (the steps taken once this one is done) dates a
@@ -15,38 +16,94 @@ pub(crate) fn advance_positions(
     dt: f64,
     steps_after: u64,
 ) -> Result<(), Failure> {
-    // Checked per particle with two compares; the first offender (lowest index) is reported.
-    let mut non_finite = None;
-    let mut too_fast = None;
-    for i in 0..p.len() {
-        let (v, w) = (p.vel[i], p.omega[i]);
-        p.pos[i] += v * dt;
-        p.theta[i] += w * dt;
-        let reach = MAX_STEP_FRACTION * p.radius[i];
-        if !(p.pos[i].x + p.pos[i].y + v.x + v.y + w + p.theta[i]).is_finite() {
-            non_finite = non_finite.or(Some(i));
-        } else if v.norm_squared() * (dt * dt) > reach * reach {
-            too_fast = too_fast.or(Some(i));
+    let moving = Moving {
+        vel: &p.vel,
+        omega: &p.omega,
+        radius: &p.radius,
+    };
+    let found = advance_range(&mut p.pos, &mut p.theta, &moving, dt);
+    found.report(p, dt, steps_after)
+}
+
+/// What a range of particles moves with: their half-step velocities and radii.
+pub(crate) struct Moving<'a> {
+    pub vel: &'a [Vec2],
+    pub omega: &'a [f64],
+    pub radius: &'a [f64],
+}
+
+/// The first particle (lowest index) of a range that left the guard rails, by kind.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Offenders {
+    non_finite: Option<usize>,
+    too_fast: Option<usize>,
+}
+
+impl Offenders {
+    /// The first offenders of two ranges together (the lowest index of each kind).
+    pub fn and(self, other: Offenders) -> Offenders {
+        let first = |a: Option<usize>, b: Option<usize>| match (a, b) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            _ => a.or(b),
+        };
+        Offenders {
+            non_finite: first(self.non_finite, other.non_finite),
+            too_fast: first(self.too_fast, other.too_fast),
         }
     }
-    if let Some(i) = non_finite {
-        let quantity = if (p.vel[i].x + p.vel[i].y + p.omega[i]).is_finite() {
-            "position"
-        } else {
-            "velocity"
-        };
-        return Err(Failure::at_step("non_finite", i, quantity, steps_after, dt));
+
+    /// The offenders of a range read from `first` on, renumbered from particle `first`.
+    pub fn shifted(self, first: usize) -> Offenders {
+        Offenders {
+            non_finite: self.non_finite.map(|i| i + first),
+            too_fast: self.too_fast.map(|i| i + first),
+        }
     }
-    match too_fast {
-        Some(i) => Err(Failure::at_step(
-            "too_fast",
-            i,
-            "displacement per step",
-            steps_after,
-            dt,
-        )),
-        None => Ok(()),
+
+    /// The failure to report, the first non-finite particle before the first too fast one.
+    pub fn report(self, p: &Particles, dt: f64, steps_after: u64) -> Result<(), Failure> {
+        if let Some(i) = self.non_finite {
+            let quantity = if (p.vel[i].x + p.vel[i].y + p.omega[i]).is_finite() {
+                "position"
+            } else {
+                "velocity"
+            };
+            return Err(Failure::at_step("non_finite", i, quantity, steps_after, dt));
+        }
+        match self.too_fast {
+            Some(i) => Err(Failure::at_step(
+                "too_fast",
+                i,
+                "displacement per step",
+                steps_after,
+                dt,
+            )),
+            None => Ok(()),
+        }
     }
+}
+
+/// `P += V dT`, `theta += omega dT` for a range of particles (`pos`, `theta` and `moving`
+/// its slices; the offenders numbered within it), checked per particle with two compares.
+pub(crate) fn advance_range(
+    pos: &mut [Vec2],
+    theta: &mut [f64],
+    moving: &Moving,
+    dt: f64,
+) -> Offenders {
+    let mut found = Offenders::default();
+    for (i, (x, angle)) in pos.iter_mut().zip(theta.iter_mut()).enumerate() {
+        let (v, w) = (moving.vel[i], moving.omega[i]);
+        *x += v * dt;
+        *angle += w * dt;
+        let reach = MAX_STEP_FRACTION * moving.radius[i];
+        if !(x.x + x.y + v.x + v.y + w + *angle).is_finite() {
+            found.non_finite = found.non_finite.or(Some(i));
+        } else if v.norm_squared() * (dt * dt) > reach * reach {
+            found.too_fast = found.too_fast.or(Some(i));
+        }
+    }
+    found
 }
 
 #[cfg(test)]
