@@ -57,6 +57,42 @@ fn not_ablated() -> String {
     )
 }
 
+/// The slopes the disk-mass packings settled at against the study's packings' (empty before
+/// their reruns exist): they are other packings of the same disks, so the `disk-mass` column
+/// moves by what resettling moves too, which the copies (of one packing) do not measure.
+fn resettled(all: &[RunResult]) -> String {
+    let slopes = |set: &str| -> Vec<(String, f64)> {
+        let mut v: Vec<(String, f64)> = all
+            .iter()
+            .filter(|r| r.spec.set == set && r.spec.perturbation.is_none())
+            .map(|r| (r.spec.packing.clone(), r.slope_deg))
+            .collect();
+        v.sort_by(|a, b| a.0.cmp(&b.0));
+        v.dedup_by(|a, b| a.0 == b.0);
+        v
+    };
+    let disk = slopes(&format!("{PREFIX}disk-mass"));
+    let study = slopes(SET);
+    let pairs: Vec<String> = disk
+        .iter()
+        .filter_map(|(name, d)| {
+            let own = name.strip_suffix(DISK_SUFFIX)?;
+            let (_, s) = study.iter().find(|(n, _)| n == own)?;
+            Some(format!("{own} {d:.2} deg (sphere mass {s:.2})"))
+        })
+        .collect();
+    if pairs.is_empty() {
+        return String::new();
+    }
+    format!(
+        "\nThe disk-mass packings settled at: {}. They are other packings of the same disks \
+         from the same start, so the `disk-mass` column moves each finding by what resettling \
+         moves it too, which the copies' spread (one packing, perturbed) does not measure: \
+         its shifts are mass and resettling together.\n",
+        pairs.join(", ")
+    )
+}
+
 /// What each mass model implies for the largest disk of the packings under Table 4-1's
 /// stiffness: its static deflection `m g / K_n` on the floor over its radius.
 struct MassReadings {
@@ -633,6 +669,7 @@ pub fn section(all: &[RunResult]) -> String {
     }
     out.push_str(&list.render());
     out.push_str(&not_ablated());
+    out.push_str(&resettled(all));
     out.push('\n');
     out.push_str(&t.render());
     for (ab, stop) in abs.iter().zip(&stopped) {
