@@ -729,7 +729,7 @@ pub fn run(options: Options, progress: &(dyn Fn(&str) + Sync)) -> Result<Study, 
     if options.disk_mass {
         for p in &mut packings {
             p.name.push_str(DISK_SUFFIX);
-            p.label.push_str(", disk mass");
+            p.label.push_str(" (disk mass)");
         }
     }
     Ok(Study {
