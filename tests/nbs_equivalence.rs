@@ -231,11 +231,34 @@ fn settling_setup() -> Setup {
     }
 }
 
-#[test]
-fn simulation_with_nbs_is_bitwise_identical_to_all_pairs() {
+/// What a run against all pairs saw: the most pair contacts at once, the pair contacts with a
+/// tangential force summed over the steps, the (wall, disk) pairs that touched.
+struct Seen {
+    max_pairs: usize,
+    tangential: usize,
+    wall_contacts: std::collections::BTreeSet<(usize, usize)>,
+}
+
+/// Runs the settling scene 2000 steps with `detector` and with all pairs, asserting after
+/// every step the same particle states, pair histories and wall histories to the bit; returns
+/// what it saw and the detector.
+fn bitwise_against_all_pairs<D: PairDetector + Clone>(detector: D, label: &str) -> (Seen, D) {
+    fn state(p: &Particles) -> Vec<u64> {
+        (0..p.len())
+            .flat_map(|i| {
+                [
+                    p.pos[i].x, p.pos[i].y, p.vel[i].x, p.vel[i].y, p.omega[i], p.theta[i],
+                ]
+                .map(f64::to_bits)
+            })
+            .collect()
+    }
+    fn bits((a, b, h): (usize, usize, &SpringHistory)) -> (usize, usize, u64, u64) {
+        (a, b, h.f_n.to_bits(), h.f_t.to_bits())
+    }
     let setup = settling_setup();
     let mut a = Simulation::builder(setup.clone())
-        .detector(Nbs::default())
+        .detector(detector)
         .law(Coulomb)
         .build();
     let mut b = Simulation::builder(setup)
@@ -244,46 +267,42 @@ fn simulation_with_nbs_is_bitwise_identical_to_all_pairs() {
         .build();
     assert_eq!(a.initial_contacts(), b.initial_contacts());
     assert!(a.initial_contacts() > 0);
-    let mut max_pairs = 0;
-    let mut sliding_or_sticking = 0;
+    let mut seen = Seen {
+        max_pairs: 0,
+        tangential: 0,
+        wall_contacts: Default::default(),
+    };
     for step in 0..2000 {
         a.step().unwrap();
         b.step().unwrap();
-        let (pa, pb) = (a.particles(), b.particles());
-        let bits = |p: &Particles| {
-            let mut v: Vec<u64> = Vec::new();
-            for i in 0..p.len() {
-                v.extend(
-                    [
-                        p.pos[i].x, p.pos[i].y, p.vel[i].x, p.vel[i].y, p.omega[i], p.theta[i],
-                    ]
-                    .map(f64::to_bits),
-                );
-            }
-            v
-        };
+        let at = format!("{label}, after step {step}");
         assert_eq!(
-            bits(pa),
-            bits(pb),
-            "particle states differ after step {step}"
+            state(a.particles()),
+            state(b.particles()),
+            "particle states differ {at}"
         );
-        let ca: Vec<_> = a
-            .pair_contacts()
-            .map(|(i, j, h)| (i, j, h.f_n.to_bits(), h.f_t.to_bits()))
-            .collect();
-        let cb: Vec<_> = b
-            .pair_contacts()
-            .map(|(i, j, h)| (i, j, h.f_n.to_bits(), h.f_t.to_bits()))
-            .collect();
-        assert_eq!(ca, cb, "contact histories differ after step {step}");
-        max_pairs = max_pairs.max(ca.len());
-        sliding_or_sticking += a.pair_contacts().filter(|(_, _, h)| h.f_t != 0.0).count();
+        let pairs: Vec<_> = a.pair_contacts().map(bits).collect();
+        let others: Vec<_> = b.pair_contacts().map(bits).collect();
+        assert_eq!(pairs, others, "pair histories differ {at}");
+        let walls: Vec<_> = a.wall_contact_list().map(bits).collect();
+        let others: Vec<_> = b.wall_contact_list().map(bits).collect();
+        assert_eq!(walls, others, "wall histories differ {at}");
+        seen.max_pairs = seen.max_pairs.max(pairs.len());
+        seen.tangential += pairs.iter().filter(|c| f64::from_bits(c.3) != 0.0).count();
+        seen.wall_contacts.extend(walls.iter().map(|c| (c.0, c.1)));
     }
+    (seen, a.detector().clone())
+}
+
+#[test]
+fn simulation_with_nbs_is_bitwise_identical_to_all_pairs() {
+    let (seen, _) = bitwise_against_all_pairs(Nbs::default(), "NBS");
     assert!(
-        max_pairs > 20,
-        "the scene has lasting contacts ({max_pairs})"
+        seen.max_pairs > 20,
+        "the scene has lasting contacts ({})",
+        seen.max_pairs
     );
-    assert!(sliding_or_sticking > 0, "tangential history was exercised");
+    assert!(seen.tangential > 0, "tangential history was exercised");
 }
 
 /// Behind a skin the pair list and each wall's candidates are kept between rebuilds; the run
@@ -292,49 +311,18 @@ fn simulation_with_nbs_is_bitwise_identical_to_all_pairs() {
 /// several steps, and for a few).
 #[test]
 fn simulation_behind_a_skin_is_bitwise_identical_to_all_pairs() {
-    fn state(p: &Particles) -> Vec<u64> {
-        (0..p.len())
-            .flat_map(|i| [p.pos[i].x, p.pos[i].y, p.vel[i].x, p.omega[i]].map(f64::to_bits))
-            .collect()
-    }
-    fn bits((w, i, h): (usize, usize, &SpringHistory)) -> (usize, usize, u64, u64) {
-        (w, i, h.f_n.to_bits(), h.f_t.to_bits())
-    }
     for skin in [5e-3, 1e-3] {
-        let setup = settling_setup();
-        let mut a = Simulation::builder(setup.clone())
-            .detector(Skin::new(Nbs::default(), skin))
-            .law(Coulomb)
-            .build();
-        let mut b = Simulation::builder(setup)
-            .detector(AllPairs)
-            .law(Coulomb)
-            .build();
-        let mut wall_contacts = std::collections::BTreeSet::new();
-        for step in 0..2000 {
-            a.step().unwrap();
-            b.step().unwrap();
-            assert_eq!(
-                state(a.particles()),
-                state(b.particles()),
-                "skin {skin}: states differ after step {step}"
-            );
-            let wa: Vec<_> = a.wall_contact_list().map(bits).collect();
-            let wb: Vec<_> = b.wall_contact_list().map(bits).collect();
-            assert_eq!(
-                wa, wb,
-                "skin {skin}: wall contacts differ after step {step}"
-            );
-            wall_contacts.extend(wa.iter().map(|c| (c.0, c.1)));
-        }
-        let (builds, calls) = a.detector().builds_and_calls();
+        let label = format!("skin {skin} m");
+        let (seen, detector) = bitwise_against_all_pairs(Skin::new(Nbs::default(), skin), &label);
+        let (builds, calls) = detector.builds_and_calls();
         assert!(
             builds > 1 && builds < calls / 2,
-            "{builds} builds in {calls} steps"
+            "{label}: {builds} builds in {calls} steps"
         );
         assert!(
-            wall_contacts.len() > 10,
-            "disks came onto the walls: {wall_contacts:?}"
+            seen.wall_contacts.len() > 10,
+            "disks came onto the walls: {:?}",
+            seen.wall_contacts
         );
     }
 }

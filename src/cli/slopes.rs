@@ -200,37 +200,13 @@ pub fn main(args: Args) -> Result<(), CliError> {
     if args.merge.is_empty()
         && !super::slopes_study::packings_present(&args.packing_dir(), args.quick)
     {
-        eprintln!(
-            "slopes: packing files missing in {}; making them first",
-            args.packing_dir().display()
-        );
-        packings(Args {
-            packings_only: true,
-            threads: None,
-            merge: Vec::new(),
-            shard: None,
-            study_out: None,
-            ..args_clone(&args)
-        })?;
+        make_first(&args, false, args.packing_dir())?;
     }
     let disk = study::disk_dir(&args.packing_dir());
     if args.merge.is_empty()
         && super::slopes_study::reruns_need(args.quick, args.ablation.as_deref(), &disk)
     {
-        eprintln!(
-            "slopes: the disk-mass packings missing in {}; making them first",
-            disk.display()
-        );
-        packings(Args {
-            packings_only: true,
-            disk_mass: true,
-            out: Some(disk),
-            threads: None,
-            merge: Vec::new(),
-            shard: None,
-            study_out: None,
-            ..args_clone(&args)
-        })?;
+        make_first(&args, true, disk)?;
     }
     let quick = args.quick;
     let packings = args.packing_dir();
@@ -245,6 +221,30 @@ pub fn main(args: Args) -> Result<(), CliError> {
             .study_out
             .unwrap_or_else(|| PathBuf::from(if quick { "slopes-quick" } else { "slopes" })),
         reports: args.reports,
+    })
+}
+
+/// The packings step before the study, the study's packings or (`disk_mass`) the disk-mass
+/// ablation's, into `out`.
+fn make_first(args: &Args, disk_mass: bool, out: PathBuf) -> Result<(), CliError> {
+    let what = if disk_mass {
+        "the disk-mass packings"
+    } else {
+        "packing files"
+    };
+    eprintln!(
+        "slopes: {what} missing in {}; making them first",
+        out.display()
+    );
+    packings(Args {
+        packings_only: true,
+        disk_mass,
+        out: Some(out),
+        threads: None,
+        merge: Vec::new(),
+        shard: None,
+        study_out: None,
+        ..args_clone(args)
     })
 }
 
