@@ -47,6 +47,7 @@ pub(crate) struct Inertial<'a> {
 
 /// The update of the particles `first..first + vel.len()` (`vel` and `omega` their slices;
 /// `inertial` and `loads` indexed by particle).
+#[inline(always)]
 pub(crate) fn update_range<T: TangentialLaw, E: ExternalForces>(
     vel: &mut [Vec2],
     omega: &mut [f64],

@@ -85,6 +85,7 @@ impl Offenders {
 
 /// `P += V dT`, `theta += omega dT` for a range of particles (`pos`, `theta` and `moving`
 /// its slices; the offenders numbered within it), checked per particle with two compares.
+#[inline(always)]
 pub(crate) fn advance_range(
     pos: &mut [Vec2],
     theta: &mut [f64],

@@ -29,27 +29,31 @@ pub(crate) struct WallCandidates {
 }
 
 impl WallCandidates {
-    /// Makes the lists anew unless they were made at the detector's current build (`kept`,
-    /// [`crate::detect::PairDetector::kept_since`]) for as many disks: with a skin `s`, every
-    /// disk within `r + s / 2` of each wall; without one, every disk.
-    fn refresh(&mut self, p: &Particles, walls: &[Wall], kept: Option<(u64, f64)>) {
-        let current = kept.map(|(build, _)| (build, p.len()));
-        if current.is_some() && current == self.made_at && self.lists.len() == walls.len() {
-            return;
-        }
-        self.made_at = current;
-        self.lists.resize_with(walls.len(), Vec::new);
-        for (list, wall) in self.lists.iter_mut().zip(walls) {
-            list.clear();
-            match kept {
-                Some((_, skin)) => list.extend(
+    /// The lists, made anew unless they were made at the detector's current build (`kept`,
+    /// [`crate::detect::PairDetector::kept_since`]) for as many disks: every disk within
+    /// `r + s / 2` of each wall. `None` without a skin (every disk is examined).
+    #[inline]
+    fn refresh(
+        &mut self,
+        p: &Particles,
+        walls: &[Wall],
+        kept: Option<(u64, f64)>,
+    ) -> Option<&[Vec<u32>]> {
+        let (build, skin) = kept?;
+        let current = Some((build, p.len()));
+        if current != self.made_at || self.lists.len() != walls.len() {
+            self.made_at = current;
+            self.lists.resize_with(walls.len(), Vec::new);
+            for (list, wall) in self.lists.iter_mut().zip(walls) {
+                list.clear();
+                list.extend(
                     (0..p.len())
                         .filter(|&i| wall.distance(p.pos[i]) < p.radius[i] + 0.5 * skin)
                         .map(|i| i as u32),
-                ),
-                None => list.extend(0..p.len() as u32),
+                );
             }
         }
+        Some(&self.lists)
     }
 }
 
@@ -63,29 +67,29 @@ pub(crate) fn pass<T: TangentialLaw, L: EnergyLedger, const DEFERRED: bool>(
     let p = input.particles;
     let mut too_deep = None;
     out.histories.walls.begin();
-    candidates.refresh(p, walls, kept);
-    let touching = walls.iter().zip(&candidates.lists).enumerate();
-    let touching = touching.flat_map(|(w, (wall, list))| {
-        list.iter().filter_map(move |&i| {
-            let i = i as usize;
-            ContactGeometry::wall(p.pos[i], p.radius[i], wall).map(|geo| (w, i, geo))
-        })
-    });
-    touching.for_each(|(w, i, geo)| {
-        let r = p.radius[i];
-        if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * r {
-            too_deep = Some(i);
+    let lists = candidates.refresh(p, walls, kept);
+    for (w, wall) in walls.iter().enumerate() {
+        // The wall's candidates, or every disk without a skin: one loop either way.
+        let (list, every) = lists.map_or((&[][..], p.len()), |l| (&l[w][..], 0));
+        for i in list.iter().map(|&i| i as usize).chain(0..every) {
+            let Some(geo) = ContactGeometry::wall(p.pos[i], p.radius[i], wall) else {
+                continue;
+            };
+            let r = p.radius[i];
+            if too_deep.is_none() && geo.overlap >= MAX_OVERLAP_FRACTION * r {
+                too_deep = Some(i);
+            }
+            let disk = Motion {
+                vel: p.vel[i],
+                omega: p.omega[i],
+                r,
+            };
+            let dv = RelativeVelocity::between(disk, Motion::AT_REST, (geo.n, geo.t), T::ACTIVE);
+            let key = wall_key(w, i);
+            let previous = out.histories.walls.previous(key);
+            out.record::<T, DEFERRED>(input, i, Other::Wall, &geo, dv, previous, key);
         }
-        let disk = Motion {
-            vel: p.vel[i],
-            omega: p.omega[i],
-            r,
-        };
-        let dv = RelativeVelocity::between(disk, Motion::AT_REST, (geo.n, geo.t), T::ACTIVE);
-        let key = wall_key(w, i);
-        let previous = out.histories.walls.previous(key);
-        out.record::<T, DEFERRED>(input, i, Other::Wall, &geo, dv, previous, key);
-    });
+    }
     out.histories.walls.finish();
     too_deep
 }
