@@ -424,9 +424,14 @@ displacement test (the \"detection\" column); the settled packings never rebuild
 whose first disk lies in it; a worker resolves each range's contacts, then sums into its own \
 particles the reactions of earlier ranges' contacts and then its own contacts, in candidate \
 order, so each force is summed in the serial order; below 4096 candidates the pass stays on one \
-thread. The walls, the velocity and position updates and the guard are serial. On this shared \
-two-core machine the second core is rarely free, so the multi-thread column measures contention \
-as much as the code.\n\n\
+thread. From 8192 particles the same pool runs the velocity update and the position step by \
+ranges of particles (no particle reads another's state there). The skin's displacement test, the \
+energy ledger's sums and the guard are serial. On this shared two-core machine the second core \
+is rarely free, so the multi-thread column measures contention as much as the code.\n- Walls behind the skin: each wall keeps the disks within r + s/2 of it at the skin's last build \
+(`PairDetector::kept_since`) instead of testing every disk every step.\n- Packing files read by a fast path for their `[[particles]]` and `[[contacts]]` (the writer's \
+plain form; anything else is parsed whole by the TOML parser as before): the whole-process \
+column of the user's path includes it; at 10^5 disks the parse went from about 4.6 s and 1.16 GB \
+to about 0.6 s and 116 MB.\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
 for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
 the effective mass, and it has no global damping.";
