@@ -341,11 +341,9 @@ fn every_study_run_round_trips_through_its_scene() {
     }
 }
 
-/// An ablation rerun with an alternative reading (the net's reach doubled, `net_gap`) is a
-/// scene too: `dem run` of its export gives its stored result's Delta-S to the last digit.
-#[test]
-fn an_ablation_rerun_is_reproduced_to_the_last_digit() {
-    let id = "identical-envelope_packing_j_net_H4.0_ablation-wider-net";
+/// An ablation rerun is a scene too: `dem run` of its export gives its stored result's
+/// Delta-S to the last digit; `line` is what its scene must hold for the alternative.
+fn reproduce_ablation(id: &str, line: &str) {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join("slope_scenes")
         .join(id);
@@ -353,9 +351,10 @@ fn an_ablation_rerun_is_reproduced_to_the_last_digit() {
     fs::create_dir_all(&dir).unwrap();
     let (scene, out) = (dir.join("scene.toml"), dir.join("out"));
     dem(&["slopes", "--scene", id, "--out", scene.to_str().unwrap()]);
-    assert!(fs::read_to_string(&scene)
-        .unwrap()
-        .contains("\nnet_gap = 0.005\n"));
+    assert!(
+        fs::read_to_string(&scene).unwrap().contains(line),
+        "{id}: {line}"
+    );
     dem(&[
         "run",
         scene.to_str().unwrap(),
@@ -371,7 +370,25 @@ fn an_ablation_rerun_is_reproduced_to_the_last_digit() {
         let (ours, theirs) = (summary_value(&summary, key), summary_value(&stored, field));
         assert!(
             same_number(&ours, &theirs),
-            "{key}: {ours} vs the stored {theirs}"
+            "{id}: {key}: {ours} vs the stored {theirs}"
         );
     }
+}
+
+/// The net's reach doubled (`net_gap`).
+#[test]
+fn an_ablation_rerun_is_reproduced_to_the_last_digit() {
+    reproduce_ablation(
+        "identical-envelope_packing_j_net_H4.0_ablation-wider-net",
+        "\nnet_gap = 0.005\n",
+    );
+}
+
+/// Disk mass, on its own packing (`packings-disk/`).
+#[test]
+fn a_disk_mass_rerun_is_reproduced_to_the_last_digit() {
+    reproduce_ablation(
+        "identical-envelope_packing_j_bf057_none_H3.2_ablation-disk-mass",
+        "\nmass_model = \"disk\"\n",
+    );
 }
