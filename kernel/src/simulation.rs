@@ -216,8 +216,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 .accumulate(now, &self.particles, &mut self.external_force);
         }
         // 4. Newton's law, central difference with global damping.
-        let threaded_updates =
-            !implicit && self.pool.is_some() && self.particles.len() >= MIN_THREADED_PARTICLES;
+        // With a pool and enough particles, the explicit scheme's stages 4 and 5 run together
+        // on it.
+        let pooled = match &self.pool {
+            Some(pool) if !implicit && self.particles.len() >= MIN_THREADED_PARTICLES => Some(pool),
+            _ => None,
+        };
         if implicit {
             let step = ImplicitStep {
                 external: &self.external_force,
@@ -248,17 +252,16 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 external: &self.external_force,
                 gravity: self.gravity,
             };
-            match self.pool.as_ref().filter(|_| threaded_updates) {
+            match pooled {
                 Some(pool) => {
-                    // 4. and 5. together, by ranges of particles on the pool.
                     let step = (update, self.dt, self.steps_done + 1);
                     update_and_advance::<T, E>(pool, &mut self.particles, &loads, step)?;
                 }
                 None => explicit_velocities::<T, E>(&mut self.particles, &loads, update),
             }
         }
-        // 5. Positions and the guard rails.
-        if !threaded_updates {
+        // 5. Positions and the guard rails (done above when pooled).
+        if pooled.is_none() {
             advance_positions(&mut self.particles, self.dt, self.steps_done + 1)?;
         }
         self.ledger.end_step(

@@ -146,7 +146,6 @@ fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError
         Path::new("packings"),
         std::slice::from_ref(&spec.packing),
     )?;
-
     let text = dem_validation::scenes::slope::scene::scene_text(spec, &packings[&spec.packing]);
     write_atomically(file, &text)?;
     println!("dem slopes: wrote the scene of {id} to {}", file.display());
@@ -202,11 +201,14 @@ pub fn main(args: Args) -> Result<(), CliError> {
     {
         make_first(&args, false, args.packing_dir())?;
     }
-    let disk = study::disk_dir(&args.packing_dir());
     if args.merge.is_empty()
-        && super::slopes_study::reruns_need(args.quick, args.ablation.as_deref(), &disk)
+        && super::slopes_study::reruns_need(
+            args.quick,
+            args.ablation.as_deref(),
+            &args.packing_dir(),
+        )
     {
-        make_first(&args, true, disk)?;
+        make_first(&args, true, study::disk_dir(&args.packing_dir()))?;
     }
     let quick = args.quick;
     let packings = args.packing_dir();

@@ -80,12 +80,12 @@ fn rerun_packings(specs: &[RunSpec], names: &[String]) -> Vec<String> {
 }
 
 /// Whether `--ablation NAMES` asks for reruns on packings of their own (the disk-mass
-/// packings) that are missing from `disk` (their directory, [`packing_study::disk_dir`]).
-pub fn reruns_need(quick: bool, names: Option<&[String]>, disk: &Path) -> bool {
+/// packings, beside the packing directory `dir`) that are missing.
+pub fn reruns_need(quick: bool, names: Option<&[String]>, dir: &Path) -> bool {
     let Some(names) = names else { return false };
     rerun_packings(&study::runs(quick), names)
         .iter()
-        .any(|n| !disk.join(format!("{n}.toml")).exists())
+        .any(|n| !packing_study::packing_file(dir, n).exists())
 }
 
 /// The study's packings (all must be there) and those of the ablation reruns that are

@@ -42,10 +42,7 @@ pub(crate) struct Offenders {
 impl Offenders {
     /// The first offenders of two ranges together (the lowest index of each kind).
     pub fn and(self, other: Offenders) -> Offenders {
-        let first = |a: Option<usize>, b: Option<usize>| match (a, b) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            _ => a.or(b),
-        };
+        let first = |a: Option<usize>, b: Option<usize>| a.into_iter().chain(b).min();
         Offenders {
             non_finite: first(self.non_finite, other.non_finite),
             too_fast: first(self.too_fast, other.too_fast),

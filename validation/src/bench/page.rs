@@ -429,9 +429,9 @@ ranges of particles (no particle reads another's state there). The skin's displa
 energy ledger's sums and the guard are serial. On this shared two-core machine the second core \
 is rarely free, so the multi-thread column measures contention as much as the code.\n- Walls behind the skin: each wall keeps the disks within r + s/2 of it at the skin's last build \
 (`PairDetector::kept_since`) instead of testing every disk every step.\n- Packing files read by a fast path for their `[[particles]]` and `[[contacts]]` (the writer's \
-plain form; anything else is parsed whole by the TOML parser as before): the whole-process \
-column of the user's path includes it; at 10^5 disks the parse went from about 4.6 s and 1.16 GB \
-to about 0.6 s and 116 MB.\n\n\
+plain form; anything else is parsed whole by the TOML parser as before): the user's path's \
+whole-process column includes the reading, its difference to the steps' column is the reading, \
+set-up and output.\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
 for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
 the effective mass, and it has no global damping.";

@@ -177,13 +177,22 @@ fn pair(s: &str) -> Option<[toml::Value; 2]> {
     Some([value(a)?, value(b)?])
 }
 
+/// The entry a line begins (`[[particles]]` or `[[contacts]]` as the writer puts them), if
+/// it begins one.
+fn entry_of(line: &str) -> Option<Entry> {
+    match line.trim_end_matches(['\n', '\r']) {
+        "[[particles]]" => Some(Entry::Particle(ParticleKeys::default())),
+        "[[contacts]]" => Some(Entry::Contact(ContactKeys::default())),
+        _ => None,
+    }
+}
+
 /// Splits `text` for the fast path (see the module documentation); `None`: parse it whole.
 pub(super) fn split(text: &str) -> Option<Bulk> {
-    let header = |line: &str| matches!(line, "[[particles]]" | "[[contacts]]");
     let mut offset = 0;
     let mut start = None;
     for line in text.split_inclusive('\n') {
-        if header(line.trim_end_matches(['\n', '\r'])) {
+        if entry_of(line).is_some() {
             start = Some(offset);
             break;
         }
@@ -204,12 +213,7 @@ pub(super) fn split(text: &str) -> Option<Bulk> {
             offset += line.len();
             continue;
         }
-        let next = match plain {
-            "[[particles]]" => Some(Entry::Particle(ParticleKeys::default())),
-            "[[contacts]]" => Some(Entry::Contact(ContactKeys::default())),
-            _ => None,
-        };
-        if let Some(next) = next {
+        if let Some(next) = entry_of(plain) {
             if let Some(done) = entry.replace(next) {
                 done.finish(&mut bulk)?;
             }
@@ -349,21 +353,23 @@ mod tests {
         }
     }
 
-    /// The committed packing files (the study's, and the bench scene's form) take the fast
-    /// path and read as the TOML parser reads them.
+    /// The committed packing files (the study's twelve and the three disk-mass ones) take the
+    /// fast path and read as the TOML parser reads them.
     #[test]
     fn committed_packing_files_take_the_fast_path() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../packings");
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
         let mut read = 0;
-        for entry in std::fs::read_dir(&dir).expect("packings/") {
-            let path = entry.expect("an entry").path();
-            if path.extension().is_some_and(|e| e == "toml") {
-                let text = std::fs::read_to_string(&path).expect("a packing file");
-                assert!(agree(&text), "{}", path.display());
-                read += 1;
+        for dir in ["packings", "packings-disk"] {
+            for entry in std::fs::read_dir(root.join(dir)).expect("a packing directory") {
+                let path = entry.expect("an entry").path();
+                if path.extension().is_some_and(|e| e == "toml") {
+                    let text = std::fs::read_to_string(&path).expect("a packing file");
+                    assert!(agree(&text), "{}", path.display());
+                    read += 1;
+                }
             }
         }
-        assert_eq!(read, 12);
+        assert_eq!(read, 15);
     }
 
     proptest! {

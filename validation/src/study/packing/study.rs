@@ -443,25 +443,16 @@ fn disk_mass_heap(
     dt: f64,
     frames: Option<&mut Vec<Frame>>,
 ) -> Result<Packing, String> {
-    let sphere = heap(target, seed, design::material(false), dt, false, None)?;
+    let table = design::material(false);
+    let sphere = heap(target, seed, table, dt, false, None)?;
     let thickness = design::equal_weight_thickness(sphere.specimen.disks.iter().map(|d| d.r));
     let material = Material {
         mass_model: dem_kernel::MassModel::Disk { thickness },
-        ..design::material(false)
+        ..table
     };
     let criterion = Criterion::packing(HEAP_T_MIN, T_MAX);
-    let mut f = Vec::new();
-    let (settled, state) = settle_specimen(
-        &sphere.specimen,
-        material,
-        dt,
-        None,
-        &criterion,
-        frames.is_some().then_some(&mut f),
-    )?;
-    if let Some(out) = frames {
-        *out = f;
-    }
+    let (settled, state) =
+        settle_specimen(&sphere.specimen, material, dt, None, &criterion, frames)?;
     let measured = Measured::of(&state.particles, &state.walls)?;
     let kept = *sphere
         .trials

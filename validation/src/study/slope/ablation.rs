@@ -113,8 +113,7 @@ fn mass_readings() -> MassReadings {
     MassReadings {
         sphere_deflection: deflection(MassModel::Sphere),
         disk_1m_deflection: deflection(disk_1m),
-        // Mass is linear in the thickness.
-        equal_weight_thickness: MassModel::Sphere.mass(r, m.density) / disk_1m.mass(r, m.density),
+        equal_weight_thickness: design::equal_weight_thickness(std::iter::once(r)),
     }
 }
 
