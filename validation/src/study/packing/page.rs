@@ -116,7 +116,7 @@ pub fn page(study: &Study, prov: &Provenance, file: &str, prefix: &str) -> Page 
         &mut md,
         "heaps",
         "Fig. 4-3: the heaps, surface particles (linear rule of 5.2.2) in red, regression line in black",
-        figures::packings(&heaps, 2),
+        figures::packings(&heaps, heaps.len().min(2)),
     );
     let same: Vec<&Packing> = study
         .packings
