@@ -96,6 +96,12 @@ pub trait EnergyLedger: Send {
     );
     /// The totals so far.
     fn totals(&self) -> LedgerTotals;
+
+    /// Bytes it holds on the heap ([`crate::HeapBytes::ledger`]); 0 (the default) for a
+    /// ledger that keeps nothing per particle.
+    fn heap_bytes(&self) -> usize {
+        0
+    }
 }
 
 /// The global damping of a step: `-alpha M q` acting at the mean of the two half-step
@@ -277,7 +283,7 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
             self.totals.carried += change.energy(physics);
         } else {
             self.carried_sum
-                .get_or_insert((CarriedChange::default(), *physics))
+                .get_or_insert_with(|| (CarriedChange::default(), *physics))
                 .0
                 .add(change);
         }
@@ -342,6 +348,19 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
             t.carried += change.energy(physics);
         }
         t
+    }
+
+    /// The start-of-step velocities, and with `CONTACT_WORK` the spins, the spring and
+    /// dashpot accumulators and the mean velocities.
+    fn heap_bytes(&self) -> usize {
+        use crate::memory::of;
+        let split = |s: &SplitForces| of(&s.force) + of(&s.torque);
+        of(&self.old_vel)
+            + of(&self.old_omega)
+            + split(&self.spring)
+            + split(&self.dashpot)
+            + of(&self.vbar)
+            + of(&self.wbar)
     }
 }
 
