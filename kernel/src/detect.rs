@@ -35,6 +35,12 @@ pub trait PairDetector: Send {
     fn kept_since(&self) -> Option<(u64, f64)> {
         None
     }
+
+    /// Bytes its lists and scratch arrays hold on the heap ([`crate::HeapBytes::detection`]);
+    /// 0 (the default) for a detector that keeps none.
+    fn heap_bytes(&self) -> usize {
+        0
+    }
 }
 
 /// No disk-disk contacts: for scenes of one disk and walls.

@@ -371,6 +371,28 @@ fn combine(out: &mut Vec<[f64; 3]>, terms: &[(f64, &[[f64; 3]])]) {
 }
 
 impl ImplicitDamping {
+    /// Bytes its contacts and work vectors hold on the heap.
+    pub(crate) fn heap_bytes(&self) -> usize {
+        use crate::memory::of;
+        let w = &self.work;
+        of(&self.contacts)
+            + of(&self.links)
+            + [
+                &self.q0,
+                &self.explicit,
+                &self.effective,
+                &w.b,
+                &w.diag,
+                &w.r,
+                &w.p,
+                &w.ap,
+            ]
+            .into_iter()
+            .chain(&self.stages)
+            .map(of)
+            .sum::<usize>()
+    }
+
     /// Solves for `q+` with the contacts' current statuses by the method `damping`
     /// ([`Damping::Trapezoidal`] or [`Damping::LStable`]); the solution is then in
     /// [`Self::next`] and the velocity the damping acted at in [`Self::effective`]. Returns the

@@ -317,6 +317,18 @@ impl PairDetector for Nbs {
         }
         self.found = found;
     }
+
+    /// The row, column, cell and sort arrays and the found pairs.
+    fn heap_bytes(&self) -> usize {
+        use crate::memory::of;
+        [&self.row_head, &self.row_next, &self.col, &self.cell_next]
+            .into_iter()
+            .chain(&self.col_head)
+            .map(of)
+            .sum::<usize>()
+            + of(&self.found)
+            + of(&self.offset)
+    }
 }
 
 #[cfg(test)]

@@ -49,6 +49,23 @@ impl Particles {
         self.inertia.push(model.inertia(radius, mass));
     }
 
+    /// Bytes its arrays hold on the heap ([`crate::HeapBytes::particles`]).
+    pub fn heap_bytes(&self) -> usize {
+        use crate::memory::of;
+        of(&self.pos)
+            + of(&self.vel)
+            + [
+                &self.theta,
+                &self.omega,
+                &self.radius,
+                &self.mass,
+                &self.inertia,
+            ]
+            .into_iter()
+            .map(of)
+            .sum::<usize>()
+    }
+
     /// Number of particles.
     pub fn len(&self) -> usize {
         self.pos.len()

@@ -25,6 +25,7 @@ use crate::integrate::DampedUpdate;
 use crate::ledger::{EnergyLedger, GlobalDamping, LedgerTotals};
 use crate::material::{ContactPhysics, Material};
 use crate::math::Vec2;
+use crate::memory::HeapBytes;
 use crate::particles::Particles;
 use crate::saved::SavedContacts;
 use crate::scheme::{SchemeOptions, StartVelocity};
@@ -439,6 +440,21 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 .iter()
                 .map(|(_, h)| spring(h))
                 .sum::<f64>()
+    }
+
+    /// What its state holds on the heap, by part (the allocated capacity of each buffer).
+    pub fn heap_bytes(&self) -> HeapBytes {
+        use crate::memory::of;
+        HeapBytes {
+            particles: self.particles.heap_bytes(),
+            force_sums: of(&self.force) + of(&self.torque) + of(&self.external_force),
+            contacts: self.histories.heap_bytes(),
+            detection: self.detector.heap_bytes() + of(&self.candidates),
+            ledger: self.ledger.heap_bytes(),
+            other: self.wall_candidates.heap_bytes()
+                + self.implicit.heap_bytes()
+                + self.pool.as_ref().map_or(0, PairPool::heap_bytes),
+        }
     }
 
     /// The energy ledger's totals (all zero with [`crate::NoLedger`]).

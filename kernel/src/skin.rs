@@ -140,6 +140,12 @@ impl<D: PairDetector> PairDetector for Skin<D> {
     fn kept_since(&self) -> Option<(u64, f64)> {
         (self.builds > 0).then_some((self.builds, self.skin))
     }
+
+    /// The kept list, reference positions and grown radii, and the inner detector's arrays.
+    fn heap_bytes(&self) -> usize {
+        use crate::memory::of;
+        of(&self.grown) + of(&self.anchor) + of(&self.list) + self.inner.heap_bytes()
+    }
 }
 
 #[cfg(test)]

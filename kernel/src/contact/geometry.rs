@@ -51,3 +51,19 @@ impl ContactGeometry {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Exactly touching disks and coincident centres are no contact; overlapping ones give
+    /// the unit normal from i to j, its tangent and the overlap.
+    #[test]
+    fn disks_touch_only_when_closer_than_their_reach() {
+        let at = |x: f64, y: f64| Vec2::new(x, y);
+        assert!(ContactGeometry::disks(at(0.0, 0.0), 0.5, at(1.0, 0.0), 0.5).is_none());
+        assert!(ContactGeometry::disks(at(1.0, 1.0), 0.5, at(1.0, 1.0), 0.5).is_none());
+        let g = ContactGeometry::disks(at(0.0, 0.0), 0.5, at(0.0, 0.75), 0.5).unwrap();
+        assert_eq!((g.n, g.t, g.overlap), (at(0.0, 1.0), at(1.0, 0.0), 0.25));
+    }
+}

@@ -180,6 +180,13 @@ impl ContactStore {
         self.keys.len()
     }
 
+    /// Bytes its keys and histories hold on the heap.
+    pub fn heap_bytes(&self) -> usize {
+        crate::memory::of(&self.keys)
+            + crate::memory::of(&self.hist)
+            + self.pending.capacity() * std::mem::size_of::<(u64, SpringHistory)>()
+    }
+
     /// Whether no contact is active.
     pub fn is_empty(&self) -> bool {
         self.keys.is_empty()
@@ -231,6 +238,11 @@ impl Histories {
     /// Contacts in both stores.
     pub fn len(&self) -> usize {
         self.pairs.len() + self.walls.len()
+    }
+
+    /// Bytes both stores hold on the heap.
+    pub fn heap_bytes(&self) -> usize {
+        self.pairs.heap_bytes() + self.walls.heap_bytes()
     }
 }
 

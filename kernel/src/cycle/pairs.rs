@@ -144,6 +144,17 @@ impl PairPool {
         self.threads
     }
 
+    /// Bytes its ranges' contact loads hold on the heap.
+    pub fn heap_bytes(&self) -> usize {
+        use crate::memory::of;
+        of(&self.chunks)
+            + self
+                .chunks
+                .iter()
+                .map(|c| of(&c.loads) + of(&c.booked) + of(&c.carried) + of(&c.outgoing))
+                .sum::<usize>()
+    }
+
     /// Runs `work` on the pool (for the other stages that share it,
     /// [`super::threaded_update`]).
     pub fn install<R: Send>(&self, work: impl FnOnce() -> R + Send) -> R {

@@ -29,6 +29,11 @@ pub(crate) struct WallCandidates {
 }
 
 impl WallCandidates {
+    /// Bytes its lists hold on the heap.
+    pub fn heap_bytes(&self) -> usize {
+        crate::memory::of(&self.lists) + self.lists.iter().map(crate::memory::of).sum::<usize>()
+    }
+
     /// The lists, made anew unless they were made at the detector's current build (`kept`,
     /// [`crate::detect::PairDetector::kept_since`]) for as many disks: every disk within
     /// `r + s / 2` of each wall. `None` without a skin (every disk is examined).

@@ -173,6 +173,8 @@ pub struct SizeResult {
     /// Peak resident set size while building and running the one-thread simulation, bytes per
     /// particle (`None` without `/proc`).
     pub bytes_per_particle: Option<f64>,
+    /// What the one-thread simulation's state held on the heap after its timed steps, by part.
+    pub heap: dem_kernel::HeapBytes,
     /// Skin list builds / steps during the timed steps.
     pub rebuilds: (u64, u64),
     /// Median ns per particle of one plain NBS call on the same positions: what detection cost
@@ -225,6 +227,7 @@ pub fn measure_size(base: &Base, n: usize, samples: usize, threads: usize) -> Si
     let mut sim = simulation(state, 1);
     let [total, detection, forces, integration] = time_phases(&mut sim, 3, samples);
     let bytes_per_particle = memory::peak_rss().map(|b| b as f64 / n as f64);
+    let heap = sim.heap_bytes();
     let rebuilds = sim.detector().builds_and_calls();
     let contacts_per_particle = sim.pair_contacts().count() as f64 / n as f64;
     let nbs_call = {
@@ -254,6 +257,7 @@ pub fn measure_size(base: &Base, n: usize, samples: usize, threads: usize) -> Si
         integration,
         multi,
         bytes_per_particle,
+        heap,
         rebuilds,
         nbs_call,
     }

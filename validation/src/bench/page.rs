@@ -112,6 +112,38 @@ pub fn table(res: &Results) -> String {
     s
 }
 
+/// Where the bytes of the bench composition's state go: each part's heap bytes per particle
+/// ([`dem_kernel::HeapBytes`]) beside the peak resident set (Markdown).
+pub fn memory_table(res: &Results) -> String {
+    let mut t = Table::new(&[
+        "n",
+        "particles",
+        "force sums",
+        "contact histories",
+        "detection (skin, NBS)",
+        "other",
+        "state, all parts",
+        "peak RSS",
+        "peak RSS - state",
+    ]);
+    for (r, _) in &res.sizes {
+        let per = |b: usize| b as f64 / r.n as f64;
+        let h = &r.heap;
+        t.row(vec![
+            r.n.to_string(),
+            f1(per(h.particles)),
+            f1(per(h.force_sums)),
+            f1(per(h.contacts)),
+            f1(per(h.detection)),
+            f1(per(h.ledger + h.other)),
+            f1(per(h.total())),
+            opt(r.bytes_per_particle, 0),
+            opt(r.bytes_per_particle.map(|b| b - per(h.total())), 0),
+        ]);
+    }
+    t.render()
+}
+
 /// The user's path beside the bench's own composition and LAMMPS (Markdown).
 pub fn user_table(res: &Results) -> String {
     let mut t = Table::new(&[
@@ -377,6 +409,19 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
              after 5 warm-up steps, in the same run.",
         );
     }
+    s.push(&format!(
+        "Where the bytes go, per particle: what the one-thread simulation's state holds on the \
+         heap after its timed steps, by part (`Simulation::heap_bytes`, allocated capacity), \
+         beside the peak resident set of the first table. Particles: positions, velocities, \
+         orientations, spins, radii, masses, inertias (72 bytes); force sums: force and torque \
+         (24); contact histories: a key and a spring history ({} bytes) per contact; \
+         detection: the skin's candidate list (8 bytes per candidate pair), its reference \
+         positions and grown radii (24), and NBS's arrays of its last build. The difference to \
+         the peak is the process (code, the allocator, the fixed few MB) and what building \
+         the packing and its first contacts held at its peak.\n\n{}",
+        8 + std::mem::size_of::<dem_kernel::contact::SpringHistory>(),
+        memory_table(res)
+    ));
     s.figure(
         "figures/scaling_packing.svg",
         "ns per particle-step against n (log n, linear ns from 0): dem run, the bench \
@@ -450,6 +495,11 @@ mod tests {
             integration: 5.0,
             multi: None,
             bytes_per_particle: Some(1000.0),
+            heap: dem_kernel::HeapBytes {
+                particles: 72 * n,
+                contacts: 100 * n,
+                ..Default::default()
+            },
             rebuilds: (1, 10),
             nbs_call: 100.0,
         }
