@@ -211,24 +211,40 @@ impl Link {
 /// The dashpot force on i is `D = c_n dV_n n + c_t dV_t t` with torque `-c_t dV_t r_i`
 /// (thesis 3.5, relative velocity of j with respect to i); `C q` is minus that force on i and
 /// plus it on j.
+///
+/// The links come sorted by i, so a disk's own links follow one another: its sum is carried in
+/// registers along them and stored once (the same additions in the same order, so the same
+/// bits; no link of the run has `j == i`), instead of each link loading the sum the one before
+/// had just stored, which held the loop at the store's latency.
 fn add_damping(links: &[Link], q: &[[f64; 3]], out: &mut [[f64; 3]]) {
+    let Some(first) = links.first() else {
+        return;
+    };
+    let mut at = first.i as usize;
+    let mut sum = out[at];
     for l in links {
         let i = l.i as usize;
+        if i != at {
+            out[at] = sum;
+            (at, sum) = (i, out[i]);
+        }
         let dv = relative_velocity(q, l.i, l.j, l.ri, l.rj, (l.n, l.t));
         let dn = l.cn * dv.normal;
         let dt = l.ct * dv.tangential;
         let fx = dn * l.n.x + dt * l.t.x;
         let fy = dn * l.n.y + dt * l.t.y;
-        out[i][0] -= fx;
-        out[i][1] -= fy;
-        out[i][2] += dt * l.ri;
+        sum[0] -= fx;
+        sum[1] -= fy;
+        sum[2] += dt * l.ri;
         if l.j != WALL {
             let j = l.j as usize;
+            debug_assert_ne!(j, i);
             out[j][0] += fx;
             out[j][1] += fy;
             out[j][2] += dt * l.rj;
         }
     }
+    out[at] = sum;
 }
 
 fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
@@ -623,5 +639,66 @@ mod tests {
         let [a31, a32] = SDIRK_LOWER[2];
         assert!((a31 + a32 + GAMMA - 1.0).abs() <= 2.0 * f64::EPSILON);
         assert_eq!(SDIRK_LOWER[1][0], -GAMMA);
+    }
+
+    use proptest::prelude::*;
+
+    /// A link between `i` and `j` (or a wall) at the angle `a`, with both dashpots.
+    fn link((i, j, a, c): (u32, Option<u32>, f64, f64)) -> Link {
+        let n = Vec2::new(a.cos(), a.sin());
+        Link {
+            i,
+            j: j.unwrap_or(WALL),
+            n,
+            t: crate::math::tangent_of(n),
+            ri: 0.005 + 0.001 * f64::from(i % 5),
+            rj: j.map_or(0.0, |j| 0.005 + 0.001 * f64::from(j % 5)),
+            cn: c,
+            ct: 0.3 * c,
+        }
+    }
+
+    proptest! {
+        /// [`add_damping`] with a disk's sum carried along its run of links gives, to the bit,
+        /// what adding every link into memory in turn gives: over links in the order the
+        /// passes make them (pairs sorted by (i, j), then each wall's disks) and in any other.
+        #[test]
+        fn carried_sums_give_the_bits_of_link_by_link_sums(
+            pairs in prop::collection::vec((0..12u32, 1..12u32, -3.2..3.2f64, 0.01..5.0f64), 0..60),
+            walls in prop::collection::vec((0..12u32, -3.2..3.2f64, 0.01..5.0f64), 0..12),
+            sorted in any::<bool>(),
+            q in prop::collection::vec(prop::array::uniform3(-2.0..2.0f64), 13),
+            start in prop::collection::vec(prop::array::uniform3(-1.0..1.0f64), 13),
+        ) {
+            let mut links: Vec<Link> = pairs
+                .into_iter()
+                .map(|(i, d, a, c)| link((i, Some(i + d), a, c)))
+                .collect();
+            if sorted {
+                links.sort_by_key(|l| (l.i, l.j));
+            }
+            links.extend(walls.into_iter().map(|(i, a, c)| link((i, None, a, c))));
+            let n = 24;
+            let q: Vec<[f64; 3]> = q.iter().cycle().take(n).copied().collect();
+            let mut carried: Vec<[f64; 3]> = start.iter().cycle().take(n).copied().collect();
+            let mut one_by_one = carried.clone();
+            add_damping(&links, &q, &mut carried);
+            for l in &links {
+                let (i, dv) = (l.i as usize, relative_velocity(&q, l.i, l.j, l.ri, l.rj, (l.n, l.t)));
+                let (dn, dt) = (l.cn * dv.normal, l.ct * dv.tangential);
+                let (fx, fy) = (dn * l.n.x + dt * l.t.x, dn * l.n.y + dt * l.t.y);
+                one_by_one[i][0] -= fx;
+                one_by_one[i][1] -= fy;
+                one_by_one[i][2] += dt * l.ri;
+                if l.j != WALL {
+                    let j = l.j as usize;
+                    one_by_one[j][0] += fx;
+                    one_by_one[j][1] += fy;
+                    one_by_one[j][2] += dt * l.rj;
+                }
+            }
+            let bits = |v: &[[f64; 3]]| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&carried), bits(&one_by_one));
+        }
     }
 }
