@@ -36,10 +36,10 @@ pub trait PairDetector: Send {
         None
     }
 
-    /// Bytes its lists and scratch arrays hold on the heap ([`crate::HeapBytes::detection`]);
-    /// 0 (the default) for a detector that keeps none.
-    fn heap_bytes(&self) -> usize {
-        0
+    /// Bytes its lists and scratch arrays use and reserve on the heap
+    /// ([`crate::HeapBytes::detection`]); none (the default) for a detector that keeps none.
+    fn heap_bytes(&self) -> crate::memory::Bytes {
+        crate::memory::Bytes::default()
     }
 }
 

@@ -388,7 +388,7 @@ fn combine(out: &mut Vec<[f64; 3]>, terms: &[(f64, &[[f64; 3]])]) {
 
 impl ImplicitDamping {
     /// Bytes its contacts and work vectors hold on the heap.
-    pub(crate) fn heap_bytes(&self) -> usize {
+    pub(crate) fn heap_bytes(&self) -> crate::memory::Bytes {
         use crate::memory::of;
         let w = &self.work;
         of(&self.contacts)
@@ -406,7 +406,7 @@ impl ImplicitDamping {
             .into_iter()
             .chain(&self.stages)
             .map(of)
-            .sum::<usize>()
+            .sum::<crate::memory::Bytes>()
     }
 
     /// Solves for `q+` with the contacts' current statuses by the method `damping`

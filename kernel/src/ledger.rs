@@ -97,10 +97,10 @@ pub trait EnergyLedger: Send {
     /// The totals so far.
     fn totals(&self) -> LedgerTotals;
 
-    /// Bytes it holds on the heap ([`crate::HeapBytes::ledger`]); 0 (the default) for a
-    /// ledger that keeps nothing per particle.
-    fn heap_bytes(&self) -> usize {
-        0
+    /// Bytes it uses and reserves on the heap ([`crate::HeapBytes::ledger`]); none (the
+    /// default) for a ledger that keeps nothing per particle.
+    fn heap_bytes(&self) -> crate::memory::Bytes {
+        crate::memory::Bytes::default()
     }
 }
 
@@ -352,7 +352,7 @@ impl<const CONTACT_WORK: bool> EnergyLedger for Books<CONTACT_WORK> {
 
     /// The start-of-step velocities, and with `CONTACT_WORK` the spins, the spring and
     /// dashpot accumulators and the mean velocities.
-    fn heap_bytes(&self) -> usize {
+    fn heap_bytes(&self) -> crate::memory::Bytes {
         use crate::memory::of;
         let split = |s: &SplitForces| of(&s.force) + of(&s.torque);
         of(&self.old_vel)

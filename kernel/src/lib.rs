@@ -50,7 +50,7 @@ pub use guard::Failure;
 pub use ledger::{Books, EnergyLedger, GlobalDamping, GuardLedger, Ledger, LedgerTotals, NoLedger};
 pub use material::{ContactPhysics, MassModel, Material};
 pub use math::Vec2;
-pub use memory::HeapBytes;
+pub use memory::{Bytes, HeapBytes};
 pub use nbs::Nbs;
 pub use particles::Particles;
 pub use saved::SavedContacts;

@@ -1,37 +1,67 @@
 //! What a simulation's state holds on the heap, by part ([`crate::Simulation::heap_bytes`]):
-//! the allocated capacity of each of its buffers. The resident set counts the pages written,
-//! which for buffers filled to their length is about the same; a buffer's growth reserve
-//! that was never written is counted here and not there.
+//! for each buffer the bytes in use (its length) and reserved (its capacity). The resident
+//! set counts the pages written: about the bytes in use for buffers filled to their length,
+//! more for scratch buffers cleared after use, never the reserve a buffer's growth left
+//! unwritten.
+
+/// Bytes in use (length times element size) and reserved (capacity times element size).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Bytes {
+    /// Length times element size.
+    pub used: usize,
+    /// Capacity times element size (at least `used`).
+    pub reserved: usize,
+}
+
+impl std::ops::Add for Bytes {
+    type Output = Bytes;
+    fn add(self, o: Bytes) -> Bytes {
+        Bytes {
+            used: self.used + o.used,
+            reserved: self.reserved + o.reserved,
+        }
+    }
+}
+
+impl std::iter::Sum for Bytes {
+    fn sum<I: Iterator<Item = Bytes>>(iter: I) -> Bytes {
+        iter.fold(Bytes::default(), |a, b| a + b)
+    }
+}
 
 /// Heap bytes of a simulation's state by part.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct HeapBytes {
     /// Particle state: positions, velocities, orientations, spins, radii, masses, inertias.
-    pub particles: usize,
+    pub particles: Bytes,
     /// The step's force and torque sums and the external forces.
-    pub force_sums: usize,
+    pub force_sums: Bytes,
     /// Contact histories (keys and springs of the pair and wall contacts).
-    pub contacts: usize,
+    pub contacts: Bytes,
     /// The pair detector's lists and scratch arrays and the step's candidate list (behind a
     /// skin: its candidate list, reference positions and grown radii).
-    pub detection: usize,
+    pub detection: Bytes,
     /// The energy ledger's copies of the state and its accumulators.
-    pub ledger: usize,
+    pub ledger: Bytes,
     /// The rest: the walls' candidates, the implicit scheme's contacts and work vectors, the
     /// thread pool's ranges.
-    pub other: usize,
+    pub other: Bytes,
 }
 
 impl HeapBytes {
     /// All parts together.
-    pub fn total(&self) -> usize {
+    pub fn total(&self) -> Bytes {
         self.particles + self.force_sums + self.contacts + self.detection + self.ledger + self.other
     }
 }
 
-/// The bytes `v` has allocated: its capacity times the size of one element.
-pub(crate) fn of<T>(v: &Vec<T>) -> usize {
-    v.capacity() * std::mem::size_of::<T>()
+/// What `v` holds: its length and its capacity times the size of one element.
+pub(crate) fn of<T>(v: &Vec<T>) -> Bytes {
+    let size = std::mem::size_of::<T>();
+    Bytes {
+        used: v.len() * size,
+        reserved: v.capacity() * size,
+    }
 }
 
 #[cfg(test)]
@@ -42,22 +72,27 @@ mod tests {
     fn a_vector_counts_its_capacity_and_the_total_sums_the_parts() {
         let mut v: Vec<[f64; 3]> = Vec::with_capacity(10);
         v.push([0.0; 3]);
-        assert_eq!(of(&v), v.capacity() * 24);
-        assert!(of(&v) >= 240);
-        let h = HeapBytes {
-            particles: 1,
-            force_sums: 2,
-            contacts: 4,
-            detection: 8,
-            ledger: 16,
-            other: 32,
+        assert_eq!(of(&v).used, 24);
+        assert_eq!(of(&v).reserved, v.capacity() * 24);
+        assert!(of(&v).reserved >= 240);
+        let b = |k: usize| Bytes {
+            used: k,
+            reserved: 2 * k,
         };
-        assert_eq!(h.total(), 63);
+        let h = HeapBytes {
+            particles: b(1),
+            force_sums: b(2),
+            contacts: b(4),
+            detection: b(8),
+            ledger: b(16),
+            other: b(32),
+        };
+        assert_eq!(h.total(), b(63));
     }
 
     /// A cluster of 64 disks on a floor behind a skin over NBS, after a few steps: each part
-    /// holds at least what it must (72 bytes of state per disk; 40 per contact, wall contacts
-    /// included; the skin's reference positions, grown radii and one pair per contact), the
+    /// uses what it must (72 bytes of state per disk; 40 per contact, wall contacts included;
+    /// at least the skin's reference positions, grown radii and one pair per contact), the
     /// force and torque sums, the guard's ledger its copy of the velocities; without a pool or
     /// the implicit scheme nothing beyond the walls' candidates; the minimal composition no
     /// ledger or detector arrays.
@@ -90,18 +125,21 @@ mod tests {
         let contacts = guarded.pair_contacts().count() + guarded.wall_contact_list().count();
         assert!(guarded.pair_contacts().count() > n, "a dense cluster");
         assert!(guarded.wall_contact_list().count() >= 8, "the bottom row");
-        assert!(h.particles >= 72 * n, "{h:?}");
-        assert!(h.force_sums >= 24 * n, "{h:?}");
-        assert!(h.contacts >= 40 * contacts, "{h:?}");
+        assert_eq!(h.particles.used, 72 * n, "{h:?}");
+        assert_eq!(h.force_sums.used, 24 * n, "{h:?}");
+        assert_eq!(h.contacts.used, 40 * contacts, "{h:?}");
         let skin_needs = 24 * n + 8 * guarded.pair_contacts().count();
-        assert!(h.detection >= skin_needs, "{h:?}");
-        assert!(h.ledger >= 16 * n, "{h:?}");
-        assert_eq!(bare.heap_bytes().ledger, 0);
+        assert!(h.detection.used >= skin_needs, "{h:?}");
+        assert!(h.ledger.used >= 16 * n, "{h:?}");
+        for part in [h.particles, h.contacts, h.detection, h.ledger] {
+            assert!(part.reserved >= part.used, "{h:?}");
+        }
+        assert_eq!(bare.heap_bytes().ledger, Bytes::default());
         assert_eq!(
             bare.heap_bytes().detection,
-            0,
+            Bytes::default(),
             "no pairs, no detector arrays"
         );
-        assert!(h.other < 8 * n, "wall candidates only: {h:?}");
+        assert!(h.other.reserved < 8 * n, "wall candidates only: {h:?}");
     }
 }

@@ -319,13 +319,13 @@ impl PairDetector for Nbs {
     }
 
     /// The row, column, cell and sort arrays and the found pairs.
-    fn heap_bytes(&self) -> usize {
+    fn heap_bytes(&self) -> crate::memory::Bytes {
         use crate::memory::of;
         [&self.row_head, &self.row_next, &self.col, &self.cell_next]
             .into_iter()
             .chain(&self.col_head)
             .map(of)
-            .sum::<usize>()
+            .sum::<crate::memory::Bytes>()
             + of(&self.found)
             + of(&self.offset)
     }

@@ -50,7 +50,7 @@ impl Particles {
     }
 
     /// Bytes its arrays hold on the heap ([`crate::HeapBytes::particles`]).
-    pub fn heap_bytes(&self) -> usize {
+    pub fn heap_bytes(&self) -> crate::memory::Bytes {
         use crate::memory::of;
         of(&self.pos)
             + of(&self.vel)
@@ -63,7 +63,7 @@ impl Particles {
             ]
             .into_iter()
             .map(of)
-            .sum::<usize>()
+            .sum::<crate::memory::Bytes>()
     }
 
     /// Number of particles.

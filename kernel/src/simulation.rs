@@ -453,7 +453,11 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             ledger: self.ledger.heap_bytes(),
             other: self.wall_candidates.heap_bytes()
                 + self.implicit.heap_bytes()
-                + self.pool.as_ref().map_or(0, PairPool::heap_bytes),
+                + self
+                    .pool
+                    .as_ref()
+                    .map(PairPool::heap_bytes)
+                    .unwrap_or_default(),
         }
     }
 

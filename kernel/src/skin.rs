@@ -142,7 +142,7 @@ impl<D: PairDetector> PairDetector for Skin<D> {
     }
 
     /// The kept list, reference positions and grown radii, and the inner detector's arrays.
-    fn heap_bytes(&self) -> usize {
+    fn heap_bytes(&self) -> crate::memory::Bytes {
         use crate::memory::of;
         of(&self.grown) + of(&self.anchor) + of(&self.list) + self.inner.heap_bytes()
     }

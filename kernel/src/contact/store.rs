@@ -181,10 +181,13 @@ impl ContactStore {
     }
 
     /// Bytes its keys and histories hold on the heap.
-    pub fn heap_bytes(&self) -> usize {
+    pub fn heap_bytes(&self) -> crate::memory::Bytes {
         crate::memory::of(&self.keys)
             + crate::memory::of(&self.hist)
-            + self.pending.capacity() * std::mem::size_of::<(u64, SpringHistory)>()
+            + crate::memory::Bytes {
+                used: self.pending.len() * std::mem::size_of::<(u64, SpringHistory)>(),
+                reserved: self.pending.capacity() * std::mem::size_of::<(u64, SpringHistory)>(),
+            }
     }
 
     /// Whether no contact is active.
@@ -241,7 +244,7 @@ impl Histories {
     }
 
     /// Bytes both stores hold on the heap.
-    pub fn heap_bytes(&self) -> usize {
+    pub fn heap_bytes(&self) -> crate::memory::Bytes {
         self.pairs.heap_bytes() + self.walls.heap_bytes()
     }
 }

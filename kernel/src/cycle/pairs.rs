@@ -145,14 +145,14 @@ impl PairPool {
     }
 
     /// Bytes its ranges' contact loads hold on the heap.
-    pub fn heap_bytes(&self) -> usize {
+    pub fn heap_bytes(&self) -> crate::memory::Bytes {
         use crate::memory::of;
         of(&self.chunks)
             + self
                 .chunks
                 .iter()
                 .map(|c| of(&c.loads) + of(&c.booked) + of(&c.carried) + of(&c.outgoing))
-                .sum::<usize>()
+                .sum::<crate::memory::Bytes>()
     }
 
     /// Runs `work` on the pool (for the other stages that share it,

@@ -30,8 +30,13 @@ pub(crate) struct WallCandidates {
 
 impl WallCandidates {
     /// Bytes its lists hold on the heap.
-    pub fn heap_bytes(&self) -> usize {
-        crate::memory::of(&self.lists) + self.lists.iter().map(crate::memory::of).sum::<usize>()
+    pub fn heap_bytes(&self) -> crate::memory::Bytes {
+        crate::memory::of(&self.lists)
+            + self
+                .lists
+                .iter()
+                .map(crate::memory::of)
+                .sum::<crate::memory::Bytes>()
     }
 
     /// The lists, made anew unless they were made at the detector's current build (`kept`,

@@ -112,8 +112,9 @@ pub fn table(res: &Results) -> String {
     s
 }
 
-/// Where the bytes of the bench composition's state go: each part's heap bytes per particle
-/// ([`dem_kernel::HeapBytes`]) beside the peak resident set (Markdown).
+/// Where the bytes of the bench composition's state go: each part's heap bytes in use per
+/// particle ([`dem_kernel::HeapBytes`]), all parts in use and reserved, beside the peak
+/// resident set (Markdown).
 pub fn memory_table(res: &Results) -> String {
     let mut t = Table::new(&[
         "n",
@@ -122,23 +123,25 @@ pub fn memory_table(res: &Results) -> String {
         "contact histories",
         "detection (skin, NBS)",
         "other",
-        "state, all parts",
+        "state in use",
+        "state reserved",
         "peak RSS",
-        "peak RSS - state",
+        "peak RSS - state in use",
     ]);
     for (r, _) in &res.sizes {
         let per = |b: usize| b as f64 / r.n as f64;
-        let h = &r.heap;
+        let (h, all) = (&r.heap, r.heap.total());
         t.row(vec![
             r.n.to_string(),
-            f1(per(h.particles)),
-            f1(per(h.force_sums)),
-            f1(per(h.contacts)),
-            f1(per(h.detection)),
-            f1(per(h.ledger + h.other)),
-            f1(per(h.total())),
+            f1(per(h.particles.used)),
+            f1(per(h.force_sums.used)),
+            f1(per(h.contacts.used)),
+            f1(per(h.detection.used)),
+            f1(per((h.ledger + h.other).used)),
+            f1(per(all.used)),
+            f1(per(all.reserved)),
             opt(r.bytes_per_particle, 0),
-            opt(r.bytes_per_particle.map(|b| b - per(h.total())), 0),
+            opt(r.bytes_per_particle.map(|b| b - per(all.used)), 0),
         ]);
     }
     t.render()
@@ -410,15 +413,17 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
         );
     }
     s.push(&format!(
-        "Where the bytes go, per particle: what the one-thread simulation's state holds on the \
-         heap after its timed steps, by part (`Simulation::heap_bytes`, allocated capacity), \
-         beside the peak resident set of the first table. Particles: positions, velocities, \
-         orientations, spins, radii, masses, inertias (72 bytes); force sums: force and torque \
-         (24); contact histories: a key and a spring history ({} bytes) per contact; \
-         detection: the skin's candidate list (8 bytes per candidate pair), its reference \
-         positions and grown radii (24), and NBS's arrays of its last build. The difference to \
-         the peak is the process (code, the allocator, the fixed few MB) and what building \
-         the packing and its first contacts held at its peak.\n\n{}",
+        "Where the bytes go, per particle: what the one-thread simulation's state uses on the \
+         heap after its timed steps, by part (`Simulation::heap_bytes`: each buffer's length; \
+         the reserved column counts capacities, growth reserve included, which the resident \
+         set counts only where written), beside the peak resident set of the first table. \
+         Particles: positions, velocities, orientations, spins, radii, masses, inertias (72 \
+         bytes); force sums: force and torque (24); contact histories: a key and a spring \
+         history ({} bytes) per contact; detection: the skin's candidate list (8 bytes per \
+         candidate pair), its reference positions and grown radii (24), and NBS's arrays of \
+         its last build. The difference to the peak is the process (code, the allocator, the \
+         fixed few MB), scratch cleared after use, and what building the packing and its \
+         first contacts held at its peak.\n\n{}",
         8 + std::mem::size_of::<dem_kernel::contact::SpringHistory>(),
         memory_table(res)
     ));
@@ -496,8 +501,10 @@ mod tests {
             multi: None,
             bytes_per_particle: Some(1000.0),
             heap: dem_kernel::HeapBytes {
-                particles: 72 * n,
-                contacts: 100 * n,
+                particles: dem_kernel::Bytes {
+                    used: 72 * n,
+                    reserved: 90 * n,
+                },
                 ..Default::default()
             },
             rebuilds: (1, 10),
