@@ -57,10 +57,15 @@ impl HeapBytes {
 
 /// What `v` holds: its length and its capacity times the size of one element.
 pub(crate) fn of<T>(v: &Vec<T>) -> Bytes {
+    counted::<T>(v.len(), v.capacity())
+}
+
+/// What a buffer of `len` elements of `T` in room for `capacity` holds.
+pub(crate) fn counted<T>(len: usize, capacity: usize) -> Bytes {
     let size = std::mem::size_of::<T>();
     Bytes {
-        used: v.len() * size,
-        reserved: v.capacity() * size,
+        used: len * size,
+        reserved: capacity * size,
     }
 }
 

@@ -442,7 +442,8 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
                 .sum::<f64>()
     }
 
-    /// What its state holds on the heap, by part (the allocated capacity of each buffer).
+    /// What its state uses and reserves on the heap, by part (each buffer's length and
+    /// capacity, [`HeapBytes`]).
     pub fn heap_bytes(&self) -> HeapBytes {
         use crate::memory::of;
         HeapBytes {

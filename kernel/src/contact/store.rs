@@ -180,14 +180,14 @@ impl ContactStore {
         self.keys.len()
     }
 
-    /// Bytes its keys and histories hold on the heap.
+    /// Bytes its keys and histories (and the merge's queue) hold on the heap.
     pub fn heap_bytes(&self) -> crate::memory::Bytes {
         crate::memory::of(&self.keys)
             + crate::memory::of(&self.hist)
-            + crate::memory::Bytes {
-                used: self.pending.len() * std::mem::size_of::<(u64, SpringHistory)>(),
-                reserved: self.pending.capacity() * std::mem::size_of::<(u64, SpringHistory)>(),
-            }
+            + crate::memory::counted::<(u64, SpringHistory)>(
+                self.pending.len(),
+                self.pending.capacity(),
+            )
     }
 
     /// Whether no contact is active.
