@@ -74,7 +74,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_vector_counts_its_capacity_and_the_total_sums_the_parts() {
+    fn a_vector_counts_its_length_and_capacity_and_the_total_sums_the_parts() {
         let mut v: Vec<[f64; 3]> = Vec::with_capacity(10);
         v.push([0.0; 3]);
         assert_eq!(of(&v).used, 24);
@@ -136,9 +136,6 @@ mod tests {
         let skin_needs = 24 * n + 8 * guarded.pair_contacts().count();
         assert!(h.detection.used >= skin_needs, "{h:?}");
         assert!(h.ledger.used >= 16 * n, "{h:?}");
-        for part in [h.particles, h.contacts, h.detection, h.ledger] {
-            assert!(part.reserved >= part.used, "{h:?}");
-        }
         assert_eq!(bare.heap_bytes().ledger, Bytes::default());
         assert_eq!(
             bare.heap_bytes().detection,

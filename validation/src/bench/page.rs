@@ -122,7 +122,7 @@ pub fn memory_table(res: &Results) -> String {
         "force sums",
         "contact histories",
         "detection (skin, NBS)",
-        "other",
+        "ledger and other",
         "state in use",
         "state reserved",
         "peak RSS",
@@ -417,15 +417,18 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
          heap after its timed steps, by part (`Simulation::heap_bytes`: each buffer's length; \
          the reserved column counts capacities, growth reserve included, which the resident \
          set counts only where written), beside the peak resident set of the first table. \
-         Particles: positions, velocities, orientations, spins, radii, masses, inertias (72 \
-         bytes); force sums: force and torque (24); contact histories: a key and a spring \
-         history ({} bytes) per contact; detection: the skin's candidate list (8 bytes per \
-         candidate pair), its reference positions and grown radii (24), and NBS's arrays of \
-         its last build. The difference to the peak is the process (code, the allocator, the \
-         fixed few MB), scratch cleared after use, and what building the packing and its \
-         first contacts held at its peak.\n\n{}",
-        8 + std::mem::size_of::<dem_kernel::contact::SpringHistory>(),
-        memory_table(res)
+         Particles: positions, velocities, orientations, spins, radii, masses, inertias \
+         ({particle} bytes); force sums: force and torque ({point} bytes); contact histories: \
+         a key and a spring history ({contact} bytes) per contact; detection: the skin's \
+         candidate list ({pair} bytes per candidate pair), its reference positions and grown \
+         radii ({point}), and NBS's arrays of its last build. The difference to the peak is \
+         the process (code, the allocator, the fixed few MB), scratch cleared after use, and \
+         what building the packing and its first contacts held at its peak.\n\n{}",
+        memory_table(res),
+        particle = 2 * size_of::<dem_kernel::Vec2>() + 5 * size_of::<f64>(),
+        point = size_of::<dem_kernel::Vec2>() + size_of::<f64>(),
+        contact = size_of::<u64>() + size_of::<dem_kernel::contact::SpringHistory>(),
+        pair = size_of::<(u32, u32)>(),
     ));
     s.figure(
         "figures/scaling_packing.svg",
@@ -469,7 +472,9 @@ the skin and kept until a particle moved 0.4 skin; the contact loop still filter
 Detection drops from one NBS call per step (the column \"NBS call without skin\") to the \
 displacement test (the \"detection\" column); the settled packings never rebuild.\n\
 - The skin lends its list to the step instead of copying it (`PairDetector::lend`).\n\
-- The contact store merges each step's sorted contacts into its one list in place (an unread old entry in the way of a new contact waits in a short queue) instead of building a second list (the bytes/particle column measures the result).\n\
+- The contact store merges each step's sorted contacts into its one list in place (an unread old \
+entry in the way of a new contact waits in a short queue) instead of building a second list (the \
+bytes/particle column measures the result).\n\
 - Threads (`Builder::threads`): the particles are cut into ranges, each holding the candidates \
 whose first disk lies in it; a worker resolves each range's contacts, then sums into its own \
 particles the reactions of earlier ranges' contacts and then its own contacts, in candidate \
@@ -477,8 +482,10 @@ order, so each force is summed in the serial order; below 4096 candidates the pa
 thread. From 8192 particles the same pool runs the velocity update and the position step by \
 ranges of particles (no particle reads another's state there). The skin's displacement test, the \
 energy ledger's sums and the guard are serial. On this shared two-core machine the second core \
-is rarely free, so the multi-thread column measures contention as much as the code.\n- Walls behind the skin: each wall keeps the disks within r + s/2 of it at the skin's last build \
-(`PairDetector::kept_since`) instead of testing every disk every step.\n- Packing files read by a fast path for their `[[particles]]` and `[[contacts]]` (the writer's \
+is rarely free, so the multi-thread column measures contention as much as the code.\n\
+- Walls behind the skin: each wall keeps the disks within r + s/2 of it at the skin's last build \
+(`PairDetector::kept_since`) instead of testing every disk every step.\n\
+- Packing files read by a fast path for their `[[particles]]` and `[[contacts]]` (the writer's \
 plain form; anything else is parsed whole by the TOML parser as before): the user's path's \
 whole-process column includes the reading, its difference to the steps' column is the reading, \
 set-up and output.\n\n\
@@ -543,6 +550,29 @@ mod tests {
         let table = user_table(&res);
         assert!(
             table.contains("| 100000 | 1000 | 120.0 | 130.0 | 25.0 | 4.80 |"),
+            "{table}"
+        );
+    }
+
+    /// The bytes table gives each part per particle, the state in use and reserved, and the
+    /// peak less the state in use.
+    #[test]
+    fn the_bytes_table_reads_per_particle() {
+        let mut r = size(1000, 50.0);
+        r.heap.contacts = dem_kernel::Bytes {
+            used: 96_000,
+            reserved: 128_000,
+        };
+        let res = Results {
+            small: Vec::new(),
+            sizes: vec![(r, None)],
+            user: Vec::new(),
+            lammps: false,
+            load: None,
+        };
+        let table = memory_table(&res);
+        assert!(
+            table.contains("| 1000 | 72.0 | 0.0 | 96.0 | 0.0 | 0.0 | 168.0 | 218.0 | 1000 | 832 |"),
             "{table}"
         );
     }
