@@ -385,12 +385,13 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
          alpha = 3 /s, dt = {} s, floor and two side walls, gravity), cropped to the disks \
          nearest the left wall for n < 10^4 and tiled side by side {} m apart for n > 10^4. \
          Composition: NBS behind a {} mm Verlet skin, Coulomb friction, no ledger. The split \
-         is measured inside the step with a clock per phase.",
+         is measured inside the step with a clock per phase. Build: {}.",
         std::thread::available_parallelism().map_or(0, |n| n.get()),
         res.load.as_deref().unwrap_or("unknown"),
         super::DT,
         super::TILE_GAP,
         crate::common::detection::SKIN * 1e3,
+        build_features(),
     ));
     s.push(&table(res));
     s.push(
@@ -464,6 +465,17 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     }
 }
 
+/// What the code of this run was built for: the vector extensions the compiler could use.
+fn build_features() -> String {
+    let has = |yes: bool| if yes { "with" } else { "without" };
+    format!(
+        "{} AVX2, {} FMA (`.cargo/config.toml` builds for the CPU that builds; LAMMPS is \
+         Debian's portable build)",
+        has(cfg!(target_feature = "avx2")),
+        has(cfg!(target_feature = "fma")),
+    )
+}
+
 const NOTES: &str = "What the kernel does for speed, each bitwise neutral (`tests/determinism.rs` \
 hashes the state after N steps with all pairs, NBS, NBS behind the skin, on 1, 2 and 3 threads, \
 against the hash recorded before this work):\n\n\
@@ -485,6 +497,11 @@ energy ledger's sums and the guard are serial. On this shared two-core machine t
 is rarely free, so the multi-thread column measures contention as much as the code.\n\
 - Walls behind the skin: each wall keeps the disks within r + s/2 of it at the skin's last build \
 (`PairDetector::kept_since`) instead of testing every disk every step.\n\
+- Built for the CPU that builds it (`.cargo/config.toml`: `-C target-cpu=native`): the \
+compiler may use AVX2's three-operand and wider instructions. The bits stay a portable build's: \
+Rust never fuses a multiply and an add into an FMA on its own and never reorders a floating-point \
+sum, and every test passes unchanged with it, the determinism hashes and the stored study run \
+reproduced to the last bit included. Set `RUSTFLAGS` (empty for a portable binary) to override.\n\
 - Packing files read by a fast path for their `[[particles]]` and `[[contacts]]` (the writer's \
 plain form; anything else is parsed whole by the TOML parser as before): the user's path's \
 whole-process column includes the reading, its difference to the steps' column is the reading, \
