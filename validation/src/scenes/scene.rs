@@ -67,7 +67,11 @@ pub struct Composition {
 /// give up; `None` when anything is not in the fast path's form (the caller then parses the
 /// text whole, which gives the same result or the TOML parser's error).
 fn fast_parse(text: &str) -> Option<file::SceneFile> {
-    let bulk = bulk::split(text)?;
+    fast_file(bulk::split(text)?)
+}
+
+/// [`fast_parse`]'s file from its split.
+fn fast_file(bulk: bulk::Bulk) -> Option<file::SceneFile> {
     let mut file: file::SceneFile =
         toml::from_str(&format!("particles = []\n{}", bulk.rest)).ok()?;
     if !file.particles.is_empty() || !file.contacts.is_empty() {
@@ -101,6 +105,21 @@ impl Scene {
                     .unwrap_or_else(|| SceneError::Syntax(e.to_string().trim().into()))
             })?,
         };
+        Self::from_file(file)
+    }
+
+    /// The scene `reader` reads, streamed a line at a time, when the file is in the form the
+    /// fast path reads (a packing file as `dem` writes it): what [`Self::from_toml_str`] gives
+    /// for its text, without holding the text. `None` when it is not in that form, not UTF-8
+    /// or not readable: the caller then reads it whole with [`Self::from_toml_bytes`], which
+    /// parses it as before and says what is wrong.
+    pub fn from_plain_reader(reader: impl std::io::BufRead) -> Option<Result<Self, SceneError>> {
+        let file = fast_file(bulk::split_reader(reader)?)?;
+        Some(Self::from_file(file))
+    }
+
+    /// The validated scene of a parsed file.
+    fn from_file(file: file::SceneFile) -> Result<Self, SceneError> {
         let is_saved = saved::is_saved_state(&file)?;
         let mut warnings = Vec::new();
         let material = material::material(&file.material, &mut warnings)?;

@@ -17,6 +17,7 @@
 use super::file::{ContactFile, Pair, ParticleFile};
 
 /// A file split for the fast path: the text the TOML parser still reads, and the entries.
+#[derive(Default)]
 pub(super) struct Bulk {
     /// The file without the entries: the part before them, then any tables after them.
     pub rest: String,
@@ -189,37 +190,83 @@ fn entry_of(line: &str) -> Option<Entry> {
 
 /// Splits `text` for the fast path (see the module documentation); `None`: parse it whole.
 pub(super) fn split(text: &str) -> Option<Bulk> {
-    let mut offset = 0;
-    let mut start = None;
+    let mut splitter = Splitter::default();
     for line in text.split_inclusive('\n') {
-        if entry_of(line).is_some() {
-            start = Some(offset);
-            break;
-        }
-        offset += line.len();
+        splitter.line(line)?;
     }
-    let start = start?;
-    let mut bulk = Bulk {
-        rest: text[..start].to_string(),
-        particles: Vec::new(),
-        contacts: Vec::new(),
-    };
-    let mut entry: Option<Entry> = None;
-    let mut offset = start;
-    for line in text[start..].split_inclusive('\n') {
+    splitter.finish()
+}
+
+/// [`split`] of the text `reader` gives, read a line at a time: the file is never held whole
+/// (a 10^6-disk packing file is about 465 bytes per disk). `None` also when the text is not
+/// UTF-8 or cannot be read; the caller then reads it whole, which reports what is wrong.
+pub(super) fn split_reader(mut reader: impl std::io::BufRead) -> Option<Bulk> {
+    let mut splitter = Splitter::default();
+    let mut line = String::new();
+    loop {
+        line.clear();
+        if reader.read_line(&mut line).ok()? == 0 {
+            return splitter.finish();
+        }
+        splitter.line(&line)?;
+    }
+}
+
+/// Where the splitter is in the file.
+#[derive(Default)]
+enum Part {
+    /// Before the first entry: lines go to `rest`.
+    #[default]
+    Head,
+    /// Among the entries.
+    Entries(Option<Entry>),
+    /// After another table: every line goes to `rest`.
+    Tail,
+}
+
+/// [`split`], fed one line at a time (each with its line ending).
+#[derive(Default)]
+struct Splitter {
+    bulk: Bulk,
+    part: Part,
+}
+
+impl Splitter {
+    /// Takes the next line; `None`: the file is not in the fast path's form.
+    fn line(&mut self, line: &str) -> Option<()> {
+        let entry = match &mut self.part {
+            Part::Tail => {
+                self.bulk.rest.push_str(line);
+                return Some(());
+            }
+            Part::Head => match entry_of(line) {
+                Some(first) => {
+                    self.part = Part::Entries(Some(first));
+                    return Some(());
+                }
+                None => {
+                    self.bulk.rest.push_str(line);
+                    return Some(());
+                }
+            },
+            Part::Entries(entry) => entry,
+        };
         let plain = line.trim_end_matches(['\n', '\r']);
         let trimmed = plain.trim_matches([' ', '\t']);
         if trimmed.is_empty() || trimmed.starts_with('#') {
-            offset += line.len();
-            continue;
+            return Some(());
         }
         if let Some(next) = entry_of(plain) {
             if let Some(done) = entry.replace(next) {
-                done.finish(&mut bulk)?;
+                done.finish(&mut self.bulk)?;
             }
         } else if trimmed.starts_with('[') {
             // Another table: it and everything after it go to the TOML parser.
-            break;
+            if let Some(done) = entry.take() {
+                done.finish(&mut self.bulk)?;
+            }
+            self.part = Part::Tail;
+            self.bulk.rest.push_str(line);
         } else {
             let (key, value) = trimmed.split_once('=')?;
             entry.as_mut()?.set(
@@ -227,18 +274,29 @@ pub(super) fn split(text: &str) -> Option<Bulk> {
                 value.trim_matches([' ', '\t']),
             )?;
         }
-        offset += line.len();
+        Some(())
     }
-    if let Some(done) = entry {
-        done.finish(&mut bulk)?;
+
+    /// The split file; `None` when it has no entries (nothing for the fast path) or its last
+    /// entry is incomplete.
+    fn finish(mut self) -> Option<Bulk> {
+        match self.part {
+            Part::Head => None,
+            Part::Entries(entry) => {
+                if let Some(done) = entry {
+                    done.finish(&mut self.bulk)?;
+                }
+                Some(self.bulk)
+            }
+            Part::Tail => Some(self.bulk),
+        }
     }
-    bulk.rest.push_str(&text[offset..]);
-    Some(bulk)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::{fast_parse, file::SceneFile};
+    use super::super::{fast_file, fast_parse, file::SceneFile};
+    use super::split_reader;
     use proptest::prelude::*;
 
     /// A small packing file in the writer's form: the head, three particles, a pair and a wall
@@ -264,11 +322,22 @@ mod tests {
     }
 
     /// When the fast path reads `text`, it reads what the TOML parser reads, to the bit
-    /// (`Debug` of an f64 is its shortest round-trip form, and tells -0.0 from 0.0).
+    /// (`Debug` of an f64 is its shortest round-trip form, and tells -0.0 from 0.0), and
+    /// streamed ([`split_reader`]) it takes the same files and reads the same.
     fn agree(text: &str) -> bool {
+        // Streamed through a small buffer, so lines arrive in pieces.
+        let streamed = split_reader(std::io::BufReader::with_capacity(7, text.as_bytes()))
+            .and_then(fast_file)
+            .map(|f| format!("{f:?}"));
         let Some(fast) = fast_parse(text) else {
+            assert_eq!(streamed, None, "streamed but not read whole:\n{text}");
             return false;
         };
+        assert_eq!(
+            streamed,
+            Some(format!("{fast:?}")),
+            "the stream differs:\n{text}"
+        );
         let whole: SceneFile = toml::from_str(text)
             .unwrap_or_else(|e| panic!("the fast path read what TOML rejects ({e}):\n{text}"));
         assert_eq!(format!("{fast:?}"), format!("{whole:?}"), "{text}");
@@ -351,6 +420,23 @@ mod tests {
         ] {
             let _ = agree(&text);
         }
+    }
+
+    /// A stream that is not UTF-8, or fails, is left to the whole-file path (which names the
+    /// byte or the error).
+    #[test]
+    fn unreadable_streams_are_left_to_the_whole_file() {
+        let mut bytes = standard("0.02", "").into_bytes();
+        let at = bytes.len() - 3;
+        bytes[at] = 0xff;
+        assert!(split_reader(&bytes[..]).is_none());
+        struct Failing;
+        impl std::io::Read for Failing {
+            fn read(&mut self, _: &mut [u8]) -> std::io::Result<usize> {
+                Err(std::io::Error::other("gone"))
+            }
+        }
+        assert!(split_reader(std::io::BufReader::new(Failing)).is_none());
     }
 
     /// The committed packing files (the study's twelve and the three disk-mass ones) take the
