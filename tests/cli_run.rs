@@ -33,12 +33,12 @@ fn example(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// The summary without its timing line.
+/// The summary without its two measurement lines (wall clock and peak memory).
 fn untimed_summary(dir: &Path) -> String {
     fs::read_to_string(dir.join("summary.json"))
         .unwrap()
         .lines()
-        .filter(|l| !l.contains("\"wall_clock_s\""))
+        .filter(|l| !l.contains("\"wall_clock_s\"") && !l.contains("\"peak_rss_bytes\""))
         .collect::<Vec<_>>()
         .join("\n")
 }

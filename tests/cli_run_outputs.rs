@@ -31,11 +31,12 @@ fn run_scene(test: &str, text: &str, extra: &[&str]) -> (PathBuf, Output) {
     (out, output)
 }
 
+/// The summary without its two measurement lines (wall clock and peak memory).
 fn summary_without_timing(dir: &std::path::Path) -> String {
     fs::read_to_string(dir.join("summary.json"))
         .unwrap()
         .lines()
-        .filter(|l| !l.contains("wall_clock_s"))
+        .filter(|l| !l.contains("\"wall_clock_s\"") && !l.contains("\"peak_rss_bytes\""))
         .collect::<Vec<_>>()
         .join("\n")
 }

@@ -87,10 +87,10 @@ pub fn main(args: Args) -> Result<(), CliError> {
         eprintln!("{}", page::row_text(&r, l.as_ref()));
         rows.push((r, l));
         if n <= args.run_max {
-            let one = user_path(&base, n, 1);
-            let many = (threads > 1)
-                .then(|| user_path(&base, n, threads))
-                .flatten();
+            let counts: &[usize] = if threads > 1 { &[1, threads] } else { &[1] };
+            let runs = user_path(&base, n, counts, args.samples.clamp(1, USER_PATH_ROUNDS));
+            let one = runs.as_ref().map(|r| r[0]);
+            let many = runs.as_ref().and_then(|r| r.get(1).copied());
             if let Some(o) = one {
                 eprintln!(
                     "  dem run of the packing file: {:.1} ns/particle-step (process {:.1}){}",
@@ -132,15 +132,24 @@ pub fn main(args: Args) -> Result<(), CliError> {
 /// Steps of the timed `dem run` (the 1000 steps at 10^5 disks).
 const USER_PATH_STEPS: u64 = 1000;
 
-/// `dem run` (this executable) of the packing of `n` disks on `threads` threads; `None`, with
-/// the reason on stderr, when it could not be run.
-fn user_path(base: &Base, n: usize, threads: usize) -> Option<user_path::UserPath> {
+/// At most this many timed `dem run`s per size and thread count (medians; each 10^5-disk run
+/// takes about 8 s).
+const USER_PATH_ROUNDS: usize = 3;
+
+/// `dem run` (this executable) of the packing of `n` disks on each of `threads`, `rounds`
+/// times alternated (medians); `None`, with the reason on stderr, when it could not be run.
+fn user_path(
+    base: &Base,
+    n: usize,
+    threads: &[usize],
+    rounds: usize,
+) -> Option<Vec<user_path::UserPath>> {
     let scratch = std::env::temp_dir().join(format!("dem-bench-run-{}", std::process::id()));
     let measured = std::env::current_exe()
         .map_err(|e| e.to_string())
         .and_then(|exe| {
             std::fs::create_dir_all(&scratch).map_err(|e| e.to_string())?;
-            user_path::measure(&exe, base, n, USER_PATH_STEPS, threads, &scratch)
+            user_path::measure(&exe, base, n, USER_PATH_STEPS, threads, rounds, &scratch)
         });
     let _ = std::fs::remove_dir_all(&scratch);
     measured

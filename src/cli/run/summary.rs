@@ -1,5 +1,5 @@
-//! `summary.json` (DESIGN.md, "summary.json"). Everything but `wall_clock_s` (the last field)
-//! is the same from run to run and for any `--threads`.
+//! `summary.json` (DESIGN.md, "summary.json"). Everything but the two measurements at the end,
+//! `wall_clock_s` and `peak_rss_bytes`, is the same from run to run and for any `--threads`.
 
 use dem_kernel::{Failure, MassModel, Named};
 use dem_validation::scenes::run::{output_time, Outcome};
@@ -48,6 +48,9 @@ pub struct Summary {
     #[serde(skip_serializing_if = "Option::is_none")]
     settle: Option<SettleSummary>,
     wall_clock_s: f64,
+    /// The process's peak resident set so far (reading the scene file included), bytes;
+    /// `null` where the system does not say (Linux's `VmHWM`).
+    peak_rss_bytes: Option<u64>,
 }
 
 /// How a `[settle]` scene ended: whether and when it came to rest (`packing.toml` then holds
@@ -134,6 +137,7 @@ impl Summary {
                 }
             }),
             wall_clock_s: outcome.wall_clock_s,
+            peak_rss_bytes: dem_validation::bench::memory::peak_rss(),
         }
     }
 

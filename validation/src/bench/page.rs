@@ -152,6 +152,7 @@ pub fn user_table(res: &Results) -> String {
     let mut t = Table::new(&[
         "n",
         "steps",
+        "runs",
         "`dem run`, 1 thread: summary's wall_clock_s per particle-step, ns",
         "the whole process, ns",
         "bench composition, ns",
@@ -159,6 +160,7 @@ pub fn user_table(res: &Results) -> String {
         "`dem run --threads`, ns",
         "speed-up",
         "LAMMPS / dem run",
+        "`dem run` peak RSS, bytes/particle",
     ]);
     for (n, one, many) in &res.user {
         let bench = at(res, *n);
@@ -166,6 +168,7 @@ pub fn user_table(res: &Results) -> String {
         t.row(vec![
             n.to_string(),
             one.map_or("–".into(), |u| u.steps.to_string()),
+            one.map_or("–".into(), |u| u.rounds.to_string()),
             opt(one.map(|u| u.run_ns), 1),
             opt(one.map(|u| u.process_ns), 1),
             opt(bench.map(|(r, _)| r.total), 1),
@@ -175,6 +178,7 @@ pub fn user_table(res: &Results) -> String {
             }),
             opt(one.zip(*many).map(|(o, m)| o.run_ns / m.run_ns), 2),
             opt(one.zip(lmp).map(|(u, l)| l / u.run_ns), 1),
+            opt(one.and_then(|u| u.peak_bytes), 0),
         ]);
     }
     t.render()
@@ -278,11 +282,33 @@ pub fn targets(res: &Results) -> String {
     if let Some((r, _)) = at(res, 1_000_000) {
         if let Some(b) = r.bytes_per_particle {
             t.row(vec![
-                "<= 200 bytes per particle at n = 10^6 (peak RSS / n)".into(),
+                "<= 200 bytes per particle at n = 10^6 (peak RSS / n), the bench's composition"
+                    .into(),
                 format!("{b:.0}"),
                 verdict(b <= 200.0).into(),
             ]);
         }
+    }
+    // Through `dem run` at the largest size it was run at: the file read and parsed too.
+    if let Some((n, b)) = res
+        .user
+        .iter()
+        .filter_map(|(n, one, _)| one.and_then(|u| u.peak_bytes).map(|b| (*n, b)))
+        .next_back()
+    {
+        let (label, ok) = if n == 1_000_000 {
+            ("n = 10^6".to_string(), verdict(b <= 200.0))
+        } else {
+            (
+                format!("n = {n}, the largest run (10^6 with --run-max 1000000)"),
+                "–",
+            )
+        };
+        t.row(vec![
+            format!("<= 200 bytes per particle, `dem run` of the packing file ({label})"),
+            format!("{b:.0}"),
+            ok.into(),
+        ]);
     }
     if let Some((_, ns)) = res.small.first() {
         t.row(vec![
@@ -397,7 +423,9 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     s.push(
         "The second table is the user's path: each packing written as a packing file (the \
          state above with the contacts started from its overlaps) and run by `dem run` for the \
-         steps its column gives, one output at the end, timed by its `summary.json` \
+         steps its column gives, one output at the end, the medians of the runs its column \
+         gives (one thread and the threads of the thread column alternated), timed by its \
+         `summary.json` \
          (`wall_clock_s`: set-up, the scene's stability prediction, the steps with the energy \
          guard's ledger, the output) and as a whole process (reading and validating the file \
          too). It differs from the bench's composition by the guard's ledger and check and by \
@@ -543,8 +571,10 @@ mod tests {
         let user = |run_ns| UserPath {
             steps: 1000,
             threads: 1,
+            rounds: 3,
             run_ns,
             process_ns: run_ns + 10.0,
+            peak_bytes: Some(500.0),
         };
         let res = Results {
             small: Vec::new(),
@@ -564,10 +594,26 @@ mod tests {
         assert!(row("`dem run` of the packing file").ends_with("| 120.0 | not met |"));
         assert!(row("the bench's own composition").ends_with("| 25.0 | met |"));
         assert!(row("LAMMPS one rank, n = 100000 (`dem run`)").contains("LAMMPS not run"));
+        // The memory target through `dem run` is judged only at 10^6; below, it is shown.
+        let memory = row("<= 200 bytes per particle, `dem run`");
+        assert!(memory.contains("n = 100000, the largest run"), "{memory}");
+        assert!(memory.ends_with("| 500 | – |"), "{memory}");
         let table = user_table(&res);
         assert!(
-            table.contains("| 100000 | 1000 | 120.0 | 130.0 | 25.0 | 4.80 |"),
+            table.contains("| 100000 | 1000 | 3 | 120.0 | 130.0 | 25.0 | 4.80 |"),
             "{table}"
+        );
+        assert!(table.trim_end().ends_with("| 500 |"), "{table}");
+        let at_million = Results {
+            user: vec![(1_000_000, Some(user(120.0)), None)],
+            ..res
+        };
+        let memory = super::targets(&at_million)
+            .lines()
+            .find(|l| l.contains("<= 200 bytes per particle, `dem run`"))
+            .map(str::to_string);
+        assert!(
+            memory.is_some_and(|m| m.contains("(n = 10^6)") && m.ends_with("| 500 | not met |"))
         );
     }
 

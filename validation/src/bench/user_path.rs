@@ -13,17 +13,21 @@ use crate::scenes::packing::PackingState;
 
 use super::{setup, simulation, Base};
 
-/// One `dem run` of the bench packing.
+/// `dem run` of the bench packing: the medians of a few runs.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct UserPath {
     /// Steps of the run (`t_end / dt`).
     pub steps: u64,
     /// Threads given to `dem run --threads`.
     pub threads: usize,
-    /// `summary.json`'s `wall_clock_s` per particle-step, ns.
+    /// Runs the medians are taken over.
+    pub rounds: usize,
+    /// `summary.json`'s `wall_clock_s` per particle-step, ns (median over the rounds).
     pub run_ns: f64,
-    /// The process's wall time per particle-step, ns (reading the file included).
+    /// The process's wall time per particle-step, ns (reading the file included; median).
     pub process_ns: f64,
+    /// `summary.json`'s `peak_rss_bytes` per particle (median; `None` where not reported).
+    pub peak_bytes: Option<f64>,
 }
 
 /// The packing of `n` disks as a packing file of a run of `steps` steps with one output at
@@ -49,23 +53,68 @@ pub fn scene_text(base: &Base, n: usize, steps: u64) -> String {
     )
 }
 
-/// Writes the scene of `n` disks into `scratch`, runs `exe run` on it with `threads` and
-/// reads the timing back; the output directory is removed afterwards.
+/// Writes the scene of `n` disks into `scratch` once and runs `exe run` on it `rounds` times
+/// for each of `threads`, alternated (one round runs every thread count in turn, so a ratio
+/// between them is taken under the same load); returns, per thread count, the medians over
+/// the rounds. The files are removed afterwards.
 pub fn measure(
     exe: &Path,
     base: &Base,
     n: usize,
     steps: u64,
+    threads: &[usize],
+    rounds: usize,
+    scratch: &Path,
+) -> Result<Vec<UserPath>, String> {
+    let scene = scratch.join(format!("bench_{n}.toml"));
+    std::fs::write(&scene, scene_text(base, n, steps)).map_err(|e| e.to_string())?;
+    let mut runs: Vec<Vec<Run>> = threads.iter().map(|_| Vec::new()).collect();
+    for _ in 0..rounds.max(1) {
+        for (&t, runs) in threads.iter().zip(&mut runs) {
+            runs.push(run_once(exe, &scene, n, t, scratch)?);
+        }
+    }
+    let _ = std::fs::remove_file(&scene);
+    Ok(threads
+        .iter()
+        .zip(runs)
+        .map(|(&threads, runs)| {
+            let mut run: Vec<f64> = runs.iter().map(|r| r.run_ns).collect();
+            let mut process: Vec<f64> = runs.iter().map(|r| r.process_ns).collect();
+            let mut peak: Vec<f64> = runs.iter().filter_map(|r| r.peak_bytes).collect();
+            UserPath {
+                steps,
+                threads,
+                rounds: runs.len(),
+                run_ns: super::median(&mut run),
+                process_ns: super::median(&mut process),
+                peak_bytes: (peak.len() == runs.len()).then(|| super::median(&mut peak)),
+            }
+        })
+        .collect())
+}
+
+/// What one run gave, per particle-step (ns) or per particle (bytes).
+struct Run {
+    run_ns: f64,
+    process_ns: f64,
+    peak_bytes: Option<f64>,
+}
+
+/// One `exe run` of `scene` (`n` disks) on `threads`: `summary.json`'s `wall_clock_s` and the
+/// process's wall time, and its `peak_rss_bytes`.
+fn run_once(
+    exe: &Path,
+    scene: &Path,
+    n: usize,
     threads: usize,
     scratch: &Path,
-) -> Result<UserPath, String> {
-    let scene = scratch.join(format!("bench_{n}.toml"));
+) -> Result<Run, String> {
     let out = scratch.join(format!("bench_{n}_out"));
-    std::fs::write(&scene, scene_text(base, n, steps)).map_err(|e| e.to_string())?;
     let clock = Instant::now();
     let run = Command::new(exe)
         .arg("run")
-        .arg(&scene)
+        .arg(scene)
         .arg("--out")
         .arg(&out)
         .args(["--threads", &threads.to_string(), "--force"])
@@ -81,7 +130,6 @@ pub fn measure(
     }
     let summary = std::fs::read_to_string(out.join("summary.json")).map_err(|e| e.to_string())?;
     let _ = std::fs::remove_dir_all(&out);
-    let _ = std::fs::remove_file(&scene);
     let json: serde_json::Value = serde_json::from_str(&summary).map_err(|e| e.to_string())?;
     let field = |k: &str| {
         json.get(k)
@@ -90,11 +138,10 @@ pub fn measure(
     };
     let taken = field("steps_taken")?;
     let per = |s: f64| s * 1e9 / (taken * n as f64);
-    Ok(UserPath {
-        steps,
-        threads,
+    Ok(Run {
         run_ns: per(field("wall_clock_s")?),
         process_ns: per(process_s),
+        peak_bytes: field("peak_rss_bytes").ok().map(|b| b / n as f64),
     })
 }
 
