@@ -531,7 +531,8 @@ Rust never fuses a multiply and an add into an FMA on its own and never reorders
 sum, and every test passes unchanged with it, the determinism hashes and the stored study run \
 reproduced to the last bit included. Set `RUSTFLAGS` (empty for a portable binary) to override.\n\
 - Packing files read by a fast path for their `[[particles]]` and `[[contacts]]` (the writer's \
-plain form; anything else is parsed whole by the TOML parser as before): the user's path's \
+plain form, streamed a line at a time so the text is never held whole; anything else is read \
+whole and parsed by the TOML parser as before): the user's path's \
 whole-process column includes the reading, its difference to the steps' column is the reading, \
 set-up and output.\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
