@@ -300,7 +300,7 @@ pub fn targets(res: &Results) -> String {
             ("n = 10^6".to_string(), verdict(b <= 200.0))
         } else {
             (
-                format!("n = {n}, the largest run (10^6 with --run-max 1000000)"),
+                format!("n = {n}, the largest run; 10^6 takes --run-max 1000000"),
                 "–",
             )
         };

@@ -235,21 +235,15 @@ impl Splitter {
     /// Takes the next line; `None`: the file is not in the fast path's form.
     fn line(&mut self, line: &str) -> Option<()> {
         let entry = match &mut self.part {
-            Part::Tail => {
+            Part::Entries(entry) => entry,
+            Part::Head if let Some(first) = entry_of(line) => {
+                self.part = Part::Entries(Some(first));
+                return Some(());
+            }
+            Part::Head | Part::Tail => {
                 self.bulk.rest.push_str(line);
                 return Some(());
             }
-            Part::Head => match entry_of(line) {
-                Some(first) => {
-                    self.part = Part::Entries(Some(first));
-                    return Some(());
-                }
-                None => {
-                    self.bulk.rest.push_str(line);
-                    return Some(());
-                }
-            },
-            Part::Entries(entry) => entry,
         };
         let plain = line.trim_end_matches(['\n', '\r']);
         let trimmed = plain.trim_matches([' ', '\t']);
