@@ -36,6 +36,11 @@ pub trait PairDetector: Send {
         None
     }
 
+    /// Frees the scratch arrays of the last call, for a caller that calls rarely and keeps the
+    /// result ([`crate::Skin`] after a build): the next call allocates them again. Results are
+    /// unchanged. The default does nothing.
+    fn release_scratch(&mut self) {}
+
     /// Bytes its lists and scratch arrays use and reserve on the heap
     /// ([`crate::HeapBytes::detection`]); none (the default) for a detector that keeps none.
     fn heap_bytes(&self) -> crate::memory::Bytes {

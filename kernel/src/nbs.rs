@@ -318,6 +318,15 @@ impl PairDetector for Nbs {
         self.found = found;
     }
 
+    /// Drops the row, column, cell and sort arrays and the found pairs (about 20 bytes per
+    /// particle and 8 per candidate pair); the grid of the last call is kept.
+    fn release_scratch(&mut self) {
+        *self = Nbs {
+            grid: self.grid,
+            ..Nbs::default()
+        };
+    }
+
     /// The row, column, cell and sort arrays and the found pairs.
     fn heap_bytes(&self) -> crate::memory::Bytes {
         use crate::memory::of;
@@ -436,6 +445,24 @@ mod tests {
         // The arrays themselves: A holds the largest id of each row, B links downwards.
         assert_eq!(d.row_heads(), &[9, 8, 7, NONE, 6]);
         assert_eq!(d.row_links(), &[NONE, NONE, NONE, NONE, 0, 3, 2, 4, 5, 1]);
+    }
+
+    #[test]
+    fn released_scratch_is_rebuilt_to_the_same_pairs_and_grid() {
+        let pos: Vec<Vec2> = (0..40)
+            .map(|k| Vec2::new((k % 8) as f64 * 0.95, (k / 8) as f64 * 0.95))
+            .collect();
+        let radius = vec![0.5; pos.len()];
+        let (mut d, first) = nbs(&pos, &radius);
+        let grid = d.grid();
+        assert!(d.heap_bytes().used > 0);
+        d.release_scratch();
+        assert_eq!(d.heap_bytes().reserved, 0);
+        assert_eq!(d.grid(), grid);
+        let mut again = Vec::new();
+        d.candidates(&pos, &radius, &mut again);
+        assert_eq!(again, first);
+        assert_eq!(first, overlapping_brute(&pos, &radius));
     }
 
     #[test]

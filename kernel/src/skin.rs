@@ -98,6 +98,9 @@ impl<D: PairDetector> Skin<D> {
         self.anchor.clear();
         self.anchor.extend_from_slice(pos);
         self.inner.candidates(pos, &self.grown, &mut self.list);
+        // The list is kept until the next build, the inner detector's scratch is not needed
+        // until then: with NBS about 50 bytes per particle of a dense packing.
+        self.inner.release_scratch();
         self.builds += 1;
     }
 
@@ -201,6 +204,8 @@ mod tests {
                 (pos[j] - pos[i]).norm_squared() < reach * reach
             });
             assert_eq!(kept, overlapping(&pos, &radius), "step {step}");
+            // Between builds the inner detector holds no scratch (it rebuilds it each time).
+            assert_eq!(skin.inner().heap_bytes().reserved, 0, "step {step}");
             if step % 2 == 0 {
                 skin.give_back(&mut out);
             }
