@@ -119,7 +119,7 @@ impl Scene {
     }
 
     /// The validated scene of a parsed file.
-    fn from_file(file: file::SceneFile) -> Result<Self, SceneError> {
+    fn from_file(mut file: file::SceneFile) -> Result<Self, SceneError> {
         let is_saved = saved::is_saved_state(&file)?;
         let mut warnings = Vec::new();
         let material = material::material(&file.material, &mut warnings)?;
@@ -160,6 +160,9 @@ impl Scene {
             .map(|t| slope_table::slope_table(t, &file.time, &walls))
             .transpose()?;
         let particles = bodies::particles(&file.particles, &material, &walls)?;
+        // The entries as written are freed once converted: with the validated forms beside them
+        // they made the peak memory of reading a large packing file.
+        file.particles = Vec::new();
         let saved = is_saved
             .then(|| saved::saved_history(&file.contacts, particles.len(), walls.len()))
             .transpose()?;
@@ -251,6 +254,12 @@ impl Scene {
     /// plain scene, whose initial contacts start from their overlaps.
     pub fn saved_history(&self) -> Option<&SavedContacts> {
         self.saved.as_ref()
+    }
+
+    /// Moves the saved contact history out, for a caller done with it once loaded
+    /// ([`crate::scenes::run::run_taking_history`]); the scene holds none afterwards.
+    pub fn take_saved_history(&mut self) -> Option<SavedContacts> {
+        self.saved.take()
     }
 
     /// The `[slope]` table: this scene is a run of the slope study (see

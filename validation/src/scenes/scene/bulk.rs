@@ -53,7 +53,7 @@ struct ContactKeys {
     wall: Option<usize>,
     f_n: Option<f64>,
     f_t: Option<f64>,
-    n: Option<[toml::Value; 2]>,
+    n: Option<[(f64, bool); 2]>,
 }
 
 /// Sets `slot` once; `None` for a key given twice.
@@ -108,7 +108,7 @@ impl Entry {
                 wall: c.wall,
                 f_n: c.f_n?,
                 f_t: c.f_t?,
-                n: Pair(c.n?.into()),
+                n: Pair::Plain(c.n?),
             }),
         }
         Some(())
@@ -161,20 +161,12 @@ fn index(s: &str) -> Option<usize> {
     (plain_integer(s) && s.len() <= 15).then(|| s.parse().ok())?
 }
 
-/// `[a, b]` as the two TOML values the validator reads ([`Pair`]): integers stay integers.
-fn pair(s: &str) -> Option<[toml::Value; 2]> {
+/// `[a, b]` as the validator reads it ([`Pair::Plain`]): each number and whether it was
+/// written as a float.
+fn pair(s: &str) -> Option<[(f64, bool); 2]> {
     let inner = s.strip_prefix('[')?.strip_suffix(']')?;
     let (a, b) = inner.split_once(',')?;
-    let value = |t: &str| {
-        let t = t.trim_matches([' ', '\t']);
-        lex(t).map(|(x, float)| {
-            if float {
-                toml::Value::Float(x)
-            } else {
-                toml::Value::Integer(x as i64)
-            }
-        })
-    };
+    let value = |t: &str| lex(t.trim_matches([' ', '\t']));
     Some([value(a)?, value(b)?])
 }
 

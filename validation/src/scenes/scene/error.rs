@@ -108,7 +108,12 @@ impl<'a> Key<'a> {
 
     /// The vector written as `v` if it is exactly two finite numbers (integers accepted).
     pub fn vector(self, v: &Pair) -> Result<Vec2, SceneError> {
-        let values = &v.0;
+        if let Pair::Plain([(x, _), (y, _)]) = *v {
+            if x.is_finite() && y.is_finite() {
+                return Ok(Vec2::new(x, y));
+            }
+        }
+        let values = v.values();
         let written = || {
             let items: Vec<String> = values.iter().map(shown).collect();
             format!("[{}]", items.join(", "))
@@ -121,7 +126,7 @@ impl<'a> Key<'a> {
             )));
         }
         let mut xy = [0.0; 2];
-        for (c, value) in xy.iter_mut().zip(values) {
+        for (c, value) in xy.iter_mut().zip(values.iter()) {
             *c = number(value).ok_or_else(|| {
                 self.error(format!(
                     "expected 2 numbers, got {} ({} is a {})",

@@ -112,12 +112,48 @@ pub(super) struct ContactFile {
     pub n: Pair,
 }
 
-/// A 2-vector as written: the TOML array's values, unchecked, so that the validator
-/// ([`super::error::Key::vector`]) can name the key when the length or an element is wrong.
-/// (Serde's `[f64; 2]` reads the first two elements and silently drops the rest.)
-#[derive(Debug, Deserialize)]
-#[serde(transparent)]
-pub(super) struct Pair(pub Vec<toml::Value>);
+/// A 2-vector as written, unchecked, so that the validator ([`super::error::Key::vector`])
+/// can name the key when the length or an element is wrong. (Serde's `[f64; 2]` reads the
+/// first two elements and silently drops the rest.) Its `Debug` shows the TOML values, the
+/// same for either form.
+pub(super) enum Pair {
+    /// Two plain decimal numbers as the packing-file reader takes them ([`super::bulk`]):
+    /// each value and whether it was written as a float (`false`: an integer). 24 bytes in
+    /// place of two TOML values on the heap (about 100 bytes more per contact of a packing).
+    Plain([(f64, bool); 2]),
+    /// The TOML array's values.
+    Values(Vec<toml::Value>),
+}
+
+impl Pair {
+    /// The values as TOML values (a [`Pair::Plain`]'s as the TOML parser reads them).
+    pub fn values(&self) -> std::borrow::Cow<'_, [toml::Value]> {
+        match self {
+            Pair::Plain(xy) => std::borrow::Cow::Owned(
+                xy.iter()
+                    .map(|&(x, float)| match float {
+                        true => toml::Value::Float(x),
+                        // Integers of the plain form fit i64 exactly (`bulk::lex`).
+                        false => toml::Value::Integer(x as i64),
+                    })
+                    .collect(),
+            ),
+            Pair::Values(values) => std::borrow::Cow::Borrowed(values),
+        }
+    }
+}
+
+impl std::fmt::Debug for Pair {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_tuple("Pair").field(&self.values()).finish()
+    }
+}
+
+impl<'de> Deserialize<'de> for Pair {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        Vec::deserialize(deserializer).map(Pair::Values)
+    }
+}
 
 /// `material.mass_model`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize)]
