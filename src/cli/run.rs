@@ -18,7 +18,7 @@ use std::io;
 use std::path::PathBuf;
 
 use dem_validation::scenes::packing::file::to_toml;
-use dem_validation::scenes::run::{output_time, run_with, Frame, RunOptions};
+use dem_validation::scenes::run::{output_time, run_taking_history, Frame, RunOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
@@ -101,7 +101,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
         force,
     } = args;
     let path = scene;
-    let scene = scene_file::load(&path)?;
+    let mut scene = scene_file::load(&path)?;
     // The warnings of `dem check`, repeated before the run (and kept in summary.json).
     for w in dem_validation::scenes::limits::predict_scene(&scene).warnings(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", path.display());
@@ -134,7 +134,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
         progress: Some(&show),
         detection: None,
     };
-    let outcome = run_with(&scene, options, |frame| sinks.frame(frame))
+    let outcome = run_taking_history(&mut scene, options, |frame| sinks.frame(frame))
         .map_err(|e| CliError::io("writing to", staged.path(), e))?;
     bar.finish_and_clear();
     sinks

@@ -12,11 +12,13 @@
 //! the half-step velocities around `t`, i.e. the particle's velocity before and after the step
 //! that starts at `t`. The frame at `t_end` therefore takes one extra step, which is discarded.
 
+use std::borrow::Cow;
 use std::time::Instant;
 
 use dem_kernel::{
     AllPairs, Coulomb, DissipativeCoulomb, EnergyLedger, ExternalForces, Failure, Frictionless,
-    GuardLedger, NoExternal, NoPairs, PairDetector, Particles, Simulation, TangentialLaw, Vec2,
+    GuardLedger, NoExternal, NoPairs, PairDetector, Particles, SavedContacts, Simulation,
+    TangentialLaw, Vec2,
 };
 
 use crate::common::detection::{detector, Detection};
@@ -212,6 +214,38 @@ pub fn run_with<E>(
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
+    dispatch(
+        scene,
+        scene.saved_history().map(Cow::Borrowed),
+        options,
+        sink,
+    )
+}
+
+/// [`run_with`] for a caller done with the scene's saved contact history (`dem run`): it is
+/// moved into the simulation and freed once loaded instead of copied, so a packing file's
+/// contacts (about 120 bytes per disk of a dense packing) are not held twice during the run.
+/// The scene holds none afterwards; the results are the same. A `[slope]` scene keeps its
+/// history (the study's run loop reads the scene's saved state itself).
+pub fn run_taking_history<E>(
+    scene: &mut Scene,
+    options: RunOptions,
+    sink: impl FnMut(&Frame) -> Result<(), E>,
+) -> Result<Outcome, E> {
+    if scene.slope().is_some() {
+        return run_with(scene, options, sink);
+    }
+    let history = scene.take_saved_history();
+    dispatch(scene, history.map(Cow::Owned), options, sink)
+}
+
+/// The composition `scene` needs, started from `history` (the scene's saved contacts, or none).
+fn dispatch<E>(
+    scene: &Scene,
+    history: Option<Cow<'_, SavedContacts>>,
+    options: RunOptions,
+    sink: impl FnMut(&Frame) -> Result<(), E>,
+) -> Result<Outcome, E> {
     let c = scene.composition();
     let particles = scene.setup().particles.len();
     let detection = match options.detection {
@@ -222,10 +256,18 @@ pub fn run_with<E>(
     macro_rules! with_external {
         ($detector:expr, $law:ty) => {
             match scene.body_force() {
-                None => {
-                    drive::<_, $law, _, E>(scene, ($detector, detection, NoExternal), options, sink)
-                }
-                Some(&f) => drive::<_, $law, _, E>(scene, ($detector, detection, f), options, sink),
+                None => drive::<_, $law, _, E>(
+                    (scene, history),
+                    ($detector, detection, NoExternal),
+                    options,
+                    sink,
+                ),
+                Some(&f) => drive::<_, $law, _, E>(
+                    (scene, history),
+                    ($detector, detection, f),
+                    options,
+                    sink,
+                ),
             }
         };
     }
@@ -353,12 +395,15 @@ impl<S: FnMut(&Frame) -> Result<(), E>, E> StepObserver for FrameRecorder<'_, S,
 
 /// The step loop for one composition.
 fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
-    scene: &Scene,
+    (scene, history): (&Scene, Option<Cow<'_, SavedContacts>>),
     (detector, detection, external): (D, Detection, X),
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
     let clock = Instant::now();
+    // Predicted before the simulation exists: the prediction's contact network (about 100
+    // bytes per disk of a dense packing) is then not held beside it.
+    let omega = predict_scene(scene).limit.omega;
     let mut sim = Simulation::builder(scene.setup().clone())
         .detector(detector)
         .law(T::default())
@@ -366,13 +411,14 @@ fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
         .ledger(GuardLedger::default())
         .threads(options.threads)
         .build();
-    if let Some(saved) = scene.saved_history() {
-        // A packing file: resume from its contact history and half-step velocities.
-        sim.load_history(0, saved);
+    if let Some(saved) = history {
+        // A packing file: resume from its contact history and half-step velocities (an owned
+        // history is freed here).
+        sim.load_history(0, &saved);
     }
     // Energy growth in a run that can only lose energy (scenes have no external forces and
     // beta, alpha >= 0): see `stability::guard` for the tolerance and the cost.
-    let mut guard = EnergyGuard::new(&sim, predict_scene(scene).limit.omega);
+    let mut guard = EnergyGuard::new(&sim, omega);
     let mut recorder = FrameRecorder::new(scene, options, sink);
     let mut settling = scene.settle().map(|_| Settling {
         history: Vec::new(),
@@ -513,6 +559,44 @@ mod tests {
             }
             assert_eq!(other.len(), chosen.len());
         }
+    }
+
+    #[test]
+    fn a_packing_file_run_taking_its_history_gives_the_same_frames() {
+        // A heap stopped mid-collapse, written as a packing file: contacts with history.
+        let heap = Scene::from_toml_str(&heap(60)).unwrap();
+        let mut sim = Simulation::builder(heap.setup().clone())
+            .detector(detector())
+            .law(DissipativeCoulomb)
+            .build();
+        for _ in 0..3000 {
+            sim.step().unwrap();
+        }
+        let state = PackingState::capture(&sim, heap.setup().gravity);
+        let text = crate::scenes::packing::file::to_toml(&state, "a test heap");
+        let mut scene = Scene::from_toml_str(&text).unwrap();
+        let saved = scene.saved_history().unwrap().len();
+        assert!(saved > 20, "{saved} contacts");
+        let frames = |scene: &mut Scene, take: bool| {
+            let mut frames = Vec::new();
+            let sink = |f: &Frame| {
+                frames.push(f.clone());
+                Ok::<_, Infallible>(())
+            };
+            let outcome = match take {
+                false => run_with(scene, RunOptions::default(), sink),
+                true => run_taking_history(scene, RunOptions::default(), sink),
+            };
+            assert!(outcome.unwrap().stable());
+            frames
+        };
+        let copied = frames(&mut scene, false);
+        assert_eq!(scene.saved_history().map(SavedContacts::len), Some(saved));
+        let moved = frames(&mut scene, true);
+        assert!(scene.saved_history().is_none());
+        assert!(copied == moved);
+        // Without its history the same file runs differently: the history was used.
+        assert!(frames(&mut scene, false) != moved);
     }
 
     #[test]
