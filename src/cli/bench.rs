@@ -29,8 +29,8 @@ pub struct Args {
     #[arg(long, value_name = "DIR", default_value = "bench-data")]
     data: PathBuf,
     /// Also time `dem run` of each packing up to this size written as a packing file (the
-    /// user's path: 1000 steps, one thread and --threads; 0 skips it).
-    #[arg(long, value_name = "N", default_value_t = 100_000)]
+    /// user's path: 1000 steps, fewer above 2·10^5 disks; one thread and --threads; 0 skips it).
+    #[arg(long, value_name = "N", default_value_t = 1_000_000)]
     run_max: usize,
     /// Skip LAMMPS even where `lmp` is installed.
     #[arg(long)]
@@ -129,11 +129,15 @@ pub fn main(args: Args) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Steps of the timed `dem run` (the 1000 steps at 10^5 disks).
-const USER_PATH_STEPS: u64 = 1000;
+/// Steps of the timed `dem run` of `n` disks: the 1000 steps up to 2·10^5 disks, then
+/// 2·10^8 particle-steps (200 steps at 10^6, where the memory target is judged; each run then
+/// takes some 10-20 s, the file's reading included).
+fn user_path_steps(n: usize) -> u64 {
+    (200_000_000 / n.max(1)).clamp(100, 1000) as u64
+}
 
 /// At most this many timed `dem run`s per size and thread count (medians; each 10^5-disk run
-/// takes about 8 s).
+/// takes about 4-8 s).
 const USER_PATH_ROUNDS: usize = 3;
 
 /// `dem run` (this executable) of the packing of `n` disks on each of `threads`, `rounds`
@@ -149,7 +153,7 @@ fn user_path(
         .map_err(|e| e.to_string())
         .and_then(|exe| {
             std::fs::create_dir_all(&scratch).map_err(|e| e.to_string())?;
-            user_path::measure(&exe, base, n, USER_PATH_STEPS, threads, rounds, &scratch)
+            user_path::measure(&exe, base, n, user_path_steps(n), threads, rounds, &scratch)
         });
     let _ = std::fs::remove_dir_all(&scratch);
     measured

@@ -299,10 +299,7 @@ pub fn targets(res: &Results) -> String {
         let (label, ok) = if n == 1_000_000 {
             ("n = 10^6".to_string(), verdict(b <= 200.0))
         } else {
-            (
-                format!("n = {n}, the largest run; 10^6 takes --run-max 1000000"),
-                "–",
-            )
+            (format!("n = {n}, the largest run (`--run-max`)"), "–")
         };
         t.row(vec![
             format!("<= 200 bytes per particle, `dem run` of the packing file ({label})"),
