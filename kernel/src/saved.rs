@@ -66,4 +66,38 @@ mod tests {
         assert_eq!(resumed.saved_contacts(), whole.saved_contacts());
         assert_eq!(resumed.time(), whole.time());
     }
+
+    /// A history saved as one contact ends and another persists (more contacts saved than
+    /// the saved positions start: a flowing run's checkpoint) resumes whole: the persisting
+    /// contact keeps its spring.
+    #[test]
+    fn a_history_with_an_ending_contact_resumes_bitwise() {
+        let setup = on_floor(&[
+            // Leaving the floor within the first step.
+            (Vec2::new(0.0, 0.01 - 1e-7), Vec2::new(0.0, 0.1), 0.0),
+            // Pressed into it, and staying.
+            (Vec2::new(0.05, 0.0099), Vec2::new(0.01, 0.0), 0.0),
+        ]);
+        let mut whole = Simulation::builder(setup.clone()).law(Coulomb).build();
+        whole.step().unwrap();
+        let saved = whole.saved_contacts();
+        assert_eq!(saved.walls.len(), 2);
+        let at_save = Setup {
+            particles: whole.particles().clone(),
+            ..setup
+        };
+        let mut resumed = Simulation::builder(at_save).law(Coulomb).build();
+        assert_eq!(
+            resumed.initial_contacts(),
+            1,
+            "only the pressed disk overlaps"
+        );
+        resumed.load_history(whole.steps_done(), &saved);
+        assert_eq!(resumed.saved_contacts(), saved);
+        for _ in 0..20 {
+            whole.step().unwrap();
+            resumed.step().unwrap();
+        }
+        assert_eq!(resumed.particles(), whole.particles());
+    }
 }

@@ -213,6 +213,8 @@ impl ContactStore {
             self.keys.push(k);
             self.hist.push(h);
         }
+        // Every entry is this pass's (finish keeps the first `write`).
+        self.write = self.keys.len();
         self.finish();
     }
 }
