@@ -29,6 +29,7 @@ use crate::contact::tangential::{Frictionless, TangentialLaw};
 use crate::detect::{NoPairs, PairDetector};
 use crate::external::{ExternalForces, NoExternal};
 use crate::ledger::{EnergyLedger, NoLedger};
+use crate::saved::SavedContacts;
 use crate::simulation::{Setup, Simulation};
 
 /// A [`Simulation`] being composed ([`Simulation::builder`]); [`Builder::build`] makes it.
@@ -40,6 +41,7 @@ pub struct Builder<D = NoPairs, T = Frictionless, E = NoExternal, L = NoLedger> 
     external: E,
     ledger: L,
     threads: usize,
+    history: Option<SavedContacts>,
 }
 
 impl Simulation<NoPairs, Frictionless, NoExternal, NoLedger> {
@@ -53,6 +55,7 @@ impl Simulation<NoPairs, Frictionless, NoExternal, NoLedger> {
             external: NoExternal,
             ledger: NoLedger,
             threads: 1,
+            history: None,
         }
     }
 }
@@ -68,6 +71,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
             external: self.external,
             ledger: self.ledger,
             threads: self.threads,
+            history: self.history,
         }
     }
 
@@ -81,6 +85,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
             external: self.external,
             ledger: self.ledger,
             threads: self.threads,
+            history: self.history,
         }
     }
 
@@ -93,6 +98,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
             external,
             ledger: self.ledger,
             threads: self.threads,
+            history: self.history,
         }
     }
 
@@ -105,6 +111,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
             external: self.external,
             ledger,
             threads: self.threads,
+            history: self.history,
         }
     }
 
@@ -118,8 +125,25 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
 
     /// The simulation at t = 0. Contacts that exist then start with `F_n = -K_n overlap`
     /// (compression) and `F_t = 0` (DESIGN.md, Contacts).
+    /// Resumes from `saved` at step 0, a packing file's contact history
+    /// ([`Simulation::load_history`]), instead of starting the contacts present at t = 0 from
+    /// their overlaps: the same simulation as building and then loading it, without a store of
+    /// start contacts beside the saved history (most of the peak memory of building from a
+    /// large packing file), whose memory is given back as it is loaded.
+    /// [`Simulation::initial_contacts`] still counts the contacts present at t = 0.
+    pub fn history(self, saved: SavedContacts) -> Self {
+        Builder {
+            history: Some(saved),
+            ..self
+        }
+    }
+
     pub fn build(self) -> Simulation<D, T, E, L> {
-        let sim = Simulation::compose(self.setup, self.detector, self.external, self.ledger);
+        let sim = Simulation::compose(
+            self.setup,
+            (self.detector, self.external, self.ledger),
+            self.history,
+        );
         if self.threads > 1 {
             sim.with_threads(self.threads)
         } else {

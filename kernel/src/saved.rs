@@ -100,4 +100,51 @@ mod tests {
         }
         assert_eq!(resumed.particles(), whole.particles());
     }
+
+    /// A simulation built with the saved history ([`crate::Builder::history`]) is the one
+    /// built and then loaded at step 0: the same contacts counted at t = 0, the same history,
+    /// and the same particles to the bit after steps that turn the springs.
+    #[test]
+    fn building_with_a_history_is_building_then_loading_it() {
+        let stack: Vec<(Vec2, Vec2, f64)> = [0.0099, 0.0297, 0.0494]
+            .into_iter()
+            .enumerate()
+            .map(|(k, y)| (Vec2::new(0.001 * k as f64, y), Vec2::new(0.01, 0.0), 0.0))
+            .collect();
+        let setup = on_floor(&stack);
+        let mut first = Simulation::builder(setup.clone())
+            .detector(AllPairs)
+            .law(Coulomb)
+            .build();
+        for _ in 0..40 {
+            first.step().unwrap();
+        }
+        let saved = first.saved_contacts();
+        assert!(
+            saved.pairs.iter().any(|(_, _, h)| h.f_t != 0.0),
+            "{saved:?}"
+        );
+        let at_end = Setup {
+            particles: first.particles().clone(),
+            ..setup
+        };
+        let builder = || {
+            Simulation::builder(at_end.clone())
+                .detector(AllPairs)
+                .law(Coulomb)
+        };
+        let mut loaded = builder().build();
+        loaded.load_history(0, &saved);
+        let mut built = builder().history(saved.clone()).build();
+        assert_eq!(built.initial_contacts(), loaded.initial_contacts());
+        assert_eq!(built.initial_contacts(), 3);
+        assert_eq!(built.saved_contacts(), saved);
+        for _ in 0..40 {
+            loaded.step().unwrap();
+            built.step().unwrap();
+        }
+        assert_eq!(built.particles(), loaded.particles());
+        assert_eq!(built.saved_contacts(), loaded.saved_contacts());
+        assert_ne!(built.saved_contacts(), saved, "the contacts moved on");
+    }
 }

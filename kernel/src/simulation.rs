@@ -102,7 +102,13 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
     /// The simulation of `setup` with its composition (the tangential law `T` is a type
     /// only), what [`crate::builder::Builder::build`] makes. Contacts that exist at t = 0
     /// start with `F_n = -K_n overlap` (compression) and `F_t = 0` (DESIGN.md, Contacts).
-    pub(crate) fn compose(setup: Setup, detector: D, external: E, ledger: L) -> Self {
+    /// With `history`, the simulation resumes from it at step 0 ([`Self::load_history`]) and
+    /// the contacts of t = 0 are only counted.
+    pub(crate) fn compose(
+        setup: Setup,
+        (detector, external, ledger): (D, E, L),
+        history: Option<SavedContacts>,
+    ) -> Self {
         let n = setup.particles.len();
         let mut sim = Simulation {
             physics: setup.material.contact_physics(),
@@ -139,8 +145,15 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
             &sim.walls,
             sim.physics.kn,
             &mut sim.candidates,
-            &mut sim.histories,
+            history.is_none().then_some(&mut sim.histories),
         );
+        // A detector that lends its list ([`crate::Skin`]) copied it here; the steps swap
+        // the kept list in, so the copy would stay behind as dead scratch (8 bytes per
+        // candidate pair, about 20 per disk of a dense packing).
+        sim.candidates = Vec::new();
+        if let Some(saved) = history {
+            sim.load_history_owned(0, saved);
+        }
         sim
     }
 
@@ -348,6 +361,21 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         self.histories
             .walls
             .load(saved.walls.iter().map(|&(w, i, h)| (wall_key(w, i), h)));
+    }
+
+    /// As [`Self::load_history`], taking the saved history by value: its memory is given
+    /// back while it is loaded, so a large one is not held twice at once
+    /// ([`crate::contact::ContactStore::load_draining`]). The same state as
+    /// [`Self::load_history`].
+    fn load_history_owned(&mut self, steps_done: u64, mut saved: SavedContacts) {
+        self.steps_done = steps_done;
+        self.history_describes_positions = false;
+        self.histories
+            .pairs
+            .load_draining(&mut saved.pairs, |(i, j, h)| (pair_key(i, j), h));
+        self.histories
+            .walls
+            .load_draining(&mut saved.walls, |(w, i, h)| (wall_key(w, i), h));
     }
 
     /// The contact history after the last step, for [`Self::load_history`].

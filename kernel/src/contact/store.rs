@@ -217,6 +217,37 @@ impl ContactStore {
         self.write = self.keys.len();
         self.finish();
     }
+
+    /// As [`Self::load`], taking the entries out of `list` (sorted by the key `entry` gives)
+    /// and leaving it empty. The store's old entries are freed first and `list` gives its
+    /// memory back as it empties (it is read from its end and shrunk every eighth), so a large
+    /// history is not held twice at once (a packing file's: 48 bytes per contact beside the
+    /// store's 40). The result is [`Self::load`]'s.
+    pub fn load_draining<T>(
+        &mut self,
+        list: &mut Vec<T>,
+        entry: impl Fn(T) -> (u64, SpringHistory),
+    ) {
+        self.keys = Vec::with_capacity(list.len());
+        self.hist = Vec::with_capacity(list.len());
+        let shrink_every = (list.len() / 8).max(1 << 16);
+        while let Some(e) = list.pop() {
+            let (k, h) = entry(e);
+            assert!(
+                self.keys.last().is_none_or(|&later| k < later),
+                "contact keys must be sorted and unique"
+            );
+            self.keys.push(k);
+            self.hist.push(h);
+            if list.len().is_multiple_of(shrink_every) {
+                list.shrink_to_fit();
+            }
+        }
+        self.keys.reverse();
+        self.hist.reverse();
+        self.write = self.keys.len();
+        self.finish();
+    }
 }
 
 /// The contact histories of one simulation: disk-disk pairs (keys [`pair_key`]) and
@@ -238,11 +269,6 @@ impl Histories {
             Other::Particle(..) => &mut self.pairs,
             Other::Wall => &mut self.walls,
         }
-    }
-
-    /// Contacts in both stores.
-    pub fn len(&self) -> usize {
-        self.pairs.len() + self.walls.len()
     }
 
     /// Bytes both stores hold on the heap.
@@ -280,6 +306,47 @@ mod tests {
             f_n: f,
             f_t: 0.0,
             n: Vec2::new(1.0, 0.0),
+        }
+    }
+
+    /// A loaded history replaces the store whole, whatever the last pass left in it (more
+    /// entries than it had or fewer), by either loader; the next pass reads it.
+    #[test]
+    fn a_load_replaces_the_store_whatever_it_held() {
+        let entries = |n: u64| {
+            (0..n)
+                .map(|k| (3 * k + 1, h(-(k as f64))))
+                .collect::<Vec<_>>()
+        };
+        for (before, loaded) in [(1, 4), (4, 1), (0, 3), (3, 0)] {
+            for draining in [false, true] {
+                let mut s = ContactStore::new();
+                s.begin();
+                for (k, x) in entries(before) {
+                    s.keep(k + 100, x);
+                }
+                s.finish();
+                if draining {
+                    let mut list = entries(loaded);
+                    s.load_draining(&mut list, |e| e);
+                    assert!(list.is_empty());
+                } else {
+                    s.load(entries(loaded));
+                }
+                let got: Vec<_> = s.iter().map(|(k, x)| (k, *x)).collect();
+                assert_eq!(
+                    got,
+                    entries(loaded),
+                    "{before} -> {loaded}, draining {draining}"
+                );
+                s.begin();
+                for (k, x) in entries(loaded) {
+                    assert_eq!(s.previous(k), Some(x));
+                    s.keep(k, x);
+                }
+                s.finish();
+                assert_eq!(s.len(), loaded as usize);
+            }
         }
     }
 

@@ -13,38 +13,55 @@ use crate::particles::Particles;
 use crate::wall::Wall;
 
 /// Starts the contacts present in `p` against each other (found by `detector`, with
-/// `candidates` as its scratch list) and against `walls`; returns how many were started.
+/// `candidates` as its scratch list) and against `walls`, into `histories`; returns how many
+/// there are. With no `histories` they are only counted (a simulation that loads a saved
+/// history instead, [`crate::Builder::history`]); the detector is called the same way.
 pub(crate) fn start_contacts<D: PairDetector>(
     detector: &mut D,
     p: &Particles,
     walls: &[Wall],
     kn: f64,
     candidates: &mut Vec<(u32, u32)>,
-    histories: &mut Histories,
+    mut histories: Option<&mut Histories>,
 ) -> usize {
     let initial = |geo: &ContactGeometry| SpringHistory {
         f_n: -kn * geo.overlap,
         f_t: 0.0,
         n: geo.n,
     };
+    let mut started = 0;
     if D::ACTIVE {
         detector.candidates(&p.pos, &p.radius, candidates);
-        histories.pairs.begin();
+        if let Some(h) = histories.as_deref_mut() {
+            h.pairs.begin();
+        }
         for &(i, j) in candidates.iter() {
             let (i, j) = (i as usize, j as usize);
             if let Some(geo) = ContactGeometry::disks(p.pos[i], p.radius[i], p.pos[j], p.radius[j])
             {
-                histories.pairs.keep(pair_key(i, j), initial(&geo));
+                started += 1;
+                if let Some(h) = histories.as_deref_mut() {
+                    h.pairs.keep(pair_key(i, j), initial(&geo));
+                }
             }
         }
-        histories.pairs.finish();
+        if let Some(h) = histories.as_deref_mut() {
+            h.pairs.finish();
+        }
     }
-    histories.walls.begin();
+    if let Some(h) = histories.as_deref_mut() {
+        h.walls.begin();
+    }
     each_touching(p, walls, |w, i, geo| {
-        histories.walls.keep(wall_key(w, i), initial(&geo))
+        started += 1;
+        if let Some(h) = histories.as_deref_mut() {
+            h.walls.keep(wall_key(w, i), initial(&geo));
+        }
     });
-    histories.walls.finish();
-    histories.len()
+    if let Some(h) = histories {
+        h.walls.finish();
+    }
+    started
 }
 
 #[cfg(test)]
@@ -63,16 +80,17 @@ mod tests {
         p.pos[0].y = 0.0098;
         p.pos[1].y = 0.0102;
         let floor = Wall::new(Vec2::zeros(), Vec2::new(0.0, 1.0)).unwrap();
+        let start = |pairs: bool, h: Option<&mut Histories>| {
+            let walls = [floor];
+            let candidates = &mut Vec::new();
+            match pairs {
+                true => start_contacts(&mut AllPairs, &p, &walls, physics.kn, candidates, h),
+                false => start_contacts(&mut NoPairs, &p, &walls, physics.kn, candidates, h),
+            }
+        };
         let mut h = Histories::default();
-        let started = start_contacts(
-            &mut AllPairs,
-            &p,
-            &[floor],
-            physics.kn,
-            &mut Vec::new(),
-            &mut h,
-        );
-        assert_eq!(started, 2);
+        assert_eq!(start(true, Some(&mut h)), 2);
+        assert_eq!((h.pairs.len(), h.walls.len()), (1, 1));
         let (_, pair) = h.pairs.iter().next().unwrap();
         let geo = ContactGeometry::disks(p.pos[0], 0.01, p.pos[1], 0.01).unwrap();
         assert_eq!(pair.f_n, -physics.kn * geo.overlap);
@@ -82,16 +100,8 @@ mod tests {
         assert!((wall.f_n + physics.kn * 2e-4).abs() < 1e-12 * physics.kn);
 
         let mut h = Histories::default();
-        assert_eq!(
-            start_contacts(
-                &mut NoPairs,
-                &p,
-                &[floor],
-                physics.kn,
-                &mut Vec::new(),
-                &mut h
-            ),
-            1
-        );
+        assert_eq!(start(false, Some(&mut h)), 1);
+        // Counted only: the same number, nothing kept.
+        assert_eq!(start(true, None), 2);
     }
 }

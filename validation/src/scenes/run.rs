@@ -404,18 +404,23 @@ fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
     // Predicted before the simulation exists: the prediction's contact network (about 100
     // bytes per disk of a dense packing) is then not held beside it.
     let omega = predict_scene(scene).limit.omega;
-    let mut sim = Simulation::builder(scene.setup().clone())
+    let builder = Simulation::builder(scene.setup().clone())
         .detector(detector)
         .law(T::default())
         .external(external)
         .ledger(GuardLedger::default())
-        .threads(options.threads)
-        .build();
-    if let Some(saved) = history {
-        // A packing file: resume from its contact history and half-step velocities (an owned
-        // history is freed here).
-        sim.load_history(0, &saved);
-    }
+        .threads(options.threads);
+    // A packing file: resume from its contact history and half-step velocities (an owned
+    // history is loaded as the simulation is built, and freed as it is loaded).
+    let mut sim = match history {
+        Some(Cow::Owned(saved)) => builder.history(saved).build(),
+        Some(Cow::Borrowed(saved)) => {
+            let mut sim = builder.build();
+            sim.load_history(0, saved);
+            sim
+        }
+        None => builder.build(),
+    };
     // Energy growth in a run that can only lose energy (scenes have no external forces and
     // beta, alpha >= 0): see `stability::guard` for the tolerance and the cost.
     let mut guard = EnergyGuard::new(&sim, omega);

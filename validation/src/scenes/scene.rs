@@ -164,7 +164,7 @@ impl Scene {
         // they made the peak memory of reading a large packing file.
         file.particles = Vec::new();
         let saved = is_saved
-            .then(|| saved::saved_history(&file.contacts, particles.len(), walls.len()))
+            .then(|| saved::saved_history(&mut file.contacts, particles.len(), walls.len()))
             .transpose()?;
         if saved.is_none() {
             let (kn, g) = (material.kn, gravity);

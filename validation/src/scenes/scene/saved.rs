@@ -86,46 +86,40 @@ fn count(name: &str, given: Option<i64>, actual: usize, table: &str) -> Result<(
 }
 
 /// The saved contacts of a saved state (see [`is_saved_state`]), validated against the
-/// particle and wall counts.
+/// particle and wall counts; the first bad entry in file order is the one named. `contacts`
+/// is taken from its end and gives its memory back as it empties (shrunk every eighth), so
+/// the entries as written and the validated history are not held whole at once (about 240 and
+/// 120 bytes per disk of a dense packing).
 pub(super) fn saved_history(
-    contacts: &[ContactFile],
+    contacts: &mut Vec<ContactFile>,
     particles: usize,
     walls: usize,
 ) -> Result<SavedContacts, SceneError> {
     let mut saved = SavedContacts::default();
-    for (k, c) in contacts.iter().enumerate() {
-        let key = |name| Key::entry("contacts", k, name);
-        let f_n = key("f_n").finite(c.f_n)?;
-        let f_t = key("f_t").finite(c.f_t)?;
-        let n = key("n").vector(&c.n)?;
-        if (n.norm() - 1.0).abs() > 1e-9 {
-            return Err(key("n").error(format!("must be a unit vector, has length {}", n.norm())));
-        }
-        let h = SpringHistory {
-            f_n,
-            f_t,
-            n: Vec2::new(n.x, n.y),
-        };
-        if c.i >= particles {
-            return Err(key("i").error(format!("no particle {} ({particles} particles)", c.i)));
-        }
-        match (c.j, c.wall) {
-            (Some(j), None) if c.i < j && j < particles => saved.pairs.push((c.i, j, h)),
-            (Some(j), None) => {
-                return Err(key("j").error(format!(
-                    "must satisfy i < j < {particles}, got i = {}, j = {j}",
-                    c.i
-                )))
+    let shrink_every = (contacts.len() / 8).max(1 << 16);
+    while let Some(c) = contacts.pop() {
+        let k = contacts.len();
+        match saved_contact(k, &c, particles, walls) {
+            Ok(Saved::Pair(i, j, h)) => saved.pairs.push((i, j, h)),
+            Ok(Saved::Wall(w, i, h)) => saved.walls.push((w, i, h)),
+            // An earlier entry's error comes first.
+            Err(e) => {
+                return Err((contacts.iter().enumerate())
+                    .find_map(|(k, c)| saved_contact(k, c, particles, walls).err())
+                    .unwrap_or(e));
             }
-            (None, Some(w)) if w < walls => saved.walls.push((w, c.i, h)),
-            (None, Some(w)) => {
-                return Err(key("wall").error(format!("no wall {w} ({walls} walls)")))
-            }
-            _ => return Err(key("").error("needs exactly one of `j` (a pair) and `wall`")),
+        }
+        if k.is_multiple_of(shrink_every) {
+            contacts.shrink_to_fit();
         }
     }
+    saved.pairs.reverse();
+    saved.walls.reverse();
     for list in [&mut saved.pairs, &mut saved.walls] {
-        list.sort_by_key(|&(a, b, _)| (a, b));
+        // In place (the keys are unique once the check below passes, so the order is the
+        // stable sort's): a stable sort's buffer of half the list was part of the peak memory
+        // of reading a large packing file.
+        list.sort_unstable_by_key(|&(a, b, _)| (a, b));
         if let Some(w) = list
             .windows(2)
             .find(|w| (w[0].0, w[0].1) == (w[1].0, w[1].1))
@@ -135,4 +129,44 @@ pub(super) fn saved_history(
         }
     }
     Ok(saved)
+}
+
+/// One validated saved contact: a pair `(i, j, history)` or a wall contact `(wall, i, history)`.
+enum Saved {
+    Pair(usize, usize, SpringHistory),
+    Wall(usize, usize, SpringHistory),
+}
+
+/// Entry `k` of `[[contacts]]`, validated against the particle and wall counts.
+fn saved_contact(
+    k: usize,
+    c: &ContactFile,
+    particles: usize,
+    walls: usize,
+) -> Result<Saved, SceneError> {
+    let key = |name| Key::entry("contacts", k, name);
+    let f_n = key("f_n").finite(c.f_n)?;
+    let f_t = key("f_t").finite(c.f_t)?;
+    let n = key("n").vector(&c.n)?;
+    if (n.norm() - 1.0).abs() > 1e-9 {
+        return Err(key("n").error(format!("must be a unit vector, has length {}", n.norm())));
+    }
+    let h = SpringHistory {
+        f_n,
+        f_t,
+        n: Vec2::new(n.x, n.y),
+    };
+    if c.i >= particles {
+        return Err(key("i").error(format!("no particle {} ({particles} particles)", c.i)));
+    }
+    match (c.j, c.wall) {
+        (Some(j), None) if c.i < j && j < particles => Ok(Saved::Pair(c.i, j, h)),
+        (Some(j), None) => Err(key("j").error(format!(
+            "must satisfy i < j < {particles}, got i = {}, j = {j}",
+            c.i
+        ))),
+        (None, Some(w)) if w < walls => Ok(Saved::Wall(w, c.i, h)),
+        (None, Some(w)) => Err(key("wall").error(format!("no wall {w} ({walls} walls)"))),
+        _ => Err(key("").error("needs exactly one of `j` (a pair) and `wall`")),
+    }
 }
