@@ -531,7 +531,12 @@ reproduced to the last bit included. Set `RUSTFLAGS` (empty for a portable binar
 plain form, streamed a line at a time so the text is never held whole; anything else is read \
 whole and parsed by the TOML parser as before): the user's path's \
 whole-process column includes the reading, its difference to the steps' column is the reading, \
-set-up and output.\n\n\
+set-up and output.\n\
+- `dem run` of a packing file holds each large list once: the entries as written are converted \
+and freed (the `[[contacts]]` drained from their end into the saved history, shrinking as they \
+go), the simulation is built with the saved history (`Builder::history`: the contacts of t = 0 \
+are counted, not stored) and the history is drained into the contact store the same way; the \
+peak of the `dem run` column is then the steady state of its steps.\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
 for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
 the effective mass, and it has no global damping.";
