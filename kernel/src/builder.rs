@@ -123,8 +123,6 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
         Builder { threads, ..self }
     }
 
-    /// The simulation at t = 0. Contacts that exist then start with `F_n = -K_n overlap`
-    /// (compression) and `F_t = 0` (DESIGN.md, Contacts).
     /// Resumes from `saved` at step 0, a packing file's contact history
     /// ([`Simulation::load_history`]), instead of starting the contacts present at t = 0 from
     /// their overlaps: the same simulation as building and then loading it, without a store of
@@ -138,6 +136,9 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
         }
     }
 
+    /// The simulation at t = 0. Contacts that exist then start with `F_n = -K_n overlap`
+    /// (compression) and `F_t = 0` (DESIGN.md, Contacts), unless it resumes from a saved
+    /// history ([`Self::history`]).
     pub fn build(self) -> Simulation<D, T, E, L> {
         let sim = Simulation::compose(
             self.setup,

@@ -4,6 +4,25 @@
 //! more for scratch buffers cleared after use, never the reserve a buffer's growth left
 //! unwritten.
 
+/// Calls `f(k, entry)` for every entry of `list` from the last to the first (`k` its index),
+/// emptying `list` and giving its memory back as it goes (shrunk every eighth of the way), so
+/// a large list converted into another is not held whole beside it. Stops at the first error,
+/// `list` then holding the entries before it.
+pub fn drain_from_end<T, E>(
+    list: &mut Vec<T>,
+    mut f: impl FnMut(usize, T) -> Result<(), E>,
+) -> Result<(), E> {
+    let shrink_every = (list.len() / 8).max(1 << 16);
+    while let Some(entry) = list.pop() {
+        let k = list.len();
+        f(k, entry)?;
+        if k.is_multiple_of(shrink_every) {
+            list.shrink_to_fit();
+        }
+    }
+    Ok(())
+}
+
 /// Bytes in use (length times element size) and reserved (capacity times element size).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Bytes {

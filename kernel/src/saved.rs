@@ -30,16 +30,21 @@ mod tests {
     use crate::testing::on_floor;
     use crate::{AllPairs, Coulomb, Particles, Setup, Simulation, Vec2};
 
+    /// Three disks stacked slightly askew on a floor, each moving at `vel`.
+    fn stack(vel: Vec2) -> Setup {
+        let disks: Vec<(Vec2, Vec2, f64)> = [0.0099, 0.0297, 0.0494]
+            .into_iter()
+            .enumerate()
+            .map(|(k, y)| (Vec2::new(0.001 * k as f64, y), vel, 0.0))
+            .collect();
+        on_floor(&disks)
+    }
+
     /// A run saved after 40 steps and resumed in a new simulation from its particles and
     /// [`super::SavedContacts`] continues to the bit as the run that was never stopped.
     #[test]
     fn a_saved_history_resumes_bitwise() {
-        let stack: Vec<(Vec2, Vec2, f64)> = [0.0099, 0.0297, 0.0494]
-            .into_iter()
-            .enumerate()
-            .map(|(k, y)| (Vec2::new(0.001 * k as f64, y), Vec2::zeros(), 0.0))
-            .collect();
-        let setup = on_floor(&stack);
+        let setup = stack(Vec2::zeros());
         let build = |particles: Particles| {
             Simulation::builder(Setup {
                 particles,
@@ -106,12 +111,7 @@ mod tests {
     /// and the same particles to the bit after steps that turn the springs.
     #[test]
     fn building_with_a_history_is_building_then_loading_it() {
-        let stack: Vec<(Vec2, Vec2, f64)> = [0.0099, 0.0297, 0.0494]
-            .into_iter()
-            .enumerate()
-            .map(|(k, y)| (Vec2::new(0.001 * k as f64, y), Vec2::new(0.01, 0.0), 0.0))
-            .collect();
-        let setup = on_floor(&stack);
+        let setup = stack(Vec2::new(0.01, 0.0));
         let mut first = Simulation::builder(setup.clone())
             .detector(AllPairs)
             .law(Coulomb)

@@ -353,8 +353,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
     /// the saved half-step velocities. `steps_done` sets the step counter (0 to restart the
     /// clock at t = 0).
     pub fn load_history(&mut self, steps_done: u64, saved: &SavedContacts) {
-        self.steps_done = steps_done;
-        self.history_describes_positions = false;
+        self.resume_at(steps_done);
         self.histories
             .pairs
             .load(saved.pairs.iter().map(|&(i, j, h)| (pair_key(i, j), h)));
@@ -368,14 +367,20 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
     /// ([`crate::contact::ContactStore::load_draining`]). The same state as
     /// [`Self::load_history`].
     fn load_history_owned(&mut self, steps_done: u64, mut saved: SavedContacts) {
-        self.steps_done = steps_done;
-        self.history_describes_positions = false;
+        self.resume_at(steps_done);
         self.histories
             .pairs
             .load_draining(&mut saved.pairs, |(i, j, h)| (pair_key(i, j), h));
         self.histories
             .walls
             .load_draining(&mut saved.walls, |(w, i, h)| (wall_key(w, i), h));
+    }
+
+    /// The step count after a history load: `steps_done`, and the history lags the positions
+    /// by one step (the next step adds its spring increment).
+    fn resume_at(&mut self, steps_done: u64) {
+        self.steps_done = steps_done;
+        self.history_describes_positions = false;
     }
 
     /// The contact history after the last step, for [`Self::load_history`].

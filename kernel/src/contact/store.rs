@@ -230,8 +230,7 @@ impl ContactStore {
     ) {
         self.keys = Vec::with_capacity(list.len());
         self.hist = Vec::with_capacity(list.len());
-        let shrink_every = (list.len() / 8).max(1 << 16);
-        while let Some(e) = list.pop() {
+        let Ok(()) = crate::memory::drain_from_end(list, |_, e| {
             let (k, h) = entry(e);
             assert!(
                 self.keys.last().is_none_or(|&later| k < later),
@@ -239,10 +238,8 @@ impl ContactStore {
             );
             self.keys.push(k);
             self.hist.push(h);
-            if list.len().is_multiple_of(shrink_every) {
-                list.shrink_to_fit();
-            }
-        }
+            Ok::<_, std::convert::Infallible>(())
+        });
         self.keys.reverse();
         self.hist.reverse();
         self.write = self.keys.len();

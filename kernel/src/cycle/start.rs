@@ -6,7 +6,7 @@
 //! number of contacts started.
 
 use super::walls::each_touching;
-use crate::contact::store::{pair_key, wall_key, Histories};
+use crate::contact::store::{pair_key, wall_key, ContactStore, Histories};
 use crate::contact::{ContactGeometry, SpringHistory};
 use crate::detect::PairDetector;
 use crate::particles::Particles;
@@ -24,41 +24,38 @@ pub(crate) fn start_contacts<D: PairDetector>(
     candidates: &mut Vec<(u32, u32)>,
     mut histories: Option<&mut Histories>,
 ) -> usize {
-    let initial = |geo: &ContactGeometry| SpringHistory {
-        f_n: -kn * geo.overlap,
-        f_t: 0.0,
-        n: geo.n,
-    };
+    if let Some(h) = histories.as_deref_mut() {
+        h.pairs.begin();
+        h.walls.begin();
+    }
     let mut started = 0;
+    // Counts a contact of t = 0 and, where the histories are kept, starts it there.
+    let mut start = |store: fn(&mut Histories) -> &mut ContactStore, key, geo: ContactGeometry| {
+        started += 1;
+        if let Some(h) = histories.as_deref_mut() {
+            let initial = SpringHistory {
+                f_n: -kn * geo.overlap,
+                f_t: 0.0,
+                n: geo.n,
+            };
+            store(h).keep(key, initial);
+        }
+    };
     if D::ACTIVE {
         detector.candidates(&p.pos, &p.radius, candidates);
-        if let Some(h) = histories.as_deref_mut() {
-            h.pairs.begin();
-        }
         for &(i, j) in candidates.iter() {
             let (i, j) = (i as usize, j as usize);
             if let Some(geo) = ContactGeometry::disks(p.pos[i], p.radius[i], p.pos[j], p.radius[j])
             {
-                started += 1;
-                if let Some(h) = histories.as_deref_mut() {
-                    h.pairs.keep(pair_key(i, j), initial(&geo));
-                }
+                start(|h| &mut h.pairs, pair_key(i, j), geo);
             }
         }
-        if let Some(h) = histories.as_deref_mut() {
-            h.pairs.finish();
-        }
-    }
-    if let Some(h) = histories.as_deref_mut() {
-        h.walls.begin();
     }
     each_touching(p, walls, |w, i, geo| {
-        started += 1;
-        if let Some(h) = histories.as_deref_mut() {
-            h.walls.keep(wall_key(w, i), initial(&geo));
-        }
+        start(|h| &mut h.walls, wall_key(w, i), geo)
     });
     if let Some(h) = histories {
+        h.pairs.finish();
         h.walls.finish();
     }
     started

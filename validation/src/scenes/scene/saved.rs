@@ -7,6 +7,7 @@
 //! [`dem_kernel::Simulation::load_history`] instead of being restarted from the overlaps.
 
 use dem_kernel::contact::SpringHistory;
+use dem_kernel::memory::drain_from_end;
 use dem_kernel::{SavedContacts, Vec2};
 
 use super::error::{Key, SceneError};
@@ -96,22 +97,18 @@ pub(super) fn saved_history(
     walls: usize,
 ) -> Result<SavedContacts, SceneError> {
     let mut saved = SavedContacts::default();
-    let shrink_every = (contacts.len() / 8).max(1 << 16);
-    while let Some(c) = contacts.pop() {
-        let k = contacts.len();
-        match saved_contact(k, &c, particles, walls) {
-            Ok(Saved::Pair(i, j, h)) => saved.pairs.push((i, j, h)),
-            Ok(Saved::Wall(w, i, h)) => saved.walls.push((w, i, h)),
-            // An earlier entry's error comes first.
-            Err(e) => {
-                return Err((contacts.iter().enumerate())
-                    .find_map(|(k, c)| saved_contact(k, c, particles, walls).err())
-                    .unwrap_or(e));
-            }
+    let drained = drain_from_end(contacts, |k, c| {
+        match saved_contact(k, &c, particles, walls)? {
+            Saved::Pair(i, j, h) => saved.pairs.push((i, j, h)),
+            Saved::Wall(w, i, h) => saved.walls.push((w, i, h)),
         }
-        if k.is_multiple_of(shrink_every) {
-            contacts.shrink_to_fit();
-        }
+        Ok(())
+    });
+    if let Err(e) = drained {
+        // An earlier entry's error comes first (those are still in `contacts`).
+        return Err((contacts.iter().enumerate())
+            .find_map(|(k, c)| saved_contact(k, c, particles, walls).err())
+            .unwrap_or(e));
     }
     saved.pairs.reverse();
     saved.walls.reverse();
@@ -168,5 +165,46 @@ fn saved_contact(
         (None, Some(w)) if w < walls => Ok(Saved::Wall(w, c.i, h)),
         (None, Some(w)) => Err(key("wall").error(format!("no wall {w} ({walls} walls)"))),
         _ => Err(key("").error("needs exactly one of `j` (a pair) and `wall`")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenes::scene::file::Pair;
+
+    fn pair(i: usize, j: usize) -> ContactFile {
+        ContactFile {
+            i,
+            j: Some(j),
+            wall: None,
+            f_n: -1.0,
+            f_t: 0.0,
+            n: Pair::Plain([(1.0, true), (0.0, true)]),
+        }
+    }
+
+    /// Read from the end, the history comes out in file order, every entry taken; of two bad
+    /// entries the first in file order is named, and so is a lone bad one.
+    #[test]
+    fn the_history_keeps_file_order_and_names_the_first_bad_entry() {
+        let mut good: Vec<ContactFile> = (0..5).map(|k| pair(k, k + 1)).collect();
+        let saved = saved_history(&mut good, 6, 0).unwrap();
+        assert!(good.is_empty());
+        let keys: Vec<_> = saved.pairs.iter().map(|&(i, j, _)| (i, j)).collect();
+        assert_eq!(keys, (0..5).map(|k| (k, k + 1)).collect::<Vec<_>>());
+
+        let named = |mut contacts: Vec<ContactFile>| {
+            saved_history(&mut contacts, 6, 0).unwrap_err().to_string()
+        };
+        let mut two_bad: Vec<ContactFile> = (0..5).map(|k| pair(k, k + 1)).collect();
+        two_bad[1].i = 9;
+        two_bad[3].j = Some(0);
+        let first = named(two_bad);
+        assert!(first.contains("contacts[1].i"), "{first}");
+        let mut one_bad: Vec<ContactFile> = (0..5).map(|k| pair(k, k + 1)).collect();
+        one_bad[3].j = Some(0);
+        let only = named(one_bad);
+        assert!(only.contains("contacts[3].j"), "{only}");
     }
 }
