@@ -180,6 +180,7 @@ fn a_physical_overlap_is_reported_as_such_with_no_dt_advice() {
 /// default split the same stop suggests a dt.
 #[test]
 fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
+    use dem_validation::scenes::limits::predict_scene;
     use dem_validation::scenes::scene::{advice, Scene};
     let base = fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/wall_settling.toml"),
@@ -194,11 +195,11 @@ fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
     let spring =
         Scene::from_toml_str(&base.replace("alpha = 0.0 ", "sliding = \"spring\"\nalpha = 0.0 "))
             .unwrap();
-    let a = advice(&spring, &failure);
+    let a = advice(&spring, &predict_scene(&spring), &failure);
     assert_eq!(a.suggested_dt, None);
     assert!(a.cause.unwrap().contains("sliding = \"spring\""));
     let dissipative = Scene::from_toml_str(&base).unwrap();
-    let a = advice(&dissipative, &failure);
+    let a = advice(&dissipative, &predict_scene(&dissipative), &failure);
     assert_eq!(a.suggested_dt, Some(dissipative.suggested_dt()));
     assert_eq!(a.cause, None);
 }

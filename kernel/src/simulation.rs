@@ -415,6 +415,12 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         &self.particles
     }
 
+    /// The particles, moved out of a simulation its caller is done with (as
+    /// [`Self::particles`] holds them).
+    pub fn into_particles(self) -> Particles {
+        self.particles
+    }
+
     /// The walls.
     pub fn walls(&self) -> &[Wall] {
         &self.walls

@@ -16,9 +16,11 @@ mod vtk;
 use std::fs;
 use std::io;
 use std::path::PathBuf;
+use std::time::Instant;
 
+use dem_validation::scenes::limits::predict_scene;
 use dem_validation::scenes::packing::file::to_toml;
-use dem_validation::scenes::run::{output_time, run_taking_history, Frame, RunOptions};
+use dem_validation::scenes::run::{output_time, run_taking_state, Frame, RunOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
@@ -100,10 +102,14 @@ pub fn main(args: Args) -> Result<(), CliError> {
         plot,
         force,
     } = args;
+    // summary.json's wall_clock_s: what the user waits for, reading the scene included.
+    let clock = Instant::now();
     let path = scene;
     let mut scene = scene_file::load(&path)?;
-    // The warnings of `dem check`, repeated before the run (and kept in summary.json).
-    for w in dem_validation::scenes::limits::predict_scene(&scene).warnings(scene.dt()) {
+    // At t = 0, once: the warnings of `dem check`, repeated before the run (and kept in
+    // summary.json), the energy guard's scale and the time step suggested after a failure.
+    let prediction = predict_scene(&scene);
+    for w in prediction.warnings(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", path.display());
     }
     let staged = StagedDir::create_with(&out, force)?;
@@ -134,7 +140,9 @@ pub fn main(args: Args) -> Result<(), CliError> {
         progress: Some(&show),
         detection: None,
     };
-    let outcome = run_taking_history(&mut scene, options, |frame| sinks.frame(frame))
+    // From here on the scene's particles are those at the run's end (radii and masses as
+    // they were): what needs the state at t = 0 reads the prediction.
+    let outcome = run_taking_state(&mut scene, &prediction, options, |frame| sinks.frame(frame))
         .map_err(|e| CliError::io("writing to", staged.path(), e))?;
     bar.finish_and_clear();
     sinks
@@ -168,7 +176,9 @@ pub fn main(args: Args) -> Result<(), CliError> {
             .map_err(|e| CliError::io("writing", &packing, e))?;
     }
     let summary_path = staged.path().join("summary.json");
-    fs::write(&summary_path, Summary::new(&scene, &outcome).to_json())
+    let wall_clock_s = clock.elapsed().as_secs_f64();
+    let summary = Summary::new(&scene, &prediction, &outcome, wall_clock_s);
+    fs::write(&summary_path, summary.to_json())
         .map_err(|e| CliError::io("writing", &summary_path, e))?;
     staged.commit()?;
     let particle_steps = outcome.steps_taken as f64 * scene.setup().particles.len() as f64;
@@ -177,14 +187,14 @@ pub fn main(args: Args) -> Result<(), CliError> {
         out.display(),
         outcome.steps_taken,
         scene.setup().particles.len(),
-        outcome.wall_clock_s,
-        particle_steps / outcome.wall_clock_s.max(1e-9),
+        wall_clock_s,
+        particle_steps / wall_clock_s.max(1e-9),
         if outcome.stable() { "" } else { ", unstable" }
     );
     match outcome.failure {
         None => Ok(()),
         Some(failure) => {
-            let advice = dem_validation::scenes::scene::advice(&scene, &failure);
+            let advice = dem_validation::scenes::scene::advice(&scene, &prediction, &failure);
             let what_to_do = match (advice.suggested_dt, advice.cause) {
                 (Some(dt), _) => format!("suggested dt = {dt} s"),
                 (None, Some(cause)) => cause,

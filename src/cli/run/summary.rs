@@ -2,6 +2,7 @@
 //! `wall_clock_s` and `peak_rss_bytes`, is the same from run to run and for any `--threads`.
 
 use dem_kernel::{Failure, MassModel, Named};
+use dem_validation::scenes::limits::Prediction;
 use dem_validation::scenes::run::{output_time, Outcome};
 use dem_validation::scenes::scene::{advice, Scene, Scheme, SlidingSplit};
 use serde::Serialize;
@@ -47,6 +48,8 @@ pub struct Summary {
     /// A `[settle]` scene's verdict.
     #[serde(skip_serializing_if = "Option::is_none")]
     settle: Option<SettleSummary>,
+    /// From the start of `dem run` to this summary: reading the scene, its prediction, the
+    /// run and the outputs, s.
     wall_clock_s: f64,
     /// The process's peak resident set so far (reading the scene file included), bytes;
     /// `null` where the system does not say (Linux's `VmHWM`).
@@ -78,8 +81,15 @@ struct FailureSummary {
 }
 
 impl Summary {
-    /// The summary of `scene` run to `outcome`.
-    pub fn new(scene: &Scene, outcome: &Outcome) -> Self {
+    /// The summary of `scene` run to `outcome` in `wall_clock_s`, with `prediction` its
+    /// [`dem_validation::scenes::limits::predict_scene`] at t = 0. Of the scene's particles
+    /// it reads only their count (a run that took them leaves the end state).
+    pub fn new(
+        scene: &Scene,
+        prediction: &Prediction,
+        outcome: &Outcome,
+        wall_clock_s: f64,
+    ) -> Self {
         let setup = scene.setup();
         let model = setup.material.mass_model;
         let composition = scene.composition();
@@ -109,7 +119,7 @@ impl Summary {
             },
             stable: outcome.stable(),
             failure: outcome.failure.as_ref().map(|f: &Failure| {
-                let advice = advice(scene, f);
+                let advice = advice(scene, prediction, f);
                 FailureSummary {
                     reason: f.reason,
                     particle: f.particle,
@@ -123,7 +133,7 @@ impl Summary {
             initial_contacts_note: INITIAL_CONTACTS_NOTE,
             steps_taken: outcome.steps_taken,
             output_times: outcome.frames,
-            warnings: warnings(scene),
+            warnings: warnings(scene, prediction),
             ds_time_avg_m: outcome.slope.as_ref().map(|r| r.ds_time_avg),
             ds_end_m: outcome.slope.as_ref().map(|r| r.ds_end),
             settle: outcome.settling.as_ref().map(|s| {
@@ -136,7 +146,7 @@ impl Summary {
                     last_max_speed_m_s: last.map(|r| r.max_speed),
                 }
             }),
-            wall_clock_s: outcome.wall_clock_s,
+            wall_clock_s,
             peak_rss_bytes: dem_validation::bench::memory::peak_rss(),
         }
     }
@@ -150,9 +160,9 @@ impl Summary {
 }
 
 /// The scene's own warnings and those of its time step for its scheme (what `dem check`
-/// prints): every warning of a run, in `summary.json`.
-pub fn warnings(scene: &Scene) -> Vec<String> {
+/// prints, from `prediction`): every warning of a run, in `summary.json`.
+pub fn warnings(scene: &Scene, prediction: &Prediction) -> Vec<String> {
     let mut all = scene.warnings().to_vec();
-    all.extend(dem_validation::scenes::limits::predict_scene(scene).warnings(scene.dt()));
+    all.extend(prediction.warnings(scene.dt()));
     all
 }

@@ -423,8 +423,9 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
          steps its column gives, one output at the end, the medians of the runs its column \
          gives (one thread and the threads of the thread column alternated), timed by its \
          `summary.json` \
-         (`wall_clock_s`: set-up, the scene's stability prediction, the steps with the energy \
-         guard's ledger, the output) and as a whole process (reading and validating the file \
+         (`wall_clock_s`: from the start of `dem run` to its summary, i.e. reading and \
+         validating the file, the scene's stability prediction, set-up, the steps with the \
+         energy guard's ledger and the output) and as a whole process (its start and exit \
          too). It differs from the bench's composition by the guard's ledger and check and by \
          the energy-consistent sliding split of scenes (`DissipativeCoulomb`).",
     );
@@ -529,14 +530,16 @@ sum, and every test passes unchanged with it, the determinism hashes and the sto
 reproduced to the last bit included. Set `RUSTFLAGS` (empty for a portable binary) to override.\n\
 - Packing files read by a fast path for their `[[particles]]` and `[[contacts]]` (the writer's \
 plain form, streamed a line at a time so the text is never held whole; anything else is read \
-whole and parsed by the TOML parser as before): the user's path's \
-whole-process column includes the reading, its difference to the steps' column is the reading, \
-set-up and output.\n\
+whole and parsed by the TOML parser as before). The user's path's `wall_clock_s` includes the \
+reading: its clock starts before the file is opened (on pages before 2026-12-24 it started \
+after the reading).\n\
 - `dem run` of a packing file holds each large list once: the entries as written are converted \
 and freed (the `[[contacts]]` drained from their end into the saved history, shrinking as they \
 go), the simulation is built with the saved history (`Builder::history`: the contacts of t = 0 \
 are counted, not stored) and the history is drained into the contact store the same way; the \
-peak of the `dem run` column is then the steady state of its steps.\n\n\
+scene's particles are moved into the simulation, not copied (what needs them at t = 0, the \
+warnings and the suggested time step, reads the stability prediction made once before the \
+run).\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
 for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
 the effective mass, and it has no global damping.";

@@ -1,8 +1,8 @@
 //! The user's path: the bench packing written as a packing file (a scene with its contact
 //! history, what `dem slopes --packings-only` and `--scene` write) and run by `dem run`, timed
-//! as a user gets it: `summary.json`'s `wall_clock_s` over particle-steps (set-up, the
-//! scene's stability prediction, the steps with the energy ledger and guard, the output),
-//! and the whole process (reading and validating the file too).
+//! as a user gets it: `summary.json`'s `wall_clock_s` over particle-steps (reading and
+//! validating the file, the scene's stability prediction, set-up, the steps with the energy
+//! ledger and guard, the output), and the whole process (its start and exit too).
 
 use std::path::Path;
 use std::process::Command;

@@ -17,13 +17,13 @@ use std::time::Instant;
 
 use dem_kernel::{
     AllPairs, Coulomb, DissipativeCoulomb, EnergyLedger, ExternalForces, Failure, Frictionless,
-    GuardLedger, NoExternal, NoPairs, PairDetector, Particles, SavedContacts, Simulation,
+    GuardLedger, NoExternal, NoPairs, PairDetector, Particles, SavedContacts, Setup, Simulation,
     TangentialLaw, Vec2,
 };
 
 use crate::common::detection::{detector, Detection};
 use crate::scenes::limits::guard::EnergyGuard;
-use crate::scenes::limits::predict_scene;
+use crate::scenes::limits::{predict_scene, Prediction};
 use crate::scenes::packing::{residual, HorizontalBodyForce, PackingState, Residual, Verdict};
 use crate::scenes::scene::Scene;
 use crate::scenes::slope::run::{run_observed, SlopeSim, StepObserver};
@@ -173,7 +173,8 @@ pub struct Outcome {
     pub steps_taken: u64,
     /// Frames handed to the sink.
     pub frames: u64,
-    /// Wall-clock time of the run (set-up, steps and the sink), s.
+    /// Wall-clock time of the run (the simulation's set-up, the steps and the sink; not the
+    /// scene's stability prediction), s.
     pub wall_clock_s: f64,
     /// `Some` when the kernel stopped the run; the frames before it were delivered.
     pub failure: Option<Failure>,
@@ -214,40 +215,63 @@ pub fn run_with<E>(
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
+    if scene.slope().is_some() {
+        return drive_slope(scene, options, sink);
+    }
+    // Predicted before the simulation exists: the prediction's contact network (about 100
+    // bytes per disk of a dense packing) is then not held beside it.
+    let omega = predict_scene(scene).limit.omega;
+    let history = scene.saved_history().map(Cow::Borrowed);
     dispatch(
         scene,
-        scene.saved_history().map(Cow::Borrowed),
+        (scene.setup().clone(), history, omega),
         options,
         sink,
     )
+    .0
 }
 
-/// [`run_with`] for a caller done with the scene's saved contact history (`dem run`): it is
-/// moved into the simulation and freed once loaded instead of copied, so a packing file's
-/// contacts (about 120 bytes per disk of a dense packing) are not held twice during the run.
-/// The scene holds none afterwards; the results are the same. A `[slope]` scene keeps its
-/// history (the study's run loop reads the scene's saved state itself).
-pub fn run_taking_history<E>(
+/// [`run_with`] for a caller done with the scene's state at t = 0 (`dem run`): its particles
+/// and saved contact history are moved into the simulation instead of copied, so a packing
+/// file's state (72 bytes per disk of particles, about 120 of contacts in a dense packing) is
+/// not held twice during the run. The frames and the outcome are [`run_with`]'s.
+///
+/// Afterwards the scene holds no saved history, and its particles are those of the last step
+/// taken (radii, masses and inertias unchanged): what depends on the state at t = 0 is
+/// `prediction`, [`predict_scene`] of the scene, made before by the caller (whose warnings
+/// and suggested time step it reports). A `[slope]` scene is run by [`run_with`] and left as
+/// it was (the study's run loop reads the scene's saved state itself).
+pub fn run_taking_state<E>(
     scene: &mut Scene,
+    prediction: &Prediction,
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
     if scene.slope().is_some() {
         return run_with(scene, options, sink);
     }
-    let history = scene.take_saved_history();
-    dispatch(scene, history.map(Cow::Owned), options, sink)
+    let history = scene.take_saved_history().map(Cow::Owned);
+    let setup = scene.take_setup();
+    let omega = prediction.limit.omega;
+    let (outcome, particles) = dispatch(scene, (setup, history, omega), options, sink);
+    scene.put_particles(particles);
+    outcome
 }
 
-/// The composition `scene` needs, started from `history` (the scene's saved contacts, or none).
+/// The state a run starts from: the kernel's setup, the scene's saved contacts (or none) and
+/// the predicted highest angular frequency of its contact network (the energy guard's scale).
+type Start<'a> = (Setup, Option<Cow<'a, SavedContacts>>, f64);
+
+/// The composition a plain (not `[slope]`) `scene` needs, run from `start`; returns the
+/// outcome, or the sink's error, and the particles at the end.
 fn dispatch<E>(
     scene: &Scene,
-    history: Option<Cow<'_, SavedContacts>>,
+    start: Start<'_>,
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
-) -> Result<Outcome, E> {
+) -> (Result<Outcome, E>, Particles) {
     let c = scene.composition();
-    let particles = scene.setup().particles.len();
+    let particles = start.0.particles.len();
     let detection = match options.detection {
         // A single particle has no pairs to test, whatever was asked for.
         Some(d) if particles > 1 && d != Detection::None => d,
@@ -257,17 +281,14 @@ fn dispatch<E>(
         ($detector:expr, $law:ty) => {
             match scene.body_force() {
                 None => drive::<_, $law, _, E>(
-                    (scene, history),
+                    (scene, start),
                     ($detector, detection, NoExternal),
                     options,
                     sink,
                 ),
-                Some(&f) => drive::<_, $law, _, E>(
-                    (scene, history),
-                    ($detector, detection, f),
-                    options,
-                    sink,
-                ),
+                Some(&f) => {
+                    drive::<_, $law, _, E>((scene, start), ($detector, detection, f), options, sink)
+                }
             }
         };
     }
@@ -279,9 +300,6 @@ fn dispatch<E>(
                 (true, true) => with_external!($detector, DissipativeCoulomb),
             }
         };
-    }
-    if scene.slope().is_some() {
-        return drive_slope(scene, options, sink);
     }
     match detection {
         Detection::None => with_law!(NoPairs),
@@ -393,18 +411,16 @@ impl<S: FnMut(&Frame) -> Result<(), E>, E> StepObserver for FrameRecorder<'_, S,
     }
 }
 
-/// The step loop for one composition.
+/// The step loop for one composition; returns the outcome, or the sink's error, and the
+/// particles at the end.
 fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
-    (scene, history): (&Scene, Option<Cow<'_, SavedContacts>>),
+    (scene, (setup, history, omega)): (&Scene, Start<'_>),
     (detector, detection, external): (D, Detection, X),
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
-) -> Result<Outcome, E> {
+) -> (Result<Outcome, E>, Particles) {
     let clock = Instant::now();
-    // Predicted before the simulation exists: the prediction's contact network (about 100
-    // bytes per disk of a dense packing) is then not held beside it.
-    let omega = predict_scene(scene).limit.omega;
-    let builder = Simulation::builder(scene.setup().clone())
+    let builder = Simulation::builder(setup)
         .detector(detector)
         .law(T::default())
         .external(external)
@@ -462,9 +478,11 @@ fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
             break;
         }
     }
-    let mut outcome = recorder.finish(detection, clock)?;
-    outcome.settling = settling;
-    Ok(outcome)
+    let outcome = recorder.finish(detection, clock).map(|mut outcome| {
+        outcome.settling = settling;
+        outcome
+    });
+    (outcome, sim.into_particles())
 }
 
 /// A `[slope]` scene: the study's own run loop ([`crate::scenes::slope::run`]) with the recorder
@@ -566,8 +584,10 @@ mod tests {
         }
     }
 
+    /// The run that takes the scene's state gives the frames and outcome of the one that
+    /// copies it, and leaves the scene the particles of its end with their radii and masses.
     #[test]
-    fn a_packing_file_run_taking_its_history_gives_the_same_frames() {
+    fn a_packing_file_run_taking_its_state_gives_the_same_frames() {
         // A heap stopped mid-collapse, written as a packing file: contacts with history.
         let heap = Scene::from_toml_str(&heap(60)).unwrap();
         let mut sim = Simulation::builder(heap.setup().clone())
@@ -582,6 +602,8 @@ mod tests {
         let mut scene = Scene::from_toml_str(&text).unwrap();
         let saved = scene.saved_history().unwrap().len();
         assert!(saved > 20, "{saved} contacts");
+        let start = scene.setup().particles.clone();
+        let prediction = predict_scene(&scene);
         let frames = |scene: &mut Scene, take: bool| {
             let mut frames = Vec::new();
             let sink = |f: &Frame| {
@@ -590,18 +612,29 @@ mod tests {
             };
             let outcome = match take {
                 false => run_with(scene, RunOptions::default(), sink),
-                true => run_taking_history(scene, RunOptions::default(), sink),
+                true => run_taking_state(scene, &prediction, RunOptions::default(), sink),
             };
-            assert!(outcome.unwrap().stable());
-            frames
+            let mut outcome = outcome.unwrap();
+            assert!(outcome.stable());
+            outcome.wall_clock_s = 0.0;
+            (frames, outcome)
         };
         let copied = frames(&mut scene, false);
         assert_eq!(scene.saved_history().map(SavedContacts::len), Some(saved));
+        assert_eq!(scene.setup().particles, start);
         let moved = frames(&mut scene, true);
         assert!(scene.saved_history().is_none());
         assert!(copied == moved);
+        let end = &scene.setup().particles;
+        assert_eq!(
+            (&end.radius, &end.mass, &end.inertia),
+            (&start.radius, &start.mass, &start.inertia)
+        );
+        assert_ne!(end.pos, start.pos, "the particles of the end, not of t = 0");
         // Without its history the same file runs differently: the history was used.
-        assert!(frames(&mut scene, false) != moved);
+        let mut forgetful = Scene::from_toml_str(&text).unwrap();
+        forgetful.take_saved_history();
+        assert!(frames(&mut forgetful, false).0 != moved.0);
     }
 
     #[test]

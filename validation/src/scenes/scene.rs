@@ -257,9 +257,25 @@ impl Scene {
     }
 
     /// Moves the saved contact history out, for a caller done with it once loaded
-    /// ([`crate::scenes::run::run_taking_history`]); the scene holds none afterwards.
+    /// ([`crate::scenes::run::run_taking_state`]); the scene holds none afterwards.
     pub fn take_saved_history(&mut self) -> Option<SavedContacts> {
         self.saved.take()
+    }
+
+    /// The kernel's starting point with the particles moved out, not copied (for
+    /// [`crate::scenes::run::run_taking_state`]): the scene holds no particles until
+    /// [`Self::put_particles`] gives it some.
+    pub(crate) fn take_setup(&mut self) -> Setup {
+        let particles = std::mem::take(&mut self.setup.particles);
+        Setup {
+            particles,
+            ..self.setup.clone()
+        }
+    }
+
+    /// Puts particles back after [`Self::take_setup`].
+    pub(crate) fn put_particles(&mut self, particles: dem_kernel::Particles) {
+        self.setup.particles = particles;
     }
 
     /// The `[slope]` table: this scene is a run of the slope study (see

@@ -17,10 +17,11 @@ use dem_kernel::guard::MAX_OVERLAP_FRACTION;
 use dem_kernel::Failure;
 
 use super::{Scene, SlidingSplit};
+use crate::scenes::limits::{predict_scene, Prediction};
 
 /// The suggested time step for `scene`, s (module doc).
 pub(super) fn suggested_dt(scene: &Scene) -> f64 {
-    crate::scenes::limits::predict_scene(scene).suggested_dt()
+    predict_scene(scene).suggested_dt()
 }
 
 /// What to do about a failed run.
@@ -39,8 +40,12 @@ pub struct Advice {
 /// - energy growth under `sliding = "spring"`: the Cundall-Strack split creates stored energy
 ///   when a dominant dashpot carries a contact over the limit, and a smaller dt fails sooner
 ///   (measured on the stability page), so the split, not the step, is the cause;
-/// - otherwise the suggested dt of [`Scene::suggested_dt`].
-pub fn advice(scene: &Scene, failure: &Failure) -> Advice {
+/// - otherwise the suggested dt of `prediction`, the scene's [`predict_scene`] at t = 0.
+///
+/// Of the scene it reads only what a run leaves as it was: the material, gravity, the
+/// sliding split and the failed particle's radius and mass (so a scene whose particles a run
+/// has taken and given back, [`crate::scenes::run::run_taking_state`], gives the same advice).
+pub fn advice(scene: &Scene, prediction: &Prediction, failure: &Failure) -> Advice {
     let setup = scene.setup();
     let p = &setup.particles;
     let i = failure.particle;
@@ -75,7 +80,7 @@ pub fn advice(scene: &Scene, failure: &Failure) -> Advice {
         };
     }
     Advice {
-        suggested_dt: Some(scene.suggested_dt()),
+        suggested_dt: Some(prediction.suggested_dt()),
         cause: None,
     }
 }
