@@ -52,12 +52,13 @@ pub struct Link {
     pub n: Vec2,
 }
 
-/// The contact network: which disks touch, their inertia and the spring constants.
+/// The contact network: which disks touch, their inertia (borrowed from the particles, not
+/// copied: a packing of 10^6 disks would hold 24 MB more) and the spring constants.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Network {
-    mass: Vec<f64>,
-    inertia: Vec<f64>,
-    radius: Vec<f64>,
+pub struct Network<'a> {
+    mass: &'a [f64],
+    inertia: &'a [f64],
+    radius: &'a [f64],
     links: Vec<Link>,
     kn: f64,
     kt: f64,
@@ -100,14 +101,14 @@ pub struct Modes {
     pub slot: Vec<usize>,
 }
 
-impl Network {
+impl<'a> Network<'a> {
     /// A network of `particles` with the given links. `kt` is the tangential stiffness, to be
     /// passed as 0 when the tangential law is inactive (frictionless contacts).
-    pub fn new(particles: &Particles, links: Vec<Link>, kn: f64, kt: f64) -> Self {
+    pub fn new(particles: &'a Particles, links: Vec<Link>, kn: f64, kt: f64) -> Self {
         Network {
-            mass: particles.mass.clone(),
-            inertia: particles.inertia.clone(),
-            radius: particles.radius.clone(),
+            mass: &particles.mass,
+            inertia: &particles.inertia,
+            radius: &particles.radius,
             links,
             kn,
             kt,
@@ -117,7 +118,7 @@ impl Network {
     /// The network of the current positions: each `(i, j)` pair and `(wall, i)` contact with
     /// its normal recomputed from the centres.
     pub fn from_contacts(
-        particles: &Particles,
+        particles: &'a Particles,
         walls: &[Wall],
         pairs: impl IntoIterator<Item = (usize, usize)>,
         wall_contacts: impl IntoIterator<Item = (usize, usize)>,

@@ -208,24 +208,25 @@ pub fn impact_dt(p: &Particles, walls: &[dem_kernel::Wall], gravity: Vec2) -> f6
     best
 }
 
-/// Contacts as index pairs: `(i, j)` for disks, `(wall, i)` for walls.
-type Contacts = Vec<(usize, usize)>;
+/// Disk pairs `(i, j)` as the cell search gives them (8 bytes a pair).
+type Pairs = Vec<(u32, u32)>;
 
-/// The pairs overlapping at the current positions (the cell search) and the wall contacts.
-fn contacts_now(p: &Particles, walls: &[dem_kernel::Wall]) -> (Contacts, Contacts) {
-    let mut candidates = Vec::new();
+/// Wall contacts `(wall, i)`.
+type WallContacts = Vec<(usize, usize)>;
+
+/// The pairs overlapping at the current positions (the cell search's candidates, kept in
+/// place) and the wall contacts.
+fn contacts_now(p: &Particles, walls: &[dem_kernel::Wall]) -> (Pairs, WallContacts) {
+    let mut pairs = Vec::new();
     if p.len() > 1 {
-        Nbs::new().candidates(&p.pos, &p.radius, &mut candidates);
+        Nbs::new().candidates(&p.pos, &p.radius, &mut pairs);
     }
-    let pairs = candidates
-        .into_iter()
-        .map(|(i, j)| (i as usize, j as usize))
-        .filter(|&(i, j)| {
-            let d2 = (p.pos[j] - p.pos[i]).norm_squared();
-            let reach = p.radius[i] + p.radius[j];
-            d2 < reach * reach && d2 > 0.0
-        })
-        .collect();
+    pairs.retain(|&(i, j)| {
+        let (i, j) = (i as usize, j as usize);
+        let d2 = (p.pos[j] - p.pos[i]).norm_squared();
+        let reach = p.radius[i] + p.radius[j];
+        d2 < reach * reach && d2 > 0.0
+    });
     let mut on_walls = Vec::new();
     for (w, wall) in walls.iter().enumerate() {
         for i in 0..p.len() {
@@ -248,9 +249,12 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
     };
     let (pairs, on_walls) = contacts_now(p, &setup.walls);
     let contacts = pairs.len() + on_walls.len();
+    let pairs = pairs.into_iter().map(|(i, j)| (i as usize, j as usize));
     let network = Network::from_contacts(p, &setup.walls, pairs, on_walls, m.kn, kt);
     let damping = setup.options.damping;
     let net = network_limit(&network, m.beta, m.alpha, damping);
+    // Its links (40 bytes per contact) are not held beside what follows.
+    drop(network);
     let mut order: Vec<usize> = (0..p.len()).collect();
     order.sort_by(|&a, &b| p.mass[a].total_cmp(&p.mass[b]).then(a.cmp(&b)));
     let mut singles = Vec::new();

@@ -53,7 +53,7 @@ struct ContactKeys {
     wall: Option<usize>,
     f_n: Option<f64>,
     f_t: Option<f64>,
-    n: Option<[(f64, bool); 2]>,
+    n: Option<[f64; 2]>,
 }
 
 /// Sets `slot` once; `None` for a key given twice.
@@ -104,8 +104,8 @@ impl Entry {
             }),
             Entry::Contact(c) => bulk.contacts.push(ContactFile {
                 i: c.i?,
-                j: c.j,
-                wall: c.wall,
+                j: c.j.into(),
+                wall: c.wall.into(),
                 f_n: c.f_n?,
                 f_t: c.f_t?,
                 n: Pair::Plain(c.n?),
@@ -161,12 +161,16 @@ fn index(s: &str) -> Option<usize> {
     (plain_integer(s) && s.len() <= 15).then(|| s.parse().ok())?
 }
 
-/// `[a, b]` as the validator reads it ([`Pair::Plain`]): each number and whether it was
-/// written as a float.
-fn pair(s: &str) -> Option<[(f64, bool); 2]> {
+/// `[a, b]` of two finite numbers written as floats ([`Pair::Plain`], as the writer puts a
+/// contact normal); `None` for integers or a value beyond f64's range, left to the TOML
+/// parser, whose values then show as written in the validator's messages.
+fn pair(s: &str) -> Option<[f64; 2]> {
     let inner = s.strip_prefix('[')?.strip_suffix(']')?;
     let (a, b) = inner.split_once(',')?;
-    let value = |t: &str| lex(t.trim_matches([' ', '\t']));
+    let value = |t: &str| match lex(t.trim_matches([' ', '\t'])) {
+        Some((x, true)) if x.is_finite() => Some(x),
+        _ => None,
+    };
     Some([value(a)?, value(b)?])
 }
 
@@ -350,9 +354,6 @@ mod tests {
         assert!(agree(&standard("0.02", "").replace('\n', "\r\n")));
         assert!(agree(&standard("0.02", "").replace("\ny = ", "\n  y  =  ")));
         assert!(agree(
-            &standard("0.02", "").replace("n = [1.0, -0.0]", "n = [1, 0]")
-        ));
-        assert!(agree(
             &standard("0.02", "").replace("f_t = 0.0\n", "# c\nf_t = 0.0\n")
         ));
         // Entries of both arrays in any order.
@@ -384,6 +385,10 @@ mod tests {
             base.replace("i = 0\n", "i = 0x1\n"),
             base.replace("n = [1.0, -0.0]", "n = [1.0, -0.0, 2.0]"),
             base.replace("n = [1.0, -0.0]", "n = [1.0]"),
+            // A normal of integers, or beyond f64's range: the validator's message shows the
+            // values as the TOML parser reads them.
+            base.replace("n = [1.0, -0.0]", "n = [1, 0]"),
+            base.replace("n = [1.0, -0.0]", "n = [1.0, 1e400]"),
             // The entries split by another table: that table and all after it go to the TOML
             // parser, which then holds entries too.
             standard(

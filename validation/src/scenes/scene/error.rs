@@ -108,7 +108,8 @@ impl<'a> Key<'a> {
 
     /// The vector written as `v` if it is exactly two finite numbers (integers accepted).
     pub fn vector(self, v: &Pair) -> Result<Vec2, SceneError> {
-        if let Pair::Plain([(x, _), (y, _)]) = *v {
+        if let Pair::Plain([x, y]) = *v {
+            // Finite by construction (`bulk`); checked again all the same.
             if x.is_finite() && y.is_finite() {
                 return Ok(Vec2::new(x, y));
             }

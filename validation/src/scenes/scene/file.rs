@@ -100,16 +100,60 @@ pub(super) struct ParticleFile {
 }
 
 /// One `[[contacts]]` entry of a packing file (saved contact history): `i` and `j` for a disk
-/// pair, `i` and `wall` for a disk-wall contact.
+/// pair, `i` and `wall` for a disk-wall contact. 64 bytes (a 10^6-disk packing file holds
+/// about 2.4 million of them while it is read; 96 with `Option`s and the flagged pair).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct ContactFile {
     pub i: usize,
-    pub j: Option<usize>,
-    pub wall: Option<usize>,
+    #[serde(default)]
+    pub j: OptionalIndex,
+    #[serde(default)]
+    pub wall: OptionalIndex,
     pub f_n: f64,
     pub f_t: f64,
     pub n: Pair,
+}
+
+/// An `Option<usize>` in the 8 bytes of a `usize`: `usize::MAX` is "not given", a value no
+/// file can hold (TOML's integers are i64, and a value that does not fit usize is a parse
+/// error). Reads and shows (`Debug`) as the `Option` it stands for.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) struct OptionalIndex(usize);
+
+impl OptionalIndex {
+    /// Not given.
+    pub const NONE: Self = OptionalIndex(usize::MAX);
+
+    /// The index, if given.
+    pub fn get(self) -> Option<usize> {
+        (self != Self::NONE).then_some(self.0)
+    }
+}
+
+impl From<Option<usize>> for OptionalIndex {
+    /// `None` for `Some(usize::MAX)` too, which no file holds (type doc).
+    fn from(index: Option<usize>) -> Self {
+        index.map_or(Self::NONE, OptionalIndex)
+    }
+}
+
+impl Default for OptionalIndex {
+    fn default() -> Self {
+        Self::NONE
+    }
+}
+
+impl std::fmt::Debug for OptionalIndex {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.get().fmt(f)
+    }
+}
+
+impl<'de> Deserialize<'de> for OptionalIndex {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        Option::<usize>::deserialize(deserializer).map(OptionalIndex::from)
+    }
 }
 
 /// A 2-vector as written, unchecked, so that the validator ([`super::error::Key::vector`])
@@ -117,10 +161,10 @@ pub(super) struct ContactFile {
 /// first two elements and silently drops the rest.) Its `Debug` shows the TOML values, the
 /// same for either form.
 pub(super) enum Pair {
-    /// Two plain decimal numbers as the packing-file reader takes them ([`super::bulk`]):
-    /// each value and whether it was written as a float (`false`: an integer). 24 bytes in
-    /// place of two TOML values on the heap (about 100 bytes more per contact of a packing).
-    Plain([(f64, bool); 2]),
+    /// Two finite numbers written as plain decimal floats, as the packing-file reader takes
+    /// them ([`super::bulk`]; any other form goes to the TOML parser). 16 bytes in place of two
+    /// TOML values on the heap (about 100 bytes more per contact of a packing).
+    Plain([f64; 2]),
     /// The TOML array's values.
     Values(Vec<toml::Value>),
 }
@@ -129,15 +173,9 @@ impl Pair {
     /// The values as TOML values (a [`Pair::Plain`]'s as the TOML parser reads them).
     pub fn values(&self) -> std::borrow::Cow<'_, [toml::Value]> {
         match self {
-            Pair::Plain(xy) => std::borrow::Cow::Owned(
-                xy.iter()
-                    .map(|&(x, float)| match float {
-                        true => toml::Value::Float(x),
-                        // Integers of the plain form fit i64 exactly (`bulk::lex`).
-                        false => toml::Value::Integer(x as i64),
-                    })
-                    .collect(),
-            ),
+            Pair::Plain(xy) => {
+                std::borrow::Cow::Owned(xy.iter().map(|&x| toml::Value::Float(x)).collect())
+            }
             Pair::Values(values) => std::borrow::Cow::Borrowed(values),
         }
     }

@@ -156,7 +156,7 @@ fn saved_contact(
     if c.i >= particles {
         return Err(key("i").error(format!("no particle {} ({particles} particles)", c.i)));
     }
-    match (c.j, c.wall) {
+    match (c.j.get(), c.wall.get()) {
         (Some(j), None) if c.i < j && j < particles => Ok(Saved::Pair(c.i, j, h)),
         (Some(j), None) => Err(key("j").error(format!(
             "must satisfy i < j < {particles}, got i = {}, j = {j}",
@@ -176,12 +176,24 @@ mod tests {
     fn pair(i: usize, j: usize) -> ContactFile {
         ContactFile {
             i,
-            j: Some(j),
-            wall: None,
+            j: Some(j).into(),
+            wall: None.into(),
             f_n: -1.0,
             f_t: 0.0,
-            n: Pair::Plain([(1.0, true), (0.0, true)]),
+            n: Pair::Plain([1.0, 0.0]),
         }
+    }
+
+    /// An entry as read is 64 bytes (a 10^6-disk packing file holds 2.4 million while it is
+    /// read), and its optional indices read as the `Option`s they stand for.
+    #[test]
+    fn an_entry_is_compact_and_its_indices_read_as_options() {
+        assert!(std::mem::size_of::<ContactFile>() <= 64);
+        let c: ContactFile =
+            toml::from_str("i = 3\nwall = 1\nf_n = 0.0\nf_t = 0.0\nn = [1, 0]").expect("an entry");
+        assert_eq!((c.i, c.j.get(), c.wall.get()), (3, None, Some(1)));
+        assert_eq!(format!("{:?}", c.j), "None");
+        assert_eq!(format!("{:?}", c.wall), "Some(1)");
     }
 
     /// Read from the end, the history comes out in file order, every entry taken; of two bad
@@ -199,11 +211,11 @@ mod tests {
         };
         let mut two_bad: Vec<ContactFile> = (0..5).map(|k| pair(k, k + 1)).collect();
         two_bad[1].i = 9;
-        two_bad[3].j = Some(0);
+        two_bad[3].j = Some(0).into();
         let first = named(two_bad);
         assert!(first.contains("contacts[1].i"), "{first}");
         let mut one_bad: Vec<ContactFile> = (0..5).map(|k| pair(k, k + 1)).collect();
-        one_bad[3].j = Some(0);
+        one_bad[3].j = Some(0).into();
         let only = named(one_bad);
         assert!(only.contains("contacts[3].j"), "{only}");
     }

@@ -123,7 +123,7 @@ impl Packing {
     }
 
     /// The linearised contact network of the settled state (sticking contacts).
-    pub fn network(&self) -> Network {
+    pub fn network(&self) -> Network<'_> {
         let m = &self.setup.material;
         Network::from_contacts(
             &self.setup.particles,
