@@ -128,24 +128,42 @@ fn plain_integer(s: &str) -> bool {
 /// A TOML number in the plain decimal forms, as its integer (`.0` false) or float (`.0`
 /// true) reading: `[+-]? int (. digits)? ([eE] [+-]? digits)?`, int without leading zeros.
 /// `None` for every other form (underscores, `inf`, `nan`, hexadecimal) and for integers the
-/// TOML parser would read as i64 but might overflow.
+/// TOML parser would read as i64 but might overflow. One pass over the bytes (the reader's
+/// most frequent call: about ten numbers per disk of a packing file).
 fn lex(s: &str) -> Option<(f64, bool)> {
-    let unsigned = s.strip_prefix(['+', '-']).unwrap_or(s);
-    let (mantissa, exponent) = match unsigned.find(['e', 'E']) {
-        Some(k) => (&unsigned[..k], Some(&unsigned[k + 1..])),
-        None => (unsigned, None),
+    let b = s.as_bytes();
+    let digits_from = |mut k: usize| {
+        while b.get(k).is_some_and(u8::is_ascii_digit) {
+            k += 1;
+        }
+        k
     };
-    let (int, frac) = match mantissa.split_once('.') {
-        Some((int, frac)) => (int, Some(frac)),
-        None => (mantissa, None),
-    };
-    let exponent_ok = exponent.is_none_or(|e| digits(e.strip_prefix(['+', '-']).unwrap_or(e)));
-    if !plain_integer(int) || !frac.is_none_or(digits) || !exponent_ok {
+    let int_start = usize::from(matches!(b.first(), Some(b'+' | b'-')));
+    let mut k = digits_from(int_start);
+    let int_len = k - int_start;
+    if int_len == 0 || (int_len > 1 && b[int_start] == b'0') {
         return None;
     }
-    let float = frac.is_some() || exponent.is_some();
+    let mut float = false;
+    if b.get(k) == Some(&b'.') {
+        let frac = k + 1;
+        k = digits_from(frac);
+        if k == frac {
+            return None;
+        }
+        float = true;
+    }
+    if matches!(b.get(k), Some(b'e' | b'E')) {
+        let sign = usize::from(matches!(b.get(k + 1), Some(b'+' | b'-')));
+        let exponent = k + 1 + sign;
+        k = digits_from(exponent);
+        if k == exponent {
+            return None;
+        }
+        float = true;
+    }
     // An integer of up to 15 digits fits i64 and converts to f64 exactly as it parses.
-    if !float && int.len() > 15 {
+    if k != b.len() || (!float && int_len > 15) {
         return None;
     }
     Some((s.parse().ok()?, float))
@@ -449,7 +467,78 @@ mod tests {
         assert_eq!(read, 15);
     }
 
+    /// [`super::lex`] as first written, by its grammar's parts: the definition the one-pass
+    /// reader must agree with.
+    fn lex_by_parts(s: &str) -> Option<(f64, bool)> {
+        let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+        let unsigned = s.strip_prefix(['+', '-']).unwrap_or(s);
+        let (mantissa, exponent) = match unsigned.find(['e', 'E']) {
+            Some(k) => (&unsigned[..k], Some(&unsigned[k + 1..])),
+            None => (unsigned, None),
+        };
+        let (int, frac) = match mantissa.split_once('.') {
+            Some((int, frac)) => (int, Some(frac)),
+            None => (mantissa, None),
+        };
+        let exponent_ok = exponent.is_none_or(|e| digits(e.strip_prefix(['+', '-']).unwrap_or(e)));
+        let plain_integer = digits(int) && (int == "0" || !int.starts_with('0'));
+        if !plain_integer || !frac.is_none_or(digits) || !exponent_ok {
+            return None;
+        }
+        let float = frac.is_some() || exponent.is_some();
+        if !float && int.len() > 15 {
+            return None;
+        }
+        Some((s.parse().ok()?, float))
+    }
+
+    /// The one-pass reader takes exactly the strings of the grammar, with the same values.
+    #[test]
+    fn lex_takes_the_grammar_and_nothing_else() {
+        for s in [
+            "0",
+            "-0",
+            "+1",
+            "1.5",
+            "1e5",
+            "1E-05",
+            "2.5e+3",
+            "123456789012345",
+            "1e400",
+            "",
+            "+",
+            "-",
+            ".",
+            ".5",
+            "5.",
+            "01",
+            "00.5",
+            "1e",
+            "1e+",
+            "e5",
+            "1.2.3",
+            "1e5.0",
+            "+-1",
+            "1_0",
+            "inf",
+            "nan",
+            "0x1",
+            "1234567890123456",
+            "1.0 ",
+            "١",
+        ] {
+            assert_eq!(super::lex(s), lex_by_parts(s), "{s:?}");
+        }
+    }
+
     proptest! {
+        /// Random strings of the grammar's characters: the one-pass reader and the
+        /// definition agree on every one.
+        #[test]
+        fn lex_agrees_with_its_definition(s in "[-+0-9.eE_ x]{0,12}") {
+            prop_assert_eq!(super::lex(&s), lex_by_parts(&s));
+        }
+
         /// Any finite values in the writer's `{:?}` form read to the same bits on both paths.
         #[test]
         fn written_values_read_back_to_the_same_bits(

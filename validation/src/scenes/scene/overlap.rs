@@ -45,7 +45,15 @@ pub(super) fn check_centres(pos: &[Vec2], radius: &[f64]) -> Result<(), SceneErr
 /// their contact at the first step.
 fn nested(pos: &[Vec2], radius: &[f64], i: usize, j: usize) -> bool {
     let (ri, rj) = (radius[i], radius[j]);
-    let d = (pos[j].x - pos[i].x).hypot(pos[j].y - pos[i].y);
+    let (dx, dy) = (pos[j].x - pos[i].x, pos[j].y - pos[i].y);
+    // Farther apart than sqrt 2 (r_i + r_j) (rounding aside): the centre distance exceeds
+    // both radii and the disks do not touch, so neither test below holds; most pairs of
+    // adjacent cells are that far, and `hypot` is slow.
+    let reach = ri + rj;
+    if dx * dx + dy * dy > 2.0 * reach * reach {
+        return false;
+    }
+    let d = dx.hypot(dy);
     d <= ri.max(rj)
         || ContactGeometry::disks(pos[i], ri, pos[j], rj)
             .is_some_and(|g| g.overlap >= MAX_OVERLAP_FRACTION * ri.min(rj))
@@ -114,32 +122,43 @@ impl Grid {
         Grid { cells }
     }
 
-    /// The entries of cell `(cx, cy)`.
-    fn cell(&self, cx: i64, cy: i64) -> &[(i64, i64, usize)] {
-        let start = self.cells.partition_point(|&(x, y, _)| (x, y) < (cx, cy));
-        let len = self.cells[start..].partition_point(|&(x, y, _)| (x, y) == (cx, cy));
-        &self.cells[start..start + len]
+    /// The entries of cell `target`, found from `cursor` onwards, which is moved past every
+    /// smaller cell: the cells are visited in sorted order, so the cell at a fixed offset from
+    /// the visited one only grows, and a cursor per offset sweeps the list once (a binary
+    /// search per lookup was a fifth of reading a 10^6-disk file).
+    fn cell_from(&self, cursor: &mut usize, target: (i64, i64)) -> &[(i64, i64, usize)] {
+        let key = |k: usize| (self.cells[k].0, self.cells[k].1);
+        while *cursor < self.cells.len() && key(*cursor) < target {
+            *cursor += 1;
+        }
+        let mut end = *cursor;
+        while end < self.cells.len() && key(end) == target {
+            end += 1;
+        }
+        &self.cells[*cursor..end]
     }
 
     /// Calls `f(i, j)` once for every pair of particles in the same or adjacent cells (each
     /// unordered pair once), cells in sorted order.
     pub fn for_each_pair(&self, mut f: impl FnMut(usize, usize)) {
+        // The forward half of the 8 neighbours: each adjacent pair of cells once.
+        const AHEAD: [(i64, i64); 4] = [(0, 1), (1, -1), (1, 0), (1, 1)];
+        let mut cursors = [0; AHEAD.len()];
         let mut start = 0;
         while start < self.cells.len() {
             let (cx, cy, _) = self.cells[start];
-            let here = self.cell(cx, cy);
+            let here = self.cell_from(&mut start, (cx, cy));
             for (k, a) in here.iter().enumerate() {
                 for b in &here[k + 1..] {
                     f(a.2, b.2);
                 }
             }
-            // The forward half of the 8 neighbours: each adjacent pair of cells once.
-            for (dx, dy) in [(0, 1), (1, -1), (1, 0), (1, 1)] {
+            for ((dx, dy), cursor) in AHEAD.into_iter().zip(&mut cursors) {
                 let (Some(nx), Some(ny)) = (cx.checked_add(dx), cy.checked_add(dy)) else {
                     continue;
                 };
                 for a in here {
-                    for b in self.cell(nx, ny) {
+                    for b in self.cell_from(cursor, (nx, ny)) {
                         f(a.2, b.2);
                     }
                 }
