@@ -541,7 +541,7 @@ scene's particles are moved into the simulation, not copied (what needs them at 
 warnings and the suggested time step, reads the stability prediction made once before the \
 run). The peak of a large packing is then that prediction (its contact network, 40 bytes per \
 contact, beside the file's particles and saved history), a little above the steady state of the \
-steps (341 and 353 MB at 10^6 disks, 2026-12-24).\n\n\
+steps.\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
 for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
 the effective mass, and it has no global damping.";

@@ -13,7 +13,6 @@
 //! that starts at `t`. The frame at `t_end` therefore takes one extra step, which is discarded.
 
 use std::borrow::Cow;
-use std::time::Instant;
 
 use dem_kernel::{
     AllPairs, Coulomb, DissipativeCoulomb, EnergyLedger, ExternalForces, Failure, Frictionless,
@@ -173,9 +172,6 @@ pub struct Outcome {
     pub steps_taken: u64,
     /// Frames handed to the sink.
     pub frames: u64,
-    /// Wall-clock time of the run (the simulation's set-up, the steps and the sink; not the
-    /// scene's stability prediction), s.
-    pub wall_clock_s: f64,
     /// `Some` when the kernel stopped the run; the frames before it were delivered.
     pub failure: Option<Failure>,
     /// The study's figures of a `[slope]` scene (Delta-S and the rest of a study result).
@@ -239,8 +235,8 @@ pub fn run_with<E>(
 /// Afterwards the scene holds no saved history, and its particles are those of the last step
 /// taken (radii, masses and inertias unchanged): what depends on the state at t = 0 is
 /// `prediction`, [`predict_scene`] of the scene, made before by the caller (whose warnings
-/// and suggested time step it reports). A `[slope]` scene is run by [`run_with`] and left as
-/// it was (the study's run loop reads the scene's saved state itself).
+/// and suggested time step it reports). A `[slope]` scene is run as [`run_with`] runs it and
+/// left as it was (the study's run loop reads the scene's saved state itself).
 pub fn run_taking_state<E>(
     scene: &mut Scene,
     prediction: &Prediction,
@@ -248,7 +244,7 @@ pub fn run_taking_state<E>(
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
     if scene.slope().is_some() {
-        return run_with(scene, options, sink);
+        return drive_slope(scene, options, sink);
     }
     let history = scene.take_saved_history().map(Cow::Owned);
     let setup = scene.take_setup();
@@ -380,7 +376,7 @@ impl<'a, S: FnMut(&Frame) -> Result<(), E>, E> FrameRecorder<'a, S, E> {
     }
 
     /// The outcome of the run, or the sink's error.
-    fn finish(self, detection: Detection, clock: Instant) -> Result<Outcome, E> {
+    fn finish(self, detection: Detection) -> Result<Outcome, E> {
         if let Some(e) = self.error {
             return Err(e);
         }
@@ -389,7 +385,6 @@ impl<'a, S: FnMut(&Frame) -> Result<(), E>, E> FrameRecorder<'a, S, E> {
             initial_contacts: self.initial_contacts,
             steps_taken: self.steps_taken,
             frames: self.frames,
-            wall_clock_s: clock.elapsed().as_secs_f64(),
             failure: self.failure,
             slope: None,
             settling: None,
@@ -419,7 +414,6 @@ fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> (Result<Outcome, E>, Particles) {
-    let clock = Instant::now();
     let builder = Simulation::builder(setup)
         .detector(detector)
         .law(T::default())
@@ -478,7 +472,7 @@ fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
             break;
         }
     }
-    let outcome = recorder.finish(detection, clock).map(|mut outcome| {
+    let outcome = recorder.finish(detection).map(|mut outcome| {
         outcome.settling = settling;
         outcome
     });
@@ -492,7 +486,6 @@ fn drive_slope<E>(
     options: RunOptions,
     sink: impl FnMut(&Frame) -> Result<(), E>,
 ) -> Result<Outcome, E> {
-    let clock = Instant::now();
     let (spec, initial, start) = spec_of(scene).expect("a scene with a [slope] table");
     let mut recorder = FrameRecorder::new(scene, options, sink);
     let threads = options.threads.max(1);
@@ -504,7 +497,7 @@ fn drive_slope<E>(
         &mut recorder,
     )
     .expect("a run without checkpoints returns its result");
-    let mut outcome = recorder.finish(Detection::NbsSkin, clock)?;
+    let mut outcome = recorder.finish(Detection::NbsSkin)?;
     outcome.slope = Some(Box::new(result));
     Ok(outcome)
 }
@@ -614,9 +607,8 @@ mod tests {
                 false => run_with(scene, RunOptions::default(), sink),
                 true => run_taking_state(scene, &prediction, RunOptions::default(), sink),
             };
-            let mut outcome = outcome.unwrap();
+            let outcome = outcome.unwrap();
             assert!(outcome.stable());
-            outcome.wall_clock_s = 0.0;
             (frames, outcome)
         };
         let copied = frames(&mut scene, false);

@@ -470,7 +470,7 @@ mod tests {
     /// [`super::lex`] as first written, by its grammar's parts: the definition the one-pass
     /// reader must agree with.
     fn lex_by_parts(s: &str) -> Option<(f64, bool)> {
-        let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+        use super::{digits, plain_integer};
         let unsigned = s.strip_prefix(['+', '-']).unwrap_or(s);
         let (mantissa, exponent) = match unsigned.find(['e', 'E']) {
             Some(k) => (&unsigned[..k], Some(&unsigned[k + 1..])),
@@ -481,8 +481,7 @@ mod tests {
             None => (mantissa, None),
         };
         let exponent_ok = exponent.is_none_or(|e| digits(e.strip_prefix(['+', '-']).unwrap_or(e)));
-        let plain_integer = digits(int) && (int == "0" || !int.starts_with('0'));
-        if !plain_integer || !frac.is_none_or(digits) || !exponent_ok {
+        if !plain_integer(int) || !frac.is_none_or(digits) || !exponent_ok {
             return None;
         }
         let float = frac.is_some() || exponent.is_some();
