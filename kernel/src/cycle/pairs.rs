@@ -96,8 +96,10 @@ struct PairChunk {
     booked: Vec<(ContactGeometry, ResolvedContact)>,
     /// With a ledger that books only carried energy, the carried changes in order.
     carried: Vec<CarriedChange>,
-    /// Positions in `loads` of the contacts whose j lies beyond `end`, in order.
-    outgoing: Vec<u32>,
+    /// The contacts whose j lies beyond `end`: the range j lies in and the contact's position
+    /// in `loads`, sorted by range and within one range in candidate order (so a range finds
+    /// the reactions it receives from this one without reading the others').
+    outgoing: Vec<(u32, u32)>,
     too_deep: Option<usize>,
 }
 
@@ -106,9 +108,10 @@ struct PairChunk {
 ///
 /// The particles are cut into ranges, each holding the candidates whose i lies in it (a
 /// contiguous run of the sorted list), about [`CHUNKS_PER_THREAD`] per worker. Each range is
-/// resolved on a worker; then each range's worker sums into its own particles, first the
-/// reactions of the contacts of earlier ranges whose j lies in it, then its own contacts, in
-/// candidate order. A particle's sum is the serial pass's in the serial order: every contact
+/// resolved on a worker, which also sorts the contacts whose j lies beyond it by the range j
+/// lies in; then each range's worker sums into its own particles, first the reactions of the
+/// contacts of earlier ranges whose j lies in it (range by range, each in candidate order),
+/// then its own contacts, in candidate order. A particle's sum is the serial pass's in the serial order: every contact
 /// of an earlier range precedes in key order every contact whose i lies in the particle's
 /// range. The histories are written at their final slots, the ledger booked in candidate
 /// order on the calling thread.
@@ -116,6 +119,8 @@ pub(crate) struct PairPool {
     pool: rayon::ThreadPool,
     threads: usize,
     chunks: Vec<PairChunk>,
+    /// The first particle of each range, in order (to find the range a particle lies in).
+    firsts: Vec<usize>,
     /// Fewer candidates than this run serially ([`MIN_THREADED_CANDIDATES`]).
     min_candidates: usize,
 }
@@ -135,6 +140,7 @@ impl PairPool {
             pool,
             threads,
             chunks: Vec::new(),
+            firsts: Vec::new(),
             min_candidates: MIN_THREADED_CANDIDATES,
         })
     }
@@ -186,6 +192,8 @@ impl PairPool {
         for ((chunk, &(s, first)), (e, end)) in self.chunks.iter_mut().zip(&starts).zip(ends) {
             (chunk.first, chunk.end, chunk.candidates) = (first, end, s..e);
         }
+        self.firsts.clear();
+        self.firsts.extend(starts.iter().map(|&(_, first)| first));
     }
 
     /// Returns what [`serial`] returns, bitwise (explicit scheme only).
@@ -198,7 +206,7 @@ impl PairPool {
         let p = input.particles;
         self.cut(candidates, p.len());
         let pairs = &out.histories.pairs;
-        let chunks = &mut self.chunks;
+        let (chunks, firsts) = (&mut self.chunks, &self.firsts);
         // Resolve every range's contacts from the previous histories.
         self.pool.install(|| {
             chunks.par_iter_mut().for_each(|chunk| {
@@ -222,7 +230,10 @@ impl PairPool {
                     let previous = history.previous(key);
                     let resolved = ResolvedContact::new::<T>(input, &geo, dv, previous, L::ACTIVE);
                     if j >= chunk.end {
-                        chunk.outgoing.push(chunk.loads.len() as u32);
+                        let range = firsts.partition_point(|&first| first <= j) - 1;
+                        chunk
+                            .outgoing
+                            .push((range as u32, chunk.loads.len() as u32));
                     }
                     let f = &resolved.contact.forces;
                     let f_t = f.tangential();
@@ -238,6 +249,8 @@ impl PairPool {
                         chunk.carried.push(change);
                     }
                 }
+                // Stable: candidate order within each range.
+                chunk.outgoing.sort_by_key(|&(range, _)| range);
             });
         });
         // Sum into each range's particles and keep its histories at their slots.
@@ -264,14 +277,14 @@ impl PairPool {
                     let chunk = &chunks[c];
                     let at = |k: usize| k - chunk.first;
                     for earlier in &chunks[..c] {
-                        for &o in &earlier.outgoing {
-                            let c = &earlier.loads[o as usize];
-                            let j = unpack_key(c.key).1;
-                            if j < chunk.first || j >= chunk.end {
-                                continue;
-                            }
+                        let sent = &earlier.outgoing;
+                        let from = sent.partition_point(|&(range, _)| (range as usize) < c);
+                        let into_this = sent[from..].iter().take_while(|s| s.0 as usize == c);
+                        for &(_, o) in into_this {
+                            let load = &earlier.loads[o as usize];
+                            let j = unpack_key(load.key).1;
                             let tau = turns.then(|| &mut torque[at(j)]);
-                            load_second(&mut force[at(j)], tau, c.on_i, c.f_t, p.radius[j]);
+                            load_second(&mut force[at(j)], tau, load.on_i, load.f_t, p.radius[j]);
                         }
                     }
                     for (s, c) in chunk.loads.iter().enumerate() {
