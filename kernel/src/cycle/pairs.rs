@@ -249,8 +249,9 @@ impl PairPool {
                         chunk.carried.push(change);
                     }
                 }
-                // Stable: candidate order within each range.
-                chunk.outgoing.sort_by_key(|&(range, _)| range);
+                // By range, then position: candidate order within each range (no scratch
+                // allocation, unlike a stable sort by range alone).
+                chunk.outgoing.sort_unstable();
             });
         });
         // Sum into each range's particles and keep its histories at their slots.
