@@ -449,8 +449,10 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
          a key and a spring history ({contact} bytes) per contact; detection: the skin's \
          candidate list ({pair} bytes per candidate pair), its reference positions and grown \
          radii ({point}), and NBS's arrays of its last build. The difference to the peak is \
-         the process (code, the allocator, the fixed few MB), scratch cleared after use, and \
-         what building the packing and its first contacts held at its peak.\n\n{}",
+         the process (code, the allocator, the fixed few MB), what the sizes measured before \
+         it in the same process left resident (the allocator's per-thread arenas of their \
+         two-thread runs), scratch cleared after use, and what building the packing and its \
+         first contacts held at its peak.\n\n{}",
         memory_table(res),
         particle = 2 * size_of::<dem_kernel::Vec2>() + 5 * size_of::<f64>(),
         point = size_of::<dem_kernel::Vec2>() + size_of::<f64>(),
