@@ -111,9 +111,9 @@ struct PairChunk {
 /// resolved on a worker, which also sorts the contacts whose j lies beyond it by the range j
 /// lies in; then each range's worker sums into its own particles, first the reactions of the
 /// contacts of earlier ranges whose j lies in it (range by range, each in candidate order),
-/// then its own contacts, in candidate order. A particle's sum is the serial pass's in the serial order: every contact
-/// of an earlier range precedes in key order every contact whose i lies in the particle's
-/// range. The histories are written at their final slots, the ledger booked in candidate
+/// then its own contacts, in candidate order. A particle's sum is the serial pass's in the
+/// serial order: every contact of an earlier range precedes in key order every contact whose
+/// i lies in the particle's range. The histories are written at their final slots, the ledger booked in candidate
 /// order on the calling thread.
 pub(crate) struct PairPool {
     pool: rayon::ThreadPool,

@@ -472,7 +472,7 @@ pub fn page(res: &Results, prov: &crate::common::page::Provenance) -> Page {
     );
     let mut t = Section::new("Targets of issue 14");
     t.push(&targets(res));
-    t.push(NOTES);
+    t.push(&notes());
     let intro = "Cost of one time step: dense settled packings from 350 to 10^6 disks, the \
                  speed-up from threads (bitwise-identical results), memory per particle, and \
                  LAMMPS on the same packing where installed.";
@@ -504,11 +504,15 @@ fn build_features() -> String {
     )
 }
 
-const NOTES: &str = "What the kernel does for speed, each bitwise neutral (`tests/determinism.rs` \
+/// The notes under the targets: what the kernel does for speed, and what the memory and
+/// LAMMPS columns include.
+fn notes() -> String {
+    format!(
+        "What the kernel does for speed, each bitwise neutral (`tests/determinism.rs` \
 hashes the state after N steps with all pairs, NBS, NBS behind the skin, on 1, 2 and 3 threads, \
 against the hash recorded before this work):\n\n\
 - Verlet skin over NBS (`dem_kernel::Skin`): the candidate list is built for radii grown by half \
-the skin and kept until a particle moved 0.4 skin; the contact loop still filters by overlap. \
+the skin and kept until a particle moved {rebuild} skin; the contact loop still filters by overlap. \
 Detection drops from one NBS call per step (the column \"NBS call without skin\") to the \
 displacement test (the \"detection\" column); the settled packings never rebuild.\n\
 - The skin lends its list to the step instead of copying it (`PairDetector::lend`).\n\
@@ -541,12 +545,16 @@ go), the simulation is built with the saved history (`Builder::history`: the con
 are counted, not stored) and the history is drained into the contact store the same way; the \
 scene's particles are moved into the simulation, not copied (what needs them at t = 0, the \
 warnings and the suggested time step, reads the stability prediction made once before the \
-run). The peak of a large packing is then that prediction (its contact network, 40 bytes per \
+run). The peak of a large packing is then that prediction (its contact network, {link} bytes per \
 contact, beside the file's particles and saved history), a little above the steady state of the \
 steps.\n\n\
 Memory is peak resident set size over n and includes the process's fixed few MB (which dominates \
 for small n). LAMMPS differs in physics that do not change its cost: its damping is gamma times \
-the effective mass, and it has no global damping.";
+the effective mass, and it has no global damping.",
+        link = size_of::<crate::scenes::limits::network::Link>(),
+        rebuild = dem_kernel::skin::REBUILD_FRACTION,
+    )
+}
 
 #[cfg(test)]
 mod tests {
