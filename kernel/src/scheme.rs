@@ -4,8 +4,9 @@
 /// results (a scheme's method, a law's formula), so that stored results keyed on it (the slope
 /// study's finished runs and checkpoints) are not taken for the new kernel's. A scheme's name
 /// alone did not do: `second_order` kept its name when its dashpots became L-stable.
-pub const NUMERICS: &str =
-    "2026-12-17b: l_stable dashpots; sliding forces corrected once at the solved velocity";
+pub const NUMERICS: &str = "2026-12-24: l_stable steps as impulse balances at the solved \
+     velocity; direct solves below 8 disks, else the explicit midpoint rule where the damping is \
+     resolved and conjugate gradients to a share of the step's error estimate";
 
 /// A scheme option whose values have names: the spelling of scene files, `summary.json` and
 /// the pages (`time.start = "half_step"`), owned here so that every reader and writer uses

@@ -400,6 +400,25 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
         &self.force
     }
 
+    /// What the implicit steps did so far (all zero under the lagged scheme).
+    pub fn solver_stats(&self) -> crate::implicit::SolverStats {
+        self.implicit.stats
+    }
+
+    /// The implicit solver's state between steps ([`crate::implicit::SolverHistory`]): what a
+    /// checkpoint saves, besides the particles and the contact history, for a resumed run to
+    /// take the steps an uninterrupted one takes (empty under the lagged scheme).
+    pub fn solver_history(&self) -> &crate::implicit::SolverHistory {
+        self.implicit.history()
+    }
+
+    /// Resumes the implicit solver from a saved state ([`Self::solver_history`] of the run at
+    /// the same step); one that does not fit is dropped at the next step, which then starts
+    /// its solves cold.
+    pub fn load_solver_history(&mut self, history: crate::implicit::SolverHistory) {
+        self.implicit.load_history(history);
+    }
+
     /// Time of the current positions, `steps * dT`.
     pub fn time(&self) -> f64 {
         StepClock::at(self.steps_done, self.dt).t
