@@ -1,8 +1,9 @@
 //! Checkpoints of a running slope run: everything needed to continue it bit for bit —
 //! particle state (positions, half-step velocities, angles), the contact history of the last
-//! step, the surface set, the springs' states, the accumulated measurements, and the energy
-//! ledger's running sums, which the resumed run goes on adding to
-//! ([`dem_kernel::Ledger::resume`]).
+//! step, the implicit solver's state between steps (its starting guesses and tolerance come
+//! from it: [`dem_kernel::implicit::SolverHistory`]), the surface set, the springs' states, the
+//! accumulated measurements, and the energy ledger's running sums, which the resumed run goes
+//! on adding to ([`dem_kernel::Ledger::resume`]).
 //! Floats are stored as their IEEE-754 bit patterns (JSON integers), so a resumed run is
 //! identical to an uninterrupted one, every figure of its result included.
 //!
@@ -11,6 +12,7 @@
 //! state), so a damaged or foreign file restarts the run instead of crashing it.
 
 use dem_kernel::contact::SpringHistory;
+use dem_kernel::implicit::SolverHistory;
 use dem_kernel::{LedgerTotals, Particles, SavedContacts, Vec2};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -38,6 +40,57 @@ fn b2(v: Vec2) -> [Bits; 2] {
 
 fn v2(b: [Bits; 2]) -> Vec2 {
     Vec2::new(b[0].0, b[1].0)
+}
+
+/// A list of `(v_x, v_y, omega)` vectors as bits.
+fn vectors(v: &[Vec<[f64; 3]>]) -> Vec<Vec<[Bits; 3]>> {
+    v.iter()
+        .map(|v| v.iter().map(|q| q.map(Bits)).collect())
+        .collect()
+}
+
+/// [`vectors`] read back.
+fn unvectors(v: &[Vec<[Bits; 3]>]) -> Vec<Vec<[f64; 3]>> {
+    v.iter()
+        .map(|v| v.iter().map(|q| q.map(|b| b.0)).collect())
+        .collect()
+}
+
+/// The implicit solver's state ([`SolverHistory`]) as bits; empty for the lagged scheme (and
+/// in a checkpoint of a revision before it was saved, which then restarts: the numerics key
+/// differs).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct SavedSolver {
+    earlier: Vec<Vec<[Bits; 3]>>,
+    stages: Vec<Vec<[Bits; 3]>>,
+    effective: Vec<[Bits; 3]>,
+    error: Option<Bits>,
+    recent: Vec<Bits>,
+    increment: Option<Bits>,
+}
+
+impl SavedSolver {
+    fn of(h: &SolverHistory) -> Self {
+        SavedSolver {
+            earlier: vectors(&h.earlier),
+            stages: vectors(&h.stages),
+            effective: h.effective.iter().map(|q| q.map(Bits)).collect(),
+            error: h.error.map(Bits),
+            recent: h.recent.iter().copied().map(Bits).collect(),
+            increment: h.increment.map(Bits),
+        }
+    }
+
+    fn history(&self) -> SolverHistory {
+        SolverHistory {
+            earlier: unvectors(&self.earlier),
+            stages: unvectors(&self.stages),
+            effective: self.effective.iter().map(|q| q.map(|b| b.0)).collect(),
+            error: self.error.map(|b| b.0),
+            recent: self.recent.iter().map(|b| b.0).collect(),
+            increment: self.increment.map(|b| b.0),
+        }
+    }
 }
 
 fn hist(h: &SpringHistory) -> [Bits; 4] {
@@ -81,6 +134,8 @@ pub struct Checkpoint {
     omega: Vec<Bits>,
     pairs: Vec<(usize, usize, [Bits; 4])>,
     walls: Vec<(usize, usize, [Bits; 4])>,
+    #[serde(default)]
+    solver: SavedSolver,
     surface: Vec<usize>,
     springs: Vec<(usize, usize, bool, [Bits; 3])>,
     broken_energy: Bits,
@@ -104,6 +159,8 @@ pub struct Restored {
     pub omega: Vec<f64>,
     /// Contact histories.
     pub contacts: SavedContacts,
+    /// The implicit solver's state between steps.
+    pub solver: SolverHistory,
     /// Surface set.
     pub surface: Vec<usize>,
     /// Spring states (law from the run's spec).
@@ -123,8 +180,11 @@ impl Checkpoint {
         key: u64,
         steps: u64,
         p: &Particles,
-        pairs: impl Iterator<Item = (usize, usize, &'a SpringHistory)>,
-        walls: impl Iterator<Item = (usize, usize, &'a SpringHistory)>,
+        (pairs, walls): (
+            impl Iterator<Item = (usize, usize, &'a SpringHistory)>,
+            impl Iterator<Item = (usize, usize, &'a SpringHistory)>,
+        ),
+        solver: &SolverHistory,
         surface: &[usize],
         springs: &Springs,
         tally: &Tally,
@@ -140,6 +200,7 @@ impl Checkpoint {
             omega: p.omega.iter().map(|&x| Bits(x)).collect(),
             pairs: pairs.map(|(i, j, h)| (i, j, hist(h))).collect(),
             walls: walls.map(|(i, j, h)| (i, j, hist(h))).collect(),
+            solver: SavedSolver::of(solver),
             surface: surface.to_vec(),
             springs: springs
                 .list
@@ -201,6 +262,7 @@ impl Checkpoint {
                     .map(|&(i, j, h)| (i, j, unhist(h)))
                     .collect(),
             },
+            solver: self.solver.history(),
             surface: self.surface.clone(),
             springs: self
                 .springs
@@ -275,6 +337,11 @@ impl Checkpoint {
                 self.springs.len()
             ));
         }
+        if !self.solver.history().fits(particles) {
+            return Err(format!(
+                "an implicit solver state that does not fit {particles} particles"
+            ));
+        }
         contacts("pair", &self.pairs, particles, particles)?;
         contacts("wall", &self.walls, walls, particles)?;
         if let Some(pair) = self.pairs.iter().find(|(i, j, _)| i >= j) {
@@ -303,6 +370,15 @@ impl Checkpoint {
             .chain(&self.tally)
             .chain(self.series.iter().flatten())
             .chain(&self.ledger)
+            .chain(
+                self.solver
+                    .earlier
+                    .iter()
+                    .chain(&self.solver.stages)
+                    .flatten()
+                    .flatten(),
+            )
+            .chain(self.solver.effective.iter().flatten())
             .all(|b| b.0.is_finite());
         if !finite {
             return Err("a non-finite number in the state".into());
@@ -366,7 +442,7 @@ mod tests {
     /// A run of `steps` steps from `state` (a fresh start when `resumed` is `None`, else the
     /// history loaded after `resumed.0` steps), booked by `ledger`.
     fn steps<L: EnergyLedger>(
-        state: &PackingState,
+        (state, solver): (&PackingState, Option<SolverHistory>),
         (options, dt): (SchemeOptions, f64),
         ledger: L,
         resumed: Option<u64>,
@@ -388,14 +464,17 @@ mod tests {
         if let Some(done) = resumed {
             sim.load_history(done, &state.contacts);
         }
+        if let Some(solver) = solver {
+            sim.load_solver_history(solver);
+        }
         for _ in 0..steps {
             sim.step().expect("the heap stays stable");
         }
         sim
     }
 
-    /// A run whose ledger is resumed from the running sums of its first leg ends with the
-    /// sums of the run in one piece, bit for bit.
+    /// A run whose ledger is resumed from the running sums of its first leg (and its solver
+    /// from the first leg's state) ends with the sums of the run in one piece, bit for bit.
     #[test]
     fn a_resumed_ledger_ends_with_the_sums_of_the_run_in_one_piece() {
         let mut heap = synthetic::heap(170, 9.0, 5, 0.2).expect("synthetic heap");
@@ -408,12 +487,13 @@ mod tests {
             (SchemeOptions::thesis(), 1e-5),
             (SchemeOptions::second_order(), 1e-4),
         ] {
-            let whole = steps(&heap, options, Ledger::default(), Some(0), 400);
+            let whole = steps((&heap, None), options, Ledger::default(), Some(0), 400);
             assert!(whole.ledger().dissipated_friction > 0.0);
-            let first = steps(&heap, options, Ledger::default(), Some(0), 150);
+            let first = steps((&heap, None), options, Ledger::default(), Some(0), 150);
             let mid = PackingState::capture(&first, heap.gravity);
             let resumed = Ledger::resume(first.ledger());
-            let rest = steps(&mid, options, resumed, Some(150), 250);
+            let solver = Some(first.solver_history().clone());
+            let rest = steps((&mid, solver), options, resumed, Some(150), 250);
             assert_eq!(rest.particles().pos, whole.particles().pos, "{options:?}");
             assert_eq!(bits(rest.ledger()), bits(whole.ledger()));
         }

@@ -159,8 +159,10 @@ fn build<T: TangentialLaw>(
     let mut tally = Tally::default();
     let mut ledger = Ledger::default();
     let mut steps = 0;
+    let mut solver = None;
     if let Some(c) = ck {
         let r = c.restore();
+        solver = Some(r.solver);
         particles.pos = r.pos;
         particles.vel = r.vel;
         particles.theta = r.theta;
@@ -201,6 +203,9 @@ fn build<T: TangentialLaw>(
         .build();
     if ck.is_some() || start == Start::Resume {
         sim.load_history(steps, &contacts);
+    }
+    if let Some(solver) = solver {
+        sim.load_solver_history(solver);
     }
     if ck.is_none() {
         tally.contact_energy_initial = sim.stored_spring_energy();
@@ -361,8 +366,8 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
                     key,
                     k,
                     p,
-                    sim.pair_contacts(),
-                    sim.wall_contact_list(),
+                    (sim.pair_contacts(), sim.wall_contact_list()),
+                    sim.solver_history(),
                     &forces.surface,
                     &forces.springs,
                     &tally,
