@@ -127,23 +127,24 @@ fn accelerate<E: ExternalForces>(
     } else {
         &implicit.effective
     };
-    out.clear();
-    out.extend(
-        force
-            .iter()
-            .zip(torque)
-            .zip(&p.mass)
-            .zip(q0.iter().zip(inverse_mass).zip(at))
-            .enumerate()
-            .map(|(k, (((f, tau), m), ((q0, w), at)))| {
-                let mut f = f + step.gravity * *m;
-                if E::ACTIVE {
-                    f += step.external[k];
-                }
-                let load = [f.x, f.y, *tau];
-                [0, 1, 2].map(|c| q0[c] + h * (load[c] * w[c] - step.alpha * at[c]))
-            }),
-    );
+    out.resize(p.len(), [0.0; 3]);
+    let (a, g) = (step.alpha, step.gravity);
+    for (k, ((o, (f, tau)), ((m, q0), (w, at)))) in out
+        .iter_mut()
+        .zip(force.iter().zip(torque))
+        .zip(p.mass.iter().zip(q0).zip(inverse_mass.iter().zip(at)))
+        .enumerate()
+    {
+        let mut f = f + g * *m;
+        if E::ACTIVE {
+            f += step.external[k];
+        }
+        *o = [
+            q0[0] + h * (f.x * w[0] - a * at[0]),
+            q0[1] + h * (f.y * w[1] - a * at[1]),
+            q0[2] + h * (tau * w[2] - a * at[2]),
+        ];
+    }
 }
 
 /// The other body of a contact.

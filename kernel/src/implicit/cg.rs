@@ -35,16 +35,19 @@ impl Workspace {
 
 /// `sum_k sum_c a_kc^2 w_kc` over two vector fields of `(v_x, v_y, omega)` triples.
 pub(super) fn weighted_square(a: &[[f64; 3]], w: &[[f64; 3]]) -> f64 {
-    a.iter()
-        .zip(w)
-        .map(|(a, w)| a[0] * a[0] * w[0] + a[1] * a[1] * w[1] + a[2] * a[2] * w[2])
+    a.as_flattened()
+        .iter()
+        .zip(w.as_flattened())
+        .map(|(a, w)| a * a * w)
         .sum()
 }
 
 /// Solves `A y = b` from the guess in `y` until `|r|_{M^-1}^2 <= tolerance_squared`
 /// (`inverse_mass` holding `(1/m, 1/m, 1/I)` per disk) or after `10 (3 n + 1)` iterations,
 /// the safety net of a tolerance round-off cannot reach; returns the iterations. The
-/// preconditioner `ws.diag` must be A's inverse diagonal.
+/// preconditioner `ws.diag` must be A's inverse diagonal. The vector passes run over the
+/// components as flat slices (zipped, so without bounds checks), which the compiler
+/// vectorises where no sum is carried.
 pub(super) fn solve(
     op: &Operator,
     b: &[[f64; 3]],
@@ -54,48 +57,53 @@ pub(super) fn solve(
     ws: &mut Workspace,
 ) -> usize {
     let n = b.len();
-    ws.ap.resize(n, [0.0; 3]);
+    for v in [&mut ws.ap, &mut ws.r, &mut ws.p] {
+        v.resize(n, [0.0; 3]);
+    }
     op.apply(y, &mut ws.ap);
-    ws.r.clear();
-    ws.r.extend(
-        b.iter()
-            .zip(&ws.ap)
-            .map(|(b, a)| [0, 1, 2].map(|c| b[c] - a[c])),
-    );
-    ws.p.clear();
-    ws.p.extend(
-        ws.r.iter()
-            .zip(&ws.diag)
-            .map(|(r, d)| [0, 1, 2].map(|c| r[c] * d[c])),
-    );
-    let mut rz = weighted_square(&ws.r, &ws.diag);
-    let mut rm = weighted_square(&ws.r, inverse_mass);
+    let (d, w) = (ws.diag.as_flattened(), inverse_mass.as_flattened());
+    let (mut rz, mut rm) = (0.0, 0.0);
+    for ((((r, p), b), a), (d, w)) in
+        ws.r.as_flattened_mut()
+            .iter_mut()
+            .zip(ws.p.as_flattened_mut())
+            .zip(b.as_flattened())
+            .zip(ws.ap.as_flattened())
+            .zip(d.iter().zip(w))
+    {
+        *r = b - a;
+        *p = *r * d;
+        rz += *r * *p;
+        rm += *r * *r * w;
+    }
     let mut iterations = 0;
     while rm > tolerance_squared && iterations < 10 * (3 * n + 1) {
         let step = rz / op.apply(&ws.p, &mut ws.ap);
         // One pass: y += step p, r -= step A p, and the new r.z and r.M^-1 r (z = D^-1 r is
-        // formed on the fly and folded into p below). Zipped slices, not indexing: the loop
-        // then keeps its pointers in registers and drops the bounds checks.
+        // formed on the fly and folded into p below).
         let (mut rz_next, mut rm_next) = (0.0, 0.0);
-        for (((y, r), p), ((ap, d), w)) in y
+        for ((((y, r), p), ap), (d, w)) in y
+            .as_flattened_mut()
             .iter_mut()
-            .zip(ws.r.iter_mut())
-            .zip(&ws.p)
-            .zip(ws.ap.iter().zip(&ws.diag).zip(inverse_mass))
+            .zip(ws.r.as_flattened_mut())
+            .zip(ws.p.as_flattened())
+            .zip(ws.ap.as_flattened())
+            .zip(d.iter().zip(w))
         {
-            for c in 0..3 {
-                y[c] += step * p[c];
-                r[c] -= step * ap[c];
-                rz_next += r[c] * r[c] * d[c];
-                rm_next += r[c] * r[c] * w[c];
-            }
+            *y += step * p;
+            *r -= step * ap;
+            rz_next += *r * *r * d;
+            rm_next += *r * *r * w;
         }
         let ratio = rz_next / rz;
         (rz, rm) = (rz_next, rm_next);
-        for ((p, r), d) in ws.p.iter_mut().zip(&ws.r).zip(&ws.diag) {
-            for c in 0..3 {
-                p[c] = r[c] * d[c] + ratio * p[c];
-            }
+        for ((p, r), d) in
+            ws.p.as_flattened_mut()
+                .iter_mut()
+                .zip(ws.r.as_flattened())
+                .zip(d)
+        {
+            *p = r * d + ratio * *p;
         }
         iterations += 1;
     }

@@ -76,11 +76,32 @@ pub(super) fn relative_velocity(
 /// written out with `t = (n_y, -n_x)`, [`crate::math::tangent_of`]); `C q` is minus that force
 /// on i and plus it on j.
 ///
-/// The links come sorted by i, so a disk's own links follow one another: its sum is carried in
-/// registers along them and stored once (no link of the run has `j == i`), instead of each
-/// link loading the sum the one before had just stored, which held the loop at the store's
-/// latency.
+/// The links come as the contact passes make them, the pairs (sorted by i) before the walls:
+/// the two runs are summed by their own loops, neither testing for a wall. Along the pairs a
+/// disk's own links follow one another, so its sum is carried in registers along them and
+/// stored once (no link of the run has `j == i`), instead of each link loading the sum the one
+/// before had just stored, which held the loop at the store's latency.
 pub(super) fn add_damping(links: &[Link], q: &[[f64; 3]], out: &mut [[f64; 3]]) -> f64 {
+    let pairs = links.partition_point(|l| l.j != WALL);
+    debug_assert!(
+        links[pairs..].iter().all(|l| l.j == WALL),
+        "pairs before walls"
+    );
+    add_pair_damping(&links[..pairs], q, out) + add_wall_damping(&links[pairs..], q, out)
+}
+
+/// The relative velocity `(dV_n, dV_t)` at a link of disk `i` with the body moving with
+/// `(vj, wj)`, and the dashpot forces `(c_n dV_n, c_t dV_t)` (module doc of [`add_damping`]).
+#[inline(always)]
+fn link_forces(l: &Link, qi: [f64; 3], (vj, wj): (Vec2, f64)) -> ([f64; 2], [f64; 2]) {
+    let t = crate::math::tangent_of(l.n);
+    let dv = vj - Vec2::new(qi[0], qi[1]);
+    let normal = dv.dot(&l.n);
+    let tangential = dv.dot(&t) + qi[2] * l.ri + wj * l.rj;
+    ([normal, tangential], [l.cn * normal, l.ct * tangential])
+}
+
+fn add_pair_damping(links: &[Link], q: &[[f64; 3]], out: &mut [[f64; 3]]) -> f64 {
     let Some(first) = links.first() else {
         return 0.0;
     };
@@ -93,33 +114,38 @@ pub(super) fn add_damping(links: &[Link], q: &[[f64; 3]], out: &mut [[f64; 3]]) 
             out[at] = sum;
             (at, sum) = (i, out[i]);
         }
-        let (n, t) = (l.n, crate::math::tangent_of(l.n));
-        let qi = q[i];
-        let (vj, wj) = if l.j == WALL {
-            (Vec2::zeros(), 0.0)
-        } else {
-            let qj = q[l.j as usize];
-            (Vec2::new(qj[0], qj[1]), qj[2])
-        };
-        let dv = vj - Vec2::new(qi[0], qi[1]);
-        let (normal, tangential) = (dv.dot(&n), dv.dot(&t) + qi[2] * l.ri + wj * l.rj);
-        let dn = l.cn * normal;
-        let dt = l.ct * tangential;
+        let j = l.j as usize;
+        debug_assert_ne!(j, i);
+        let qj = q[j];
+        let ([normal, tangential], [dn, dt]) =
+            link_forces(l, q[i], (Vec2::new(qj[0], qj[1]), qj[2]));
         dissipation += dn * normal + dt * tangential;
-        let fx = dn * n.x + dt * t.x;
-        let fy = dn * n.y + dt * t.y;
+        let t = crate::math::tangent_of(l.n);
+        let fx = dn * l.n.x + dt * t.x;
+        let fy = dn * l.n.y + dt * t.y;
         sum[0] -= fx;
         sum[1] -= fy;
         sum[2] += dt * l.ri;
-        if l.j != WALL {
-            let j = l.j as usize;
-            debug_assert_ne!(j, i);
-            out[j][0] += fx;
-            out[j][1] += fy;
-            out[j][2] += dt * l.rj;
-        }
+        out[j][0] += fx;
+        out[j][1] += fy;
+        out[j][2] += dt * l.rj;
     }
     out[at] = sum;
+    dissipation
+}
+
+fn add_wall_damping(links: &[Link], q: &[[f64; 3]], out: &mut [[f64; 3]]) -> f64 {
+    let mut dissipation = 0.0;
+    for l in links {
+        let i = l.i as usize;
+        let ([normal, tangential], [dn, dt]) = link_forces(l, q[i], (Vec2::zeros(), 0.0));
+        dissipation += dn * normal + dt * tangential;
+        let t = crate::math::tangent_of(l.n);
+        let o = &mut out[i];
+        o[0] -= dn * l.n.x + dt * t.x;
+        o[1] -= dn * l.n.y + dt * t.y;
+        o[2] += dt * l.ri;
+    }
     dissipation
 }
 
@@ -148,8 +174,14 @@ impl Operator<'_> {
 
     /// The reciprocal of A's diagonal, for the Jacobi preconditioner.
     pub fn inverse_diagonal(&self, diag: &mut Vec<[f64; 3]>) {
-        diag.clear();
-        diag.extend(self.mass.iter().map(|m| m.map(|m| m * self.scale)));
+        diag.resize(self.mass.len(), [0.0; 3]);
+        for (d, m) in diag
+            .as_flattened_mut()
+            .iter_mut()
+            .zip(self.mass.as_flattened())
+        {
+            *d = self.scale * m;
+        }
         for l in self.links {
             let t = crate::math::tangent_of(l.n);
             let d = [
@@ -167,8 +199,8 @@ impl Operator<'_> {
                 diag[j][2] += l.ct * l.rj * l.rj;
             }
         }
-        for d in diag.iter_mut() {
-            *d = d.map(|v| 1.0 / v);
+        for d in diag.as_flattened_mut() {
+            *d = 1.0 / *d;
         }
     }
 }

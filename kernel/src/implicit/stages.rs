@@ -157,11 +157,16 @@ impl Stages {
             }
             let [y1, y2, y3] = &self.y;
             let [a31, a32] = SDIRK_LOWER[2];
-            effective.clear();
-            effective
-                .extend((0..s.q0.len()).map(|k| {
-                    [0, 1, 2].map(|c| a31 * y1[k][c] + a32 * y2[k][c] + GAMMA * y3[k][c])
-                }));
+            effective.resize(s.q0.len(), [0.0; 3]);
+            for (((e, y1), y2), y3) in effective
+                .as_flattened_mut()
+                .iter_mut()
+                .zip(y1.as_flattened())
+                .zip(y2.as_flattened())
+                .zip(y3.as_flattened())
+            {
+                *e = a31 * y1 + a32 * y2 + GAMMA * y3;
+            }
             iterations
         } else {
             self.links_for(contacts, s, 0.5);
@@ -219,38 +224,39 @@ impl Stages {
     /// `b` of an SDIRK stage whose lower coefficients are `lower` (module doc of [`super`]):
     /// `M q- + c h F - h alpha M e - (1/a) sum_j a_ij (a h C Y_j)`, `e = sum_j a_ij Y_j`.
     fn stage_rhs(&mut self, s: &StepSystem, stage: Stage, lower: &[f64]) {
-        let (h, ratio, impulse) = (s.h, 1.0 / stage.implicit, stage.abscissa * s.h);
-        let base = s.mass.iter().zip(s.q0).zip(s.force);
-        self.b.clear();
+        let (global, ratio, impulse) = (s.alpha * s.h, 1.0 / stage.implicit, stage.abscissa * s.h);
+        self.b.resize(s.q0.len(), [0.0; 3]);
+        let base = self
+            .b
+            .as_flattened_mut()
+            .iter_mut()
+            .zip(s.mass.as_flattened())
+            .zip(s.q0.as_flattened().iter().zip(s.force.as_flattened()));
+        let (y, damped) = (&self.y, &self.damped);
         match *lower {
-            [] => self
-                .b
-                .extend(base.map(|((m, q), f)| [0, 1, 2].map(|c| m[c] * q[c] + impulse * f[c]))),
-            [a1] => self
-                .b
-                .extend(base.zip(self.y[0].iter().zip(&self.damped[0])).map(
-                    |(((m, q), f), (y1, d1))| {
-                        [0, 1, 2].map(|c| {
-                            m[c] * (q[c] - s.alpha * h * a1 * y1[c]) + impulse * f[c]
-                                - ratio * a1 * d1[c]
-                        })
-                    },
-                )),
+            [] => {
+                for ((b, m), (q, f)) in base {
+                    *b = m * q + impulse * f;
+                }
+            }
+            [a1] => {
+                let earlier = y[0].as_flattened().iter().zip(damped[0].as_flattened());
+                for (((b, m), (q, f)), (y1, d1)) in base.zip(earlier) {
+                    *b = m * (q - global * a1 * y1) + impulse * f - ratio * a1 * d1;
+                }
+            }
             [a1, a2] => {
-                let earlier = self.y[0]
-                    .iter()
-                    .zip(&self.y[1])
-                    .zip(self.damped[0].iter().zip(&self.damped[1]));
-                self.b.extend(
-                    base.zip(earlier)
-                        .map(|(((m, q), f), ((y1, y2), (d1, d2)))| {
-                            [0, 1, 2].map(|c| {
-                                let e = a1 * y1[c] + a2 * y2[c];
-                                let damped = a1 * d1[c] + a2 * d2[c];
-                                m[c] * (q[c] - s.alpha * h * e) + impulse * f[c] - ratio * damped
-                            })
-                        }),
-                )
+                let earlier = y[0].as_flattened().iter().zip(y[1].as_flattened()).zip(
+                    damped[0]
+                        .as_flattened()
+                        .iter()
+                        .zip(damped[1].as_flattened()),
+                );
+                for (((b, m), (q, f)), ((y1, y2), (d1, d2))) in base.zip(earlier) {
+                    let e = a1 * y1 + a2 * y2;
+                    let d = a1 * d1 + a2 * d2;
+                    *b = m * (q - global * e) + impulse * f - ratio * d;
+                }
             }
             _ => unreachable!("an SDIRK stage has at most two earlier stages"),
         }
@@ -261,16 +267,20 @@ impl Stages {
     fn keep_damped(&mut self, s: &StepSystem, stage: Stage, i: usize) {
         let scale = 1.0 + stage.implicit * s.alpha * s.h;
         let damped = &mut self.damped[i];
-        damped.clear();
-        let solved = self.b.iter().zip(s.mass.iter().zip(&self.y[i]));
+        damped.resize(s.q0.len(), [0.0; 3]);
+        let solved = damped
+            .as_flattened_mut()
+            .iter_mut()
+            .zip(self.b.as_flattened())
+            .zip(s.mass.as_flattened().iter().zip(self.y[i].as_flattened()));
         if self.direct {
-            damped.extend(solved.map(|(b, (m, y))| [0, 1, 2].map(|c| b[c] - m[c] * scale * y[c])));
+            for ((d, b), (m, y)) in solved {
+                *d = b - m * scale * y;
+            }
         } else {
-            damped.extend(
-                solved
-                    .zip(&self.work.r)
-                    .map(|((b, (m, y)), r)| [0, 1, 2].map(|c| b[c] - r[c] - m[c] * scale * y[c])),
-            );
+            for (((d, b), (m, y)), r) in solved.zip(self.work.r.as_flattened()) {
+                *d = b - r - m * scale * y;
+            }
         }
     }
 
@@ -334,8 +344,13 @@ impl Stages {
         }
         let iterations = cg::solve(&op, &self.b, &mut y, s.inverse_mass, target, &mut work);
         if i == 0 && !self.miss.is_empty() {
-            for (m, y) in self.miss.iter_mut().zip(&y) {
-                *m = [0, 1, 2].map(|c| y[c] - m[c]);
+            for (m, y) in self
+                .miss
+                .as_flattened_mut()
+                .iter_mut()
+                .zip(y.as_flattened())
+            {
+                *m = y - *m;
             }
         }
         self.y[i] = y;
@@ -354,10 +369,8 @@ fn correct_guess(miss: &[[f64; 3]], i: usize, c: f64, y: &mut [[f64; 3]]) {
         return;
     }
     let share = c / GAMMA;
-    for (y, m) in y.iter_mut().zip(miss) {
-        for d in 0..3 {
-            y[d] += share * m[d];
-        }
+    for (y, m) in y.as_flattened_mut().iter_mut().zip(miss.as_flattened()) {
+        *y += share * m;
     }
 }
 

@@ -19,7 +19,7 @@
 //! [`ETA`].
 
 /// The stopping tolerance as a share of the last step's error estimate (module doc).
-pub const ETA: f64 = 0.05;
+pub const ETA: f64 = 0.1;
 
 /// The tolerance reads the smallest error estimate of this many last steps (module doc).
 pub const RECENT: usize = 4;
@@ -100,19 +100,7 @@ impl SolverHistory {
         if y.len() != q0.len() {
             return false;
         }
-        out.clear();
-        out.extend(
-            y.iter()
-                .zip(q0)
-                .zip(q1.iter().zip(q2))
-                .map(|((y, q0), (q1, q2))| {
-                    [0, 1, 2].map(|d| {
-                        let d1 = q0[d] - q1[d];
-                        let d0 = q1[d] - q2[d];
-                        y[d] + d1 + c * (d1 - d0)
-                    })
-                }),
-        );
+        shifted(y, c, q0, (q1, q2), out);
         true
     }
 
@@ -133,16 +121,7 @@ impl SolverHistory {
         if self.effective.len() != q0.len() {
             return false;
         }
-        out.clear();
-        out.extend(self.effective.iter().zip(q0).zip(q1.iter().zip(q2)).map(
-            |((e, q0), (q1, q2))| {
-                [0, 1, 2].map(|d| {
-                    let d1 = q0[d] - q1[d];
-                    let d0 = q1[d] - q2[d];
-                    e[d] + d1 + 0.5 * (d1 - d0)
-                })
-            },
-        ));
+        shifted(&self.effective, 0.5, q0, (q1, q2), out);
         true
     }
 
@@ -157,21 +136,30 @@ impl SolverHistory {
     ) {
         self.effective.clear();
         self.effective.extend_from_slice(effective);
-        let mut d2 = 0.0;
-        for ((q0, q), m) in q0.iter().zip(q_plus).zip(mass) {
-            for d in 0..3 {
-                d2 += m[d] * (q[d] - q0[d]).powi(2);
-            }
-        }
+        let (q0f, qf, mf) = (
+            q0.as_flattened(),
+            q_plus.as_flattened(),
+            mass.as_flattened(),
+        );
+        let d2: f64 = q0f
+            .iter()
+            .zip(qf)
+            .zip(mf)
+            .map(|((q0, q), m)| m * (q - q0) * (q - q0))
+            .sum();
         self.increment = Some(d2.sqrt());
         if let [q1, q2] = self.earlier.as_slice() {
-            let mut e2 = 0.0;
-            for (((q0, q1), (q2, q)), m) in q0.iter().zip(q1).zip(q2.iter().zip(q_plus)).zip(mass) {
-                for d in 0..3 {
-                    let g = 3.0 * (q0[d] - q1[d]) + q2[d];
-                    e2 += m[d] * (q[d] - g).powi(2);
-                }
-            }
+            let earlier = q1.as_flattened().iter().zip(q2.as_flattened());
+            let e2: f64 = q0f
+                .iter()
+                .zip(qf)
+                .zip(mf)
+                .zip(earlier)
+                .map(|(((q0, q), m), (q1, q2))| {
+                    let miss = q - (3.0 * (q0 - q1) + q2);
+                    m * miss * miss
+                })
+                .sum();
             if let Some(e) = self.error {
                 self.recent.insert(0, e);
                 self.recent.truncate(RECENT - 1);
@@ -186,6 +174,29 @@ impl SolverHistory {
         latest.clear();
         latest.extend_from_slice(q0);
         self.earlier.insert(0, latest);
+    }
+}
+
+/// `out = base + D1 + c (D1 - D0)` with `D1 = q0 - q1`, `D0 = q1 - q2`: `base`, a value of the
+/// last step at abscissa `c`, moved with the velocity to this step (module doc).
+fn shifted(
+    base: &[[f64; 3]],
+    c: f64,
+    q0: &[[f64; 3]],
+    (q1, q2): (&[[f64; 3]], &[[f64; 3]]),
+    out: &mut Vec<[f64; 3]>,
+) {
+    out.resize(q0.len(), [0.0; 3]);
+    let earlier = q1.as_flattened().iter().zip(q2.as_flattened());
+    for (((out, b), q0), (q1, q2)) in out
+        .as_flattened_mut()
+        .iter_mut()
+        .zip(base.as_flattened())
+        .zip(q0.as_flattened())
+        .zip(earlier)
+    {
+        let d1 = q0 - q1;
+        *out = b + d1 + c * (d1 - (q1 - q2));
     }
 }
 
