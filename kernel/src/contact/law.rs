@@ -63,7 +63,8 @@ impl ContactForces {
 /// (dT, or 0 on the very first step, where the history of contacts present at t = 0 already
 /// describes the initial positions). A contact that starts now starts from zero, so its first
 /// increment includes the gap closed during the step (the thesis's onset), unless `onset` is
-/// [`Onset::Overlap`], which starts the normal spring at `-K_n overlap` instead.
+/// [`Onset::Overlap`], which starts the normal spring at `-K_n overlap` and the tangential one
+/// at `K_t dV_t` times the time since the touch ([`since_touch`]) instead.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub fn trial_springs<T: TangentialLaw>(
@@ -78,7 +79,7 @@ pub fn trial_springs<T: TangentialLaw>(
     match previous {
         None if onset == Onset::Overlap => {
             let f_t = if T::ACTIVE {
-                phys.kt * dv.tangential * increment_dt
+                phys.kt * dv.tangential * since_touch(geo.overlap, dv.normal, increment_dt)
             } else {
                 0.0
             };
@@ -101,6 +102,24 @@ pub fn trial_springs<T: TangentialLaw>(
             };
             (old_n + phys.kn * dv.normal * increment_dt, f_t)
         }
+    }
+}
+
+/// The time since a contact first detected with `overlap` while closing at `dv_n < 0` began:
+/// `overlap / |dV_n|` (the normal displacement's linear estimate, the one that starts the
+/// normal spring at `-K_n overlap`), at most the increment `dt` it moved over. A new contact's
+/// tangential spring `K_t dV_t` times it is the tangential displacement since the touch, so
+/// both springs start from the same moment: a whole step's `K_t dV_t dT` instead makes the
+/// onset of a sticking contact a first-order error in proportion to where in the step the
+/// touch fell (the v_x error of an oblique impact that sticks fell 10x per decade of dt;
+/// `kernel/tests/tangential_onset.rs`). A contact met while not closing has no estimate and
+/// takes the whole increment.
+#[inline(always)]
+pub fn since_touch(overlap: f64, dv_n: f64, dt: f64) -> f64 {
+    if dv_n < 0.0 {
+        (overlap / -dv_n).min(dt)
+    } else {
+        dt
     }
 }
 
@@ -265,6 +284,16 @@ mod tests {
     use crate::contact::tangential::{Coulomb, Frictionless};
     use crate::material::Material;
     use crate::math::Vec2;
+
+    /// The time since the touch is the overlap over the closing speed, at most the increment,
+    /// and the whole increment where the bodies do not close.
+    #[test]
+    fn since_touch_is_the_overlap_over_the_closing_speed() {
+        assert_eq!(since_touch(1e-6, -0.5, 1e-4), 2e-6);
+        assert_eq!(since_touch(1e-4, -0.1, 1e-4), 1e-4);
+        assert_eq!(since_touch(1e-6, 0.0, 1e-4), 1e-4);
+        assert_eq!(since_touch(1e-6, -0.1, 0.0), 0.0);
+    }
 
     fn geo() -> ContactGeometry {
         ContactGeometry::disks(Vec2::zeros(), 0.01, Vec2::new(0.019, 0.0), 0.01).unwrap()
