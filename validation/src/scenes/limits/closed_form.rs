@@ -34,9 +34,14 @@
 //! bounded but wrong (the exact factor `exp(-alpha dt)` is positive). That is an accuracy limit,
 //! `dt < 2/alpha` ([`global_damping_accuracy_limit`]), not a stability limit.
 //!
+//! The dashpot methods' factor per step on a velocity alone ([`dashpot_factor`]) is derived
+//! for each method.
+//!
 //! These are checked against the eigenvalues of the one-step matrix of
 //! [`dem_oracles::discrete::LinearRecurrence`] in the tests; the oracle's own
 //! `max_stable_dt` is what the scene predictions call.
+
+use dem_kernel::Damping;
 
 /// Undamped central-difference limit `dt < 2/omega` (module doc, `gamma = 0`).
 pub fn undamped_limit(omega: f64) -> f64 {
@@ -55,6 +60,32 @@ pub fn lagged_dashpot_limit(omega: f64, zeta: f64) -> f64 {
 pub fn global_damping_factor(alpha: f64, dt: f64) -> f64 {
     let half = 0.5 * alpha * dt;
     (1.0 - half) / (1.0 + half)
+}
+
+/// The factor `R(z)` by which one step of the dashpot method `damping` multiplies a relative
+/// velocity that only its dashpot acts on, `u' = -gamma u`, `z = gamma dT` (derived here from
+/// the kernel's updates, `kernel/src/implicit.rs` for the implicit ones):
+///
+/// * lagged: the dashpot reads the velocity before the step, `u+ = u - z u`: `R = 1 - z`;
+/// * trapezoidal: it reads the mean, `u+ = u - z (u + u+)/2`: `R = (1 - z/2)/(1 + z/2)`;
+/// * L-stable: the three SDIRK stages with diagonal `g = (3 + sqrt 3)/6`, `a_21 = -g`,
+///   `a_31 = (1 - sqrt 3)/2`, `a_32 = 1/sqrt 3`, are `(1 + g z) Y1 = u`,
+///   `(1 + g z) Y2 = u + g z Y1`, `(1 + g z) Y3 = u - z (a_31 Y1 + a_32 Y2)`, `u+ = Y3`; with
+///   `a_31 + a_32 = 1 - g` the numerator of `Y3` is
+///   `(1 + g z)^2 - z (1 + g z)(1 - g) - a_32 g z^2 = 1 + (3 g - 1) z + g (2 g - 1 - a_32) z^2`,
+///   and `2 g - 1 = 1/sqrt 3 = a_32`, so `R = (1 + (3 g - 1) z)/(1 + g z)^3`.
+///
+/// `R < 0` (the velocity flips sign every step) beyond `z = 1` lagged and `z = 2`
+/// trapezoidal; never for the L-stable method.
+pub fn dashpot_factor(damping: Damping, z: f64) -> f64 {
+    match damping {
+        Damping::Lagged => 1.0 - z,
+        Damping::Trapezoidal => (1.0 - 0.5 * z) / (1.0 + 0.5 * z),
+        Damping::LStable => {
+            let g = 0.5 + 3f64.sqrt() / 6.0;
+            (1.0 + (3.0 * g - 1.0) * z) / (1.0 + g * z).powi(3)
+        }
+    }
 }
 
 /// The accuracy limit of global damping, `dt < 2/alpha` (infinite for `alpha = 0`): beyond it
@@ -102,6 +133,29 @@ mod tests {
             }
         }
         assert_eq!(lagged_dashpot_limit(omega, 0.0), undamped_limit(omega));
+    }
+
+    /// The derived factor of each dashpot method is the oracle's `R(z)`, from no damping to
+    /// a dashpot a thousand times faster than the step.
+    #[test]
+    fn dashpot_factor_is_the_oracles() {
+        use dem_kernel::Named;
+        use dem_oracles::amplification::DashpotMethod;
+        let methods = [
+            (Damping::Lagged, DashpotMethod::Lagged),
+            (Damping::Trapezoidal, DashpotMethod::Trapezoidal),
+            (Damping::LStable, DashpotMethod::LStable),
+        ];
+        for (damping, oracle) in methods {
+            for z in [0.0, 1e-3, 0.5, 1.0, 2.0, 7.3, 1e3] {
+                let (ours, theirs) = (dashpot_factor(damping, z), oracle.factor(z));
+                assert!(
+                    (ours - theirs).abs() <= 8.0 * f64::EPSILON,
+                    "{damping:?} z {z}: {ours} vs {theirs}"
+                );
+            }
+            assert_eq!(damping.name(), oracle.name());
+        }
     }
 
     /// `p(-1) = 4 - 2 gamma dt - omega^2 dt^2` vanishes at the limit (module doc).

@@ -21,12 +21,11 @@
 //! later (a falling packing) can be stiffer than any single contact — a disk pressed from several
 //! sides: see the safety factor of [`SAFETY_FACTOR`].
 
-use dem_kernel::{Damping, Nbs, PairDetector, Particles, Vec2};
-use dem_oracles::amplification::DashpotMethod;
+use dem_kernel::{Damping, Named, Nbs, PairDetector, Particles, Vec2};
 
 use crate::common::markdown::sig;
 
-use super::closed_form::{global_damping_accuracy_limit, lagged_dashpot_limit};
+use super::closed_form::{dashpot_factor, global_damping_accuracy_limit, lagged_dashpot_limit};
 use super::network::{Link, Method, Network, Spectrum};
 use crate::scenes::scene::Scene;
 
@@ -50,8 +49,8 @@ pub fn mode_limit(omega: f64, beta: f64) -> f64 {
 
 /// The 1-DOF limit of one mode under the dashpot method `damping`: [`mode_limit`] for the
 /// lagged dashpot; `2/omega`, the spring's own limit, for the implicit ones. Their damped limit
-/// ([`DashpotMethod::max_stable_omega_dt`] of the mode's total damping ratio, the global
-/// damping joining the dashpot matrix) is exactly 2 for the trapezoidal rule and never below 2
+/// (the largest stable `omega dT` of the mode's total damping ratio, the global damping joining
+/// the dashpot matrix; `dem_oracles::amplification` derives it) is exactly 2 for the trapezoidal rule and never below 2
 /// for the L-stable method, growing to about `2 beta` when strongly damped; that growth is not
 /// counted on, since a contact that forms during a step feels its spring before its dashpot
 /// has acted, and a free disk has no dashpot at all.
@@ -59,15 +58,6 @@ pub fn scheme_mode_limit(omega: f64, beta: f64, damping: Damping) -> f64 {
     match damping {
         Damping::Lagged => mode_limit(omega, beta),
         Damping::Trapezoidal | Damping::LStable => 2.0 / omega,
-    }
-}
-
-/// The oracle's name for a kernel dashpot method.
-pub fn method(damping: Damping) -> DashpotMethod {
-    match damping {
-        Damping::Lagged => DashpotMethod::Lagged,
-        Damping::Trapezoidal => DashpotMethod::Trapezoidal,
-        Damping::LStable => DashpotMethod::LStable,
     }
 }
 
@@ -321,7 +311,7 @@ impl Prediction {
                  method (damping = \"{}\") ({:.3}x); the run is expected to blow up \
                  (suggested dt = {} s)",
                 self.max_dt,
-                method(self.damping).name(),
+                self.damping.name(),
                 dt / self.max_dt,
                 self.suggested_dt()
             )
@@ -348,10 +338,10 @@ impl Prediction {
     /// `summary.json`'s `warnings`.
     pub fn warnings(&self, dt: f64) -> Vec<String> {
         let mut out: Vec<String> = self.warning(dt).into_iter().collect();
-        let name = method(self.damping).name();
+        let name = self.damping.name();
         let z = self.dashpot_z(dt);
         if z > overshoot_z(self.damping) {
-            let r = method(self.damping).factor(z);
+            let r = dashpot_factor(self.damping, z);
             out.push(format!(
                 "c dT / m = {} in the stiffest mode: the {name} dashpot's factor per step is \
                  {} (exact e^-z = {}), so relative velocities flip sign every step instead of \
@@ -430,7 +420,7 @@ impl Prediction {
              (prediction = {:.4} of it)\naccuracy limit of global damping 2/alpha = {} s \
              (alpha = {} 1/s; beyond it velocities flip sign every step)\nscene dt = {dt} s \
              = {:.4} of the prediction; suggested dt = {} s (safety factor {SAFETY_FACTOR})\n",
-            method(self.damping).name(),
+            self.damping.name(),
             match self.damping {
                 Damping::Lagged => {
                     "dt < (2/omega)(sqrt(1 + zeta^2) - zeta) with the dashpot's zeta; global \
