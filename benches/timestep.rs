@@ -1,15 +1,15 @@
-//! Cost of one time step for the small validation scenes, and what the compile-time
-//! composition saves: the same disk on a wall stepped with the minimal composition
-//! (no pairs, frictionless, no external forces, no ledger) and with everything switched on.
+//! Cost of one time step for the small scenes of `dem bench` ([`dem_validation::bench::small`]),
+//! and what the compile-time composition saves: the same disk on a wall stepped with the
+//! minimal composition (no pairs, frictionless, no external forces, no ledger) and with
+//! everything switched on.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use dem_kernel::external::ConstantForces;
-use dem_kernel::Vec2;
 use dem_kernel::{
     AllPairs, Coulomb, EnergyLedger, ExternalForces, Ledger, PairDetector, Simulation,
     TangentialLaw,
 };
-use dem_validation::verify::cases::{wall, CaseOptions};
+use dem_validation::bench::small;
 
 fn settle<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
     sim: &mut Simulation<D, T, E, L>,
@@ -20,16 +20,15 @@ fn settle<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>
 }
 
 fn bench(c: &mut Criterion) {
-    let opt = CaseOptions::thesis(1e-5, 0.01, 0.0);
     let mut g = c.benchmark_group("one step");
 
-    let mut minimal = Simulation::builder(wall::setup(&opt)).build();
+    let mut minimal = Simulation::builder(small::disk_on_wall()).build();
     settle(&mut minimal);
     g.bench_function("disk on wall, minimal composition", |b| {
         b.iter(|| black_box(minimal.step()).unwrap())
     });
 
-    let mut full = Simulation::builder(wall::setup(&opt))
+    let mut full = Simulation::builder(small::disk_on_wall())
         .detector(AllPairs)
         .law(Coulomb)
         .external(ConstantForces(vec![Default::default()]))
@@ -40,13 +39,10 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(full.step()).unwrap())
     });
 
-    // Two disks in lasting contact: the wall scene with a second disk resting on the first.
-    let mut stack = wall::setup(&opt);
-    let (r, rho, model) = (wall::RADIUS, stack.material.density, opt.mass_model);
-    stack
-        .particles
-        .push(Vec2::new(0.0, 3.0 * r), Vec2::zeros(), 0.0, r, rho, model);
-    let mut pair = Simulation::builder(stack).detector(AllPairs).build();
+    // Two disks in lasting contact: the disk with a second one resting on it.
+    let mut pair = Simulation::builder(small::stacked_pair())
+        .detector(AllPairs)
+        .build();
     settle(&mut pair);
     g.bench_function("two disks in contact (stacked on a wall)", |b| {
         b.iter(|| black_box(pair.step()).unwrap())

@@ -7,6 +7,7 @@
 pub mod lammps;
 pub mod memory;
 pub mod page;
+pub mod small;
 pub mod user_path;
 
 use std::path::{Path, PathBuf};
@@ -288,25 +289,20 @@ where
     median(&mut t)
 }
 
-/// The small scenes of `benches/timestep.rs`: name and median ns per step.
+/// The small scenes of `benches/timestep.rs` ([`small`]): name and median ns per step.
 pub fn small_scenes(samples: usize) -> Vec<(&'static str, f64)> {
-    use crate::verify::cases::{wall, CaseOptions};
     use dem_kernel::external::ConstantForces;
     use dem_kernel::{AllPairs, Ledger};
-    let opt = CaseOptions::thesis(1e-5, 0.01, 0.0);
-    let minimal = Simulation::builder(wall::setup(&opt)).build();
-    let full = Simulation::builder(wall::setup(&opt))
+    let minimal = Simulation::builder(small::disk_on_wall()).build();
+    let full = Simulation::builder(small::disk_on_wall())
         .detector(AllPairs)
         .law(Coulomb)
         .external(ConstantForces(vec![Vec2::zeros()]))
         .ledger(Ledger::default())
         .build();
-    let mut stack = wall::setup(&opt);
-    let (r, rho, model) = (wall::RADIUS, stack.material.density, opt.mass_model);
-    stack
-        .particles
-        .push(Vec2::new(0.0, 3.0 * r), Vec2::zeros(), 0.0, r, rho, model);
-    let pair = Simulation::builder(stack).detector(AllPairs).build();
+    let pair = Simulation::builder(small::stacked_pair())
+        .detector(AllPairs)
+        .build();
     vec![
         (
             "disk on a wall, minimal composition",
