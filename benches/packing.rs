@@ -9,12 +9,12 @@ use std::path::Path;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use dem_validation::bench::{self, Base};
+use dem_bench::Base;
 
 const SIZES: [usize; 4] = [350, 10_000, 100_000, 1_000_000];
 
 fn packing(c: &mut Criterion) {
-    let dir = bench::shared_dir(Path::new(env!("CARGO_MANIFEST_DIR")));
+    let dir = dem_bench::shared_dir(Path::new(env!("CARGO_MANIFEST_DIR")));
     let base = Base::load(&dir).expect("the committed settled packing of bench-data/");
     let mut g = c.benchmark_group("dense packing step");
     for &n in &SIZES {
@@ -29,7 +29,7 @@ fn packing(c: &mut Criterion) {
         }
         for threads in [1, 2] {
             let (disks, width) = base.packing(n);
-            let mut sim = bench::simulation(bench::setup(&disks, width), threads);
+            let mut sim = dem_bench::simulation(dem_bench::setup(&disks, width), threads);
             drop(disks);
             sim.step().expect("stable");
             g.bench_with_input(

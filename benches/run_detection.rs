@@ -1,17 +1,17 @@
 //! Where `dem run` switches from testing every pair to NBS behind the Verlet skin
-//! (`dem_validation::common::detection::ALL_PAIRS_BELOW`): the cost of a step of `dem run`'s own
+//! (`dem_scene::detection::ALL_PAIRS_BELOW`): the cost of a step of `dem run`'s own
 //! composition (`run_with`, energy ledger and guard included, no output) on the falling heap of
-//! `dem_validation::common::heap` with n = 4 .. 128 disks, all pairs against the skinned NBS.
+//! `dem_scene::heap` with n = 4 .. 128 disks, all pairs against the skinned NBS.
 //!
 //! The figures measured (2026-12-17) are in the doc comment of that constant.
 
 use std::convert::Infallible;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use dem_validation::common::detection::Detection;
-use dem_validation::common::heap::heap_scene;
-use dem_validation::scenes::run::{run_with, RunOptions};
-use dem_validation::scenes::scene::Scene;
+use dem_scene::detection::Detection;
+use dem_scene::heap::heap_scene;
+use dem_scene::run::{run_with, RunOptions};
+use dem_scene::scene::Scene;
 
 const SIZES: [usize; 8] = [2, 3, 4, 8, 16, 32, 64, 128];
 const STEPS: u64 = 500;

@@ -1,15 +1,15 @@
-//! Cost of one time step for the small scenes of `dem bench` ([`dem_validation::bench::small`]),
+//! Cost of one time step for the small scenes of `dem bench` ([`dem_bench::small`]),
 //! and what the compile-time composition saves: the same disk on a wall stepped with the
 //! minimal composition (no pairs, frictionless, no external forces, no ledger) and with
 //! everything switched on.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use dem_bench::small;
 use dem_kernel::external::ConstantForces;
 use dem_kernel::{
     AllPairs, Coulomb, EnergyLedger, ExternalForces, Ledger, PairDetector, Simulation,
     TangentialLaw,
 };
-use dem_validation::bench::small;
 
 fn settle<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
     sim: &mut Simulation<D, T, E, L>,

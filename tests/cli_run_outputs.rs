@@ -6,7 +6,7 @@ use std::fs;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-use dem_validation::common::heap::heap_scene;
+use dem_scene::heap::heap_scene;
 
 /// Writes the scene `text` into a fresh directory for one test and runs `dem run` on it with
 /// `--out DIR/out` and the extra arguments; returns the output directory and what dem said.

@@ -2,8 +2,8 @@
 //! no-tension oracle predicts.
 
 use dem_oracles::discrete::Eigenvalues;
-use dem_validation::verify::cases::CaseOptions;
-use dem_validation::verify::compare::collision::measure;
+use dem_verify::cases::CaseOptions;
+use dem_verify::compare::collision::measure;
 
 /// Momentum: contact forces are equal and opposite, so the total momentum changes only by
 /// round-off: each step adds `F dT / m` to one velocity and subtracts it from the other, with
@@ -45,7 +45,7 @@ fn undamped_energy_change_within_the_derived_bound() {
     for dt in [1e-4, 1e-5, 1e-6] {
         let opt = CaseOptions::thesis(dt, 0.0, 0.0);
         let r = measure(&opt, 0.03);
-        let mu = 0.5 * dem_validation::verify::cases::collision::mass(&opt);
+        let mu = 0.5 * dem_verify::cases::collision::mass(&opt);
         let theta = match (dem_oracles::discrete::LinearRecurrence {
             omega2: 200.0 / mu,
             c_over_m: 0.0,

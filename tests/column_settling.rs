@@ -31,7 +31,7 @@
 use std::time::Instant;
 
 use dem_kernel::{Damping, SchemeOptions};
-use dem_validation::verify::cases::column::{
+use dem_verify::cases::column::{
     material, oracle, overlaps, simulation, thesis_limit, RADII, T_END,
 };
 

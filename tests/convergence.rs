@@ -16,9 +16,9 @@
 //! over dt = 1e-4 / 2^k, k = 0..7 (1e-4 ... 7.8e-7 s), with sphere mass.
 
 use dem_kernel::StartVelocity;
-use dem_validation::common::fit::observed_order;
-use dem_validation::verify::cases::CaseOptions;
-use dem_validation::verify::compare::{collision, wall};
+use dem_pages::fit::observed_order;
+use dem_verify::cases::CaseOptions;
+use dem_verify::compare::{collision, wall};
 
 fn dts() -> Vec<f64> {
     (0..8).map(|k| 1e-4 / 2f64.powi(k)).collect()

@@ -11,11 +11,11 @@
 
 use std::path::Path;
 
+use dem_bench::Base;
 use dem_kernel::{
     AllPairs, Coulomb, Material, Nbs, NoExternal, NoLedger, PairDetector, Particles, SchemeOptions,
     Setup, Simulation, Skin, Vec2, Wall,
 };
-use dem_validation::bench::{self, Base};
 
 /// FNV-1a over the bits of the whole state.
 fn state_hash<D: PairDetector>(sim: &Simulation<D, Coulomb, NoExternal, NoLedger>) -> u64 {
@@ -143,12 +143,12 @@ fn dropped_lattice_is_bitwise_the_same_for_every_detector_and_thread_count() {
 
 #[test]
 fn settled_packing_is_bitwise_the_same_for_every_detector_and_thread_count() {
-    let dir = bench::shared_dir(Path::new(env!("CARGO_MANIFEST_DIR")));
+    let dir = dem_bench::shared_dir(Path::new(env!("CARGO_MANIFEST_DIR")));
     let base = Base::load(&dir).expect("the committed settled packing of bench-data/");
     let (disks, width) = base.packing(400);
     check(
         "settled packing",
-        &bench::setup(&disks, width),
+        &dem_bench::setup(&disks, width),
         500,
         0x2830_d3fd_4ff7_4489,
     );

@@ -6,8 +6,8 @@
 //! amplification, N = 10^4 gives 4.4e-12, inside the reference figure of 1e-11.
 
 use dem_kernel::StartVelocity;
-use dem_validation::verify::cases::{collision, wall, CaseOptions};
-use dem_validation::verify::compare::discrete::{
+use dem_verify::cases::{collision, wall, CaseOptions};
+use dem_verify::compare::discrete::{
     collision_agreement, roundoff_bounds, wall_agreement, DiscreteAgreement,
 };
 

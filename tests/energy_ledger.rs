@@ -13,7 +13,7 @@
 //!    plus the stored energy equals that boundary term up to round-off (same bound as 1).
 
 use dem_kernel::{Ledger, Simulation};
-use dem_validation::verify::cases::{wall, CaseOptions};
+use dem_verify::cases::{wall, CaseOptions};
 
 fn wall_run(beta: f64, alpha: f64, dt: f64, steps: usize) {
     let opt = CaseOptions::thesis(dt, beta, alpha);

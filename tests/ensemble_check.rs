@@ -17,8 +17,8 @@
 
 use std::path::Path;
 
-use dem_validation::scenes::packing::file;
-use dem_validation::study::slope::ensemble::{check, Config};
+use dem_scene::packing::file;
+use dem_study::slope::ensemble::{check, Config};
 
 /// Runs the shortened check with copies perturbed by up to `amplitude` metres and asserts that
 /// every judged arm's mean time-averaged Delta-S lies within the reference's min-max range.

@@ -1,5 +1,5 @@
 //! The figures of the report pages are readable: no text off its canvas, no tick label printed
-//! twice along an axis (`dem_validation::common::plot::svg_text_defects`). Checked on the committed
+//! twice along an axis (`dem_pages::plot::svg_text_defects`). Checked on the committed
 //! figures that `validation.md`, `stability.md`, `errata.md` (written by `dem report`),
 //! `slopes.md`, `packings.md` and `packings_disk.md` (written by `dem slopes`) link to; a failing figure is fixed
 //! in its plot code and regenerated. The ensemble pages' figures are not in the list: they are
@@ -39,7 +39,7 @@ fn report_figures_have_no_text_off_the_canvas_and_no_repeated_tick_labels() {
         .iter()
         .filter_map(|name| {
             let svg = fs::read_to_string(reports.join("figures").join(name)).unwrap();
-            let defects = dem_validation::common::plot::svg_text_defects(&svg);
+            let defects = dem_pages::plot::svg_text_defects(&svg);
             (!defects.is_empty())
                 .then(|| format!("{name}: {} defects, e.g. {}", defects.len(), defects[0]))
         })

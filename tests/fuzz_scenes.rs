@@ -8,8 +8,8 @@ use std::fs;
 use std::path::Path;
 use std::process::Command;
 
-use dem_validation::scenes::limits::predict_scene;
-use dem_validation::scenes::scene::{Scene, SceneError};
+use dem_scene::limits::predict_scene;
+use dem_scene::scene::{Scene, SceneError};
 use proptest::prelude::*;
 
 /// A deterministic sequence (Knuth's MMIX LCG) driving the generator from one seed.

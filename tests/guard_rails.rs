@@ -4,7 +4,7 @@
 
 use dem_kernel::guard::{MAX_OVERLAP_FRACTION, MAX_STEP_FRACTION};
 use dem_kernel::{Failure, Simulation, Vec2};
-use dem_validation::verify::cases::{wall, CaseOptions};
+use dem_verify::cases::{wall, CaseOptions};
 
 /// The wall scene with the disk's centre at `height` above the floor and velocity `v`.
 fn run_until_failure(height: f64, v: Vec2, dt: f64, steps: usize) -> Option<Failure> {

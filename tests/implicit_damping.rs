@@ -4,9 +4,9 @@
 //! first-order errors and the dashpot's bound on the time step.
 
 use dem_kernel::{Damping, Ledger, SchemeOptions, Simulation};
-use dem_validation::common::fit::observed_order;
-use dem_validation::verify::cases::{wall, CaseOptions};
-use dem_validation::verify::compare;
+use dem_pages::fit::observed_order;
+use dem_verify::cases::{wall, CaseOptions};
+use dem_verify::compare;
 
 fn second_order(dt: f64, beta: f64, alpha: f64) -> CaseOptions {
     with_damping(Damping::LStable, dt, beta, alpha)
@@ -215,7 +215,7 @@ fn energy_books_balance_for_a_sliding_disk_with_implicit_damping() {
 /// dt = 1e-5 s, off by more than 0.5.
 #[test]
 fn l_stable_restitution_is_within_1e_3_for_every_beta_up_to_1e_4_s() {
-    use dem_validation::verify::sweep::restitution::{cell, BETAS, DTS};
+    use dem_verify::sweep::restitution::{cell, BETAS, DTS};
     for beta in BETAS {
         for dt in DTS.into_iter().filter(|&dt| dt <= 1e-4) {
             let c = cell(SchemeOptions::second_order(), beta, dt);

@@ -12,11 +12,11 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use dem_validation::common::page::Provenance;
-use dem_validation::scenes::packing::PackingState;
-use dem_validation::scenes::slope::*;
-use dem_validation::study::slope::study::{self, checkpoint_path, result_path};
-use dem_validation::study::slope::{page, synthetic};
+use dem_pages::page::Provenance;
+use dem_scene::packing::PackingState;
+use dem_scene::slope::*;
+use dem_study::slope::study::{self, checkpoint_path, result_path};
+use dem_study::slope::{page, synthetic};
 
 fn heap() -> &'static PackingState {
     static HEAP: OnceLock<PackingState> = OnceLock::new();

@@ -1,14 +1,14 @@
 //! The packing-mode oracle at the operating point (issue 12, item 4(a)): a settled Table 4-1
 //! packing kicked about its equilibrium moves as its linearised cycle
-//! (`dem_validation::verify::stability::linearised`, geometric terms included) to the kick's own
+//! (`dem_verify::stability::linearised`, geometric terms included) to the kick's own
 //! nonlinearity, and the study's scheme converges to the exact flow at second order where the
 //! step resolves the excited modes.
 
 use dem_kernel::{Damping, SchemeOptions};
 use dem_oracles::amplification::DashpotMethod;
-use dem_validation::verify::cases::modes::{Kick, PackingModes, PEAK};
-use dem_validation::verify::report::modes::{measure, SIZE};
-use dem_validation::verify::stability::linearised::spectral_radius;
+use dem_verify::cases::modes::{Kick, PackingModes, PEAK};
+use dem_verify::report::modes::{measure, SIZE};
+use dem_verify::stability::linearised::spectral_radius;
 
 /// The kick's nonlinearity relative to the motion: the peak displacement over the shortest
 /// centre distance (10 mm, two of the smallest disks).

@@ -6,17 +6,17 @@
 use std::f64::consts::PI;
 
 use dem_kernel::{Material, NoExternal, SchemeOptions, Setup, Vec2};
-use dem_validation::scenes::packing::measure::{
+use dem_scene::packing::measure::{
     regression, surface_particles, void_ratio, GeometricContacts, Region,
 };
-use dem_validation::scenes::packing::{
+use dem_scene::packing::{
     box_walls, file, particles_at_rest, residual, settling_sim, Criterion, PackingState, Verdict,
 };
-use dem_validation::scenes::run;
-use dem_validation::scenes::scene::Scene;
-use dem_validation::study::packing::design::{self, Target};
-use dem_validation::study::packing::study::settling_scene;
-use dem_validation::study::packing::{generate, Domain, GenerationSpec, Specimen};
+use dem_scene::run;
+use dem_scene::scene::Scene;
+use dem_study::packing::design::{self, Target};
+use dem_study::packing::study::settling_scene;
+use dem_study::packing::{generate, Domain, GenerationSpec, Specimen};
 
 const WIDTH: f64 = 0.12;
 
@@ -298,10 +298,6 @@ fn coordination_number_of_a_slightly_overlapping_hexagonal_patch() {
     let expected = 2.0 * ((m - 1) * (3 * m - 1)) as f64 / (m * m) as f64;
     assert_eq!(c.coordination(m * m), expected);
     let (max, mean) =
-        dem_validation::scenes::packing::measure::max_and_mean(&c.overlap_fractions(&vec![
-            r;
-            pos.len(
-            )
-        ]));
+        dem_scene::packing::measure::max_and_mean(&c.overlap_fractions(&vec![r; pos.len()]));
     assert!((max - 0.01).abs() < 1e-12 && (mean - 0.01).abs() < 1e-12);
 }

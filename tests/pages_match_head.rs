@@ -19,12 +19,12 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use dem_validation::common::page::{same_but_revision, Page, Provenance};
-use dem_validation::common::timing;
-use dem_validation::scenes::packing::{file, PackingState};
-use dem_validation::scenes::slope::RunResult;
-use dem_validation::study::slope::{page, study};
-use dem_validation::verify::report::{errata_page, validation_page};
+use dem_pages::page::{same_but_revision, Page, Provenance};
+use dem_pages::timing;
+use dem_scene::packing::{file, PackingState};
+use dem_scene::slope::RunResult;
+use dem_study::slope::{page, study};
+use dem_verify::report::{errata_page, validation_page};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -68,7 +68,7 @@ fn report_pages_are_what_head_generates() {
     let pages = [
         validation_page(&prov(command), &|| {}),
         errata_page(&prov(command), &|| {}),
-        dem_validation::verify::stability::page::stability_page(&prov(command), &|| {}),
+        dem_verify::stability::page::stability_page(&prov(command), &|| {}),
     ];
     assert!(
         timing::changed_file().is_none(),
@@ -85,8 +85,7 @@ fn study_packings() -> BTreeMap<String, PackingState> {
     study::needed_packings(&study::every_run(false))
         .into_iter()
         .map(|n| {
-            let path =
-                dem_validation::study::packing::study::packing_file(&root().join("packings"), &n);
+            let path = dem_study::packing::study::packing_file(&root().join("packings"), &n);
             let state = file::from_toml(&read(&path)).expect("packing file");
             (n, state)
         })

@@ -180,8 +180,8 @@ fn a_physical_overlap_is_reported_as_such_with_no_dt_advice() {
 /// default split the same stop suggests a dt.
 #[test]
 fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
-    use dem_validation::scenes::limits::predict_scene;
-    use dem_validation::scenes::scene::{advice, Scene};
+    use dem_scene::limits::predict_scene;
+    use dem_scene::scene::{advice, Scene};
     let base = fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/wall_settling.toml"),
     )

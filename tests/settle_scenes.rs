@@ -7,12 +7,12 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use dem_kernel::Material;
-use dem_validation::scenes::packing::{file, Criterion};
-use dem_validation::scenes::run;
-use dem_validation::scenes::scene::{Scene, SceneError};
-use dem_validation::study::packing::design;
-use dem_validation::study::packing::study::settling_scene;
-use dem_validation::study::packing::{generate, Domain, GenerationSpec};
+use dem_scene::packing::{file, Criterion};
+use dem_scene::run;
+use dem_scene::scene::{Scene, SceneError};
+use dem_study::packing::design;
+use dem_study::packing::study::settling_scene;
+use dem_study::packing::{generate, Domain, GenerationSpec};
 
 /// The settling scene of a small heap of about 30 disks in a 12 cm box.
 fn small_heap(criterion: &Criterion) -> String {

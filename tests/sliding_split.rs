@@ -5,7 +5,7 @@
 //! `mu m g ~ 0.007 N`, so the dashpot carries the contact over the limit on the first step.
 //! With global damping off, the mechanical energy `E = K + S - W_gravity` (S the energy stored
 //! in the contact springs) can only fall, up to the incremental springs' boundary term
-//! `B = (dT/2) |F . dV|` and round-off (validation/src/scenes/limits/guard.rs derives the bound).
+//! `B = (dT/2) |F . dV|` and round-off (validation/scene/src/limits/guard.rs derives the bound).
 //! [`Coulomb`] gives the limit to the spring, loading it from its small trial value to the
 //! limit: `S` jumps by about `cap^2 / (2 K_t)` with no work done, and `E` rises.
 //! [`DissipativeCoulomb`] only lets the spring unload; `E` must never rise beyond the bound,

@@ -4,12 +4,12 @@
 
 use std::sync::OnceLock;
 
-use dem_validation::scenes::packing::PackingState;
-use dem_validation::scenes::slope::*;
-use dem_validation::study::slope::analysis::mean_sd;
-use dem_validation::study::slope::page::runs_table;
-use dem_validation::study::slope::study::{parse_shard, runs, shard};
-use dem_validation::study::slope::{study, synthetic};
+use dem_scene::packing::PackingState;
+use dem_scene::slope::*;
+use dem_study::slope::analysis::mean_sd;
+use dem_study::slope::page::runs_table;
+use dem_study::slope::study::{parse_shard, runs, shard};
+use dem_study::slope::{study, synthetic};
 
 fn heap() -> &'static PackingState {
     static HEAP: OnceLock<PackingState> = OnceLock::new();
@@ -164,7 +164,7 @@ fn saved_runs_are_reused_only_for_the_same_spec_and_packing() {
         Err(RunError::Stopped(2500))
     ));
     let other = RunSpec {
-        sliding: dem_validation::scenes::scene::SlidingSplit::Spring,
+        sliding: dem_scene::scene::SlidingSplit::Spring,
         readings: Default::default(),
         ..s.clone()
     };

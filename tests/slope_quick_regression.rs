@@ -14,12 +14,12 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use dem_validation::common::markdown::{sig, Table};
-use dem_validation::scenes::packing::{file, PackingState};
-use dem_validation::scenes::slope::{Pattern, RunResult, RunSpec};
-use dem_validation::study::packing::study as packing_study;
-use dem_validation::study::slope::analysis::{baseline, change_vs_unreinforced, mean_sd};
-use dem_validation::study::slope::study::{self, PERTURBATION};
+use dem_pages::markdown::{sig, Table};
+use dem_scene::packing::{file, PackingState};
+use dem_scene::slope::{Pattern, RunResult, RunSpec};
+use dem_study::packing::study as packing_study;
+use dem_study::slope::analysis::{baseline, change_vs_unreinforced, mean_sd};
+use dem_study::slope::study::{self, PERTURBATION};
 
 /// The quick packings, by name, as the `--quick` packings step writes them (TOML round trip).
 fn quick_packings() -> &'static BTreeMap<String, PackingState> {

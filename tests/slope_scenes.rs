@@ -155,7 +155,7 @@ fn an_unknown_ablation_is_bad_input() {
 
 #[test]
 fn a_slope_table_is_validated_with_the_key_named() {
-    use dem_validation::scenes::scene::{Scene, SceneError};
+    use dem_scene::scene::{Scene, SceneError};
     let packing =
         fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/packing_a.toml"))
             .unwrap();
@@ -204,13 +204,8 @@ fn drag_only(rule: &str, h: f64) -> String {
 }
 
 /// Every frame of a scene's run, and its outcome.
-fn run_frames(
-    text: &str,
-) -> (
-    Vec<dem_validation::scenes::run::Frame>,
-    dem_validation::scenes::run::Outcome,
-) {
-    use dem_validation::scenes::{run, scene::Scene};
+fn run_frames(text: &str) -> (Vec<dem_scene::run::Frame>, dem_scene::run::Outcome) {
+    use dem_scene::{run, scene::Scene};
     let scene = Scene::from_toml_str(text).unwrap();
     let mut frames = Vec::new();
     let outcome = run::run(&scene, |f| {
@@ -228,7 +223,7 @@ fn run_frames(
 /// own external forces and ledger.
 #[test]
 fn a_plain_scene_with_a_slope_table_starts_as_a_plain_run() {
-    let heap = dem_validation::common::heap::heap_scene(60, 2e-5, 0.1, 0.025);
+    let heap = dem_scene::heap::heap_scene(60, 2e-5, 0.1, 0.025);
     let (plain, outcome) = run_frames(&heap);
     assert!(outcome.slope.is_none() && outcome.initial_contacts > 0);
     for scheme in ["", "scheme = \"second_order\"\n"] {
@@ -273,7 +268,7 @@ fn drag_on_a_lone_disk_follows_its_closed_form() {
              [[particles]]\nx = {x0}\ny = 0.05\nr = {r}\n{}{ramp}",
             drag_only("envelope", h)
         );
-        let scene = dem_validation::scenes::scene::Scene::from_toml_str(&text).unwrap();
+        let scene = dem_scene::scene::Scene::from_toml_str(&text).unwrap();
         let (m, alpha) = (
             scene.setup().particles.mass[0],
             scene.setup().material.alpha,
@@ -306,10 +301,10 @@ fn drag_on_a_lone_disk_follows_its_closed_form() {
 /// spec but for the names, and the same number of steps.
 #[test]
 fn every_study_run_round_trips_through_its_scene() {
-    use dem_validation::scenes::packing::file;
-    use dem_validation::scenes::scene::Scene;
-    use dem_validation::scenes::slope::scene::{scene_text, spec_of};
-    use dem_validation::study::slope::study::every_run;
+    use dem_scene::packing::file;
+    use dem_scene::scene::Scene;
+    use dem_scene::slope::scene::{scene_text, spec_of};
+    use dem_study::slope::study::every_run;
     let text =
         fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/packing_a.toml"))
             .unwrap();
@@ -317,8 +312,8 @@ fn every_study_run_round_trips_through_its_scene() {
     let packing = file::from_toml(&text).unwrap();
     let p = &packing.particles;
     let disks = p.pos.iter().copied().zip(p.radius.iter().copied()).take(12);
-    let small = dem_validation::scenes::packing::PackingState {
-        particles: dem_validation::scenes::packing::particles_at_rest(disks, &packing.material),
+    let small = dem_scene::packing::PackingState {
+        particles: dem_scene::packing::particles_at_rest(disks, &packing.material),
         contacts: Default::default(),
         ..packing.clone()
     };
@@ -329,13 +324,12 @@ fn every_study_run_round_trips_through_its_scene() {
         let scene = Scene::from_toml_str(&scene_text(spec, &small)).unwrap();
         let (back, state, _) = spec_of(&scene).unwrap();
         assert_eq!(back.steps(), spec.steps(), "{}", spec.id);
-        let names =
-            |s: &dem_validation::scenes::slope::RunSpec| dem_validation::scenes::slope::RunSpec {
-                set: String::new(),
-                packing: String::new(),
-                t_end: 0.0,
-                ..s.clone()
-            };
+        let names = |s: &dem_scene::slope::RunSpec| dem_scene::slope::RunSpec {
+            set: String::new(),
+            packing: String::new(),
+            t_end: 0.0,
+            ..s.clone()
+        };
         assert_eq!(names(&back), names(spec), "{}", spec.id);
         assert_eq!(state.particles.len(), 12);
     }

@@ -7,13 +7,13 @@
 //! Update with `INSTA_UPDATE=always cargo test --release --test snapshots` and read the diff.
 
 use dem_kernel::{MassModel, SchemeOptions};
-use dem_validation::common::fit::observed_order;
-use dem_validation::verify::cases::CaseOptions;
-use dem_validation::verify::report::work_precision::{error_table, errors, BETA, STUDY_BETA};
-use dem_validation::verify::sweep::grid::{dts, FIT_DT_MAX};
-use dem_validation::verify::sweep::runner::Scene;
-use dem_validation::verify::sweep::summary::{collision_table, wall_table};
-use dem_validation::verify::sweep::{collision, wall};
+use dem_pages::fit::observed_order;
+use dem_verify::cases::CaseOptions;
+use dem_verify::report::work_precision::{error_table, errors, BETA, STUDY_BETA};
+use dem_verify::sweep::grid::{dts, FIT_DT_MAX};
+use dem_verify::sweep::runner::Scene;
+use dem_verify::sweep::summary::{collision_table, wall_table};
+use dem_verify::sweep::{collision, wall};
 
 /// Points of one case (all dt), as (dt, error) for the stable runs with dt <= FIT_DT_MAX.
 fn fit_points<P>(

@@ -1,20 +1,20 @@
 //! Predicted stability limits against the kernel: just below the predicted limit a run stays
-//! bounded, well above it the blow-up is detected (validation/src/verify/stability/measure.rs), for
+//! bounded, well above it the blow-up is detected (validation/verify/src/stability/measure.rs), for
 //! the wall, the two-disk collision and a settled packing; the network prediction against the
 //! derived 1-DOF closed form; and the energy guard of the run layer.
 
 use std::convert::Infallible;
 
 use dem_oracles::derived::{natural_frequency, reduced_mass};
-use dem_validation::scenes::limits::closed_form::lagged_dashpot_limit;
-use dem_validation::scenes::limits::predict::network_limit;
-use dem_validation::scenes::limits::predict_scene;
-use dem_validation::scenes::run::run;
-use dem_validation::scenes::scene::Scene;
-use dem_validation::verify::stability::measure::{
+use dem_scene::limits::closed_form::lagged_dashpot_limit;
+use dem_scene::limits::predict::network_limit;
+use dem_scene::limits::predict_scene;
+use dem_scene::run::run;
+use dem_scene::scene::Scene;
+use dem_verify::stability::measure::{
     Case, CollisionCase, PackingCase, Params, WallCase, TRIAL_LENGTH,
 };
-use dem_validation::verify::stability::packing::Packing;
+use dem_verify::stability::packing::Packing;
 
 /// 2% below the prediction is bounded, 20% above is blown up.
 fn brackets(case: &dyn Case) {
@@ -148,7 +148,7 @@ fn the_energy_guard_stops_a_dashpot_pumped_run() {
 #[test]
 fn the_energy_guard_books_the_history_carried_onto_turned_normals() {
     use dem_kernel::Ledger;
-    use dem_validation::scenes::limits::guard::EnergyGuard;
+    use dem_scene::limits::guard::EnergyGuard;
     let soft = Packing::settle(10, 10, 200.0);
     let mut setup = soft.setup.clone();
     setup.dt = 1e-5;

@@ -7,7 +7,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use dem_validation::scenes::packing::file;
+use dem_scene::packing::file;
 
 /// A fresh, empty directory for one test.
 fn workdir(name: &str) -> PathBuf {

@@ -22,7 +22,7 @@
 //! # Thesis errata
 //!
 //! The errata found by the project are numbered on one page, `reports/errata.md` (written by
-//! `dem report` from `validation/src/verify/report/errata.rs`), each with the thesis's line, what is
+//! `dem report` from `validation/verify/src/report/errata.rs`), each with the thesis's line, what is
 //! wrong, the evidence and the test that checks it. The quoted lines are
 //! [`thesis_quotes::lines`]; the checks by computation are tests of [`thesis_quotes`] (and, for
 //! global damping on the wall, of [`discrete`]), named after what they show. The thesis's `y(t)`

@@ -6,8 +6,8 @@
 
 use std::path::{Path, PathBuf};
 
-use dem_validation::bench::{self, lammps, page, user_path, Base, SizeResult};
-use dem_validation::common::page::Provenance;
+use dem_bench::{lammps, page, user_path, Base, SizeResult};
+use dem_pages::page::Provenance;
 
 use super::error::CliError;
 use super::report::{revision, write_page};
@@ -66,14 +66,14 @@ pub fn main(args: Args) -> Result<(), CliError> {
             if args.no_lammps { " (--no-lammps)" } else { "" }
         );
     }
-    let small = bench::small_scenes(args.samples.max(3));
+    let small = dem_bench::small_scenes(args.samples.max(3));
     for (name, ns) in &small {
         eprintln!("  {name:<42} {ns:>8.1} ns/step");
     }
     let mut rows: Vec<(SizeResult, Option<lammps::LammpsTiming>)> = Vec::new();
     let mut user = Vec::new();
     for &n in &args.sizes {
-        let r = bench::measure_size(&base, n, args.samples.max(1), threads);
+        let r = dem_bench::measure_size(&base, n, args.samples.max(1), threads);
         let l = match (&lmp, n >= 10_000) {
             (Some(lmp), true) => match run_lammps(lmp, &base, n, &args.data) {
                 Ok(t) => Some(t),
@@ -187,8 +187,8 @@ fn run_lammps(
         input,
         data: data.clone(),
         width,
-        beta: bench::material().beta,
-        dt: bench::DT,
+        beta: dem_bench::material().beta,
+        dt: dem_bench::DT,
         warm: 5,
         steps: (20_000_000 / n).clamp(10, 1000),
     };

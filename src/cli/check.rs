@@ -7,7 +7,7 @@
 
 use std::path::PathBuf;
 
-use dem_validation::scenes::limits::predict_scene;
+use dem_scene::limits::predict_scene;
 
 use super::error::CliError;
 use super::scene_file;

@@ -2,7 +2,7 @@
 //! stability pages of `reports/` from nothing (DESIGN.md, "Command line contract"). Sections
 //! are computed in parallel; the output does not depend on the thread count. Each file is
 //! written to a temporary name and renamed into place, so a page is never left half-written.
-//! The run times the pages quote come from `DIR/timings.csv` ([`dem_validation::common::timing`]) and
+//! The run times the pages quote come from `DIR/timings.csv` ([`dem_pages::timing`]) and
 //! are measured only where it lacks them or with `--retime`; a page whose new text differs
 //! from the file only in its revision stamp is left as it is. So a report run at a revision
 //! that changes no result leaves `git status` clean.
@@ -11,9 +11,9 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use dem_validation::common::page::{keeps, Page, Provenance};
-use dem_validation::common::timing;
-use dem_validation::verify::report::{errata_page, validation_page, validation_sections};
+use dem_pages::page::{keeps, Page, Provenance};
+use dem_pages::timing;
+use dem_verify::report::{errata_page, validation_page, validation_sections};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
@@ -117,7 +117,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     let errata = errata_page(&prov, &|| {});
     write_page(&args.out, &errata)?;
     println!("wrote {}", args.out.join(&errata.file).display());
-    let stability = dem_validation::verify::stability::page::stability_page(&prov, &|| {});
+    let stability = dem_verify::stability::page::stability_page(&prov, &|| {});
     write_page(&args.out, &stability)?;
     println!("wrote {}", args.out.join(&stability.file).display());
     if let Some(text) = timing::changed_file() {

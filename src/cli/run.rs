@@ -18,9 +18,9 @@ use std::io;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use dem_validation::scenes::limits::predict_scene;
-use dem_validation::scenes::packing::file::to_toml;
-use dem_validation::scenes::run::{output_time, run_taking_state, Frame, RunOptions};
+use dem_scene::limits::predict_scene;
+use dem_scene::packing::file::to_toml;
+use dem_scene::run::{output_time, run_taking_state, Frame, RunOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CliError;
@@ -194,7 +194,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     match outcome.failure {
         None => Ok(()),
         Some(failure) => {
-            let advice = dem_validation::scenes::scene::advice(&scene, &prediction, &failure);
+            let advice = dem_scene::scene::advice(&scene, &prediction, &failure);
             let what_to_do = match (advice.suggested_dt, advice.cause) {
                 (Some(dt), _) => format!("suggested dt = {dt} s"),
                 (None, Some(cause)) => cause,

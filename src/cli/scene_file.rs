@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use dem_validation::scenes::scene::Scene;
+use dem_scene::scene::Scene;
 
 use super::error::CliError;
 

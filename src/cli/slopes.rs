@@ -13,11 +13,11 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use dem_validation::common::page::Provenance;
-use dem_validation::scenes::packing::file;
-use dem_validation::scenes::scene::SlidingSplit;
-use dem_validation::study::packing::study::{self, Options};
-use dem_validation::study::packing::{page, vtk};
+use dem_pages::page::Provenance;
+use dem_scene::packing::file;
+use dem_scene::scene::SlidingSplit;
+use dem_study::packing::study::{self, Options};
+use dem_study::packing::{page, vtk};
 
 use super::error::CliError;
 use super::report::{revision, write_atomically, write_page};
@@ -126,7 +126,7 @@ impl Args {
 /// read from `packings/`. An existing FILE is replaced only with `--force`; the file is
 /// written whole or not at all.
 fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError> {
-    let specs = dem_validation::study::slope::study::every_run(quick);
+    let specs = dem_study::slope::study::every_run(quick);
     let Some(spec) = specs.iter().find(|s| s.id == id) else {
         return Err(CliError::bad_input(format!(
             "--scene {id}: no such run in the {}study (ids are the `id` column of \
@@ -146,14 +146,14 @@ fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError
         Path::new("packings"),
         std::slice::from_ref(&spec.packing),
     )?;
-    let text = dem_validation::scenes::slope::scene::scene_text(spec, &packings[&spec.packing]);
+    let text = dem_scene::slope::scene::scene_text(spec, &packings[&spec.packing]);
     write_atomically(file, &text)?;
     println!("dem slopes: wrote the scene of {id} to {}", file.display());
     Ok(())
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
-    dem_validation::study::slope::study::parse_shard(s)
+    dem_study::slope::study::parse_shard(s)
 }
 
 /// Runs the subcommand: the packings (made first if their files are missing), then the study.

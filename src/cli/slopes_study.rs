@@ -16,13 +16,13 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use dem_validation::common::page::Provenance;
-use dem_validation::scenes::packing::file;
-use dem_validation::scenes::packing::PackingState;
-use dem_validation::scenes::scene::SlidingSplit;
-use dem_validation::scenes::slope::RunSpec;
-use dem_validation::study::packing::study as packing_study;
-use dem_validation::study::slope::{ablation, ensemble as check, page, study};
+use dem_pages::page::Provenance;
+use dem_scene::packing::file;
+use dem_scene::packing::PackingState;
+use dem_scene::scene::SlidingSplit;
+use dem_scene::slope::RunSpec;
+use dem_study::packing::study as packing_study;
+use dem_study::slope::{ablation, ensemble as check, page, study};
 
 use super::error::CliError;
 use super::report::{revision, write_page};
@@ -288,7 +288,7 @@ pub struct EnsembleArgs {
 }
 
 /// `dem slopes --ensemble-check [--quick]`: the ensemble check of issue 7
-/// ([`dem_validation::study::slope::ensemble`]), all runs in parallel; writes `ensemble.md` (a page
+/// ([`dem_study::slope::ensemble`]), all runs in parallel; writes `ensemble.md` (a page
 /// name with the non-default options) and its figure to `reports` (with `quick`: the
 /// shortened check, to `out/report/`).
 pub fn ensemble(

@@ -5,8 +5,8 @@
 use std::fmt::Write as _;
 
 use dem_kernel::{Particles, Vec2, Wall};
-use dem_validation::common::plot::{LinePlot, Scale, Series};
-use dem_validation::scenes::run::Frame;
+use dem_pages::plot::{LinePlot, Scale, Series};
+use dem_scene::run::Frame;
 
 use super::vtk::wall_segments;
 

@@ -2,9 +2,9 @@
 //! `wall_clock_s` and `peak_rss_bytes`, is the same from run to run and for any `--threads`.
 
 use dem_kernel::{Failure, MassModel, Named};
-use dem_validation::scenes::limits::Prediction;
-use dem_validation::scenes::run::{output_time, Outcome};
-use dem_validation::scenes::scene::{advice, Scene, Scheme, SlidingSplit};
+use dem_scene::limits::Prediction;
+use dem_scene::run::{output_time, Outcome};
+use dem_scene::scene::{advice, Scene, Scheme, SlidingSplit};
 use serde::Serialize;
 
 /// What contacts present at t = 0 start with (DESIGN.md, "Contacts").
@@ -68,7 +68,7 @@ struct SettleSummary {
 }
 
 /// Where and why a run stopped, with a time step to retry with (`null` when the cause is not
-/// the time step, and `cause` says what it is: `dem_validation::scenes::scene::advice`).
+/// the time step, and `cause` says what it is: `dem_scene::scene::advice`).
 #[derive(Serialize)]
 struct FailureSummary {
     reason: &'static str,
@@ -82,7 +82,7 @@ struct FailureSummary {
 
 impl Summary {
     /// The summary of `scene` run to `outcome` in `wall_clock_s`, with `prediction` its
-    /// [`dem_validation::scenes::limits::predict_scene`] at t = 0. Of the scene's particles
+    /// [`dem_scene::limits::predict_scene`] at t = 0. Of the scene's particles
     /// it reads only their count (a run that took them leaves the end state).
     pub fn new(
         scene: &Scene,
@@ -147,7 +147,7 @@ impl Summary {
                 }
             }),
             wall_clock_s,
-            peak_rss_bytes: dem_validation::bench::memory::peak_rss(),
+            peak_rss_bytes: dem_bench::memory::peak_rss(),
         }
     }
 

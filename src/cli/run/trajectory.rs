@@ -6,7 +6,7 @@ use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
 
-use dem_validation::scenes::run::Frame;
+use dem_scene::run::Frame;
 
 /// Streams frames into a trajectory file.
 pub struct TrajectoryWriter {

@@ -15,7 +15,7 @@ use std::io;
 use std::path::{Path, PathBuf};
 
 use dem_kernel::{Vec2, Wall};
-use dem_validation::scenes::run::Frame;
+use dem_scene::run::Frame;
 
 /// Writes the frames of one run into a directory and the collection file at the end.
 pub struct VtkSeries {

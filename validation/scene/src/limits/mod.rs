@@ -1,0 +1,16 @@
+//! The stable step a scene is checked against, predicted, and the guard of a running one:
+//!
+//! * [`closed_form`] — `dt < 2/omega`, `dt < (2/omega)(sqrt(1 + zeta^2) - zeta)` with the lagged
+//!   dashpot, and the global-damping accuracy limit `alpha dt < 2`, derived.
+//! * [`network`] — `M`, `K` of the contact network and its modes (faer).
+//! * [`predict`] — the scene's predicted limit (what `dem check` prints).
+//! * [`guard`] — the energy-growth guard of a run.
+//!
+//! The measured limits and the stability page are in [`dem_verify::stability`].
+
+pub mod closed_form;
+pub mod guard;
+pub mod network;
+pub mod predict;
+
+pub use predict::{predict_scene, Prediction, SAFETY_FACTOR};

@@ -1,0 +1,6 @@
+//! The slope study of thesis chapters 4 and 5.2: the twelve packings ([`packing`]) and the
+//! parametric study of flow-generated displacement on reinforced slopes ([`slope`]), run on
+//! the slope model of [`dem_scene::slope`].
+
+pub mod packing;
+pub mod slope;

@@ -1,0 +1,391 @@
+//! The thesis's Figs. 5-13 to 5-32 redrawn from our runs, plus pictures of the surface rules
+//! and the reinforcing patterns. Bar charts of the thesis are drawn as markers against the
+//! packing slope, one series per pattern.
+
+use std::collections::BTreeMap;
+
+use dem_kernel::Vec2;
+
+use super::analysis::{at_drag, change_vs_unreinforced, percent};
+use super::study::RANDOM;
+use crate::packing::svg::{colour, Panel, PanelGrid};
+use dem_pages::page::Section;
+use dem_pages::plot::{LinePlot, Scale, Series, Style};
+use dem_scene::packing::PackingState;
+use dem_scene::slope::pattern::Pattern;
+use dem_scene::slope::run::reinforcement;
+use dem_scene::slope::spec::RunResult;
+use dem_scene::slope::surface::{box_width, SurfaceRule};
+
+fn plot(title: &str, x: &str, y: &str, series: Vec<Series>) -> LinePlot {
+    LinePlot {
+        title: title.into(),
+        x_label: x.into(),
+        y_label: y.into(),
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        series,
+    }
+}
+
+/// A plot against slope: one point per packing, not joined (nothing lies between two
+/// packings to interpolate).
+fn markers(p: &LinePlot) -> String {
+    p.to_svg_styled(&Style {
+        points_only: true,
+        ..Style::default()
+    })
+}
+
+fn select<'a>(all: &'a [RunResult], set: &str, h: f64) -> Vec<&'a RunResult> {
+    all.iter()
+        .filter(|r| r.spec.set == set && r.spec.h == h)
+        .collect()
+}
+
+/// `(slope, value)` per pattern, sorted by slope.
+fn per_pattern(
+    runs: &[&RunResult],
+    patterns: &[Pattern],
+    value: &dyn Fn(&RunResult) -> Option<f64>,
+) -> Vec<Series> {
+    patterns
+        .iter()
+        .map(|&pat| {
+            let mut points: Vec<(f64, f64)> = runs
+                .iter()
+                .filter(|r| r.spec.pattern == pat)
+                .filter_map(|r| value(r).map(|v| (r.slope_deg, v)))
+                .collect();
+            points.sort_by(|a, b| a.0.total_cmp(&b.0));
+            Series {
+                label: pat.label().into(),
+                points,
+            }
+        })
+        .collect()
+}
+
+fn time_series(runs: &[&RunResult], label: &dyn Fn(&RunResult) -> String) -> Vec<Series> {
+    runs.iter()
+        .map(|r| Series {
+            label: label(r),
+            points: r.series.iter().map(|s| (s[0], 100.0 * s[1])).collect(),
+        })
+        .collect()
+}
+
+const REINFORCED: [Pattern; 4] = [
+    Pattern::Net,
+    Pattern::Shallow25,
+    Pattern::Deep25,
+    Pattern::Shallow50,
+];
+
+fn add(sec: &mut Section, name: &str, caption: &str, svg: String) {
+    sec.figure(&format!("figures/slopes_{name}.svg"), caption, svg);
+}
+
+/// Figures of one set at one drag: time average and percent change (and tension if stiff).
+fn set_figures(sec: &mut Section, all: &[RunResult], set: &str, h: f64, figs: (&str, &str)) {
+    let runs = select(all, set, h);
+    if runs.is_empty() {
+        return;
+    }
+    let avg = per_pattern(&runs, &Pattern::ALL, &|r| Some(100.0 * r.ds_time_avg));
+    let title = format!("{set}, H = {h} N/m");
+    add(
+        sec,
+        &format!("{}_{set}_h{:.0}", figs.0.replace('-', "_"), 10.0 * h),
+        &format!("Fig. {} redrawn: time-averaged Delta-S, {title}", figs.0),
+        markers(&plot(&title, "slope (degrees)", "<Delta-S> (cm)", avg)),
+    );
+    let chg = per_pattern(&runs, &REINFORCED, &|r| change_vs_unreinforced(all, r));
+    add(
+        sec,
+        &format!("{}_{set}_h{:.0}", figs.1.replace('-', "_"), 10.0 * h),
+        &format!(
+            "Fig. {} redrawn: percent change of <Delta-S> against unreinforced, {title}",
+            figs.1
+        ),
+        markers(&plot(&title, "slope (degrees)", "change (%)", chg)),
+    );
+}
+
+/// Panels of each packing in `names` with each of `patterns`, two to a row.
+fn pictures(
+    packings: &BTreeMap<String, PackingState>,
+    names: &[&str],
+    patterns: &[Pattern],
+) -> Option<String> {
+    let specs = super::study::runs(false);
+    let mut panels = Vec::new();
+    let mut height: f64 = 0.0;
+    for name in names {
+        let state = packings.get(*name)?;
+        let p = &state.particles;
+        height = height.max(
+            (0..p.len())
+                .map(|i| p.pos[i].y + p.radius[i])
+                .fold(0.0, f64::max),
+        );
+        for &pat in patterns {
+            let spec = specs
+                .iter()
+                .find(|s| s.packing == *name && s.pattern == pat)?;
+            let (surface, springs) = reinforcement(spec, state);
+            let mut panel = Panel {
+                title: format!("{name} {} ({})", pat.label(), spec.rule.name()),
+                ..Panel::default()
+            };
+            for i in 0..p.len() {
+                let fill = if surface.binary_search(&i).is_ok() {
+                    colour::SURFACE
+                } else {
+                    colour::PARTICLE
+                };
+                panel.disks.push((p.pos[i], p.radius[i], fill));
+            }
+            for s in &springs.list {
+                panel.lines.push((p.pos[s.i], p.pos[s.j], "black"));
+            }
+            panels.push(panel);
+        }
+    }
+    let width = packings.values().next().and_then(|s| box_width(&s.walls))?;
+    Some(
+        PanelGrid {
+            width,
+            height: height + 0.01,
+            cols: 2,
+            scale: 1200.0,
+            panels,
+        }
+        .to_svg(),
+    )
+}
+
+fn surface_rules(packings: &BTreeMap<String, PackingState>, name: &str) -> Option<String> {
+    let state = packings.get(name)?;
+    let p = &state.particles;
+    let width = box_width(&state.walls)?;
+    let height = (0..p.len())
+        .map(|i| p.pos[i].y + p.radius[i])
+        .fold(0.0, f64::max);
+    let panels = [SurfaceRule::LinearFixed, SurfaceRule::Envelope]
+        .iter()
+        .map(|rule| {
+            let set = rule.select(&p.pos, &p.radius, width);
+            let mut panel = Panel {
+                title: format!(
+                    "{name}: {} rule, {} surface particles",
+                    rule.name(),
+                    set.len()
+                ),
+                ..Panel::default()
+            };
+            for i in 0..p.len() {
+                let fill = if set.binary_search(&i).is_ok() {
+                    colour::SURFACE
+                } else {
+                    colour::PARTICLE
+                };
+                panel.disks.push((p.pos[i], p.radius[i], fill));
+            }
+            if *rule == SurfaceRule::LinearFixed && set.len() >= 2 {
+                // The line through the two side-strip particles: the highest of each strip.
+                let strip = |keep: &dyn Fn(f64) -> bool| {
+                    set.iter()
+                        .copied()
+                        .filter(|&i| keep(p.pos[i].x))
+                        .max_by(|&a, &b| p.pos[a].y.total_cmp(&p.pos[b].y))
+                };
+                if let (Some(a), Some(b)) = (strip(&|x| x < 0.04), strip(&|x| x > width - 0.04)) {
+                    let (pa, pb) = (p.pos[a], p.pos[b]);
+                    let y = |x: f64| pa.y + (pb.y - pa.y) * (x - pa.x) / (pb.x - pa.x);
+                    panel
+                        .lines
+                        .push((Vec2::new(0.0, y(0.0)), Vec2::new(width, y(width)), "blue"));
+                }
+            }
+            panel
+        })
+        .collect();
+    Some(
+        PanelGrid {
+            width,
+            height: height + 0.01,
+            cols: 1,
+            scale: 1500.0,
+            panels,
+        }
+        .to_svg(),
+    )
+}
+
+/// The figure sections.
+pub fn sections(
+    all: &[RunResult],
+    packings: &BTreeMap<String, PackingState>,
+    quick: bool,
+) -> Vec<Section> {
+    let mut out = Vec::new();
+    let mut s = Section::new("Surface rules and reinforcing patterns");
+    if let Some(svg) = surface_rules(packings, "packing_j") {
+        add(&mut s, "surface_rules", "Both surface rules on packing (j) at t = 0 (surface particles red; the linear rule's line blue)", svg);
+    }
+    let names: Vec<&str> = if quick {
+        vec!["packing_a", "packing_j"]
+    } else {
+        vec![
+            "packing_a",
+            "packing_j_bf057",
+            "packing_j_bf025",
+            "packing_j",
+        ]
+    };
+    if let Some(svg) = pictures(packings, &names, &REINFORCED) {
+        add(&mut s, "patterns", "Figs. 5-16 to 5-19 and 5-22 redrawn: the four patterns (springs as black lines) on packings of both sets: the random set's lowest and steepest, (a) and (j), and the two body-force packings", svg);
+    }
+    if !quick {
+        if let Some(svg) = pictures(packings, &RANDOM, &[Pattern::Deep25]) {
+            add(&mut s, "patterns_random", "Every random packing, (a) to (j), with the 25 % deep pattern (surface particles red, springs black): which particles the linear rule fixed at t = 0 finds and reinforces on each", svg);
+        }
+    }
+    out.push(s);
+    let mut s = Section::new("Random packings (5.2.1)");
+    let random = select(all, "random", 4.0);
+    let none: Vec<&RunResult> = random
+        .iter()
+        .copied()
+        .filter(|r| r.spec.pattern == Pattern::None)
+        .collect();
+    add(
+        &mut s,
+        "5_13",
+        "Fig. 5-13 redrawn: Delta-S(t) of the unreinforced random packings, H = 4.0",
+        plot(
+            "unreinforced, H = 4.0 N/m",
+            "t (s)",
+            "Delta-S (cm)",
+            time_series(&none, &|r| {
+                format!("{} ({:.1} deg)", r.spec.packing, r.slope_deg)
+            }),
+        )
+        .to_svg(),
+    );
+    add(
+        &mut s,
+        "5_14",
+        "Fig. 5-14 redrawn: Delta-S at the end of the run against the slope",
+        markers(&plot(
+            "unreinforced, end of run",
+            "slope (degrees)",
+            "Delta-S(T) (cm)",
+            per_pattern(&random, &[Pattern::None], &|r| Some(100.0 * r.ds_end)),
+        )),
+    );
+    set_figures(&mut s, all, "random", 4.0, ("5-20", "5-21"));
+    out.push(s);
+    let mut s = Section::new("Identical-particle packings, linear rule every step (5.2.2)");
+    let lin = select(all, "identical-linear", 4.0);
+    let lin_none: Vec<&RunResult> = lin
+        .iter()
+        .copied()
+        .filter(|r| r.spec.pattern == Pattern::None)
+        .collect();
+    if !lin_none.is_empty() {
+        add(
+            &mut s,
+            "5_15",
+            "Fig. 5-15 redrawn: Delta-S(t), unreinforced identical-particle packings, H = 4.0",
+            plot(
+                "linear rule every step, H = 4.0 N/m",
+                "t (s)",
+                "Delta-S (cm)",
+                time_series(&lin_none, &|r| format!("{:.1} deg", r.slope_deg)),
+            )
+            .to_svg(),
+        );
+    }
+    set_figures(&mut s, all, "identical-linear", 4.0, ("5-23", "5-24"));
+    let inc = per_pattern(&select(all, "identical-linear", 4.4), &Pattern::ALL, &|r| {
+        at_drag(all, r, 4.0).map(|b| percent(r.ds_time_avg, b.ds_time_avg))
+    });
+    if inc.iter().any(|s| !s.points.is_empty()) {
+        add(
+            &mut s,
+            "5_25",
+            "Fig. 5-25 redrawn: percent change of <Delta-S> for +10 % drag (H = 4.4 vs 4.0)",
+            markers(&plot(
+                "linear rule, 4.4 vs 4.0",
+                "slope (degrees)",
+                "change (%)",
+                inc,
+            )),
+        );
+    }
+    let mid: Vec<&RunResult> = all
+        .iter()
+        .filter(|r| {
+            r.spec.set == "identical-linear"
+                && r.spec.packing == "packing_j_bf025"
+                && r.spec.pattern == Pattern::None
+        })
+        .collect();
+    if !mid.is_empty() {
+        add(
+            &mut s,
+            "5_26",
+            "Fig. 5-26 redrawn: Delta-S(t) of the unreinforced 12.9 degree packing, H = 4.0 and 4.4",
+            plot(
+                "packing_j_bf025, unreinforced",
+                "t (s)",
+                "Delta-S (cm)",
+                time_series(&mid, &|r| format!("H = {}", r.spec.h)),
+            )
+            .to_svg(),
+        );
+    }
+    out.push(s);
+    let mut s = Section::new("Identical-particle packings, envelope rule, K_r = 100 K_n (5.2.2)");
+    set_figures(&mut s, all, "identical-envelope", 3.2, ("5-27", "5-28"));
+    set_figures(&mut s, all, "identical-envelope", 4.0, ("5-30", "5-31"));
+    for h in [3.2, 4.0] {
+        let runs = select(all, "identical-envelope", h);
+        if runs.is_empty() {
+            continue;
+        }
+        add(
+            &mut s,
+            &format!("5_29_h{:.0}", 10.0 * h),
+            &format!("Fig. 5-29 redrawn: maximum spring tension, H = {h}"),
+            markers(&plot(
+                &format!("envelope rule, H = {h} N/m"),
+                "slope (degrees)",
+                "max tension (N)",
+                per_pattern(&runs, &REINFORCED, &|r| Some(r.max_tension)),
+            )),
+        );
+    }
+    let inc = per_pattern(
+        &select(all, "identical-envelope", 4.0),
+        &Pattern::ALL,
+        &|r| at_drag(all, r, 3.2).map(|b| percent(r.ds_time_avg, b.ds_time_avg)),
+    );
+    if inc.iter().any(|s| !s.points.is_empty()) {
+        add(
+            &mut s,
+            "5_32",
+            "Fig. 5-32 redrawn: percent change of <Delta-S> for +25 % drag (H = 4.0 vs 3.2)",
+            markers(&plot(
+                "envelope rule, 4.0 vs 3.2",
+                "slope (degrees)",
+                "change (%)",
+                inc,
+            )),
+        );
+    }
+    out.push(s);
+    out
+}

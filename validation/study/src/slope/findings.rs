@@ -1,0 +1,511 @@
+//! The side-by-side table: each finding the thesis states (quotes from
+//! [`dem_oracles::thesis_quotes`]) beside the same quantity computed from our runs, and, where
+//! the study's runs were repeated on perturbed copies of their packings
+//! ([`super::study::uncertainty_copies`]), its mean and standard error over the copies and a
+//! verdict.
+//!
+//! A finding is a statistic of a whole set of runs (a fit over packings, a range over patterns,
+//! a count), so its uncertainty is taken over *realisations* of the study: realisation k is
+//! every run replaced by its copy k (the same spec, positions perturbed with seed k), and the
+//! finding is computed on each realisation whose copies of all the runs it reads are present.
+//! The standard error is the sample sd over realisations over sqrt(n).
+
+use dem_oracles::thesis_quotes as q;
+
+use super::analysis::{
+    at_drag, change_vs_unreinforced, fit, fit_origin, mean_sd, most_reducing, percent, range,
+};
+use super::study::{uncertainty_copy, UNCERTAINTY_COPIES};
+use dem_pages::markdown::Table;
+use dem_scene::slope::pattern::Pattern;
+use dem_scene::slope::spec::RunResult;
+
+/// How a finding's numbers are printed.
+#[derive(Clone, Copy)]
+pub(super) enum Shape {
+    /// `a x slope`, the fit through the origin.
+    FitOrigin,
+    /// `a x slope + b`.
+    Fit,
+    /// A range `lo to hi` with a unit, numbers to `decimals` places.
+    Range { unit: &'static str, decimals: usize },
+    /// A count of runs.
+    Count,
+}
+
+/// One row: what the thesis states and how to compute it from a set of runs.
+pub(super) struct Finding {
+    pub(super) name: &'static str,
+    /// The thesis's statement as printed.
+    pub(super) quote: String,
+    /// The thesis's numbers, in the order [`Finding::values`] returns ours.
+    pub(super) thesis: Vec<f64>,
+    pub(super) shape: Shape,
+    /// The (set, H) whose runs the finding reads.
+    pub(super) reads: &'static [(&'static str, f64)],
+    /// Our numbers from one realisation of the study (`None`: runs missing).
+    pub(super) values: fn(&[RunResult]) -> Option<Vec<f64>>,
+    /// Extra text after our numbers (the unperturbed study only).
+    note: fn(&[RunResult]) -> String,
+}
+
+/// The runs of `set` at drag `h` that finished.
+pub(super) fn of_set<'a>(all: &'a [RunResult], set: &str, h: f64) -> Vec<&'a RunResult> {
+    all.iter()
+        .filter(|r| r.spec.set == set && r.spec.h == h && r.failure.is_none())
+        .collect()
+}
+
+/// Percent changes by reinforcement of the reinforced runs among `runs`.
+pub(super) fn changes(all: &[RunResult], runs: &[&RunResult]) -> Vec<f64> {
+    runs.iter()
+        .filter(|r| r.spec.pattern != Pattern::None)
+        .filter_map(|r| change_vs_unreinforced(all, r))
+        .collect()
+}
+
+/// Percent change of `<dS>` of each run of `set` at drag `h` against the same run at `from`.
+pub(super) fn drag_increases(all: &[RunResult], set: &str, h: f64, from: f64) -> Vec<f64> {
+    of_set(all, set, h)
+        .iter()
+        .filter_map(|r| at_drag(all, r, from).map(|b| percent(r.ds_time_avg, b.ds_time_avg)))
+        .collect()
+}
+
+fn unreinforced(runs: &[&RunResult]) -> Vec<(f64, f64)> {
+    runs.iter()
+        .filter(|r| r.spec.pattern == Pattern::None)
+        .map(|r| (r.slope_deg, 100.0 * r.ds_time_avg))
+        .collect()
+}
+
+fn span(values: Vec<f64>) -> Option<Vec<f64>> {
+    range(values).map(|(a, b)| vec![a, b])
+}
+
+fn negative_range(r: (f64, f64)) -> Vec<f64> {
+    vec![-r.1, -r.0]
+}
+
+/// A range of percentages.
+const PERCENT: Shape = Shape::Range {
+    unit: " %",
+    decimals: 1,
+};
+
+const ENV32: &[(&str, f64)] = &[("identical-envelope", 3.2)];
+const ENV40: &[(&str, f64)] = &[("identical-envelope", 4.0)];
+const ENV: &[(&str, f64)] = &[("identical-envelope", 3.2), ("identical-envelope", 4.0)];
+const LIN40: &[(&str, f64)] = &[("identical-linear", 4.0)];
+const LIN: &[(&str, f64)] = &[("identical-linear", 4.0), ("identical-linear", 4.4)];
+const RANDOM: &[(&str, f64)] = &[("random", 4.0)];
+
+fn nothing(_: &[RunResult]) -> String {
+    String::new()
+}
+
+/// A reduction by reinforcement that the thesis quotes as `-hi to -lo %` from `quoted =
+/// (lo, hi)`.
+fn reduction(
+    name: &'static str,
+    quoted: (f64, f64),
+    reads: &'static [(&'static str, f64)],
+    values: fn(&[RunResult]) -> Option<Vec<f64>>,
+) -> Finding {
+    Finding {
+        name,
+        quote: format!("-{} to -{} %", quoted.1, quoted.0),
+        thesis: negative_range(quoted),
+        shape: PERCENT,
+        reads,
+        values,
+        note: nothing,
+    }
+}
+
+/// Every finding of the side-by-side table, in its order.
+pub(super) fn findings() -> Vec<Finding> {
+    vec![
+        Finding {
+            name: "Delta-S vs slope, unreinforced identical packings, H = 3.2 (6, Fig. 5-27)",
+            quote: format!("{} x slope (cm, deg)", q::FIT_H32_SLOPE),
+            thesis: vec![q::FIT_H32_SLOPE],
+            shape: Shape::FitOrigin,
+            reads: ENV32,
+            values: |all| {
+                fit_origin(&unreinforced(&of_set(all, "identical-envelope", 3.2))).map(|a| vec![a])
+            },
+            note: |_| " (fit through 0)".into(),
+        },
+        Finding {
+            name: "Delta-S vs slope, H = 4.0 (6, Fig. 5-30)",
+            quote: format!("{} x slope + {}", q::FIT_H40.0, q::FIT_H40.1),
+            thesis: vec![q::FIT_H40.0, q::FIT_H40.1],
+            shape: Shape::Fit,
+            reads: ENV40,
+            values: |all| {
+                fit(&unreinforced(&of_set(all, "identical-envelope", 4.0))).map(|(a, b)| vec![a, b])
+            },
+            note: nothing,
+        },
+        reduction(
+            "change by reinforcement, envelope rule, H = 3.2 (5.2.2, Fig. 5-28)",
+            q::REDUCTION_H32,
+            ENV32,
+            |all| span(changes(all, &of_set(all, "identical-envelope", 3.2))),
+        ),
+        reduction(
+            "... on the 8.7 degree packing",
+            q::REDUCTION_H32_LOWEST_SLOPE,
+            ENV32,
+            |all| {
+                let low: Vec<&RunResult> = of_set(all, "identical-envelope", 3.2)
+                    .into_iter()
+                    .filter(|r| r.spec.packing == "packing_j_bf057")
+                    .collect();
+                span(changes(all, &low))
+            },
+        ),
+        reduction(
+            "change by reinforcement, envelope rule, H = 4.0 (5.2.2, Fig. 5-31)",
+            q::REDUCTION_H40,
+            ENV40,
+            |all| span(changes(all, &of_set(all, "identical-envelope", 4.0))),
+        ),
+        Finding {
+            note: |all| {
+                format!(
+                    "; best pattern per run: {}",
+                    best_patterns(
+                        all,
+                        &of_set(all, "identical-envelope", 3.2),
+                        &of_set(all, "identical-envelope", 4.0)
+                    )
+                )
+            },
+            ..reduction(
+                "25 % deep and 50 % shallow, most effective (6)",
+                q::REDUCTION_BEST_PATTERNS,
+                ENV,
+                |all| {
+                    let mut runs = of_set(all, "identical-envelope", 3.2);
+                    runs.extend(of_set(all, "identical-envelope", 4.0));
+                    runs.retain(|r| matches!(r.spec.pattern, Pattern::Deep25 | Pattern::Shallow50));
+                    span(changes(all, &runs))
+                },
+            )
+        },
+        Finding {
+            name: "+25 % drag (3.2 -> 4.0), envelope rule (5.2.2, Fig. 5-32)",
+            quote: format!(
+                "+{} to +{} %",
+                q::INCREASE_25_PERCENT_DRAG.0,
+                q::INCREASE_25_PERCENT_DRAG.1
+            ),
+            thesis: vec![q::INCREASE_25_PERCENT_DRAG.0, q::INCREASE_25_PERCENT_DRAG.1],
+            shape: PERCENT,
+            reads: ENV,
+            values: |all| span(drag_increases(all, "identical-envelope", 4.0, 3.2)),
+            note: nothing,
+        },
+        Finding {
+            name: "maximum spring force, K_r = 100 K_n (5.2.2, Fig. 5-29)",
+            quote: format!("{} to {} N", q::MAX_SPRING_FORCE.0, q::MAX_SPRING_FORCE.1),
+            thesis: vec![q::MAX_SPRING_FORCE.0, q::MAX_SPRING_FORCE.1],
+            shape: Shape::Range {
+                unit: " N",
+                decimals: 2,
+            },
+            reads: ENV,
+            values: |all| {
+                let mut runs = of_set(all, "identical-envelope", 3.2);
+                runs.extend(of_set(all, "identical-envelope", 4.0));
+                span(
+                    runs.iter()
+                        .filter(|r| r.springs > 0)
+                        .map(|r| r.max_tension)
+                        .collect(),
+                )
+            },
+            note: nothing,
+        },
+        reduction(
+            "linear rule, 8.7 and 12.9 deg: change by reinforcement (5.2.2, Fig. 5-24)",
+            q::REDUCTION_LINEAR_RULE,
+            LIN40,
+            |all| {
+                let low: Vec<&RunResult> = of_set(all, "identical-linear", 4.0)
+                    .into_iter()
+                    .filter(|r| r.spec.packing != "packing_j")
+                    .collect();
+                span(changes(all, &low))
+            },
+        ),
+        Finding {
+            name: "+10 % drag (4.0 -> 4.4), linear rule (5.2.2, Fig. 5-25)",
+            quote: format!(
+                "+{} to +{} % (one -{} %)",
+                q::INCREASE_10_PERCENT_DRAG.0,
+                q::INCREASE_10_PERCENT_DRAG.1,
+                -q::DECREASE_10_PERCENT_DRAG_12_9
+            ),
+            thesis: vec![
+                q::DECREASE_10_PERCENT_DRAG_12_9,
+                q::INCREASE_10_PERCENT_DRAG.1,
+            ],
+            shape: PERCENT,
+            reads: LIN,
+            values: |all| span(drag_increases(all, "identical-linear", 4.4, 4.0)),
+            note: nothing,
+        },
+        Finding {
+            name: "random packings: runs where reinforcement reduced Delta-S (6)",
+            quote: format!(
+                "{} of {}",
+                q::RANDOM_REDUCED_RUNS.0,
+                q::RANDOM_REDUCED_RUNS.1
+            ),
+            thesis: vec![q::RANDOM_REDUCED_RUNS.0 as f64],
+            shape: Shape::Count,
+            reads: RANDOM,
+            values: |all| {
+                let rc = changes(all, &of_set(all, "random", 4.0));
+                (!rc.is_empty()).then(|| vec![rc.iter().filter(|&&c| c < 0.0).count() as f64])
+            },
+            note: |all| {
+                let rc = changes(all, &of_set(all, "random", 4.0));
+                let r = range(rc.iter().copied())
+                    .map_or("–".into(), |(a, b)| format!("{a:.1} to {b:.1} %"));
+                format!(" of {} ({r})", rc.len())
+            },
+        },
+    ]
+}
+
+/// Our numbers `v` in the finding's shape, each with its standard error where `se` is given.
+pub(super) fn format(shape: Shape, v: &[f64], se: Option<&[f64]>) -> String {
+    let num = |i: usize, d: usize| match se {
+        Some(se) => format!("{:.d$} ± {:.d$}", v[i], se[i]),
+        None => format!("{:.d$}", v[i]),
+    };
+    match (shape, v.len()) {
+        (Shape::FitOrigin, 1) if se.is_some() => format!("({}) x slope", num(0, 3)),
+        (Shape::FitOrigin, 1) => format!("{} x slope", num(0, 3)),
+        (Shape::Fit, 2) if se.is_some() => format!("({}) x slope + ({})", num(0, 3), num(1, 2)),
+        (Shape::Fit, 2) => format!(
+            "{} x slope {} {:.2}",
+            num(0, 3),
+            if v[1] < 0.0 { "-" } else { "+" },
+            v[1].abs()
+        ),
+        (Shape::Range { unit, decimals }, 2) => {
+            format!("{} to {}{unit}", num(0, decimals), num(1, decimals))
+        }
+        (Shape::Count, 1) => num(0, if se.is_some() { 1 } else { 0 }),
+        _ => "–".into(),
+    }
+}
+
+/// The realisations a finding can be computed on: for each copy seed, copy k
+/// ([`uncertainty_copy`]) of every unperturbed run it reads, where all of them are present.
+pub(super) fn realisations(all: &[RunResult], reads: &[(&str, f64)]) -> Vec<Vec<RunResult>> {
+    let base: Vec<&RunResult> = all
+        .iter()
+        .filter(|r| r.spec.perturbation.is_none())
+        .filter(|r| reads.iter().any(|&(s, h)| r.spec.set == s && r.spec.h == h))
+        .collect();
+    (1..=UNCERTAINTY_COPIES)
+        .filter_map(|seed| {
+            base.iter()
+                .map(|b| {
+                    let copy = uncertainty_copy(&b.spec, seed);
+                    all.iter().find(|r| r.spec == copy).cloned()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Verdict of our copies' means against the thesis's numbers.
+fn verdict(thesis: &[f64], mean: &[f64], se: &[f64]) -> &'static str {
+    let each = |ok: &dyn Fn(usize) -> bool| (0..thesis.len()).all(ok);
+    if each(&|i| (thesis[i] - mean[i]).abs() <= 2.0 * se[i]) {
+        "agrees within 2 SE"
+    } else if each(&|i| thesis[i].signum() == mean[i].signum()) {
+        "same sign, differs in size"
+    } else {
+        "contradicts (a sign differs)"
+    }
+}
+
+/// The study's own runs of `all` (no perturbed copy).
+pub(super) fn study_runs(all: &[RunResult]) -> Vec<RunResult> {
+    all.iter()
+        .filter(|r| r.spec.perturbation.is_none())
+        .cloned()
+        .collect()
+}
+
+/// The finding's numbers over the realisations of the copies in `all`: their means, standard
+/// errors and the number of realisations (`None` below two).
+pub(super) fn over_copies(all: &[RunResult], f: &Finding) -> Option<(Vec<f64>, Vec<f64>, usize)> {
+    let values: Vec<Vec<f64>> = realisations(all, f.reads)
+        .iter()
+        .filter_map(|runs| (f.values)(runs))
+        .filter(|v| v.len() == f.thesis.len())
+        .collect();
+    let n = values.len();
+    (n >= 2).then(|| {
+        let (mean, se) = (0..f.thesis.len())
+            .map(|i| {
+                let column: Vec<f64> = values.iter().map(|v| v[i]).collect();
+                let (mean, sd) = mean_sd(&column);
+                (mean, sd / (n as f64).sqrt())
+            })
+            .unzip();
+        (mean, se, n)
+    })
+}
+
+/// The Markdown table; with copies in `all`, their mean ± standard error and a verdict.
+pub fn table(all: &[RunResult]) -> String {
+    let base = study_runs(all);
+    let mut t = Table::new(&[
+        "finding (section)",
+        "thesis (quote)",
+        "ours (the study's runs)",
+        "ours over perturbed copies (mean ± SE)",
+        "verdict",
+    ]);
+    for f in findings() {
+        let ours = (f.values)(&base).map_or("– (runs missing)".into(), |v| {
+            format!("{}{}", format(f.shape, &v, None), (f.note)(&base))
+        });
+        let (copies, verdict) = match over_copies(all, &f) {
+            None => (
+                "not run yet (`dem slopes --uncertainty`)".to_string(),
+                "–".to_string(),
+            ),
+            Some((mean, se, n)) => (
+                format!("{} ({n} copies)", format(f.shape, &mean, Some(&se))),
+                verdict(&f.thesis, &mean, &se).to_string(),
+            ),
+        };
+        t.row(vec![f.name.into(), f.quote, ours, copies, verdict]);
+    }
+    t.render()
+}
+
+fn best_patterns(all: &[RunResult], a: &[&RunResult], b: &[&RunResult]) -> String {
+    let out: Vec<String> = [a, b]
+        .into_iter()
+        .filter_map(|runs| Some((runs.first()?.spec.h, most_reducing(all, runs))))
+        .flat_map(|(h, best)| {
+            best.into_iter()
+                .map(move |(p, pat, c)| format!("{p} H={h}: {} ({c:.0} %)", pat.label()))
+        })
+        .collect();
+    if out.is_empty() {
+        "–".into()
+    } else {
+        out.join("; ")
+    }
+}
+
+/// A synthetic identical-envelope study at H = 3.2 for tests, built on a stored run: the three
+/// packings (index k: 8.6, 12.9, 16.3 deg) with `patterns`, `<dS>` in m from `ds(seed, k,
+/// slope, pattern)` (`None`: the run left out); seed 0 is the study's run, seeds 1..=5 its
+/// copies ([`uncertainty_copy`]).
+#[cfg(test)]
+pub(super) fn synthetic_envelope_study(
+    patterns: &[Pattern],
+    ds: impl Fn(u64, usize, f64, Pattern) -> Option<f64>,
+) -> Vec<RunResult> {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../slopes/runs/identical-envelope_packing_j_none_H3.2.json"
+    );
+    let text = std::fs::read_to_string(path).expect("a stored run");
+    let template: RunResult = serde_json::from_str(&text).expect("a run result");
+    let mut all = Vec::new();
+    for seed in 0..=UNCERTAINTY_COPIES {
+        for (k, (packing, slope)) in [
+            ("packing_j_bf057", 8.6),
+            ("packing_j_bf025", 12.9),
+            ("packing_j", 16.3),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            for &pattern in patterns {
+                let Some(value) = ds(seed, k, slope, pattern) else {
+                    continue;
+                };
+                let mut r = template.clone();
+                r.spec.packing = packing.into();
+                r.spec.pattern = pattern;
+                r.slope_deg = slope;
+                r.ds_time_avg = value;
+                if seed > 0 {
+                    r.spec = uncertainty_copy(&r.spec, seed);
+                }
+                all.push(r);
+            }
+        }
+    }
+    all
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Three unreinforced runs on the line Delta-S = 0.52 x slope (cm, deg), the thesis's
+    /// H = 3.2 fit, with five copies each scattered by +-1 %; `missing_copy` (seed, packing)
+    /// leaves one copy out.
+    fn study(missing_copy: Option<(u64, usize)>) -> Vec<RunResult> {
+        synthetic_envelope_study(&[Pattern::None], |seed, k, slope, _| {
+            let scatter = 1.0 + 0.01 * (((seed * 7 + k as u64 * 3) % 5) as f64 - 2.0) / 2.0;
+            (missing_copy != Some((seed, k)))
+                .then_some(0.0052 * slope * if seed == 0 { 1.0 } else { scatter })
+        })
+    }
+
+    #[test]
+    fn findings_carry_the_copies_mean_and_standard_error_and_a_verdict() {
+        let table = table(&study(None));
+        let row = table
+            .lines()
+            .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))
+            .expect("the H = 3.2 fit row");
+        assert!(row.contains("0.520 x slope (fit through 0)"), "{row}");
+        assert!(
+            row.contains("(5 copies)") && row.contains("agrees within 2 SE"),
+            "{row}"
+        );
+        let other = table
+            .lines()
+            .find(|l| l.contains("Fig. 5-31"))
+            .expect("the H = 4.0 change row");
+        assert!(
+            other.contains("– (runs missing)") && other.contains("not run"),
+            "{other}"
+        );
+        // A realisation that lacks one run's copy is left out, not computed on two runs.
+        let partial = super::table(&study(Some((3, 1))));
+        assert!(partial.contains("(4 copies)"), "{partial}");
+    }
+
+    #[test]
+    fn verdicts_compare_means_with_twice_their_standard_error() {
+        assert_eq!(verdict(&[0.5], &[0.6], &[0.06]), "agrees within 2 SE");
+        assert_eq!(
+            verdict(&[0.5], &[0.8], &[0.06]),
+            "same sign, differs in size"
+        );
+        assert_eq!(
+            verdict(&[-10.0, -65.0], &[5.0, -40.0], &[1.0, 2.0]),
+            "contradicts (a sign differs)"
+        );
+    }
+}
