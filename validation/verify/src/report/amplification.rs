@@ -1,9 +1,9 @@
 //! Section: the per-mode amplification of the three dashpot methods against the exact flow
 //! ([`dem_oracles::amplification`]).
 
-use super::Section;
 use dem_oracles::amplification::{exact_moduli, DashpotMethod, METHODS};
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 use dem_pages::plot::{Legend, LinePlot, Scale, Series, Style};
 
 /// The study's contact mode: a pair of 5 mm disks (sphere mass, Table 4-1: K_n = 200 N/m,

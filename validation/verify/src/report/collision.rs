@@ -1,10 +1,10 @@
 //! Section: the two-disk collision: restitution, duration, momentum and energy.
 
-use super::Section;
 use crate::cases::CaseOptions;
 use crate::compare::collision::{measure, oracle};
 use dem_oracles::collision::ContactModel;
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 
 /// The beta values of the thesis's collision figures plus the critical value for sphere mass.
 pub fn betas() -> Vec<f64> {

@@ -1,10 +1,10 @@
 //! Section: a column of five disks of different radii settled on a floor, static overlaps
 //! against the chain's closed form ([`dem_oracles::column`]; issue 12, item 4(b)).
 
-use super::Section;
 use crate::cases::column::{material, oracle, overlaps, simulation, thesis_limit, RADII, T_END};
 use dem_kernel::{Damping, SchemeOptions};
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 
 /// The schemes of the section with their steps: the study's (L-stable dashpots) and its
 /// trapezoidal variant at dt = 1e-4 s, the thesis scheme at half its predicted limit.

@@ -1,11 +1,11 @@
 //! Section: observed orders of accuracy against the continuous oracles.
 
-use super::Section;
 use crate::cases::CaseOptions;
 use crate::compare::{collision, wall as wall_cmp};
 use dem_kernel::{Damping, SchemeOptions, StartVelocity};
 use dem_pages::fit::{observed_order, OrderFit};
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 use dem_pages::plot::{LinePlot, Scale, Series};
 
 /// The dt values of the convergence study: 1e-4 / 2^k, k = 0..7.

@@ -1,11 +1,11 @@
 //! Section: the kernel computes the scheme it claims (kernel vs the exact discrete solution).
 
-use super::Section;
 use crate::cases::{collision, wall, CaseOptions};
 use crate::compare::discrete::{
     collision_agreement, roundoff_bounds, wall_agreement, DiscreteAgreement,
 };
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 
 fn row(t: &mut Table, case: String, a: &DiscreteAgreement, position: f64) {
     let (bx, bu) = roundoff_bounds(a.steps, position, a.max_overlap);

@@ -4,7 +4,6 @@
 //! `quoted` marks the thesis's own) and the test that checks it. The validation page keeps a
 //! short section that points here ([`pointer`]).
 
-use super::Section;
 use crate::cases::CaseOptions;
 use crate::compare::collision::{measure, oracle};
 use crate::report::figures::metric::thesis_percent;
@@ -15,6 +14,7 @@ use dem_oracles::damped::DampedOscillator;
 use dem_oracles::derived::{critical_beta, natural_frequency};
 use dem_oracles::thesis_quotes::{self as q, lines as l, printed, Line};
 use dem_pages::markdown::sig;
+use dem_pages::page::Section;
 
 /// Where the tests named without a path live.
 const QUOTES_TESTS: &str = "oracles/src/thesis_quotes.rs";

@@ -1,10 +1,10 @@
 //! Section: observed orders where friction acts ([`crate::cases::friction`]; issue 12, item 3).
 
-use super::Section;
 use crate::cases::friction::FrictionCase;
 use dem_kernel::SchemeOptions;
 use dem_pages::fit::observed_order;
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 use rayon::prelude::*;
 
 /// The step ladder: 1e-4 s halved six times.

@@ -1,12 +1,12 @@
 //! Section: free vibrations of a settled Table 4-1 packing against its linearised cycle
 //! ([`crate::cases::modes`], [`crate::stability::linearised`]; issue 12, item 4(a)).
 
-use super::Section;
 use crate::cases::modes::{Kick, PackingModes, Response, DURATION};
 use crate::stability::linearised::spectral_radius;
 use dem_kernel::{Damping, SchemeOptions};
 use dem_oracles::amplification::DashpotMethod;
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 use rayon::prelude::*;
 
 /// Columns and rows of the packing (24 disks, 72 degrees of freedom).

@@ -1,8 +1,8 @@
 //! Section: the restitution map, beta from 1e-4 to 10 s against dt from 1e-6 to 1e-3 s.
 
-use super::Section;
 use crate::sweep::restitution::{map, omega, schemes, Cell, DTS};
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 use dem_pages::plot::{LinePlot, Scale, Series, Style};
 
 /// The accuracy the issue asks of the study's scheme, absolute in e.

@@ -5,7 +5,6 @@
 //! tested); the times are measured (median of [`REPEATS`] runs of the bare kernel loop), vary
 //! from run to run, and are stored ([`dem_pages::timing`]) so that the page does not.
 
-use super::Section;
 use crate::cases::CaseOptions;
 use crate::sweep::grid::dts;
 use crate::sweep::runner::{median_time, Scene};
@@ -13,6 +12,7 @@ use crate::sweep::schemes::{variants, Scheme};
 use crate::sweep::{collision, wall};
 use dem_kernel::MassModel;
 use dem_pages::markdown::{sig, Table};
+use dem_pages::page::Section;
 use dem_pages::plot::{Legend, LinePlot, Scale, Series, Style};
 use dem_pages::timing;
 
