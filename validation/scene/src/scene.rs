@@ -8,6 +8,7 @@ mod error;
 mod file;
 mod material;
 mod overlap;
+mod pair;
 mod placement;
 mod saved;
 mod settle_table;
@@ -27,11 +28,12 @@ use dem_kernel::{
 use crate::packing::HorizontalBodyForce;
 
 pub use error::SceneError;
-pub use file::{Scheme, SlidingSplit};
+pub use file::SlidingSplit;
 pub use saved::FORMAT_VERSION;
 pub use settle_table::Settle;
 pub use slope_table::{DeltaSOver, PatternName, SlopeTable, SurfaceRuleName};
 pub use stability::{advice, Advice};
+pub use time::Scheme;
 
 /// A validated scene: everything a run needs, in SI units.
 #[derive(Clone, Debug)]

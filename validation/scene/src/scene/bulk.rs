@@ -14,7 +14,8 @@
 //! parser's. Decimal numbers are parsed by Rust's correctly rounded `str::parse`, as the TOML
 //! parser does, so both paths give the same bits (checked in the tests).
 
-use super::file::{ContactFile, Pair, ParticleFile};
+use super::file::{ContactFile, ParticleFile};
+use super::pair::Pair;
 
 /// A file split for the fast path: the text the TOML parser still reads, and the entries.
 #[derive(Default)]

@@ -4,7 +4,7 @@ use std::fmt;
 
 use dem_kernel::Vec2;
 
-use super::file::Pair;
+use super::pair::Pair;
 
 /// A rejected scene file. The message names the key (`material.kn`) or the particle
 /// (`particles[3].r`) concerned.

@@ -2,8 +2,10 @@
 //! ("Scene file (TOML)"). Every table rejects unknown keys; optional keys are `Option`s so the
 //! validator can tell "given" from "defaulted" (and warn about keys that have no effect).
 
-use dem_kernel::{Damping, HistoryUpdate, Named, Onset, StartVelocity};
 use serde::{Deserialize, Deserializer, Serialize};
+
+use super::pair::Pair;
+use super::time::TimeFile;
 
 /// The whole file. Only `particles` is required.
 #[derive(Debug, Deserialize)]
@@ -43,35 +45,6 @@ pub(super) struct MaterialFile {
     pub mass_model: Option<MassModelName>,
     pub thickness: Option<f64>,
     pub sliding: Option<SlidingSplit>,
-}
-
-/// `[time]`.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(super) struct TimeFile {
-    pub dt: Option<f64>,
-    pub t_end: Option<f64>,
-    pub output_every: Option<f64>,
-    pub scheme: Option<Scheme>,
-    #[serde(default, deserialize_with = "named")]
-    pub start: Option<StartVelocity>,
-    #[serde(default, deserialize_with = "named")]
-    pub tangential_history: Option<HistoryUpdate>,
-    #[serde(default, deserialize_with = "named")]
-    pub onset: Option<Onset>,
-    #[serde(default, deserialize_with = "named")]
-    pub damping: Option<Damping>,
-}
-
-/// A kernel scheme option read by its name ([`Named`]); any other text is serde's "unknown
-/// variant" error, which lists the names.
-fn named<'de, D: Deserializer<'de>, T: Named>(d: D) -> Result<Option<T>, D::Error> {
-    let Some(text) = Option::<String>::deserialize(d)? else {
-        return Ok(None);
-    };
-    T::from_name(&text)
-        .map(Some)
-        .ok_or_else(|| serde::de::Error::unknown_variant(&text, T::NAMES))
 }
 
 /// One `[[walls]]` entry.
@@ -156,43 +129,6 @@ impl<'de> Deserialize<'de> for OptionalIndex {
     }
 }
 
-/// A 2-vector as written, unchecked, so that the validator ([`super::error::Key::vector`])
-/// can name the key when the length or an element is wrong. (Serde's `[f64; 2]` reads the
-/// first two elements and silently drops the rest.) Its `Debug` shows the TOML values, the
-/// same for either form.
-pub(super) enum Pair {
-    /// Two finite numbers written as plain decimal floats, as the packing-file reader takes
-    /// them ([`super::bulk`]; any other form goes to the TOML parser). 16 bytes in place of two
-    /// TOML values on the heap (about 100 bytes more per contact of a packing).
-    Plain([f64; 2]),
-    /// The TOML array's values.
-    Values(Vec<toml::Value>),
-}
-
-impl Pair {
-    /// The values as TOML values (a [`Pair::Plain`]'s as the TOML parser reads them).
-    pub fn values(&self) -> std::borrow::Cow<'_, [toml::Value]> {
-        match self {
-            Pair::Plain(xy) => {
-                std::borrow::Cow::Owned(xy.iter().map(|&x| toml::Value::Float(x)).collect())
-            }
-            Pair::Values(values) => std::borrow::Cow::Borrowed(values),
-        }
-    }
-}
-
-impl std::fmt::Debug for Pair {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_tuple("Pair").field(&self.values()).finish()
-    }
-}
-
-impl<'de> Deserialize<'de> for Pair {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        Vec::deserialize(deserializer).map(Pair::Values)
-    }
-}
-
 /// `material.mass_model`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -223,17 +159,4 @@ impl SlidingSplit {
     pub fn spring() -> Self {
         SlidingSplit::Spring
     }
-}
-
-/// `time.scheme`: the time-integration scheme.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Scheme {
-    /// The central-difference cycle of thesis section 3.7 as the thesis reads: defaults
-    /// `start = "thesis"`, `onset = "increment"`, `damping = "lagged"`.
-    #[default]
-    Thesis,
-    /// The same cycle with every first-order ingredient removed: defaults
-    /// `start = "half_step"`, `onset = "overlap"`, `damping = "implicit"`.
-    SecondOrder,
 }

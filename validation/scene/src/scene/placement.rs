@@ -8,9 +8,10 @@
 use serde::de::{self, Deserialize, Deserializer, Visitor};
 
 use super::error::{line_column, SceneError};
-use super::file::{ContactFile, MaterialFile, ParticleFile, SceneFile, TimeFile, WallFile};
+use super::file::{ContactFile, MaterialFile, ParticleFile, SceneFile, WallFile};
 use super::settle_table::{BodyForceFile, SettleFile};
 use super::slope_table::SlopeTable;
+use super::time::TimeFile;
 
 /// A table of the scene file and the keys it accepts.
 pub(super) struct Place {

@@ -171,7 +171,7 @@ fn saved_contact(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::file::Pair;
+    use crate::scene::pair::Pair;
 
     fn pair(i: usize, j: usize) -> ContactFile {
         ContactFile {

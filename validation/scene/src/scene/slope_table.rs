@@ -10,7 +10,7 @@ use dem_kernel::{Vec2, Wall};
 use serde::Deserialize;
 
 use super::error::{Key, SceneError};
-use super::file::TimeFile;
+use super::time::TimeFile;
 
 /// `slope.surface_rule`: how the surface particles that feel the drag are chosen (thesis 5.2.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]

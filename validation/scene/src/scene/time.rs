@@ -1,12 +1,53 @@
-//! `[time]`: the time step, the run length and the output interval as whole numbers of steps,
-//! and the scheme options.
+//! `[time]` as written ([`TimeFile`], the scheme by its name, [`Scheme`]) and validated: the
+//! time step, the run length and the output interval as whole numbers of steps, and the scheme
+//! options.
 
-use dem_kernel::StepsError;
+use dem_kernel::{Damping, HistoryUpdate, Named, Onset, StartVelocity, StepsError};
+use serde::{Deserialize, Deserializer, Serialize};
 
 use super::error::{Key, SceneError};
-use dem_kernel::{Damping, HistoryUpdate, Onset, StartVelocity};
 
-use super::file::{Scheme, TimeFile};
+/// `[time]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct TimeFile {
+    pub dt: Option<f64>,
+    pub t_end: Option<f64>,
+    pub output_every: Option<f64>,
+    pub scheme: Option<Scheme>,
+    #[serde(default, deserialize_with = "named")]
+    pub start: Option<StartVelocity>,
+    #[serde(default, deserialize_with = "named")]
+    pub tangential_history: Option<HistoryUpdate>,
+    #[serde(default, deserialize_with = "named")]
+    pub onset: Option<Onset>,
+    #[serde(default, deserialize_with = "named")]
+    pub damping: Option<Damping>,
+}
+
+/// A kernel scheme option read by its name ([`Named`]); any other text is serde's "unknown
+/// variant" error, which lists the names.
+fn named<'de, D: Deserializer<'de>, T: Named>(d: D) -> Result<Option<T>, D::Error> {
+    let Some(text) = Option::<String>::deserialize(d)? else {
+        return Ok(None);
+    };
+    T::from_name(&text)
+        .map(Some)
+        .ok_or_else(|| serde::de::Error::unknown_variant(&text, T::NAMES))
+}
+
+/// `time.scheme`: the time-integration scheme.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Scheme {
+    /// The central-difference cycle of thesis section 3.7 as the thesis reads: defaults
+    /// `start = "thesis"`, `onset = "increment"`, `damping = "lagged"`.
+    #[default]
+    Thesis,
+    /// The same cycle with every first-order ingredient removed: defaults
+    /// `start = "half_step"`, `onset = "overlap"`, `damping = "implicit"`.
+    SecondOrder,
+}
 
 /// The validated `[time]` table.
 #[derive(Clone, Copy, Debug, PartialEq)]
