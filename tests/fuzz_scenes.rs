@@ -215,7 +215,10 @@ fn answer(text: &str) -> bool {
             let p = predict_scene(&scene);
             // Zero only where a stiffness overflows the eigenproblem (K near f64::MAX).
             assert!(p.max_dt >= 0.0, "{text}\n{p:?}");
-            assert!(scene.suggested_dt() >= 0.0, "{text}");
+            assert!(
+                dem_scene::limits::predict_scene(&scene).suggested_dt() >= 0.0,
+                "{text}"
+            );
             true
         }
         Err(SceneError::Syntax(m)) => {

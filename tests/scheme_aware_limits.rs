@@ -180,8 +180,9 @@ fn a_physical_overlap_is_reported_as_such_with_no_dt_advice() {
 /// default split the same stop suggests a dt.
 #[test]
 fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
+    use dem_scene::limits::advice;
     use dem_scene::limits::predict_scene;
-    use dem_scene::scene::{advice, Scene};
+    use dem_scene::scene::Scene;
     let base = fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/wall_settling.toml"),
     )
@@ -200,7 +201,10 @@ fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
     assert!(a.cause.unwrap().contains("sliding = \"spring\""));
     let dissipative = Scene::from_toml_str(&base).unwrap();
     let a = advice(&dissipative, &predict_scene(&dissipative), &failure);
-    assert_eq!(a.suggested_dt, Some(dissipative.suggested_dt()));
+    assert_eq!(
+        a.suggested_dt,
+        Some(predict_scene(&dissipative).suggested_dt())
+    );
     assert_eq!(a.cause, None);
 }
 

@@ -194,7 +194,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     match outcome.failure {
         None => Ok(()),
         Some(failure) => {
-            let advice = dem_scene::scene::advice(&scene, &prediction, &failure);
+            let advice = dem_scene::limits::advice(&scene, &prediction, &failure);
             let what_to_do = match (advice.suggested_dt, advice.cause) {
                 (Some(dt), _) => format!("suggested dt = {dt} s"),
                 (None, Some(cause)) => cause,

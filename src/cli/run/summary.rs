@@ -2,9 +2,10 @@
 //! `wall_clock_s` and `peak_rss_bytes`, is the same from run to run and for any `--threads`.
 
 use dem_kernel::{Failure, MassModel, Named};
+use dem_scene::limits::advice;
 use dem_scene::limits::Prediction;
 use dem_scene::run::{output_time, Outcome};
-use dem_scene::scene::{advice, Scene, Scheme, SlidingSplit};
+use dem_scene::scene::{Scene, Scheme, SlidingSplit};
 use serde::Serialize;
 
 /// What contacts present at t = 0 start with (DESIGN.md, "Contacts").
@@ -68,7 +69,7 @@ struct SettleSummary {
 }
 
 /// Where and why a run stopped, with a time step to retry with (`null` when the cause is not
-/// the time step, and `cause` says what it is: `dem_scene::scene::advice`).
+/// the time step, and `cause` says what it is: `dem_scene::limits::advice`).
 #[derive(Serialize)]
 struct FailureSummary {
     reason: &'static str,

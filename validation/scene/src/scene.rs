@@ -13,7 +13,6 @@ mod placement;
 mod saved;
 mod settle_table;
 mod slope_table;
-mod stability;
 #[cfg(test)]
 mod strict_tests;
 #[cfg(test)]
@@ -32,7 +31,6 @@ pub use file::SlidingSplit;
 pub use saved::FORMAT_VERSION;
 pub use settle_table::Settle;
 pub use slope_table::{DeltaSOver, PatternName, SlopeTable, SurfaceRuleName};
-pub use stability::{advice, Advice};
 pub use time::Scheme;
 
 /// A validated scene: everything a run needs, in SI units.
@@ -310,11 +308,5 @@ impl Scene {
             friction: m.kt > 0.0 && (m.friction_angle_deg > 0.0 || m.cohesion > 0.0),
             dissipative: self.sliding == SlidingSplit::Dissipative,
         }
-    }
-
-    /// The time step to retry an unstable run with, s: half the predicted stable limit (see the
-    /// `stability` module). Reported with a run that went unstable.
-    pub fn suggested_dt(&self) -> f64 {
-        stability::suggested_dt(self)
     }
 }

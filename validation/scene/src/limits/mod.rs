@@ -5,12 +5,16 @@
 //! * [`network`] — `M`, `K` of the contact network and its modes (faer).
 //! * [`predict`] — the scene's predicted limit (what `dem check` prints).
 //! * [`guard`] — the energy-growth guard of a run.
+//! * [`advice`] — what to do about a failed run: the time step to retry with, or the cause
+//!   when it is not the step.
 //!
 //! The measured limits and the stability page are in [`dem_verify::stability`].
 
+pub mod advice;
 pub mod closed_form;
 pub mod guard;
 pub mod network;
 pub mod predict;
 
+pub use advice::{advice, Advice};
 pub use predict::{predict_scene, Prediction, SAFETY_FACTOR};

@@ -4,6 +4,7 @@
 
 use super::placement::places;
 use super::*;
+use crate::limits::predict_scene;
 
 fn err(text: &str) -> String {
     Scene::from_toml_str(text).unwrap_err().to_string()
@@ -316,5 +317,5 @@ fn an_extremely_over_damped_contact_still_suggests_a_positive_dt() {
         "{} vs {expected}",
         p.max_dt
     );
-    assert!((scene.suggested_dt() / (0.5 * expected) - 1.0).abs() < 1e-6);
+    assert!((predict_scene(&scene).suggested_dt() / (0.5 * expected) - 1.0).abs() < 1e-6);
 }

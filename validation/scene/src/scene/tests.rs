@@ -2,6 +2,7 @@
 //! property test that mutated scene files never panic the parser.
 
 use super::*;
+use crate::limits::predict_scene;
 use dem_kernel::{MassModel, Material, Vec2};
 use proptest::prelude::*;
 
@@ -312,17 +313,17 @@ fn suggested_dt_is_the_halved_spring_limit_without_damping() {
     let resting = one_particle(&undamped).replace("y = 0.01", "y = 0.0075");
     let scene = Scene::from_toml_str(&resting).unwrap();
     let m = scene.setup().particles.mass[0];
-    assert!((scene.suggested_dt() - (m / 200.0).sqrt()).abs() < 1e-15);
+    assert!((predict_scene(&scene).suggested_dt() - (m / 200.0).sqrt()).abs() < 1e-15);
     let damped =
         Scene::from_toml_str(&one_particle(floor).replace("y = 0.01", "y = 0.0075")).unwrap();
-    assert!(damped.suggested_dt() < scene.suggested_dt());
+    assert!(predict_scene(&damped).suggested_dt() < predict_scene(&scene).suggested_dt());
     // 2.5 mm above the floor it lands at v = sqrt(2 g 2.5e-3): the impact bound r/(4 v),
     // halved, is below the spring's halved limit and binds.
     let falling = Scene::from_toml_str(&one_particle(&undamped)).unwrap();
     let v = (2.0f64 * 9.81 * 0.0025).sqrt();
     let impact = 0.5 * 0.0075 / (4.0 * v);
-    assert!(impact < scene.suggested_dt());
-    assert!((falling.suggested_dt() - impact).abs() < 1e-12 * impact);
+    assert!(impact < predict_scene(&scene).suggested_dt());
+    assert!((predict_scene(&falling).suggested_dt() - impact).abs() < 1e-12 * impact);
 }
 
 /// One random edit of a scene text.

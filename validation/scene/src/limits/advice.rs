@@ -1,14 +1,13 @@
 //! The time step suggested with a failed run (`summary.json`'s `suggested_dt`): the predicted
-//! stable limit of the scene ([`crate::limits::predict_scene`]: the top mode of the contact
-//! network present at t = 0, or a single contact of the lightest disks) times the safety factor
-//! [`crate::limits::SAFETY_FACTOR`] = 1/2, and at most half the global-damping accuracy
-//! limit `2/alpha`.
+//! stable limit of the scene ([`super::predict_scene`]: the top mode of the contact network
+//! present at t = 0, or a single contact of the lightest disks) times the safety factor
+//! [`super::SAFETY_FACTOR`] = 1/2, and at most half the global-damping accuracy limit
+//! `2/alpha` ([`super::Prediction::suggested_dt`]).
 //!
 //! It replaces the rule of thumb `0.5 * 2 sqrt(m_min / k_n) / (sqrt(1 + zeta^2) + zeta)` (that
 //! is, `... * (sqrt(1 + zeta^2) - zeta)` without its cancellation) for the lightest disk on one
 //! contact, which ignores the stiffer network of a packing (a disk pressed from several sides:
 //! `omega^2` up to about 4x) and rotation.
-
 //!
 //! Not every failure is the time step's: [`advice`] names the two causes a smaller dt does not
 //! cure, and gives no dt with them.
@@ -16,13 +15,8 @@
 use dem_kernel::guard::MAX_OVERLAP_FRACTION;
 use dem_kernel::Failure;
 
-use super::{Scene, SlidingSplit};
-use crate::limits::{predict_scene, Prediction};
-
-/// The suggested time step for `scene`, s (module doc).
-pub(super) fn suggested_dt(scene: &Scene) -> f64 {
-    predict_scene(scene).suggested_dt()
-}
+use super::Prediction;
+use crate::scene::{Scene, SlidingSplit};
 
 /// What to do about a failed run.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,7 +34,7 @@ pub struct Advice {
 /// - energy growth under `sliding = "spring"`: the Cundall-Strack split creates stored energy
 ///   when a dominant dashpot carries a contact over the limit, and a smaller dt fails sooner
 ///   (measured on the stability page), so the split, not the step, is the cause;
-/// - otherwise the suggested dt of `prediction`, the scene's [`predict_scene`] at t = 0.
+/// - otherwise the suggested dt of `prediction`, the scene's [`super::predict_scene`] at t = 0.
 ///
 /// Of the scene it reads only what a run leaves as it was: the material, gravity, the
 /// sliding split and the failed particle's radius and mass (so a scene whose particles a run
