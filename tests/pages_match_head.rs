@@ -23,7 +23,7 @@ use dem_pages::page::{same_but_revision, Page, Provenance};
 use dem_pages::timing;
 use dem_scene::packing::{file, PackingState};
 use dem_scene::slope::RunResult;
-use dem_study::slope::{page, study};
+use dem_study::slope::{catalog, page, study};
 use dem_verify::report::{errata_page, validation_page};
 
 fn root() -> PathBuf {
@@ -82,7 +82,7 @@ fn report_pages_are_what_head_generates() {
 /// The study's packings and the ablation reruns' own (the disk-mass packings of
 /// `packings-disk/`), as `dem slopes` loads them.
 fn study_packings() -> BTreeMap<String, PackingState> {
-    study::needed_packings(&study::every_run(false))
+    study::needed_packings(&catalog::every_run(false))
         .into_iter()
         .map(|n| {
             let path = dem_study::packing::study::packing_file(&root().join("packings"), &n);
@@ -97,7 +97,7 @@ fn study_page_is_what_its_stored_runs_render() {
     let specs = study::runs(false);
     let packings = study_packings();
     let runs = root().join("slopes");
-    let results = study::collect_with_copies(&specs, &packings, std::slice::from_ref(&runs))
+    let results = catalog::collect_with_copies(&specs, &packings, std::slice::from_ref(&runs))
         .unwrap_or_else(|e| {
             panic!("slopes/runs/ is not what HEAD would reuse ({e}): run `dem slopes`")
         });

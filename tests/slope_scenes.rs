@@ -304,7 +304,7 @@ fn every_study_run_round_trips_through_its_scene() {
     use dem_scene::packing::file;
     use dem_scene::scene::Scene;
     use dem_scene::slope::scene::{scene_text, spec_of};
-    use dem_study::slope::study::every_run;
+    use dem_study::slope::catalog::every_run;
     let text =
         fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("packings/packing_a.toml"))
             .unwrap();

@@ -126,7 +126,7 @@ impl Args {
 /// read from `packings/`. An existing FILE is replaced only with `--force`; the file is
 /// written whole or not at all.
 fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError> {
-    let specs = dem_study::slope::study::every_run(quick);
+    let specs = dem_study::slope::catalog::every_run(quick);
     let Some(spec) = specs.iter().find(|s| s.id == id) else {
         return Err(CliError::bad_input(format!(
             "--scene {id}: no such run in the {}study (ids are the `id` column of \

@@ -22,7 +22,7 @@ use dem_scene::packing::PackingState;
 use dem_scene::scene::SlidingSplit;
 use dem_scene::slope::RunSpec;
 use dem_study::packing::study as packing_study;
-use dem_study::slope::{ablation, ensemble as check, page, study};
+use dem_study::slope::{ablation, catalog, ensemble as check, page, study};
 
 use super::error::CliError;
 use super::report::{revision, write_page};
@@ -144,7 +144,7 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     } else {
         a.merge.clone()
     };
-    let results = study::collect_with_copies(&specs, &packings, &dirs)
+    let results = catalog::collect_with_copies(&specs, &packings, &dirs)
         .map_err(|e| CliError::bad_input(format!("slopes: {e}")))?;
     let mut command = String::from("cargo run --release -- slopes");
     if a.quick {

@@ -16,6 +16,7 @@ use super::findings::{findings, format, over_copies, study_runs, Finding};
 use crate::packing::design;
 use crate::packing::study::{DISK_SUFFIX, GRAVITY};
 use crate::slope::ensemble::DT_THESIS;
+use crate::slope::study::{is_rerun, ABLATION_PREFIX};
 use dem_pages::markdown::Table;
 use dem_scene::scene::SlidingSplit;
 use dem_scene::slope::pattern::Pattern;
@@ -26,9 +27,6 @@ use dem_scene::slope::surface::SurfaceRule;
 pub const SET: &str = "identical-envelope";
 /// The sets with breakable springs, which the breaking-speed ablations rerun.
 const BREAKABLE_SETS: &[&str] = &["random", "identical-linear"];
-/// Prefix of an ablation rerun's set name (`ablation-<name>`) and suffix of its id
-/// (`<id>_ablation-<name>`), so no table of the study's own runs takes it for one.
-pub const PREFIX: &str = "ablation-";
 
 /// The silent choices of the page's list that have no column, and why; the mass-model
 /// figures behind the `disk-mass` column's thickness, from [`mass_readings`].
@@ -71,7 +69,7 @@ fn resettled(all: &[RunResult]) -> String {
         v.dedup_by(|a, b| a.0 == b.0);
         v
     };
-    let disk = slopes(&format!("{PREFIX}disk-mass"));
+    let disk = slopes(&format!("{ABLATION_PREFIX}disk-mass"));
     let study = slopes(SET);
     let pairs: Vec<String> = disk
         .iter()
@@ -184,7 +182,7 @@ impl Ablation {
     /// part (and measure parts) reads that part's reruns instead of making them again.
     fn set(&self) -> String {
         let names: Vec<&str> = self.alterations().iter().map(|a| a.0).collect();
-        format!("{PREFIX}{}", names.join("+"))
+        format!("{ABLATION_PREFIX}{}", names.join("+"))
     }
 
     /// Whether the alternative needs runs of its own.
@@ -399,11 +397,6 @@ pub fn reruns(specs: &[RunSpec], names: &[String]) -> Vec<RunSpec> {
         }
     }
     out
-}
-
-/// Whether `spec` is an ablation rerun rather than a run of the study.
-pub fn is_rerun(spec: &RunSpec) -> bool {
-    spec.set.starts_with(PREFIX)
 }
 
 /// The study's runs of `all` with the alternative of `ab`: each run it changes replaced by its

@@ -231,54 +231,26 @@ pub fn uncertainty_copies(specs: &[RunSpec], sets: &[String]) -> Vec<Vec<RunSpec
         .collect()
 }
 
-/// Every run the study makes: its own runs, the uncertainty copies of every set and the
-/// ablation reruns (what `dem slopes --scene ID` can export).
-pub fn every_run(quick: bool) -> Vec<RunSpec> {
-    let own = runs(quick);
-    let mut all = own.clone();
-    all.extend(uncertainty_copies(&own, &[]).into_iter().flatten());
-    all.extend(super::ablation::reruns(&own, &[]));
-    all
-}
-
 /// Whether `spec` is an uncertainty copy ([`uncertainty_copy`]) rather than a run of the
 /// study itself (the dt-check's perturbed copies are the study's own).
 pub fn is_uncertainty_copy(spec: &RunSpec) -> bool {
     spec.set != DT_CHECK_SET && spec.perturbation.is_some()
 }
 
-/// Whether `spec` is a run of the study itself: neither an uncertainty copy nor an ablation
-/// rerun ([`super::ablation::is_rerun`]).
-pub fn is_study_run(spec: &RunSpec) -> bool {
-    !is_uncertainty_copy(spec) && !super::ablation::is_rerun(spec)
+/// Prefix of an ablation rerun's set name (`ablation-<name>`) and suffix of its id
+/// (`<id>_ablation-<name>`, [`super::ablation`]), so no table of the study's own runs takes it
+/// for one.
+pub const ABLATION_PREFIX: &str = "ablation-";
+
+/// Whether `spec` is an ablation rerun rather than a run of the study.
+pub fn is_rerun(spec: &RunSpec) -> bool {
+    spec.set.starts_with(ABLATION_PREFIX)
 }
 
-/// What the study page shows: the finished results of `specs` ([`collect`]: all must be
-/// there) and the uncertainty copies and ablation reruns ([`super::ablation::reruns`]) of them
-/// present in any of `dirs`, which the page shows as far as they have run (a rerun on a
-/// packing of its own that is not loaded, the disk-mass packings not made yet, counts as not
-/// run).
-pub fn collect_with_copies(
-    specs: &[RunSpec],
-    packings: &BTreeMap<String, PackingState>,
-    dirs: &[PathBuf],
-) -> Result<Vec<RunResult>, String> {
-    let mut out = collect(specs, packings, dirs)?;
-    let mut copies: Vec<RunSpec> = uncertainty_copies(specs, &[])
-        .into_iter()
-        .flatten()
-        .collect();
-    copies.extend(
-        super::ablation::reruns(specs, &[])
-            .into_iter()
-            .filter(|r| packings.contains_key(&r.packing)),
-    );
-    out.extend(
-        keyed(&copies, packings)?
-            .into_iter()
-            .filter_map(|(s, _, key)| dirs.iter().find_map(|d| read_result(d, s, key))),
-    );
-    Ok(out)
+/// Whether `spec` is a run of the study itself: neither an uncertainty copy nor an ablation
+/// rerun ([`is_rerun`]).
+pub fn is_study_run(spec: &RunSpec) -> bool {
+    !is_uncertainty_copy(spec) && !is_rerun(spec)
 }
 
 /// Parses `i/n` (1 <= i <= n).
@@ -330,7 +302,7 @@ pub fn read_result(dir: &Path, spec: &RunSpec, key: u64) -> Option<RunResult> {
 }
 
 /// The packing of each spec (an error names a spec whose packing is not loaded) and its key.
-fn keyed<'a>(
+pub(super) fn keyed<'a>(
     specs: &'a [RunSpec],
     packings: &'a BTreeMap<String, PackingState>,
 ) -> Result<Vec<(&'a RunSpec, &'a PackingState, u64)>, String> {
