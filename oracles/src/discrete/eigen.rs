@@ -32,7 +32,7 @@
 //! `c = 0` it is `2/omega`, the undamped limit.
 
 use super::mat2::{Mat2, IDENTITY};
-use super::LinearRecurrence;
+use super::recurrence::LinearRecurrence;
 
 /// Eigenvalues of the one-step matrix `A`.
 #[derive(Clone, Copy, Debug, PartialEq)]
