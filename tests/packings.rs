@@ -9,11 +9,10 @@ use dem_kernel::{Material, NoExternal, SchemeOptions, Setup, Vec2};
 use dem_scene::packing::measure::{
     regression, surface_particles, void_ratio, GeometricContacts, Region,
 };
-use dem_scene::packing::{
-    box_walls, file, particles_at_rest, residual, settling_sim, Criterion, PackingState, Verdict,
-};
+use dem_scene::packing::{box_walls, file, particles_at_rest, settling_sim, PackingState};
 use dem_scene::run;
 use dem_scene::scene::Scene;
+use dem_scene::settle::{residual, Criterion, Verdict};
 use dem_study::packing::design::{self, Target};
 use dem_study::packing::study::settling_scene;
 use dem_study::packing::{generate, Domain, GenerationSpec, Specimen};

@@ -7,9 +7,10 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use dem_kernel::Material;
-use dem_scene::packing::{file, Criterion};
+use dem_scene::packing::file;
 use dem_scene::run;
 use dem_scene::scene::{Scene, SceneError};
+use dem_scene::settle::Criterion;
 use dem_study::packing::design;
 use dem_study::packing::study::settling_scene;
 use dem_study::packing::{generate, Domain, GenerationSpec};

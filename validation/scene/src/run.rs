@@ -23,8 +23,9 @@ use dem_kernel::{
 use crate::detection::{detector, Detection};
 use crate::limits::guard::EnergyGuard;
 use crate::limits::{predict_scene, Prediction};
-use crate::packing::{residual, HorizontalBodyForce, PackingState, Residual, Verdict};
+use crate::packing::PackingState;
 use crate::scene::Scene;
+use crate::settle::{residual, HorizontalBodyForce, Residual, Verdict};
 use crate::slope::run::{run_observed, SlopeSim, StepObserver};
 use crate::slope::scene::spec_of;
 use crate::slope::{Checkpointing, RunResult, SlopeForces};

@@ -24,7 +24,7 @@ use dem_kernel::{
     Damping, HistoryUpdate, Onset, SavedContacts, SchemeOptions, Setup, StartVelocity,
 };
 
-use crate::packing::HorizontalBodyForce;
+use crate::settle::HorizontalBodyForce;
 
 pub use error::SceneError;
 pub use file::SlidingSplit;

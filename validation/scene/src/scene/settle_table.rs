@@ -10,7 +10,7 @@ use serde::Deserialize;
 
 use super::error::{Key, SceneError};
 use super::time::whole_steps;
-use crate::packing::{Criterion, HorizontalBodyForce};
+use crate::settle::{Criterion, HorizontalBodyForce};
 
 /// `[settle]` as written.
 #[derive(Clone, Debug, Default, PartialEq, Deserialize)]

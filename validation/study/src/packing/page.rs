@@ -10,7 +10,7 @@ use crate::slope::analysis::range;
 use dem_pages::markdown::Table;
 use dem_pages::page::{Figure, Page, Provenance};
 use dem_scene::packing::measure::{percentile_diameter, VoidRatio};
-use dem_scene::packing::Criterion;
+use dem_scene::settle::Criterion;
 
 /// Thesis quote (4.1): the ten packings' slopes range from 7.6 to 16.5 degrees.
 pub const QUOTED_SLOPES_DEG: (f64, f64) = (7.6, 16.5);

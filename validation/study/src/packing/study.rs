@@ -14,13 +14,13 @@ use rayon::prelude::*;
 
 use super::design::{self, Target, BOX_WIDTH, SLOPE_RETENTION, SLOPE_TOLERANCE_DEG};
 use super::generate::Specimen;
-use dem_scene::packing::body_force::HorizontalBodyForce;
 use dem_scene::packing::file;
 use dem_scene::packing::measure::{self, GeometricContacts, Line, Region, VoidRatio};
 use dem_scene::packing::state::{box_walls, particles_at_rest, settling_sim, PackingState};
-use dem_scene::packing::{residual, Criterion, SettleError, Settled};
 use dem_scene::run;
 use dem_scene::scene::Scene;
+use dem_scene::settle::body_force::HorizontalBodyForce;
+use dem_scene::settle::{residual, Criterion, SettleError, Settled};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
