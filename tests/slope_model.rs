@@ -6,10 +6,10 @@ use std::sync::OnceLock;
 
 use dem_scene::packing::PackingState;
 use dem_scene::slope::*;
-use dem_study::slope::analysis::mean_sd;
 use dem_study::slope::page::runs_table;
 use dem_study::slope::study::{parse_shard, runs, shard};
 use dem_study::slope::{study, synthetic};
+use dem_study::stats::mean_sd;
 
 fn heap() -> &'static PackingState {
     static HEAP: OnceLock<PackingState> = OnceLock::new();

@@ -18,8 +18,9 @@ use dem_pages::markdown::{sig, Table};
 use dem_scene::packing::{file, PackingState};
 use dem_scene::slope::{Pattern, RunResult, RunSpec};
 use dem_study::packing::study as packing_study;
-use dem_study::slope::analysis::{baseline, change_vs_unreinforced, mean_sd};
+use dem_study::slope::analysis::{baseline, change_vs_unreinforced};
 use dem_study::slope::study::{self, PERTURBATION};
+use dem_study::stats::mean_sd;
 
 /// The quick packings, by name, as the `--quick` packings step writes them (TOML round trip).
 fn quick_packings() -> &'static BTreeMap<String, PackingState> {

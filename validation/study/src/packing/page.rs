@@ -6,7 +6,7 @@ use dem_oracles::thesis_quotes::{LARGEST_RADIUS, QUOTED_DEFLECTION_RATIO, TIME_S
 use super::design::{self, BOX_WIDTH, R_MAX, R_MIN, SLOPE_RETENTION, SPACING};
 use super::figures;
 use super::study::{Packing, Study, BODY_FORCES, FRAME_EVERY};
-use crate::slope::analysis::range;
+use crate::stats::range;
 use dem_pages::markdown::Table;
 use dem_pages::page::{Figure, Page, Provenance};
 use dem_scene::packing::measure::{percentile_diameter, VoidRatio};

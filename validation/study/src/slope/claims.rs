@@ -9,11 +9,9 @@
 use dem_oracles::thesis_quotes::claim_lines as lines;
 use dem_oracles::thesis_quotes::Line;
 
-use super::analysis::{
-    at_drag, change_vs_unreinforced, fit, mean_sd, most_reducing, packings_by_slope, percent,
-    rank_correlation,
-};
+use super::analysis::{at_drag, change_vs_unreinforced, most_reducing, packings_by_slope, percent};
 use super::findings::{changes, of_set, realisations, study_runs};
+use crate::stats::{fit, mean_sd, rank_correlation};
 use dem_pages::markdown::Table;
 use dem_scene::slope::pattern::Pattern;
 use dem_scene::slope::spec::RunResult;

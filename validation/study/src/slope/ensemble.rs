@@ -15,8 +15,8 @@ use std::fmt::Write;
 
 use rayon::prelude::*;
 
-use super::analysis::{mean_sd, range};
 use super::study::{DT, PERTURBATION};
+use crate::stats::{mean_sd, range};
 use dem_pages::markdown::Table;
 use dem_pages::page::{Page, Provenance, Section};
 use dem_pages::plot::{Legend, LinePlot, Scale, Series, Style};

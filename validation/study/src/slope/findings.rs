@@ -12,10 +12,9 @@
 
 use dem_oracles::thesis_quotes as q;
 
-use super::analysis::{
-    at_drag, change_vs_unreinforced, fit, fit_origin, mean_sd, most_reducing, percent, range,
-};
+use super::analysis::{at_drag, change_vs_unreinforced, most_reducing, percent};
 use super::study::{uncertainty_copy, UNCERTAINTY_COPIES};
+use crate::stats::{fit, fit_origin, mean_sd, range};
 use dem_pages::markdown::Table;
 use dem_scene::slope::pattern::Pattern;
 use dem_scene::slope::spec::RunResult;

@@ -9,9 +9,10 @@ use std::fmt::Write;
 
 use dem_oracles::thesis_quotes as q;
 
-use super::analysis::{change_vs_unreinforced, mean_sd};
+use super::analysis::change_vs_unreinforced;
 use super::study::{self, DT, DT_FACTORS};
 use super::{ablation, claims, figures, findings};
+use crate::stats::mean_sd;
 use dem_pages::markdown::Table;
 use dem_pages::page::{Figure, Page, Provenance, Section};
 use dem_scene::packing::PackingState;
