@@ -20,6 +20,7 @@ use dem_kernel::{
 
 use dem_scene::detection::{detector, Detector};
 use dem_scene::packing::box_walls;
+use dem_scene::run_loop::{self, Timed};
 use lammps::{DataDisk, DataFile};
 
 /// The composition timed: NBS behind a Verlet skin, the Coulomb law, no external forces, no
@@ -144,9 +145,7 @@ pub fn time_steps(sim: &mut BenchSim, batch: usize, samples: usize) -> f64 {
     let mut t: Vec<f64> = (0..samples)
         .map(|_| {
             let s = Instant::now();
-            for _ in 0..batch {
-                sim.step().expect("the settled packing stays stable");
-            }
+            run_loop::steps(sim, batch as u64).expect("the settled packing stays stable");
             s.elapsed().as_secs_f64() / batch as f64
         })
         .collect();
@@ -193,16 +192,15 @@ pub fn batch_for(n: usize) -> usize {
 fn time_phases(sim: &mut BenchSim, warm: usize, samples: usize) -> [f64; 4] {
     let n = sim.particles().len() as f64;
     let batch = batch_for(sim.particles().len());
-    for _ in 0..warm {
-        sim.step().expect("the settled packing stays stable");
-    }
+    run_loop::steps(sim, warm as u64).expect("the settled packing stays stable");
     let mut cols: [Vec<f64>; 4] = Default::default();
     for _ in 0..samples {
         let mut t = PhaseTimes::default();
-        for _ in 0..batch {
-            sim.step_timed(&mut t)
-                .expect("the settled packing stays stable");
-        }
+        let mut timed = Timed {
+            sim: &mut *sim,
+            times: &mut t,
+        };
+        run_loop::steps(&mut timed, batch as u64).expect("the settled packing stays stable");
         let per = |d: std::time::Duration| d.as_secs_f64() * 1e9 / (batch as f64 * n);
         for (c, v) in cols.iter_mut().zip([
             per(t.total()),
@@ -273,16 +271,12 @@ where
     E: dem_kernel::ExternalForces,
     L: dem_kernel::EnergyLedger,
 {
-    for _ in 0..1000 {
-        sim.step().expect("the small scene stays stable");
-    }
+    run_loop::steps(&mut sim, 1000).expect("the small scene stays stable");
     let batch = 100_000;
     let mut t: Vec<f64> = (0..samples)
         .map(|_| {
             let s = Instant::now();
-            for _ in 0..batch {
-                std::hint::black_box(sim.step()).expect("stable");
-            }
+            std::hint::black_box(run_loop::steps(&mut sim, batch)).expect("stable");
             s.elapsed().as_secs_f64() * 1e9 / batch as f64
         })
         .collect();

@@ -11,6 +11,7 @@ pub mod heap;
 pub mod limits;
 pub mod packing;
 pub mod run;
+pub mod run_loop;
 pub mod scene;
 pub mod settle;
 pub mod slope;

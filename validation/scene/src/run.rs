@@ -13,6 +13,7 @@
 //! that starts at `t`. The frame at `t_end` therefore takes one extra step, which is discarded.
 
 use std::borrow::Cow;
+use std::ops::ControlFlow;
 
 use dem_kernel::{
     AllPairs, Coulomb, DissipativeCoulomb, EnergyLedger, ExternalForces, Failure, Frictionless,
@@ -24,6 +25,7 @@ use crate::detection::{detector, Detection};
 use crate::limits::guard::EnergyGuard;
 use crate::limits::{predict_scene, Prediction};
 use crate::packing::PackingState;
+use crate::run_loop::advance;
 use crate::scene::Scene;
 use crate::settle::{residual, HorizontalBodyForce, Residual, Verdict};
 use crate::slope::run::{run_observed, SlopeSim, StepObserver};
@@ -441,37 +443,40 @@ fn drive<D: PairDetector, T: TangentialLaw, X: ExternalForces + Bonds, E>(
         settled: None,
     });
     recorder.observe(&sim);
-    // One step past the last output time, for its synchronous velocities.
-    for _ in 0..=scene.steps() {
-        let stepped = sim
-            .step()
-            .and_then(|()| guard.check(&sim).map_or(Ok(()), Err));
-        if let Err(f) = stepped {
-            recorder.failure = Some(f);
-            break;
+    // One step past the last output time, for its synchronous velocities. The energy guard
+    // stops the run with its failure (`Break(Some)`), a settled scene after the extra step of
+    // its last frame and a sink error at once (`Break(None)`).
+    let ended = advance(&mut sim, scene.steps() + 1, |sim| {
+        if let Some(f) = guard.check(sim) {
+            return ControlFlow::Break(Some(f));
         }
         let k = sim.steps_done();
         if let (Some(s), Some(settling)) = (scene.settle(), settling.as_mut()) {
             if settling.settled.is_some() {
                 // The extra step of the settled frame is taken: stop.
-                recorder.observe(&sim);
-                break;
+                recorder.observe(sim);
+                return ControlFlow::Break(None);
             }
             if k.is_multiple_of(s.check_steps) && k <= scene.steps() {
-                let r = residual(&sim, scene.setup().gravity);
+                let r = residual(sim, scene.setup().gravity);
                 settling.history.push(r);
                 if s.criterion.judge(&r, sim.dt()) == Verdict::Settled {
-                    let state = PackingState::capture(&sim, scene.setup().gravity);
+                    let state = PackingState::capture(sim, scene.setup().gravity);
                     settling.settled = Some((k, Box::new(state)));
                     // This is the last output time.
                     recorder.steps = k;
                 }
             }
         }
-        recorder.observe(&sim);
+        recorder.observe(sim);
         if recorder.error.is_some() {
-            break;
+            ControlFlow::Break(None)
+        } else {
+            ControlFlow::Continue(())
         }
+    });
+    if let Err(f) | Ok(Some(Some(f))) = ended {
+        recorder.failure = Some(f);
     }
     let outcome = recorder.finish(detection).map(|mut outcome| {
         outcome.settling = settling;

@@ -18,6 +18,7 @@
 //! step follows the scheme's start rule, exactly as `dem run` starts any plain scene.
 
 use crate::detection::{detector, Detector};
+use std::ops::ControlFlow;
 use std::path::Path;
 use std::time::Instant;
 
@@ -35,6 +36,7 @@ use super::springs::{SpringLaw, Springs, BREAK_SPEED};
 use super::surface::{box_width, SurfaceRule};
 use crate::packing::measure::{regression, surface_particles};
 use crate::packing::PackingState;
+use crate::run_loop::advance;
 
 /// The simulation type of a slope run.
 pub type SlopeSim<T = DissipativeCoulomb> = Simulation<Detector, T, SlopeForces, Ledger>;
@@ -328,15 +330,11 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
     };
     let mut failure = None;
     observer.observe(&sim);
-    for k in start + 1..=n_steps {
-        if let Err(f) = sim.step() {
-            observer.failed(&f);
-            failure = Some(format!(
-                "{} at t = {} s (particle {}, {})",
-                f.reason, f.t, f.particle, f.quantity
-            ));
-            break;
-        }
+    // Each step measured (drag work, Delta-S and its samples), checkpointed, then observed;
+    // `Break` with the error that ends the run without a result.
+    let mut k = start;
+    let ended = advance(&mut sim, n_steps.saturating_sub(start), |sim| {
+        k += 1;
         let forces = sim.external();
         let p = sim.particles();
         tally.drag_work += forces.drag_work(p, dt);
@@ -368,25 +366,39 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
                     &tally,
                     sim.ledger(),
                 );
-                save(path, &c)?;
+                if let Err(e) = save(path, &c) {
+                    return ControlFlow::Break(e);
+                }
             }
         }
         if ck.stop_after == Some(k) {
-            return Err(RunError::Stopped(k));
+            return ControlFlow::Break(RunError::Stopped(k));
         }
-        observer.observe(&sim);
+        observer.observe(sim);
+        ControlFlow::Continue(())
+    });
+    match ended {
+        Err(f) => {
+            observer.failed(&f);
+            failure = Some(format!(
+                "{} at t = {} s (particle {}, {})",
+                f.reason, f.t, f.particle, f.quantity
+            ));
+        }
+        Ok(Some(stop)) => return Err(stop),
+        Ok(None) => {}
     }
     let result = RunResult {
         key,
         ..finish(spec, &state, &sim, &tally, failure, clock)
     };
     if result.failure.is_none() {
-        for _ in 0..observer.extra_steps() {
-            if let Err(f) = sim.step() {
-                observer.failed(&f);
-                break;
-            }
-            observer.observe(&sim);
+        let extra = advance(&mut sim, observer.extra_steps(), |sim| {
+            observer.observe(sim);
+            ControlFlow::<()>::Continue(())
+        });
+        if let Err(f) = extra {
+            observer.failed(&f);
         }
     }
     Ok(result)

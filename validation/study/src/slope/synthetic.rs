@@ -9,6 +9,7 @@ use crate::packing::design::{heap_specimen, material, Target, SLOPE_RETENTION};
 use crate::packing::study::GRAVITY;
 use dem_scene::packing::state::{box_walls, particles_at_rest, settling_sim};
 use dem_scene::packing::PackingState;
+use dem_scene::run_loop::steps;
 
 /// Step of the quick settling, s.
 pub const SETTLE_DT: f64 = 1e-4;
@@ -31,10 +32,8 @@ pub fn heap(count: usize, slope_deg: f64, seed: u64, settle: f64) -> Result<Pack
         options: SchemeOptions::second_order(),
     };
     let mut sim = settling_sim(setup, NoExternal);
-    for _ in 0..(settle / SETTLE_DT).round() as u64 {
-        sim.step()
-            .map_err(|f| format!("settling failed: {}", f.reason))?;
-    }
+    steps(&mut sim, (settle / SETTLE_DT).round() as u64)
+        .map_err(|f| format!("settling failed: {}", f.reason))?;
     Ok(PackingState::capture(&sim, GRAVITY))
 }
 

@@ -1,8 +1,11 @@
 //! Two-disk head-on collision (thesis 5.1.2): disk 1 at v0 = 1 cm/s hits disk 2 at rest; both
 //! 7.5 mm, frictionless, no gravity, no global damping.
 
+use std::ops::ControlFlow;
+
 use super::{CaseOptions, OverlapSeries, Unstable};
 use dem_kernel::{AllPairs, Material, Particles, Setup, Simulation, Vec2};
+use dem_scene::run_loop::advance;
 
 /// Radius of both disks, m.
 pub const RADIUS: f64 = 0.0075;
@@ -75,20 +78,17 @@ pub fn record(
         },
         ..Default::default()
     };
-    for n in 0..=steps {
-        let p = sim.particles();
-        let (x1, x2, u1, u2) = (p.pos[0].x, p.pos[1].x, p.vel[0].x, p.vel[1].x);
-        if let Err(failure) = sim.step() {
-            return Err(Box::new(Unstable {
-                failure,
-                partial: s,
-            }));
-        }
-        let q = sim.particles();
-        let (w1, w2) = if n == 0 {
+    // Each step records the overlap and velocities before it, and the synchronous velocities
+    // from the half-step velocities either side.
+    let read = |p: &Particles| (p.pos[0].x, p.pos[1].x, p.vel[0].x, p.vel[1].x);
+    let mut before = read(sim.particles());
+    let stepped = advance(&mut sim, steps as u64 + 1, |sim| {
+        let (x1, x2, u1, u2) = before;
+        before = read(sim.particles());
+        let (w1, w2) = if s.v1.is_empty() {
             (u1, u2)
         } else {
-            (0.5 * (u1 + q.vel[0].x), 0.5 * (u2 + q.vel[1].x))
+            (0.5 * (u1 + before.2), 0.5 * (u2 + before.3))
         };
         s.overlap.overlap.push(2.0 * RADIUS - (x2 - x1));
         s.overlap.rate_half.push(u1 - u2);
@@ -97,6 +97,13 @@ pub fn record(
         s.v2.push(w2);
         s.v1_half.push(u1);
         s.v2_half.push(u2);
+        ControlFlow::<()>::Continue(())
+    });
+    if let Err(failure) = stepped {
+        return Err(Box::new(Unstable {
+            failure,
+            partial: s,
+        }));
     }
     Ok(s)
 }

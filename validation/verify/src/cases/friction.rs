@@ -12,6 +12,7 @@
 use dem_kernel::{
     DissipativeCoulomb, Material, Particles, SchemeOptions, Setup, Simulation, Vec2, Wall,
 };
+use dem_scene::run_loop::steps;
 
 /// Radius, m.
 pub const RADIUS: f64 = 0.0075;
@@ -113,13 +114,10 @@ impl FrictionCase {
         let n = setup.walls[0].normal;
         let t = Vec2::new(n.y, -n.x);
         let mut sim = Simulation::builder(setup).law(DissipativeCoulomb).build();
-        let steps = dem_kernel::steps_in(self.duration(), dt);
-        for _ in 0..steps {
-            sim.step().ok()?;
-        }
+        steps(&mut sim, dem_kernel::steps_in(self.duration(), dt)).ok()?;
         let read = |p: &Particles| [p.vel[0].dot(&t), p.vel[0].dot(&n), p.omega[0]];
         let before = read(sim.particles());
-        sim.step().ok()?;
+        steps(&mut sim, 1).ok()?;
         let after = read(sim.particles());
         Some([0, 1, 2].map(|c| 0.5 * (before[c] + after[c])))
     }

@@ -19,11 +19,14 @@
 use crate::stability::linearised::Linearised;
 use crate::stability::packing::Packing;
 use dem_kernel::{
-    Failure, Frictionless, Material, Nbs, SchemeOptions, Setup, Simulation, TangentialLaw,
+    Failure, Frictionless, Material, Nbs, Particles, SchemeOptions, Setup, Simulation,
+    TangentialLaw,
 };
 use dem_scene::packing::SettlingLaw;
+use dem_scene::run_loop::advance;
 use faer::linalg::solvers::Solve;
 use faer::Mat;
+use std::ops::ControlFlow;
 
 /// Peak displacement of the kicked copy's difference, m.
 pub const PEAK: f64 = 1e-7;
@@ -245,40 +248,44 @@ impl PackingModes {
             sim.load_history(0, &self.packing.contacts);
             sim
         };
-        let (mut base, mut copy) = (run(base), run(copy));
-        let slot = &self.linear.slot;
-        let n = self.linear.dof();
+        let mut runs = (run(base), run(copy));
         let mut out = Response {
             dt,
             x: Vec::with_capacity(steps + 1),
             u: Vec::with_capacity(steps + 1),
         };
-        for step in 0..=steps {
-            if step > 0 {
-                base.step().map_err(Box::new)?;
-                copy.step().map_err(Box::new)?;
-            }
-            let (pb, pc) = (base.particles(), copy.particles());
-            let (mut x, mut u) = (vec![0.0; n], vec![0.0; n]);
-            for (i, &s) in slot.iter().enumerate() {
-                if s == usize::MAX {
-                    continue;
-                }
-                x[s..s + 3].copy_from_slice(&[
-                    pc.pos[i].x - pb.pos[i].x,
-                    pc.pos[i].y - pb.pos[i].y,
-                    pc.theta[i] - pb.theta[i],
-                ]);
-                u[s..s + 3].copy_from_slice(&[
-                    pc.vel[i].x - pb.vel[i].x,
-                    pc.vel[i].y - pb.vel[i].y,
-                    pc.omega[i] - pb.omega[i],
-                ]);
-            }
+        let mut record = |(base, copy): &(Simulation<_, T, _, _>, Simulation<_, T, _, _>)| {
+            let (x, u) = self.displacement(base.particles(), copy.particles());
             out.x.push(x);
             out.u.push(u);
-        }
+            ControlFlow::<()>::Continue(())
+        };
+        let _ = record(&runs);
+        advance(&mut runs, steps as u64, record).map_err(Box::new)?;
         Ok(out)
+    }
+
+    /// The copy's displacement and velocity from the base run, `(x, y, theta)` per disk of the
+    /// linearised network ([`Linearised::slot`]).
+    fn displacement(&self, pb: &Particles, pc: &Particles) -> (Vec<f64>, Vec<f64>) {
+        let n = self.linear.dof();
+        let (mut x, mut u) = (vec![0.0; n], vec![0.0; n]);
+        for (i, &s) in self.linear.slot.iter().enumerate() {
+            if s == usize::MAX {
+                continue;
+            }
+            x[s..s + 3].copy_from_slice(&[
+                pc.pos[i].x - pb.pos[i].x,
+                pc.pos[i].y - pb.pos[i].y,
+                pc.theta[i] - pb.theta[i],
+            ]);
+            u[s..s + 3].copy_from_slice(&[
+                pc.vel[i].x - pb.vel[i].x,
+                pc.vel[i].y - pb.vel[i].y,
+                pc.omega[i] - pb.omega[i],
+            ]);
+        }
+        (x, u)
     }
 
     /// `sqrt(sum_p m_p x_p^2)`.

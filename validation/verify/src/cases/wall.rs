@@ -1,8 +1,11 @@
 //! Particle settling on a rigid wall (thesis 5.1.1): a 7.5 mm disk starts at rest, just
 //! touching a floor, and settles under gravity on a frictionless normal contact.
 
+use std::ops::ControlFlow;
+
 use super::{CaseOptions, OverlapSeries, Unstable};
 use dem_kernel::{Material, Particles, Setup, Simulation, Vec2, Wall};
+use dem_scene::run_loop::advance;
 
 /// Radius of the thesis's validation particle (section 5.1.1), m.
 pub const RADIUS: f64 = 0.0075;
@@ -46,19 +49,27 @@ pub fn record(setup: Setup, steps: usize) -> Result<OverlapSeries, Box<Unstable<
         dt,
         ..Default::default()
     };
-    for n in 0..=steps {
-        let p = sim.particles();
-        let (y, u) = (p.pos[0].y, -p.vel[0].y);
-        if let Err(failure) = sim.step() {
-            return Err(Box::new(Unstable {
-                failure,
-                partial: s,
-            }));
-        }
-        let next = -sim.particles().vel[0].y;
+    // Each step records the overlap and rate before it, and the synchronous rate from the
+    // half-step rates either side.
+    let read = |p: &Particles| (p.pos[0].y, -p.vel[0].y);
+    let mut before = read(sim.particles());
+    let stepped = advance(&mut sim, steps as u64 + 1, |sim| {
+        let (y, u) = before;
+        before = read(sim.particles());
         s.overlap.push(RADIUS - y);
         s.rate_half.push(u);
-        s.rate.push(if n == 0 { u } else { 0.5 * (u + next) });
+        s.rate.push(if s.rate.is_empty() {
+            u
+        } else {
+            0.5 * (u + before.1)
+        });
+        ControlFlow::<()>::Continue(())
+    });
+    if let Err(failure) = stepped {
+        return Err(Box::new(Unstable {
+            failure,
+            partial: s,
+        }));
     }
     Ok(s)
 }

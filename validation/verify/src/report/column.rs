@@ -5,6 +5,7 @@ use crate::cases::column::{material, oracle, overlaps, simulation, thesis_limit,
 use dem_kernel::{Damping, SchemeOptions};
 use dem_pages::markdown::{sig, Table};
 use dem_pages::page::Section;
+use dem_scene::run_loop;
 
 /// The schemes of the section with their steps: the study's (L-stable dashpots) and its
 /// trapezoidal variant at dt = 1e-4 s, the thesis scheme at half its predicted limit.
@@ -45,9 +46,7 @@ pub struct Settled {
 pub fn settle(options: SchemeOptions, dt: f64) -> Option<Settled> {
     let mut sim = simulation(options, dt);
     let steps = dem_kernel::steps_in(T_END, dt);
-    for _ in 0..steps {
-        sim.step().ok()?;
-    }
+    run_loop::steps(&mut sim, steps).ok()?;
     let p = sim.particles();
     let overlaps = overlaps(p);
     Some(Settled {

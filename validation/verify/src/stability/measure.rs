@@ -35,6 +35,8 @@ use super::packing::Packing;
 use dem_scene::limits::closed_form::global_damping_factor;
 use dem_scene::limits::network::{Link, Network};
 use dem_scene::limits::predict::{network_limit, NetworkLimit};
+use dem_scene::run_loop::{self, advance};
+use std::ops::ControlFlow;
 
 /// Simulated time of a trial in units of the predicted limit.
 pub const TRIAL_LENGTH: f64 = 1000.0;
@@ -109,11 +111,11 @@ fn quarters<D: PairDetector, T: TangentialLaw, E: ExternalForces>(
     steps: u64,
 ) -> Option<(f64, f64)> {
     let (mut first, mut last) = (0.0f64, 0.0f64);
-    for n in 0..steps {
-        sim.step().ok()?;
+    let mut n = 0;
+    let finite = advance(sim, steps, |sim| {
         let v = kinetic(sim.particles());
         if !v.is_finite() {
-            return None;
+            return ControlFlow::Break(());
         }
         if 4 * n < steps {
             first = first.max(v);
@@ -121,8 +123,10 @@ fn quarters<D: PairDetector, T: TangentialLaw, E: ExternalForces>(
         if 4 * n >= 3 * steps {
             last = last.max(v);
         }
-    }
-    Some((first, last))
+        n += 1;
+        ControlFlow::Continue(())
+    });
+    (finite == Ok(None)).then_some((first, last))
 }
 
 fn steps_of(t_end: f64, dt: f64) -> u64 {
@@ -225,10 +229,8 @@ impl Case for CollisionCase {
             .detector(AllPairs)
             .build();
         let steps = steps_of(t_end, dt);
-        for _ in 0..steps {
-            if sim.step().is_err() {
-                return false;
-            }
+        if run_loop::steps(&mut sim, steps).is_err() {
+            return false;
         }
         let p = sim.particles();
         let relative = (p.vel[0].x - p.vel[1].x).abs();

@@ -17,6 +17,7 @@ use dem_scene::packing::SettlingLaw;
 
 use dem_scene::limits::closed_form::lagged_dashpot_limit;
 use dem_scene::limits::network::Network;
+use dem_scene::run_loop;
 
 /// A settled packing: its setup (half-step velocities as left by the settling) and its contact
 /// history, so a run resumes exactly.
@@ -107,9 +108,7 @@ impl Packing {
             .detector(Nbs::new())
             .law(T::default())
             .build();
-        for _ in 0..steps {
-            sim.step().expect("the settling run is far below its limit");
-        }
+        run_loop::steps(&mut sim, steps).expect("the settling run is far below its limit");
         let p = sim.particles().clone();
         let residual_speed = p.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
         Packing {

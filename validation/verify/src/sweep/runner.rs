@@ -12,6 +12,7 @@ use dem_kernel::{
     AllPairs, EnergyLedger, ExternalForces, Failure, PairDetector, Setup, Simulation,
     TangentialLaw, Vec2,
 };
+use dem_scene::run_loop;
 
 /// The wall scene at [`wall_gravity`], the sphere's weight under either mass model.
 pub fn wall_setup(opt: &CaseOptions) -> Setup {
@@ -49,9 +50,7 @@ where
 {
     let start = Instant::now();
     let mut sim = make();
-    for _ in 0..steps {
-        sim.step()?;
-    }
+    run_loop::steps(&mut sim, steps as u64)?;
     std::hint::black_box(sim.particles().pos[0]);
     Ok(start.elapsed())
 }
