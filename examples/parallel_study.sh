@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The slope study of `dem slopes` (thesis 5.2) as SHARDS shards run by GNU parallel, each
 # `dem slopes --shard i/SHARDS` into its own study directory, then `dem slopes --merge` of
-# them all once every shard has succeeded (README, "Running the study on several machines").
+# them all once every shard has succeeded (docs/command-line.md, "Running the study on several machines").
 #
 # Run it from the repository root:
 #

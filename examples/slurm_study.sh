@@ -2,7 +2,7 @@
 # The slope study of `dem slopes` (thesis 5.2) on a Slurm cluster: an array job of SHARDS
 # shards, each running `dem slopes --shard i/SHARDS` into its own study directory, and a merge
 # job, started only once every shard has succeeded, that assembles the report with
-# `dem slopes --merge` (README, "Running the study on several machines").
+# `dem slopes --merge` (docs/command-line.md, "Running the study on several machines").
 #
 # Run it from the repository root on the login node, on a file system the compute nodes share:
 #

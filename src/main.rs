@@ -1,5 +1,4 @@
-//! `dem`: the command line of the verification-first 2D DEM kernel (DESIGN.md, "Command line
-//! contract"). Each subcommand is one file under `src/cli/`; adding one is a variant of
+//! `dem`: the command line of the verification-first 2D DEM kernel (docs/command-line.md). Each subcommand is one file under `src/cli/`; adding one is a variant of
 //! [`Command`] and an arm in `main`.
 
 mod cli;

@@ -1,4 +1,4 @@
-//! `dem run` end to end (DESIGN.md, "Command line contract"): the examples' outputs, determinism,
+//! `dem run` end to end (docs/command-line.md): the examples' outputs, determinism,
 //! the exit statuses of bad input and of an unstable run, and the atomic output directory.
 
 use std::fs;

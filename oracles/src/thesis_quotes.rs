@@ -761,7 +761,7 @@ mod tests {
     /// Every quoted line is where the thesis has it: each text of [`lines::ALL`] and
     /// [`claim_lines::ALL`] occurs in
     /// its line of the thesis text, runs of spaces collapsed. The text lies outside this
-    /// repository (`../shared/thesis/`, DESIGN.md), and no test reads outside it unless asked:
+    /// repository, and no test reads outside it unless asked:
     /// the check runs when `DEM_THESIS_TEXT` names the file (README, "Tests") and is skipped,
     /// with a note on stderr, otherwise. A named file that cannot be read fails the test.
     #[test]

@@ -2,7 +2,7 @@
 //! (`predicted_max_dt = <seconds>`), then human-readable detail (which mode or contact binds,
 //! omega, zeta, the rule of thumb, the global-damping accuracy limit), and the warnings of
 //! its time step for its scheme: beyond the stable limit, or below it where the run stays
-//! bounded but leaves the exact behaviour (DESIGN.md, "Command line contract"). Bad input
+//! bounded but leaves the exact behaviour (docs/command-line.md). Bad input
 //! exits with status 2, as in `run`; a warning is not an error (status 0).
 
 use std::path::PathBuf;

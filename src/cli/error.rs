@@ -1,4 +1,4 @@
-//! Exit statuses of DESIGN.md: 0 success, 1 I/O or internal error, 2 bad input (nothing
+//! Exit statuses of docs/command-line.md: 0 success, 1 I/O or internal error, 2 bad input (nothing
 //! written), 3 the run went unstable.
 
 use std::fmt;

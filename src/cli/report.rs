@@ -1,5 +1,5 @@
 //! `dem report [--out DIR] [--threads N] [--retime]`: regenerates the validation, errata and
-//! stability pages of `reports/` from nothing (DESIGN.md, "Command line contract"). Sections
+//! stability pages of `reports/` from nothing (docs/command-line.md). Sections
 //! are computed in parallel; the output does not depend on the thread count. Each file is
 //! written to a temporary name and renamed into place, so a page is never left half-written.
 //! The run times the pages quote come from `DIR/timings.csv` ([`dem_pages::timing`]) and

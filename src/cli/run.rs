@@ -1,5 +1,5 @@
 //! `dem run SCENE.toml --out DIR [--threads N] [--vtk]`: runs one scene and writes
-//! `DIR/trajectory.csv` and `DIR/summary.json` (DESIGN.md, "Command line contract"), with
+//! `DIR/trajectory.csv` and `DIR/summary.json` (docs/command-line.md), with
 //! `--vtk` also a ParaView series in `DIR/vtk/`. A `[settle]` scene that comes to rest also
 //! writes its state then as the packing file `DIR/packing.toml` (`dem run` resumes it).
 //!

@@ -1,6 +1,6 @@
 //! `dem slopes --packings-only [--quick] [--stiff | --disk-mass] [--seed N] [--threads N]
-//! [--out DIR] [--force] [--reports DIR]`: makes the twelve packings of thesis section 4.1 (DESIGN.md,
-//! "Command line contract"), writes them as packing files to `DIR` (default `packings/`,
+//! [--out DIR] [--force] [--reports DIR]`: makes the twelve packings of thesis section 4.1
+//! (docs/command-line.md), writes them as packing files to `DIR` (default `packings/`,
 //! replaced whole if dem wrote it; any other existing `DIR` is refused before the settling
 //! runs unless `--force`) with a VTK series of packing (j)'s settling under `DIR/vtk/`, and
 //! writes the packings page `packings.md` and its figures to `reports/` (`packings_stiff.md`

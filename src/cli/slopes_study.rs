@@ -1,4 +1,4 @@
-//! The parametric study of `dem slopes` (thesis 5.2; DESIGN.md "Command line contract"):
+//! The parametric study of `dem slopes` (thesis 5.2; docs/command-line.md):
 //! `dem slopes [--quick] [--shard i/n] [--threads N] [--packings DIR] [--study-out DIR]`
 //! runs the study's runs that are not finished yet into the study directory (default
 //! `slopes/`, with `--quick` `slopes-quick/`): `runs/<id>.json` per finished run,

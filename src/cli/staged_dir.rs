@@ -1,5 +1,5 @@
-//! An output directory that appears whole or not at all (DESIGN.md: "Output is written to a
-//! temporary directory and renamed into place, so DIR never holds half a result"), and that
+//! An output directory that appears whole or not at all (docs/command-line.md: output is
+//! written to a staging directory and renamed into place, so DIR never holds half a result), and that
 //! never replaces a directory of the user's.
 //!
 //! The files go into `DIR.tmp-<pid>` beside `DIR`; [`StagedDir::commit`] removes an existing

@@ -1,4 +1,4 @@
-//! `summary.json` (DESIGN.md, "summary.json"). Everything but the two measurements at the end,
+//! `summary.json` (docs/files.md, "Run outputs"). Everything but the two measurements at the end,
 //! `wall_clock_s` and `peak_rss_bytes`, is the same from run to run and for any `--threads`.
 
 use dem_kernel::{Failure, MassModel, Named};
@@ -8,7 +8,7 @@ use dem_scene::run::{output_time, Outcome};
 use dem_scene::scene::{Scene, Scheme, SlidingSplit};
 use serde::Serialize;
 
-/// What contacts present at t = 0 start with (DESIGN.md, "Contacts").
+/// What contacts present at t = 0 start with (docs/files.md, "Scene files").
 const INITIAL_CONTACTS_NOTE: &str =
     "contacts present at t = 0 start at F_n = k_n * overlap (compression) and F_t = 0";
 

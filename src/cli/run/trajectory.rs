@@ -1,4 +1,4 @@
-//! `trajectory.csv` (DESIGN.md, "Trajectory CSV"): header `t,id,x,y,vx,vy,omega,theta`, one row
+//! `trajectory.csv` (docs/files.md, "Run outputs"): header `t,id,x,y,vx,vy,omega,theta`, one row
 //! per particle per output time, in time then id order. Numbers are printed with Rust's `{}`
 //! for f64, the shortest text that reads back to the same number; `t` is (step number) x dT.
 

@@ -8,7 +8,7 @@
 use dem_kernel::skin::Skin;
 use dem_kernel::Nbs;
 
-/// Verlet skin, m (LAMMPS `neighbor 0.001 bin` in `../shared/lammps/in.dem2d`; a fifth of the
+/// Verlet skin, m (LAMMPS `neighbor 0.001 bin` in `bench-data/in.dem2d`; a fifth of the
 /// smallest radius of the Table 4-1 disks).
 pub const SKIN: f64 = 0.001;
 

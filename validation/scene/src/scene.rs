@@ -1,4 +1,4 @@
-//! Scene files (DESIGN.md, "Scene file (TOML)"): parsing, the defaults of Table 4-1,
+//! Scene files (docs/files.md, "Scene files"): parsing, the defaults of Table 4-1,
 //! validation with messages that name the offending key or particle, and what a valid scene
 //! needs from the kernel (its [`Setup`] and its compile-time [`Composition`]).
 

@@ -1,7 +1,7 @@
 //! Packing files: a saved [`PackingState`] as a scene file (TOML) with `format_version = 2`,
 //! the counts `particle_count` and `contact_count` (a file cut short is refused) and a
 //! `[[contacts]]` table, so `dem run packing.toml` and [`from_toml`] both resume it exactly.
-//! Every key is documented in the README ("Packing files").
+//! Every key is documented in docs/files.md ("Packing files").
 //!
 //! Numbers are written with Rust's shortest round-trip formatting, so reading a file back
 //! gives the same bits; masses and moments of inertia are recomputed from radius, density and

@@ -1,5 +1,5 @@
-//! The scene file as written: serde structures mirroring the TOML tables of DESIGN.md
-//! ("Scene file (TOML)"). Every table rejects unknown keys; optional keys are `Option`s so the
+//! The scene file as written: serde structures mirroring the TOML tables of docs/files.md
+//! ("Scene files"). Every table rejects unknown keys; optional keys are `Option`s so the
 //! validator can tell "given" from "defaulted" (and warn about keys that have no effect).
 
 use serde::{Deserialize, Deserializer, Serialize};

@@ -1,4 +1,4 @@
-//! The "centre inside another disk" check of DESIGN.md ("Bad input") on a uniform cell grid,
+//! The "centre inside another disk" check of docs/files.md ("Scene files") on a uniform cell grid,
 //! O(n log n) for any arrangement: scenes may hold 10^5 particles, also in one column.
 //!
 //! Two disks are rejected when their overlap is at least the smaller radius,

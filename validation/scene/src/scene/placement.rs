@@ -34,7 +34,7 @@ impl Place {
     }
 }
 
-/// Every table of the scene file, in the order of the README.
+/// Every table of the scene file, in the order of docs/files.md ("Scene files").
 pub(super) fn places() -> [Place; 9] {
     let place = |name, array, keys| Place { name, array, keys };
     [

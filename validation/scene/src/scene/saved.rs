@@ -1,5 +1,5 @@
 //! `format_version` and `[[contacts]]`: the saved contact history that makes a packing file a
-//! scene which resumes exactly (README, "Packing files").
+//! scene which resumes exactly (docs/files.md, "Packing files").
 //!
 //! A file with `format_version = 2` is a saved state: its particle velocities are the
 //! half-step values `V^{-dT/2}` of the next step, and its contacts are the spring history of

@@ -1,4 +1,4 @@
-//! Parser and validator tests: defaults, every rejection of DESIGN.md "Bad input", and a
+//! Parser and validator tests: defaults, every rejection docs/files.md lists, and a
 //! property test that mutated scene files never panic the parser.
 
 use super::*;

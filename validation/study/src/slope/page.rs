@@ -50,7 +50,7 @@ pub const CHOICES: &str = "\
 - **Identical-particle runs**: all five cases at both drags for both sets (the thesis's Figs. 5-23 to 5-32 need them).
 - **Scheme and step**: the second-order scheme (implicit centred dashpots) at dt = 1e-4 s, see \"Time step\"; the thesis used its explicit scheme at 1e-6 s.
 - **Sliding split (3.5)**: the Coulomb check is on the total `|F_t + D_t|`; when it binds, the spring only unloads to the limit and the tangential dashpot carries the rest of the capped total (kernel `DissipativeCoulomb`, in the settling runs too), so sliding cannot create energy. The Cundall-Strack split (the whole limit in the spring, dashpot off) loads the spring up or reverses it whenever the dashpot carried the contact over the limit, the usual case at beta = 0.15 s, creating stored energy that no force worked for (it showed as a negative slip loss in these ledgers and tripped the energy guard below the predicted step); `ensemble_spring.md` runs the ensemble check with it.
-- **Mass model**: sphere (Table 4-1 numbers, DESIGN.md).";
+- **Mass model**: sphere (the thesis's numbers are a sphere's, `reports/errata.md`).";
 
 /// The results table of all study runs (Markdown).
 pub fn runs_table(all: &[RunResult]) -> String {
