@@ -155,8 +155,8 @@ fn settle_and_body_force_tables_are_validated_with_the_key_named() {
     }
 }
 
-/// The example of docs/command-line.md settles: `examples/settling_heap.toml` comes to rest before its
-/// `t_end`, in a state at rest by its own criterion.
+/// The example of docs/command-line.md settles: `examples/settling_heap.toml` comes to rest
+/// before its `t_end`, in a state at rest by its own criterion.
 #[test]
 fn the_settling_example_settles() {
     let text = fs::read_to_string(
