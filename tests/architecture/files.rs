@@ -322,6 +322,13 @@ impl Crate {
         Some(rel)
     }
 
+    /// Each file outside test code, with its code (no comments, strings or test modules).
+    pub fn code(&self) -> impl Iterator<Item = (&str, &str)> {
+        self.files
+            .values()
+            .map(|(rel, f)| (rel.as_str(), f.code.as_str()))
+    }
+
     /// Each file and the files it names.
     pub fn graph(&self) -> BTreeMap<String, BTreeSet<String>> {
         let mut g = BTreeMap::new();

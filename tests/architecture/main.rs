@@ -155,6 +155,34 @@ fn no_crate_has_a_circle_of_files() {
     assert!(found.is_empty(), "circles of files:\n{}", found.join("\n"));
 }
 
+/// One run loop: outside the kernel, only `dem_scene::run_loop` steps a simulation; every
+/// other run is advanced through it with an observer (criterion benches aside, which time
+/// the kernel's step itself).
+#[test]
+fn only_the_run_loop_steps_a_simulation() {
+    let loop_file = root().join("validation/scene/src");
+    let mut found = Vec::new();
+    for dir in source_roots()
+        .into_iter()
+        .filter(|d| !d.starts_with(root().join("kernel")))
+    {
+        for (rel, code) in files::Crate::new(&sources(&dir)).code() {
+            if dir == loop_file && rel == "run_loop.rs" {
+                continue;
+            }
+            let calls = code.matches(".step()").count() + code.matches(".step_timed(").count();
+            if calls > 0 {
+                found.push(format!("{}/{rel}: {calls}", dir.display()));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "step calls outside the run loop:\n{}",
+        found.join("\n")
+    );
+}
+
 fn crate_of(files: &[(&str, &str)]) -> files::Crate {
     let sources: Vec<(String, String)> = files
         .iter()

@@ -9,7 +9,7 @@
 //! mass, at the thickness that keeps (j)'s weight ([`disk_mass_heap`]), named with
 //! [`DISK_SUFFIX`].
 
-use dem_kernel::{Failure, Material, NoExternal, Particles, SchemeOptions, Setup, Vec2};
+use dem_kernel::{Material, NoExternal, Particles, SchemeOptions, Setup, Vec2};
 use rayon::prelude::*;
 
 use super::design::{self, Target, BOX_WIDTH, SLOPE_RETENTION, SLOPE_TOLERANCE_DEG};
@@ -18,6 +18,7 @@ use dem_scene::packing::file;
 use dem_scene::packing::measure::{self, GeometricContacts, Line, Region, VoidRatio};
 use dem_scene::packing::state::{box_walls, particles_at_rest, settling_sim, PackingState};
 use dem_scene::run;
+use dem_scene::run_loop;
 use dem_scene::scene::Scene;
 use dem_scene::settle::body_force::HorizontalBodyForce;
 use dem_scene::settle::{residual, Criterion, SettleError, Settled};
@@ -602,12 +603,7 @@ fn body_force_packing(
 fn stable_at(specimen: &Specimen, material: Material, dt: f64, trial: f64) -> bool {
     let mut sim = settling_sim(setup(specimen, material, dt), NoExternal);
     let steps = dem_kernel::steps_in(trial, dt);
-    for _ in 0..steps {
-        if let Err(Failure { .. }) = sim.step() {
-            return false;
-        }
-    }
-    residual(&sim, GRAVITY).force_ratio < 0.01
+    run_loop::steps(&mut sim, steps).is_ok() && residual(&sim, GRAVITY).force_ratio < 0.01
 }
 
 /// Bisection (on log dt, six halvings) for the largest stable settling step between `dt`

@@ -1,6 +1,7 @@
 //! `reports/stability.md`: predicted against measured stability limits, the rules of thumb, and
 //! the cost of the energy guard. Every number is computed here.
 
+use std::ops::ControlFlow;
 use std::time::Instant;
 
 use dem_kernel::{Ledger, NoLedger};
@@ -14,6 +15,7 @@ use dem_pages::timing;
 use dem_scene::limits::closed_form::lagged_dashpot_limit;
 use dem_scene::limits::guard::{EnergyGuard, CHECK_EVERY};
 use dem_scene::limits::predict::SAFETY_FACTOR;
+use dem_scene::run_loop::{self, advance};
 
 /// The measured cases: (scene, parameters).
 fn cases(packing: &Packing, stiff: &Packing) -> Vec<(&'static str, Params, Box<dyn Case>)> {
@@ -237,18 +239,17 @@ fn guard_section() -> Section {
         if ledger {
             let mut sim = soft.simulation(setup.clone(), Ledger::default());
             let mut guard = EnergyGuard::new(&sim, 700.0);
-            for _ in 0..steps {
-                sim.step().expect("stable");
+            advance(&mut sim, steps, |sim| {
                 assert!(
-                    guard.check(&sim).is_none(),
+                    guard.check(sim).is_none(),
                     "the settled packing loses energy"
                 );
-            }
+                ControlFlow::<()>::Continue(())
+            })
+            .expect("stable");
         } else {
             let mut sim = soft.simulation(setup.clone(), NoLedger);
-            for _ in 0..steps {
-                sim.step().expect("stable");
-            }
+            run_loop::steps(&mut sim, steps).expect("stable");
         }
         clock.elapsed().as_secs_f64() / steps as f64
     };
