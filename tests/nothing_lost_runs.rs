@@ -14,6 +14,7 @@ use std::sync::OnceLock;
 
 use dem_pages::page::Provenance;
 use dem_scene::packing::PackingState;
+use dem_scene::scene::Scheme;
 use dem_scene::slope::*;
 use dem_study::slope::study::{self, checkpoint_path, result_path};
 use dem_study::slope::{page, synthetic};

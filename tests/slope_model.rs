@@ -5,6 +5,7 @@
 use std::sync::OnceLock;
 
 use dem_scene::packing::PackingState;
+use dem_scene::scene::Scheme;
 use dem_scene::slope::*;
 use dem_study::slope::page::runs_table;
 use dem_study::slope::study::{parse_shard, runs, shard};

@@ -1,6 +1,7 @@
 //! Development probe of the slope runs: timing and stability at several steps on a synthetic
 //! heap. `cargo run --release -p dem-study --example slope_probe -- COUNT T_END SLOPE
 //! scheme:dt:kr:pattern:seed ...` (scheme t|s, pattern none|net|25s|25d|50s, seed 0 = none).
+use dem_scene::scene::Scheme;
 use dem_scene::slope::*;
 use dem_study::slope::synthetic;
 use std::time::Instant;

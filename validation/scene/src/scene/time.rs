@@ -2,7 +2,7 @@
 //! time step, the run length and the output interval as whole numbers of steps, and the scheme
 //! options.
 
-use dem_kernel::{Damping, HistoryUpdate, Named, Onset, StartVelocity, StepsError};
+use dem_kernel::{Damping, HistoryUpdate, Named, Onset, SchemeOptions, StartVelocity, StepsError};
 use serde::{Deserialize, Deserializer, Serialize};
 
 use super::error::{Key, SceneError};
@@ -36,17 +36,30 @@ fn named<'de, D: Deserializer<'de>, T: Named>(d: D) -> Result<Option<T>, D::Erro
         .ok_or_else(|| serde::de::Error::unknown_variant(&text, T::NAMES))
 }
 
-/// `time.scheme`: the time-integration scheme.
+/// The time-integration scheme: `time.scheme` of a scene file and `summary.json`
+/// (`"thesis"`, `"second_order"`), and the `scheme` of a study run (`slope::spec`, stored by its variant's name).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Scheme {
-    /// The central-difference cycle of thesis section 3.7 as the thesis reads: defaults
-    /// `start = "thesis"`, `onset = "increment"`, `damping = "lagged"`.
+    /// The central-difference cycle of thesis section 3.7 as the thesis reads it
+    /// ([`SchemeOptions::thesis`]: `start = "thesis"`, `onset = "increment"`,
+    /// `damping = "lagged"`; the lagged dashpots bound dt near 1e-5 s at beta = 0.15 s).
     #[default]
     Thesis,
-    /// The same cycle with every first-order ingredient removed: defaults
-    /// `start = "half_step"`, `onset = "overlap"`, `damping = "implicit"`.
+    /// The same cycle with every first-order ingredient removed
+    /// ([`SchemeOptions::second_order`]: `start = "half_step"`, `onset = "overlap"`,
+    /// `damping = "l_stable"`), stable at larger dt.
     SecondOrder,
+}
+
+impl Scheme {
+    /// The kernel options the scheme stands for (a scene's `[time]` keys may override each).
+    pub fn options(self) -> SchemeOptions {
+        match self {
+            Scheme::Thesis => SchemeOptions::thesis(),
+            Scheme::SecondOrder => SchemeOptions::second_order(),
+        }
+    }
 }
 
 /// The validated `[time]` table.
@@ -67,10 +80,12 @@ pub(super) fn timing(file: &TimeFile) -> Result<Timing, SceneError> {
     let key = |name| Key::of("time", name);
     let dt = key("dt").positive(file.dt.unwrap_or(1e-6))?;
     let scheme = file.scheme.unwrap_or_default();
-    let (start, onset, damping) = match scheme {
-        Scheme::Thesis => (StartVelocity::Thesis, Onset::Increment, Damping::Lagged),
-        Scheme::SecondOrder => (StartVelocity::HalfStep, Onset::Overlap, Damping::LStable),
-    };
+    let SchemeOptions {
+        start,
+        onset,
+        damping,
+        ..
+    } = scheme.options();
     Ok(Timing {
         dt,
         steps: whole_steps(key("t_end"), file.t_end.unwrap_or(1.0), dt)?,

@@ -21,6 +21,6 @@ pub use drag::{flow_velocity, Drag};
 pub use forces::SlopeForces;
 pub use pattern::Pattern;
 pub use run::{run, Checkpointing, RunError, Start};
-pub use spec::{EnergyBook, Perturbation, RunResult, RunSpec, Scheme};
+pub use spec::{EnergyBook, Perturbation, RunResult, RunSpec};
 pub use springs::{SpringLaw, Springs};
 pub use surface::SurfaceRule;

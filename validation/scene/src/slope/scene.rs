@@ -9,7 +9,7 @@ use std::fmt::Write;
 
 use super::pattern::Pattern;
 use super::run::Start;
-use super::spec::{Perturbation, Readings, RunSpec, Scheme};
+use super::spec::{Perturbation, Readings, RunSpec};
 use super::surface::SurfaceRule;
 use crate::packing::file::{saved_state, to_toml_with, SceneExtras};
 use crate::packing::PackingState;
@@ -61,8 +61,8 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
         t_end: spec.t_end,
         output_every: dem_kernel::interval_steps(OUTPUT_EVERY, spec.dt) as f64 * spec.dt,
         scheme: Some(match spec.scheme {
-            Scheme::Thesis => "thesis",
-            Scheme::SecondOrder => "second_order",
+            scene::Scheme::Thesis => "thesis",
+            scene::Scheme::SecondOrder => "second_order",
         }),
         sliding: Some(match spec.sliding {
             SlidingSplit::Spring => "spring",
@@ -107,10 +107,7 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState, Start)> {
         h: table.drag_h,
         t_end: scene.steps() as f64 * scene.dt(),
         dt: scene.dt(),
-        scheme: match scene.scheme() {
-            scene::Scheme::Thesis => Scheme::Thesis,
-            scene::Scheme::SecondOrder => Scheme::SecondOrder,
-        },
+        scheme: scene.scheme(),
         perturbation: table
             .perturbation()
             .map(|(seed, amplitude)| Perturbation { seed, amplitude }),

@@ -1,31 +1,11 @@
 //! What one run of the study is ([`RunSpec`]) and what it gives ([`RunResult`]).
 
-use dem_kernel::SchemeOptions;
 use serde::{Deserialize, Serialize};
 
 use super::pattern::{Pattern, Reach};
 use super::surface::SurfaceRule;
 use crate::packing::{file, PackingState};
-use crate::scene::SlidingSplit;
-
-/// The time-stepping scheme of a run.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Scheme {
-    /// The thesis's central-difference cycle (lagged dashpots; dt bound near 1e-5 s by beta).
-    Thesis,
-    /// [`SchemeOptions::second_order`]: L-stable implicit dashpots, stable at larger dt.
-    SecondOrder,
-}
-
-impl Scheme {
-    /// The kernel options.
-    pub fn options(self) -> SchemeOptions {
-        match self {
-            Scheme::Thesis => SchemeOptions::thesis(),
-            Scheme::SecondOrder => SchemeOptions::second_order(),
-        }
-    }
-}
+use crate::scene::{Scheme, SlidingSplit};
 
 /// A perturbed copy of a run: every centre coordinate moved by `amplitude * u`, u uniform in
 /// [-1, 1) from a seeded generator (for the ensemble statistics of the regression tests).
@@ -66,7 +46,8 @@ pub struct RunSpec {
     pub t_end: f64,
     /// Time step, s.
     pub dt: f64,
-    /// Scheme.
+    /// Scheme (stored by its variant's name, `"SecondOrder"`).
+    #[serde(with = "scheme_by_variant")]
     pub scheme: Scheme,
     /// Optional perturbation of the initial positions.
     pub perturbation: Option<Perturbation>,
@@ -336,6 +317,38 @@ mod real {
             Vec::<[Real; 3]>::deserialize(d)
                 .map(|v| v.into_iter().map(|x| x.map(|r| r.0)).collect())
         }
+    }
+}
+
+/// A [`Scheme`] as a study run's stored spec spells it, by its variant's name (`"Thesis"`,
+/// `"SecondOrder"`): what `slopes/runs/*.json` hold and their keys digest
+/// (`#[serde(with = "scheme_by_variant")]`).
+mod scheme_by_variant {
+    use crate::scene::Scheme;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    const NAMES: [(&str, Scheme); 2] = [
+        ("Thesis", Scheme::Thesis),
+        ("SecondOrder", Scheme::SecondOrder),
+    ];
+
+    /// Writes the variant's name.
+    pub fn serialize<S: Serializer>(scheme: &Scheme, s: S) -> Result<S::Ok, S::Error> {
+        let (name, _) = NAMES
+            .iter()
+            .find(|n| n.1 == *scheme)
+            .expect("every scheme named");
+        s.serialize_str(name)
+    }
+
+    /// Reads it back.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Scheme, D::Error> {
+        let text = String::deserialize(d)?;
+        NAMES
+            .iter()
+            .find(|n| n.0 == text)
+            .map(|n| n.1)
+            .ok_or_else(|| serde::de::Error::unknown_variant(&text, &["Thesis", "SecondOrder"]))
     }
 }
 

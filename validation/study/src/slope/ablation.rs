@@ -18,9 +18,9 @@ use crate::packing::study::{DISK_SUFFIX, GRAVITY};
 use crate::slope::ensemble::DT_THESIS;
 use crate::slope::study::{is_rerun, ABLATION_PREFIX};
 use dem_pages::markdown::Table;
-use dem_scene::scene::SlidingSplit;
+use dem_scene::scene::{Scheme, SlidingSplit};
 use dem_scene::slope::pattern::Pattern;
-use dem_scene::slope::spec::{RunResult, RunSpec, Scheme};
+use dem_scene::slope::spec::{RunResult, RunSpec};
 use dem_scene::slope::surface::SurfaceRule;
 
 /// The set whose runs most ablations rerun.

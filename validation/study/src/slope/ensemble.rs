@@ -21,10 +21,11 @@ use dem_pages::markdown::Table;
 use dem_pages::page::{Page, Provenance, Section};
 use dem_pages::plot::{Legend, LinePlot, Scale, Series, Style};
 use dem_scene::packing::PackingState;
+use dem_scene::scene::Scheme;
 use dem_scene::scene::SlidingSplit;
 use dem_scene::slope::pattern::Pattern;
 use dem_scene::slope::run::{packing_slope, run, Checkpointing};
-use dem_scene::slope::spec::{Perturbation, RunResult, RunSpec, Scheme};
+use dem_scene::slope::spec::{Perturbation, RunResult, RunSpec};
 use dem_scene::slope::surface::SurfaceRule;
 
 /// The packing of the check (thesis Fig. 4-3 (j), 350 disks).

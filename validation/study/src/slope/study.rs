@@ -21,9 +21,10 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 
 use dem_scene::packing::PackingState;
+use dem_scene::scene::Scheme;
 use dem_scene::slope::pattern::Pattern;
 use dem_scene::slope::run::{run, Checkpointing, RunError};
-use dem_scene::slope::spec::{Perturbation, RunResult, RunSpec, Scheme};
+use dem_scene::slope::spec::{Perturbation, RunResult, RunSpec};
 use dem_scene::slope::surface::SurfaceRule;
 
 /// Time step of the study, s: the measured stability limit of the stiffest run (K_r = 100 K_n

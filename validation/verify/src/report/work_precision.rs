@@ -8,7 +8,7 @@
 use crate::cases::CaseOptions;
 use crate::sweep::grid::dts;
 use crate::sweep::runner::{median_time, Scene};
-use crate::sweep::schemes::{variants, Scheme};
+use crate::sweep::schemes::{variants, SchemeVariant};
 use crate::sweep::{collision, wall};
 use dem_kernel::MassModel;
 use dem_pages::markdown::{sig, Table};
@@ -29,7 +29,7 @@ pub const STUDY_BETA: f64 = 0.15;
 pub const TARGETS: [f64; 5] = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6];
 
 /// The case of a scene at a dt under a scheme: sphere mass, contact damping `beta`, alpha = 0.
-pub fn case(dt: f64, scheme: &Scheme, beta: f64) -> CaseOptions {
+pub fn case(dt: f64, scheme: &SchemeVariant, beta: f64) -> CaseOptions {
     CaseOptions {
         scheme: scheme.options,
         ..CaseOptions::thesis(dt, beta, 0.0).with_mass_model(MassModel::Sphere)
@@ -59,7 +59,7 @@ pub fn error(scene: Scene, opt: &CaseOptions) -> Option<f64> {
 
 /// Errors of every scheme variant at every dt, in the order of [`variants`] and [`dts`], with
 /// contact damping `beta`.
-pub fn errors(scene: Scene, beta: f64) -> Vec<(Scheme, Vec<Option<f64>>)> {
+pub fn errors(scene: Scene, beta: f64) -> Vec<(SchemeVariant, Vec<Option<f64>>)> {
     use rayon::prelude::*;
     variants()
         .into_iter()
@@ -105,7 +105,7 @@ struct Point {
     seconds: Option<f64>,
 }
 
-fn measure(scene: Scene, s: &Scheme, beta: f64, errs: &[Option<f64>]) -> Vec<Point> {
+fn measure(scene: Scene, s: &SchemeVariant, beta: f64, errs: &[Option<f64>]) -> Vec<Point> {
     dts()
         .into_iter()
         .zip(errs)

@@ -10,7 +10,7 @@ use dem_kernel::{Damping, HistoryUpdate, Onset, SchemeOptions, StartVelocity};
 
 /// A named scheme option set.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Scheme {
+pub struct SchemeVariant {
     /// Name for tables and legends, e.g. `half_step/overlap/implicit` (start/onset/damping).
     pub name: String,
     /// The options.
@@ -62,12 +62,12 @@ pub const HISTORIES: [HistoryUpdate; 2] = [HistoryUpdate::Project, HistoryUpdate
 /// The scheme variants that act on the section 5.1 scenes: every start convention, onset rule
 /// and dashpot reading (the history update at its default); the thesis reading first. Named
 /// `start/onset/damping`.
-pub fn variants() -> Vec<Scheme> {
+pub fn variants() -> Vec<SchemeVariant> {
     let mut v = Vec::new();
     for start in STARTS {
         for onset in ONSETS {
             for damping in DAMPINGS {
-                v.push(Scheme {
+                v.push(SchemeVariant {
                     name: format!(
                         "{}/{}/{}",
                         start_name(start),
