@@ -8,8 +8,8 @@ use std::fs;
 use std::path::Path;
 use std::process::Command;
 
-use dem_validation::scenes::limits::predict_scene;
-use dem_validation::scenes::scene::{Scene, SceneError};
+use dem_scene::limits::predict_scene;
+use dem_scene::scene::{Scene, SceneError};
 use proptest::prelude::*;
 
 /// A deterministic sequence (Knuth's MMIX LCG) driving the generator from one seed.
@@ -215,7 +215,10 @@ fn answer(text: &str) -> bool {
             let p = predict_scene(&scene);
             // Zero only where a stiffness overflows the eigenproblem (K near f64::MAX).
             assert!(p.max_dt >= 0.0, "{text}\n{p:?}");
-            assert!(scene.suggested_dt() >= 0.0, "{text}");
+            assert!(
+                dem_scene::limits::predict_scene(&scene).suggested_dt() >= 0.0,
+                "{text}"
+            );
             true
         }
         Err(SceneError::Syntax(m)) => {

@@ -7,12 +7,13 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use dem_kernel::Material;
-use dem_validation::scenes::packing::{file, Criterion};
-use dem_validation::scenes::run;
-use dem_validation::scenes::scene::{Scene, SceneError};
-use dem_validation::study::packing::design;
-use dem_validation::study::packing::study::settling_scene;
-use dem_validation::study::packing::{generate, Domain, GenerationSpec};
+use dem_scene::packing::file;
+use dem_scene::run;
+use dem_scene::scene::{Scene, SceneError};
+use dem_scene::settle::Criterion;
+use dem_study::packing::design;
+use dem_study::packing::study::settling_scene;
+use dem_study::packing::{generate, Domain, GenerationSpec};
 
 /// The settling scene of a small heap of about 30 disks in a 12 cm box.
 fn small_heap(criterion: &Criterion) -> String {
@@ -154,8 +155,8 @@ fn settle_and_body_force_tables_are_validated_with_the_key_named() {
     }
 }
 
-/// The README's example settles: `examples/settling_heap.toml` comes to rest before its
-/// `t_end`, in a state at rest by its own criterion.
+/// The example of docs/command-line.md settles: `examples/settling_heap.toml` comes to rest
+/// before its `t_end`, in a state at rest by its own criterion.
 #[test]
 fn the_settling_example_settles() {
     let text = fs::read_to_string(

@@ -54,7 +54,9 @@ pub use memory::{Bytes, HeapBytes};
 pub use nbs::Nbs;
 pub use particles::Particles;
 pub use saved::SavedContacts;
-pub use scheme::{Damping, HistoryUpdate, Named, Onset, SchemeOptions, StartVelocity, NUMERICS};
+pub use scheme::{
+    Damping, HistoryUpdate, Named, Onset, SchemeOptions, StartVelocity, EXPLICIT_NUMERICS, NUMERICS,
+};
 pub use simulation::{PhaseTimes, Setup, Simulation};
 pub use skin::Skin;
 pub use wall::Wall;

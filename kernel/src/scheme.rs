@@ -1,12 +1,23 @@
 //! Readings of the thesis's scheme where section 3.7 is silent (see DESIGN.md, Conventions).
 
-/// The revision of the kernel's arithmetic: changed by every commit that means to change
+/// The revision of the kernel's arithmetic under the implicit dashpots, or any scheme whose
+/// arithmetic is not [`EXPLICIT_NUMERICS`]: changed by every commit that means to change
 /// results (a scheme's method, a law's formula), so that stored results keyed on it (the slope
-/// study's finished runs and checkpoints) are not taken for the new kernel's. A scheme's name
-/// alone did not do: `second_order` kept its name when its dashpots became L-stable.
+/// study's finished runs and checkpoints, [`SchemeOptions::numerics`]) are not taken for the
+/// new kernel's. A scheme's name alone did not do: `second_order` kept its name when its
+/// dashpots became L-stable.
 pub const NUMERICS: &str = "2026-12-24: l_stable steps as impulse balances at the solved \
      velocity; direct solves below 8 disks, else the explicit midpoint rule where the damping is \
-     resolved and conjugate gradients to a share of the step's error estimate";
+     resolved and conjugate gradients to a share of the step's error estimate; a new contact's \
+     tangential spring from the estimated moment of touch";
+
+/// The revision of the thesis's explicit arithmetic (lagged dashpots, increment onset): the
+/// text the kernel's one revision had when that arithmetic last changed, kept byte for byte
+/// when [`NUMERICS`] moved on without touching it, so that the thesis-scheme runs stored
+/// under it (hours of dt = 1e-6 s) stay valid; a stored run recomputed at HEAD is compared
+/// with its stored result to the last bit (tests/pages_match_head.rs).
+pub const EXPLICIT_NUMERICS: &str =
+    "2026-12-17b: l_stable dashpots; sliding forces corrected once at the solved velocity";
 
 /// A scheme option whose values have names: the spelling of scene files, `summary.json` and
 /// the pages (`time.start = "half_step"`), owned here so that every reader and writer uses
@@ -146,6 +157,17 @@ impl SchemeOptions {
             history: HistoryUpdate::Project,
             onset: Onset::Overlap,
             damping: Damping::LStable,
+        }
+    }
+
+    /// The revision of these options' arithmetic: [`EXPLICIT_NUMERICS`] for lagged dashpots
+    /// with the increment onset (the only options that neither the implicit solve nor the
+    /// overlap onset reaches), else [`NUMERICS`].
+    pub fn numerics(&self) -> &'static str {
+        if self.damping == Damping::Lagged && self.onset == Onset::Increment {
+            EXPLICIT_NUMERICS
+        } else {
+            NUMERICS
         }
     }
 }

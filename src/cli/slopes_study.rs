@@ -1,4 +1,4 @@
-//! The parametric study of `dem slopes` (thesis 5.2; DESIGN.md "Command line contract"):
+//! The parametric study of `dem slopes` (thesis 5.2; docs/command-line.md):
 //! `dem slopes [--quick] [--shard i/n] [--threads N] [--packings DIR] [--study-out DIR]`
 //! runs the study's runs that are not finished yet into the study directory (default
 //! `slopes/`, with `--quick` `slopes-quick/`): `runs/<id>.json` per finished run,
@@ -16,13 +16,13 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use dem_validation::common::page::Provenance;
-use dem_validation::scenes::packing::file;
-use dem_validation::scenes::packing::PackingState;
-use dem_validation::scenes::scene::SlidingSplit;
-use dem_validation::scenes::slope::RunSpec;
-use dem_validation::study::packing::study as packing_study;
-use dem_validation::study::slope::{ablation, ensemble as check, page, study};
+use dem_pages::page::Provenance;
+use dem_scene::packing::file;
+use dem_scene::packing::PackingState;
+use dem_scene::scene::SlidingSplit;
+use dem_scene::slope::RunSpec;
+use dem_study::packing::study as packing_study;
+use dem_study::slope::{ablation, catalog, ensemble as check, page, study};
 
 use super::error::CliError;
 use super::report::{revision, write_page};
@@ -144,7 +144,7 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
     } else {
         a.merge.clone()
     };
-    let results = study::collect_with_copies(&specs, &packings, &dirs)
+    let results = catalog::collect_with_copies(&specs, &packings, &dirs)
         .map_err(|e| CliError::bad_input(format!("slopes: {e}")))?;
     let mut command = String::from("cargo run --release -- slopes");
     if a.quick {
@@ -288,7 +288,7 @@ pub struct EnsembleArgs {
 }
 
 /// `dem slopes --ensemble-check [--quick]`: the ensemble check of issue 7
-/// ([`dem_validation::study::slope::ensemble`]), all runs in parallel; writes `ensemble.md` (a page
+/// ([`dem_study::slope::ensemble`]), all runs in parallel; writes `ensemble.md` (a page
 /// name with the non-default options) and its figure to `reports` (with `quick`: the
 /// shortened check, to `out/report/`).
 pub fn ensemble(

@@ -8,7 +8,7 @@
 //! `|b_t|^2 = 1/m_i + 1/m_j + r_i^2/I_i + r_j^2/I_j` (the j terms absent for a wall). Summed by
 //! disk, `lambda_max(M^-1 C) <= max_k sum_{c at k} lambda_c`; the global damping adds alpha.
 
-use super::{DampedContact, WALL};
+use super::contact::{DampedContact, WALL};
 
 /// The bound `h (max_k sum_{c at k} lambda_c + alpha)` (module doc) over `contacts` with both
 /// dashpots active, `inverse_mass` holding `(1/m, 1/m, 1/I)` per disk and `scratch` the

@@ -6,8 +6,8 @@
 
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
+use super::contact::WALL;
 use super::operator::Link;
-use super::WALL;
 
 /// The dense factor and its right-hand side, reused between solves (no allocation once sized).
 #[derive(Clone, Debug)]

@@ -92,27 +92,20 @@
 
 mod bound;
 mod cg;
+mod contact;
 mod direct;
 mod operator;
 mod stages;
 mod warm;
 
+pub use contact::{onset_weight, DampedContact, WALL};
+pub use stages::GAMMA;
 pub use warm::{SolverHistory, ETA};
 
-use crate::contact::{ContactForces, RelativeVelocity};
-use crate::math::Vec2;
 use crate::particles::Particles;
 use crate::Damping;
 
-use operator::relative_velocity;
 use stages::{Stages, Start, StepSystem, Tolerance};
-
-/// The SDIRK diagonal `gamma = (3 + sqrt 3)/6` of [`Damping::LStable`] (module doc): the
-/// smallest for which the three-stage second-order L-stable factor never turns negative.
-pub const GAMMA: f64 = 0.5 + 1.732_050_807_568_877_2 / 6.0;
-
-/// Marks a wall as body j of a contact.
-pub const WALL: u32 = u32::MAX;
 
 /// At most this many solves per step while the contacts' statuses need correcting.
 pub const MAX_STATUS_ROUNDS: usize = 4;
@@ -135,64 +128,6 @@ pub const DIRECT_BELOW: usize = 8;
 
 /// The floor of every stopping rule, as a share of the size of the step's terms (module doc).
 pub const FLOOR: f64 = 1e-13;
-
-/// A contact whose dashpots are solved implicitly, with what its limits need.
-#[derive(Clone, Copy, Debug)]
-pub struct DampedContact {
-    /// Body i.
-    pub i: u32,
-    /// Body j, or [`WALL`].
-    pub j: u32,
-    /// Contact normal, from i to j.
-    pub n: Vec2,
-    /// Contact tangent.
-    pub t: Vec2,
-    /// Overlap, m.
-    pub overlap: f64,
-    /// Radius of i.
-    pub ri: f64,
-    /// Radius of j (0 for a wall).
-    pub rj: f64,
-    /// Trial normal spring (history plus increment).
-    pub f_n: f64,
-    /// Trial tangential spring.
-    pub f_t: f64,
-    /// Position of the contact's history in the store's list for the next step.
-    pub slot: usize,
-    /// Share of the step over which the dashpots act: 1, except on the step a contact starts
-    /// with [`crate::Onset::Overlap`], where it is `1/2 + overlap / (|dV_n| dT)` (see
-    /// [`onset_weight`]).
-    pub weight: f64,
-    /// The applied forces and statuses of the current round.
-    pub forces: ContactForces,
-}
-
-impl DampedContact {
-    /// The relative velocity of j with respect to i for generalised velocities `q`
-    /// (`(v_x, v_y, omega)` per disk), times the contact's dashpot weight: what its law reads.
-    #[inline(always)]
-    pub fn weighted_relative(&self, q: &[[f64; 3]]) -> RelativeVelocity {
-        let dv = relative_velocity(q, self.i, self.j, self.ri, self.rj, (self.n, self.t));
-        RelativeVelocity {
-            normal: dv.normal * self.weight,
-            tangential: dv.tangential * self.weight,
-        }
-    }
-}
-
-/// The dashpot weight of a contact first detected with `overlap` while closing at `dv_n < 0`.
-///
-/// The leapfrog impulse of step n covers `[t_n - dT/2, t_n + dT/2]`. A contact that started at
-/// `t_c = t_n - overlap / |dV_n|` (linear estimate) had its dashpot acting from `t_c`, so the
-/// dashpot impulse of this step should span `t_n + dT/2 - t_c`, i.e. a fraction
-/// `1/2 + overlap / (|dV_n| dT)` of the step, in [1/2, 3/2]. Without it the jump of the dashpot
-/// force at the onset costs an O(c dV dT) impulse error: first order in dT.
-pub fn onset_weight(overlap: f64, dv_n: f64, dt: f64) -> f64 {
-    if dv_n >= 0.0 || dt == 0.0 {
-        return 1.0;
-    }
-    (0.5 + overlap / (-dv_n * dt)).clamp(0.5, 1.5)
-}
 
 /// Counts of what the implicit steps did, since the simulation was built.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -1,10 +1,9 @@
 //! The dashpot operator of one solve: the active dashpots as compact links, and the matrix
 //! `A = M (1 + a alpha h) + a h C` of a stage applied to a vector, matrix-free over them.
 
-use crate::contact::{Motion, RelativeVelocity};
 use crate::math::Vec2;
 
-use super::{DampedContact, WALL};
+use super::contact::{DampedContact, WALL};
 
 /// One active dashpot of a solve, with its coefficients already weighted and scaled by the
 /// stage's `a h`: the compact form the conjugate-gradient loop reads (56 bytes, a third of a
@@ -40,41 +39,14 @@ impl Link {
     }
 }
 
-/// [`RelativeVelocity::between`] bodies `i` and `j` (or [`WALL`]) of radii `ri`, `rj` at the
-/// generalised velocities `q` (`(v_x, v_y, omega)` per disk).
-#[inline(always)]
-pub(super) fn relative_velocity(
-    q: &[[f64; 3]],
-    i: u32,
-    j: u32,
-    ri: f64,
-    rj: f64,
-    frame: (Vec2, Vec2),
-) -> RelativeVelocity {
-    let motion = |k: u32, r: f64| {
-        let q = q[k as usize];
-        Motion {
-            vel: Vec2::new(q[0], q[1]),
-            omega: q[2],
-            r,
-        }
-    };
-    let j = if j == WALL {
-        Motion::AT_REST
-    } else {
-        motion(j, rj)
-    };
-    RelativeVelocity::between(motion(i, ri), j, frame, true)
-}
-
 /// `out += a h C q` over the links (scaled by `a h`); returns `q . a h C q`, the sum over the
 /// links of `c_n dV_n^2 + c_t dV_t^2` (`C = sum_c B_c^T diag(c_n, c_t) B_c`, `B_c q` the
 /// contact's relative velocity), formed on the way.
 ///
 /// The dashpot force on i is `D = c_n dV_n n + c_t dV_t t` with torque `-c_t dV_t r_i`
-/// (thesis 3.5, relative velocity of j with respect to i, [`RelativeVelocity::between`]
-/// written out with `t = (n_y, -n_x)`, [`crate::math::tangent_of`]); `C q` is minus that force
-/// on i and plus it on j.
+/// (thesis 3.5, relative velocity of j with respect to i,
+/// [`crate::contact::RelativeVelocity::between`] written out with `t = (n_y, -n_x)`,
+/// [`crate::math::tangent_of`]); `C q` is minus that force on i and plus it on j.
 ///
 /// The links come as the contact passes make them, the pairs (sorted by i) before the walls:
 /// the two runs are summed by their own loops, neither testing for a wall. Along the pairs a
@@ -207,6 +179,7 @@ impl Operator<'_> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::contact::relative_velocity;
     use super::*;
     use proptest::prelude::*;
 

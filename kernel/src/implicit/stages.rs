@@ -5,10 +5,14 @@
 use crate::scheme::Damping;
 
 use super::cg::{self, weighted_square, Workspace};
+use super::contact::DampedContact;
 use super::direct::Dense;
 use super::operator::{add_damping, Link, Operator};
 use super::warm::SolverHistory;
-use super::{DampedContact, GAMMA};
+
+/// The SDIRK diagonal `gamma = (3 + sqrt 3)/6` of [`Damping::LStable`] (module doc): the
+/// smallest for which the three-stage second-order L-stable factor never turns negative.
+pub const GAMMA: f64 = 0.5 + 1.732_050_807_568_877_2 / 6.0;
 
 /// `sqrt(3)`, to the last bit (checked in the tests).
 const SQRT_3: f64 = 1.732_050_807_568_877_2;

@@ -1,13 +1,14 @@
-//! `summary.json` (DESIGN.md, "summary.json"). Everything but the two measurements at the end,
+//! `summary.json` (docs/files.md, "Run outputs"). Everything but the two measurements at the end,
 //! `wall_clock_s` and `peak_rss_bytes`, is the same from run to run and for any `--threads`.
 
 use dem_kernel::{Failure, MassModel, Named};
-use dem_validation::scenes::limits::Prediction;
-use dem_validation::scenes::run::{output_time, Outcome};
-use dem_validation::scenes::scene::{advice, Scene, Scheme, SlidingSplit};
+use dem_scene::limits::advice;
+use dem_scene::limits::Prediction;
+use dem_scene::run::{output_time, Outcome};
+use dem_scene::scene::{Scene, Scheme, SlidingSplit};
 use serde::Serialize;
 
-/// What contacts present at t = 0 start with (DESIGN.md, "Contacts").
+/// What contacts present at t = 0 start with (docs/files.md, "Scene files").
 const INITIAL_CONTACTS_NOTE: &str =
     "contacts present at t = 0 start at F_n = k_n * overlap (compression) and F_t = 0";
 
@@ -68,7 +69,7 @@ struct SettleSummary {
 }
 
 /// Where and why a run stopped, with a time step to retry with (`null` when the cause is not
-/// the time step, and `cause` says what it is: `dem_validation::scenes::scene::advice`).
+/// the time step, and `cause` says what it is: `dem_scene::limits::advice`).
 #[derive(Serialize)]
 struct FailureSummary {
     reason: &'static str,
@@ -82,7 +83,7 @@ struct FailureSummary {
 
 impl Summary {
     /// The summary of `scene` run to `outcome` in `wall_clock_s`, with `prediction` its
-    /// [`dem_validation::scenes::limits::predict_scene`] at t = 0. Of the scene's particles
+    /// [`dem_scene::limits::predict_scene`] at t = 0. Of the scene's particles
     /// it reads only their count (a run that took them leaves the end state).
     pub fn new(
         scene: &Scene,
@@ -147,7 +148,7 @@ impl Summary {
                 }
             }),
             wall_clock_s,
-            peak_rss_bytes: dem_validation::bench::memory::peak_rss(),
+            peak_rss_bytes: dem_bench::memory::peak_rss(),
         }
     }
 
