@@ -28,7 +28,7 @@ fn shortened_check_holds(amplitude: f64) {
     let packing = file::from_toml(&text).expect("packing file");
     let mut config = Config::short();
     config.amplitude = amplitude;
-    let out = check(&config, &packing, &|_| {}).expect("ensemble runs");
+    let out = check(&config, &packing, None, &|_| {}).expect("ensemble runs");
     let reference = out.reference();
     assert_eq!(
         reference.time_avg.n, config.copies as usize,

@@ -288,7 +288,8 @@ pub struct EnsembleArgs {
 }
 
 /// `dem slopes --ensemble-check [--quick]`: the ensemble check of issue 7
-/// ([`dem_study::slope::ensemble`]), all runs in parallel; writes `ensemble.md` (a page
+/// ([`dem_study::slope::ensemble`]), all runs in parallel, each kept in `out/ensemble/runs/`
+/// and reused there under the same key; writes `ensemble.md` (a page
 /// name with the non-default options) and its figure to `reports` (with `quick`: the
 /// shortened check, to `out/report/`).
 pub fn ensemble(
@@ -321,10 +322,11 @@ pub fn ensemble(
     let packing = &loaded[&config.packing];
     let total = config.specs().len();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let outcome = check::check(&config, packing, &|r| {
+    let store = out.join("ensemble");
+    let outcome = check::check(&config, packing, Some(&store), &|r| {
         let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
         eprintln!(
-            "ensemble: {k}/{total} {} done ({:.1} s)",
+            "ensemble: {k} computed of {total}: {} ({:.1} s)",
             r.spec.id, r.wall_s
         );
     })

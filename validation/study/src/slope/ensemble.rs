@@ -11,11 +11,13 @@
 //! through one rayon `par_iter` (longest first), each run sequential and deterministic, so the
 //! results do not depend on the thread count.
 
+use std::collections::BTreeMap;
 use std::fmt::Write;
+use std::path::Path;
 
 use rayon::prelude::*;
 
-use super::study::{DT, PERTURBATION};
+use super::study::{self, DT, PERTURBATION};
 use crate::stats::{mean_sd, range};
 use dem_pages::markdown::Table;
 use dem_pages::page::{Page, Provenance, Section};
@@ -125,7 +127,7 @@ impl Config {
     /// The run of `arm`, copy `copy` (1-based seed).
     pub fn spec(&self, arm: &Arm, copy: u64) -> RunSpec {
         RunSpec {
-            id: format!("ensemble_{}_copy{copy}", arm.name),
+            id: format!("ensemble{}_{}_copy{copy}", page_suffix(self), arm.name),
             set: "ensemble".into(),
             packing: self.packing.clone(),
             rule: self.rule,
@@ -270,6 +272,8 @@ pub struct Outcome {
     pub slope_deg: f64,
     /// Wall time of the whole check, s.
     pub wall_s: f64,
+    /// Runs computed by this check (the others were read from its store).
+    pub computed: usize,
 }
 
 impl Outcome {
@@ -289,49 +293,61 @@ impl Outcome {
 }
 
 /// Runs the check on `packing`, all runs in parallel (rayon, longest first); `progress` is told
-/// each finished run. Errors if a run returns no result.
+/// each run computed. With a `store` (the CLI's `slopes/ensemble/`), the runs go through the
+/// study's result store ([`study::execute`]): a run finished earlier under the same key (spec,
+/// packing and the revision of its scheme's arithmetic) is read instead of computed, so a
+/// change to the implicit scheme recomputes its arms and not the thesis scheme's at 1e-6 s.
+/// Errors if a run returns no result.
 pub fn check(
     config: &Config,
     packing: &PackingState,
+    store: Option<&Path>,
     progress: &(dyn Fn(&RunResult) + Sync),
 ) -> Result<Outcome, String> {
     let clock = std::time::Instant::now();
-    let mut specs: Vec<(usize, RunSpec)> = config
-        .arms
-        .iter()
-        .enumerate()
-        .flat_map(|(k, a)| (1..=config.copies).map(move |c| (k, config.spec(a, c))))
-        .collect();
-    specs.sort_by(|a, b| b.1.steps().cmp(&a.1.steps()).then(a.1.id.cmp(&b.1.id)));
-    let done: Vec<(usize, RunResult)> = specs
-        .par_iter()
-        .map(|(k, s)| {
-            let r = run(s, packing, Checkpointing::none()).map_err(|e| format!("{}: {e}", s.id))?;
-            progress(&r);
-            Ok((*k, r))
-        })
-        .collect::<Result<_, String>>()?;
+    let specs = config.specs();
+    let (results, computed) = match store {
+        Some(dir) => {
+            let packings = BTreeMap::from([(config.packing.clone(), packing.clone())]);
+            let computed = study::execute(&specs, &packings, dir, progress)?;
+            let results = study::collect(&specs, &packings, &[dir.to_path_buf()])?;
+            (results, computed)
+        }
+        None => {
+            let mut order: Vec<usize> = (0..specs.len()).collect();
+            order.sort_by(|&a, &b| {
+                let (a, b) = (&specs[a], &specs[b]);
+                b.steps().cmp(&a.steps()).then(a.id.cmp(&b.id))
+            });
+            let mut done: Vec<(usize, RunResult)> = order
+                .par_iter()
+                .map(|&k| {
+                    let s = &specs[k];
+                    let r = run(s, packing, Checkpointing::none())
+                        .map_err(|e| format!("{}: {e}", s.id))?;
+                    progress(&r);
+                    Ok((k, r))
+                })
+                .collect::<Result<_, String>>()?;
+            done.sort_by_key(|(k, _)| *k);
+            (done.into_iter().map(|(_, r)| r).collect(), specs.len())
+        }
+    };
+    let copies = config.copies as usize;
     let arms = config
         .arms
         .iter()
-        .enumerate()
-        .map(|(k, a)| {
-            let mut runs: Vec<RunResult> = done
-                .iter()
-                .filter(|(j, _)| *j == k)
-                .map(|(_, r)| r.clone())
-                .collect();
-            runs.sort_by_key(|r| r.spec.perturbation.map_or(0, |p| p.seed));
-            ArmResult::new(a.clone(), runs)
-        })
+        .zip(results.chunks(copies.max(1)))
+        .map(|(a, runs)| ArmResult::new(a.clone(), runs.to_vec()))
         .collect();
     Ok(Outcome {
         config: config.clone(),
         arms,
         particles: packing.particles.len(),
-        surface: done.first().map_or(0, |(_, r)| r.surface_initial),
+        surface: results.first().map_or(0, |r| r.surface_initial),
         slope_deg: packing_slope(packing),
         wall_s: clock.elapsed().as_secs_f64(),
+        computed,
     })
 }
 
@@ -635,7 +651,9 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
          Delta-S is the cumulative mean path length of the surface particles (thesis 5.2.1); its \
          time average is over [0, t_end]. Wall times are per run, with all runs of the check \
          sharing the machine's cores (and whatever else ran on it), so they compare the arms \
-         only roughly; the whole check took {:.0} s of wall time.",
+         only roughly; the whole check took {:.0} s of wall time, for the {} of its {} runs \
+         computed then (the others read from the runs it stores, computed earlier with the \
+         same revision of their scheme's arithmetic).",
         c.packing,
         o.particles,
         o.slope_deg,
@@ -653,6 +671,8 @@ pub fn page(o: &Outcome, prov: &Provenance) -> Page {
         judged.join("; "),
         DT,
         o.wall_s,
+        o.computed,
+        c.specs().len(),
     ));
     let mut results = Section::new("Results");
     results.push(&format!(
