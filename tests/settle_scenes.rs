@@ -174,3 +174,43 @@ fn the_settling_example_settles() {
     assert!(k < scene.steps());
     assert!(state.particles.vel.iter().all(|v| v.norm() < max_speed));
 }
+
+/// `[settle]` reads the forces of the step taken under every scheme and damping (issue 34,
+/// item 6): the example heap comes to rest before its `t_end` under the second-order scheme
+/// and under the implicit dashpots alone, where the force ratio read 1 (the implicit steps'
+/// forces were not the ones it summed) and the runs went on to `t_end`; and `dem run` of the
+/// second-order scene writes the packing, which `dem run` continues.
+#[test]
+fn the_settling_example_settles_under_every_damping() {
+    let text = fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/settling_heap.toml"),
+    )
+    .unwrap();
+    for time in [
+        "scheme = \"second_order\"",
+        "damping = \"l_stable\"",
+        "damping = \"trapezoidal\"",
+    ] {
+        let variant = text.replace("[time]\n", &format!("[time]\n{time}\n"));
+        let scene = Scene::from_toml_str(&variant).unwrap();
+        let outcome = run::run(&scene, |_| Ok::<_, std::convert::Infallible>(())).unwrap();
+        let settling = outcome.settling.unwrap();
+        let (k, _) = settling.settled.expect("at rest before t_end");
+        assert!(k < scene.steps(), "{time}");
+    }
+    let second_order = text.replace("[time]\n", "[time]\nscheme = \"second_order\"\n");
+    let (output, out) = dem_run(&second_order, "second_order_settles");
+    assert!(output.status.success(), "{output:?}");
+    let packing = fs::read_to_string(out.join("packing.toml")).unwrap();
+    // It resumes under the scheme it settled with, not the thesis's.
+    let resumed = Scene::from_toml_str(&packing).unwrap();
+    assert_eq!(
+        resumed.options(),
+        Scene::from_toml_str(&second_order).unwrap().options()
+    );
+    let short = packing.replace("t_end = 1.0\n", "t_end = 0.05\n");
+    assert_ne!(short, packing, "the packing file's t_end");
+    let (output, out) = dem_run(&short, "second_order_resumes");
+    assert!(output.status.success(), "{output:?}");
+    assert!(out.join("summary.json").exists());
+}

@@ -19,7 +19,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use dem_scene::limits::predict_scene;
-use dem_scene::packing::file::to_toml;
+use dem_scene::packing::file::{to_toml_with, SceneExtras};
 use dem_scene::run::{output_time, run_taking_state, Frame, RunOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -172,7 +172,13 @@ pub fn main(args: Args) -> Result<(), CliError> {
             path.display(),
             output_time(*k, dt)
         );
-        fs::write(&packing, to_toml(state, &comment))
+        // The file resumes under the scheme it settled with (the packing default, the
+        // thesis's, writes no key).
+        let extras = SceneExtras {
+            options: Some(scene.options()),
+            ..SceneExtras::packing(state.dt)
+        };
+        fs::write(&packing, to_toml_with(state, &comment, &extras))
             .map_err(|e| CliError::io("writing", &packing, e))?;
     }
     let summary_path = staged.path().join("summary.json");

@@ -43,6 +43,7 @@ pub fn scene_text(base: &Base, n: usize, steps: u64) -> String {
         t_end,
         output_every: t_end,
         scheme: None,
+        options: None,
         sliding: None,
         tail: "",
     };

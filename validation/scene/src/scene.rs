@@ -224,6 +224,11 @@ impl Scene {
         self.scheme
     }
 
+    /// The kernel's scheme options (the scheme's, with the `[time]` keys that override them).
+    pub fn options(&self) -> SchemeOptions {
+        self.setup.options
+    }
+
     /// How the first half-step velocity is set.
     pub fn start(&self) -> StartVelocity {
         self.setup.options.start

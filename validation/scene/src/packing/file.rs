@@ -12,7 +12,7 @@
 use std::fmt::Write;
 
 use dem_kernel::contact::SpringHistory;
-use dem_kernel::{MassModel, Material, Vec2, Wall};
+use dem_kernel::{MassModel, Material, Named, SchemeOptions, Vec2, Wall};
 
 use super::state::PackingState;
 use crate::scene::{Scene, SceneError, FORMAT_VERSION};
@@ -42,6 +42,8 @@ pub struct SceneExtras<'a> {
     pub output_every: f64,
     /// `time.scheme`, written when given.
     pub scheme: Option<&'a str>,
+    /// The scheme options as `[time]` keys ([`option_keys`]), written when given.
+    pub options: Option<SchemeOptions>,
     /// `material.sliding`, written when given.
     pub sliding: Option<&'a str>,
     /// Text appended after the last contact (e.g. a `[slope]` table).
@@ -56,10 +58,33 @@ impl SceneExtras<'_> {
             t_end: whole(1.0, dt),
             output_every: whole(0.01, dt),
             scheme: None,
+            options: None,
             sliding: None,
             tail: "",
         }
     }
+}
+
+/// The `[time]` lines that give a scene the scheme options `o`: each of `start`,
+/// `tangential_history`, `onset` and `damping` that differs from the thesis's reading, by its
+/// name (none for the thesis's scheme).
+pub fn option_keys(o: SchemeOptions) -> String {
+    let t = SchemeOptions::thesis();
+    let mut s = String::new();
+    let mut key = |name: &str, differs: bool, value: &str| {
+        if differs {
+            let _ = writeln!(s, "{name} = \"{value}\"");
+        }
+    };
+    key("start", o.start != t.start, o.start.name());
+    key(
+        "tangential_history",
+        o.history != t.history,
+        o.history.name(),
+    );
+    key("onset", o.onset != t.onset, o.onset.name());
+    key("damping", o.damping != t.damping, o.damping.name());
+    s
 }
 
 /// The `[material]` table of `m` (every key, numbers in shortest round-trip form, so the
@@ -158,6 +183,9 @@ pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -
     );
     if let Some(scheme) = extras.scheme {
         let _ = writeln!(s, "scheme = \"{scheme}\"");
+    }
+    if let Some(options) = extras.options {
+        s.push_str(&option_keys(options));
     }
     for w in &state.walls {
         let _ = writeln!(

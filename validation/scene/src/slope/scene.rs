@@ -64,6 +64,7 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
             scene::Scheme::Thesis => "thesis",
             scene::Scheme::SecondOrder => "second_order",
         }),
+        options: None,
         sliding: Some(match spec.sliding {
             SlidingSplit::Spring => "spring",
             SlidingSplit::Dissipative => "dissipative",
