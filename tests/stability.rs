@@ -170,3 +170,52 @@ fn the_energy_guard_books_the_history_carried_onto_turned_normals() {
     }
     assert!(sim.ledger().carried != 0.0, "normals turned");
 }
+
+/// A column of disks of radii `radii` (bottom first, Table 4-1 material) stacked on a floor at
+/// its equilibrium: each overlap holds the weight above it.
+fn column_at_rest(radii: &[f64], time: &str) -> Scene {
+    let mass = |r: f64| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3) * 2560.0;
+    let mut text = format!(
+        "gravity = [0.0, -9.81]\n[time]\n{time}\n[[walls]]\npoint = [0.0, 0.0]\n\
+         normal = [0.0, 1.0]\n"
+    );
+    let (mut y, mut below) = (0.0, 0.0);
+    for (k, &r) in radii.iter().enumerate() {
+        let above: f64 = radii[k..].iter().map(|&r| mass(r)).sum();
+        y += below + r - above * 9.81 / 200.0;
+        below = r;
+        text.push_str(&format!("[[particles]]\nx = 0.05\ny = {y:?}\nr = {r}\n"));
+    }
+    Scene::from_toml_str(&text).unwrap()
+}
+
+/// States at rest run to `t_end` (issue 34, item 3): columns placed at their equilibrium, whose
+/// positions never change while round-off velocities of 1e-18 m/s book gravity work that the
+/// positions and springs cannot hold. The guard's fixed 64 eps stopped the 9-6-5 mm column as
+/// "energy_growth" at 0.435 s, the 8+5 mm stack at 7.1 s (5.3 s with the thesis scheme); its
+/// rounding allowance now grows with the steps (the dashpot-pumped run above still trips).
+#[test]
+fn states_at_rest_run_to_t_end() {
+    for (radii, time) in [
+        (
+            &[0.009, 0.006, 0.005][..],
+            "dt = 1e-4\nt_end = 10.0\noutput_every = 1.0\nscheme = \"second_order\"",
+        ),
+        (
+            &[0.008, 0.005][..],
+            "dt = 1e-4\nt_end = 10.0\noutput_every = 1.0\nscheme = \"second_order\"",
+        ),
+        (
+            &[0.008, 0.005][..],
+            "dt = 1e-5\nt_end = 10.0\noutput_every = 1.0\nscheme = \"second_order\"",
+        ),
+        (
+            &[0.008, 0.005][..],
+            "dt = 1e-5\nt_end = 10.0\noutput_every = 1.0",
+        ),
+    ] {
+        let scene = column_at_rest(radii, time);
+        let outcome = run(&scene, |_| Ok::<_, Infallible>(())).unwrap();
+        assert!(outcome.stable(), "{radii:?} {time}: {:?}", outcome.failure);
+    }
+}

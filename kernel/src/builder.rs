@@ -137,7 +137,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
     }
 
     /// The simulation at t = 0. Contacts that exist then start with `F_n = -K_n overlap`
-    /// (compression) and `F_t = 0` (DESIGN.md, Contacts), unless it resumes from a saved
+    /// (compression) and `F_t = 0` (docs/files.md, Scene files), unless it resumes from a saved
     /// history ([`Self::history`]).
     pub fn build(self) -> Simulation<D, T, E, L> {
         let sim = Simulation::compose(

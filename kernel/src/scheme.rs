@@ -1,4 +1,5 @@
-//! Readings of the thesis's scheme where section 3.7 is silent (see DESIGN.md, Conventions).
+//! Readings of the thesis's scheme where section 3.7 is silent, each a named option (the
+//! `[time]` keys of docs/files.md), with the thesis's reading as the default.
 
 /// The revision of the kernel's arithmetic under the implicit dashpots, or any scheme whose
 /// arithmetic is not [`EXPLICIT_NUMERICS`]: changed by every commit that means to change

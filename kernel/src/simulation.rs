@@ -101,7 +101,7 @@ pub struct Simulation<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: E
 impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simulation<D, T, E, L> {
     /// The simulation of `setup` with its composition (the tangential law `T` is a type
     /// only), what [`crate::builder::Builder::build`] makes. Contacts that exist at t = 0
-    /// start with `F_n = -K_n overlap` (compression) and `F_t = 0` (DESIGN.md, Contacts).
+    /// start with `F_n = -K_n overlap` (compression) and `F_t = 0` (docs/files.md, Scene files).
     /// With `history`, the simulation resumes from it at step 0 ([`Self::load_history`]) and
     /// the contacts of t = 0 are only counted.
     pub(crate) fn compose(

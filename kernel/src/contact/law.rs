@@ -8,7 +8,7 @@
 //! - springs, incremental: `F_n = F^T . n + K_n dV_n dT`, `F_t = F^T . t + K_t dV_t dT`,
 //! - dashpots: `D_n = beta K_n dV_n`, `D_t = beta K_t dV_t`,
 //! - no tension: the total normal force `F_n + D_n` is clamped so it never pulls (never > 0);
-//!   the contact and its spring history stay (DESIGN.md, Contacts),
+//!   the contact and its spring history stay (a reading of the thesis, which is silent),
 //! - Coulomb: `|F_t + D_t| <= |F_n + D_n| tan(phi) + c` (see [`TangentialLaw`]),
 //! - torque on i: `-(F_t + D_t) r(i)`; on j: `-(F_t + D_t) r(j)`.
 //!

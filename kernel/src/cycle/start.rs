@@ -1,6 +1,6 @@
 //! Stage 0, once: the contacts that exist at t = 0 start with `F_n = -K_n overlap`
-//! (compression) and `F_t = 0` (DESIGN.md, Contacts), so a packing built with overlaps starts
-//! at rest instead of with springs that are not yet loaded.
+//! (compression) and `F_t = 0` (docs/files.md, Scene files), so a packing built with overlaps
+//! starts at rest instead of with springs that are not yet loaded.
 //!
 //! Inputs: the detector, the particles and walls, `K_n`. Outputs: the histories and the
 //! number of contacts started.

@@ -21,7 +21,17 @@
 //! `|b_c| <= (K_n dt^2/2) dV^2 <= (omega dt)^2 K`. Hence in a run whose losses are losses
 //! (`D >= 0`),
 //!
-//! `E(N) - E(0) <= |B(N)| + |B(0)| + (omega dt)^2 K_peak (1 + openings) + 64 eps E_scale`,
+//! `E(N) - E(0) <= |B(N)| + |B(0)| + (omega dt)^2 K_peak (1 + openings)`
+//! `                + 64 eps E_scale + R(N)`,
+//!
+//! with `R(N) = 4 eps N E_scale` the rounding of what the run books, which grows with the steps
+//! taken: each step rounds every velocity to half an ulp (changing `K` by at most `eps K`),
+//! every spring history to half an ulp (`S` by at most `eps S`) and every running sum of work
+//! to half an ulp of the sum (`eps |W| / 2`), so by at most `eps E_scale` per step; the factor 4
+//! covers the roundings in between (force sums, the trial springs, the damping). A state at
+//! rest books the work of gravity on round-off velocities (1e-18 m/s: a 9-6-5 mm column at its
+//! equilibrium) whose displacements the positions and springs cannot hold, so its `E` grows
+//! by that much every step; a fixed `64 eps E_scale` stopped it as unstable after 0.44 s.
 //!
 //! and the guard stops the run when this fails: it catches the lagged dashpot pumping energy in
 //! (`D < 0`, the dashpot-bound instability of `beta dt > ~2 m/k`-type steps). It cannot see a
@@ -51,7 +61,11 @@ pub struct EnergyGuard {
     scale: f64,
     contacts: usize,
     openings: usize,
+    rounding: f64,
 }
+
+/// The rounding of one step's books, in units of `eps E_scale` (module doc).
+const ROUNDING_PER_STEP: f64 = 4.0;
 
 /// The boundary term `B` of the current state and the number of contacts.
 fn state<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger>(
@@ -100,6 +114,7 @@ impl EnergyGuard {
             scale: k + s,
             contacts: contacts as usize,
             openings: 0,
+            rounding: 0.0,
         }
     }
 
@@ -124,10 +139,12 @@ impl EnergyGuard {
         let e = k + s - work - totals.carried;
         let works = totals.work_body.abs() + totals.work_external.abs();
         self.scale = self.scale.max(k + s + works);
+        self.rounding += ROUNDING_PER_STEP * CHECK_EVERY as f64 * f64::EPSILON * self.scale;
         let tolerance = b.abs()
             + self.b0.abs()
             + self.omega_dt2 * self.k_peak * (1 + self.openings) as f64
-            + 64.0 * f64::EPSILON * self.scale;
+            + 64.0 * f64::EPSILON * self.scale
+            + self.rounding;
         if e - self.e0 <= tolerance || !e.is_finite() {
             return None;
         }
