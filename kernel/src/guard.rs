@@ -45,14 +45,44 @@ impl Failure {
     }
 }
 
+impl Failure {
+    /// The failure's time as text: to 12 significant digits, then in its shortest form, so a
+    /// time `n dt` prints as the decimals of `dt` give it (`0.4352`, not the
+    /// `0.43520000000000003` of its binary product) for any `dt` of up to 12 significant digits.
+    pub fn time_text(&self) -> String {
+        let rounded: f64 = format!("{:.11e}", self.t).parse().unwrap_or(self.t);
+        format!("{rounded}")
+    }
+}
+
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
             "run went unstable: {} {} of particle {} at t = {} s",
-            self.reason, self.quantity, self.particle, self.t
+            self.reason,
+            self.quantity,
+            self.particle,
+            self.time_text()
         )
     }
 }
 
 impl std::error::Error for Failure {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A time of whole steps prints as the step's decimals give it, not as its binary product.
+    #[test]
+    fn failure_times_print_to_the_decimals_of_the_step() {
+        let at = |steps: u64, dt: f64| Failure::at_step("non_finite", 0, "velocity", steps, dt);
+        assert_eq!(4352.0 * 1e-4, 0.43520000000000003);
+        assert_eq!(at(4352, 1e-4).time_text(), "0.4352");
+        assert_eq!(at(2522, 1e-4).time_text(), "0.2522");
+        assert_eq!(at(3, 2.5e-5).time_text(), "0.000075");
+        assert_eq!(at(0, 1e-4).time_text(), "0");
+        assert!(at(4352, 1e-4).to_string().ends_with("at t = 0.4352 s"));
+    }
+}

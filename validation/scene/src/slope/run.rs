@@ -387,7 +387,10 @@ fn run_with<T: TangentialLaw, O: StepObserver>(
             observer.failed(&f);
             failure = Some(format!(
                 "{} at t = {} s (particle {}, {})",
-                f.reason, f.t, f.particle, f.quantity
+                f.reason,
+                f.time_text(),
+                f.particle,
+                f.quantity
             ));
         }
         Ok(Some(stop)) => return Err(stop),
