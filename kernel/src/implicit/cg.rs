@@ -116,6 +116,14 @@ mod tests {
     use super::*;
     use crate::math::Vec2;
 
+    /// `a - b`, component by component.
+    fn difference(a: &[[f64; 3]], b: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        a.iter()
+            .zip(b)
+            .map(|(a, b)| [0, 1, 2].map(|c| a[c] - b[c]))
+            .collect()
+    }
+
     /// A chain of four disks, each pair linked, the last on a wall: the solve stops at the
     /// tolerance asked for, its residual is the true one, and the error of the solution obeys
     /// the module's bound `|e|_M <= |r|_{M^-1}` against a solve to round-off.
@@ -168,21 +176,13 @@ mod tests {
         assert!(iterations > 0 && iterations <= 12, "{iterations}");
         let mut ay = vec![[0.0; 3]; 4];
         op.apply(&y, &mut ay);
-        let true_residual: Vec<[f64; 3]> = b
-            .iter()
-            .zip(&ay)
-            .map(|(b, a)| [0, 1, 2].map(|c| b[c] - a[c]))
-            .collect();
+        let true_residual = difference(&b, &ay);
         let residual = weighted_square(&true_residual, &inverse_mass).sqrt();
         assert!(
             residual <= tolerance * (1.0 + 1e-9),
             "{residual} > {tolerance}"
         );
-        let error: Vec<[f64; 3]> = y
-            .iter()
-            .zip(&exact)
-            .map(|(y, x)| [0, 1, 2].map(|c| y[c] - x[c]))
-            .collect();
+        let error = difference(&y, &exact);
         let error = weighted_square(&error, &masses).sqrt();
         assert!(error > 0.0 && error <= residual, "{error} vs {residual}");
     }
