@@ -7,10 +7,10 @@
 /// study's finished runs and checkpoints, [`SchemeOptions::numerics`]) are not taken for the
 /// new kernel's. A scheme's name alone did not do: `second_order` kept its name when its
 /// dashpots became L-stable.
-pub const NUMERICS: &str = "2026-12-24: l_stable steps as impulse balances at the solved \
+pub const NUMERICS: &str = "2026-12-24b: l_stable steps as impulse balances at the solved \
      velocity; direct solves below 8 disks, else the explicit midpoint rule where the damping is \
      resolved and conjugate gradients to a share of the step's error estimate; a new contact's \
-     tangential spring from the estimated moment of touch";
+     tangential spring from the estimated moment of touch; solves stopped also at 3 % of the last step's velocity change";
 
 /// The revision of the thesis's explicit arithmetic (lagged dashpots, increment onset): the
 /// text the kernel's one revision had when that arithmetic last changed, kept byte for byte

@@ -72,7 +72,9 @@
 //! ([`warm`]), the smallest of the last [`warm::RECENT`] steps' (a transient's estimate lags
 //! it by the three steps of the difference's stencil, and would loosen the solves just where
 //! their errors enter the slow motion that carries them on): the solver's error stays a fraction
-//! of the scheme's own at every dt. They start from the last step's stage solutions moved with
+//! of the scheme's own at every dt; and at most [`CHANGE_SHARE`] of the last step's velocity
+//! change, since where the step does not resolve the motion its third difference is as large
+//! as the change and estimates nothing. They start from the last step's stage solutions moved with
 //! the velocity, an `O(h^3)` distance from their solutions. Until three velocities are known
 //! (the first steps) a solve starts cold and stops at [`COLD_TOLERANCE`] of its increment.
 //! Below both, a floor of [`FLOOR`] times the size of the step's terms (the velocities, and the
@@ -128,6 +130,16 @@ pub const DIRECT_BELOW: usize = 8;
 
 /// The floor of every stopping rule, as a share of the size of the step's terms (module doc).
 pub const FLOOR: f64 = 1e-13;
+
+/// A warm solve also stops no later than at this share of the last step's velocity change
+/// `|q+ - q-|_M` (module doc): the third difference estimates the step's error only where the
+/// step resolves the motion; where it does not (a stiff undamped spring net, an impact at
+/// `z >> 1`) it is as large as the change itself, and a tenth of it let solver errors feed
+/// slow undamped modes. Measured on the five net-pattern runs of the slope study that stopped
+/// with a disk pushed through another under `ETA` alone: all five finish at 0.1 and at 0.03,
+/// four of them stop at 0.3; 0.03 keeps a factor 3 from the last share that held, for about
+/// 5 % more iterations than 0.1 (`tests/solver_tolerance.rs` keeps one of the five).
+pub const CHANGE_SHARE: f64 = 0.03;
 
 /// Counts of what the implicit steps did, since the simulation was built.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -244,7 +256,10 @@ impl ImplicitDamping {
             return floor;
         }
         match self.history.smallest_recent_error() {
-            Some(e) if self.history.earlier.len() == 2 => (ETA * e).max(floor),
+            Some(e) if self.history.earlier.len() == 2 => {
+                let change = self.history.increment.unwrap_or(f64::INFINITY);
+                (ETA * e).min(CHANGE_SHARE * change).max(floor)
+            }
             _ => floor,
         }
     }
