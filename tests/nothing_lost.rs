@@ -112,7 +112,7 @@ fn run_refuses_a_directory_it_did_not_write_and_touches_nothing() {
     let dir = workdir("run_refuses");
     let out = users_directory(&dir);
     let before = contents(&out);
-    let output = dem_run(&out.join("scene.toml"), &out);
+    let output = dem_run(&example("wall_settling.toml"), &out);
     assert_refused(&output, &dir, &before);
 }
 
@@ -315,4 +315,159 @@ fn the_quick_study_in_two_shards_merges_to_the_unsharded_report() {
         .output()
         .unwrap();
     assert_eq!(output.status.code(), Some(2));
+}
+
+#[test]
+fn run_never_replaces_the_directory_that_holds_its_scene_forced_or_not() {
+    let (_dir, out) = with_output("own_input");
+    // What `dem run` leaves after settling, run again from where it lies.
+    fs::copy(example("wall_settling.toml"), out.join("packing.toml")).unwrap();
+    let before = contents(&out);
+    for force in [false, true] {
+        let mut command = dem();
+        command
+            .arg("run")
+            .arg(out.join("packing.toml"))
+            .arg("--out")
+            .arg(&out);
+        if force {
+            command.arg("--force");
+        }
+        let output = command.output().unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "force {force}: {stderr}");
+        assert!(stderr.contains("which this command reads"), "{stderr}");
+        assert_eq!(contents(&out), before, "force {force}");
+    }
+}
+
+#[test]
+fn a_directory_made_at_out_during_the_run_is_left_and_the_result_kept_beside_it() {
+    let dir = workdir("made_meanwhile");
+    let out = dir.join("out");
+    // About 10^7 steps of one disk: a second or more, long enough to make `out` meanwhile.
+    let scene = dir.join("scene.toml");
+    let text = "[time]\ndt = 1e-6\nt_end = 10.0\noutput_every = 1.0\n\
+                [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\
+                [[particles]]\nx = 0.0\ny = 0.0075\nr = 0.0075\n";
+    fs::write(&scene, text).unwrap();
+    let mut child = dem()
+        .arg("run")
+        .arg(&scene)
+        .arg("--out")
+        .arg(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let pid = child.id();
+    wait_for(
+        &mut child,
+        &dir.join(format!("out.tmp-{pid}/trajectory.csv")),
+    );
+    fs::create_dir_all(&out).unwrap();
+    fs::write(out.join("mine.txt"), "made while dem ran").unwrap();
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("appeared during the run"), "{stderr}");
+    assert_eq!(names(&out), ["mine.txt"]);
+    let kept = dir.join(format!("out.result-{pid}"));
+    assert!(kept.join("summary.json").is_file(), "{:?}", names(&dir));
+    assert_eq!(
+        names(&dir),
+        ["out", &format!("out.result-{pid}"), "scene.toml"]
+    );
+}
+
+#[test]
+fn signals_during_vtk_frames_leave_no_staging_directory() {
+    let dir = workdir("signal_vtk");
+    // A frame every 10 steps: the signal lands while frames are being written.
+    let scene = dir.join("frames.toml");
+    let text = "[time]\ndt = 1e-5\nt_end = 10000.0\noutput_every = 1e-4\n\
+                [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\
+                [[particles]]\nx = 0.0\ny = 0.0075\nr = 0.0075\n";
+    fs::write(&scene, text).unwrap();
+    let out = dir.join("out");
+    for k in 0..8 {
+        let mut child = dem()
+            .arg("run")
+            .arg(&scene)
+            .arg("--out")
+            .arg(&out)
+            .arg("--vtk")
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let staging = dir.join(format!("out.tmp-{}", child.id()));
+        wait_for(&mut child, &staging.join("vtk"));
+        std::thread::sleep(Duration::from_millis(5 * k));
+        let signal = if k % 2 == 0 { "-INT" } else { "-TERM" };
+        assert!(Command::new("kill")
+            .arg(signal)
+            .arg(child.id().to_string())
+            .status()
+            .unwrap()
+            .success());
+        child.wait().unwrap();
+        assert_eq!(names(&dir), ["frames.toml"], "signal {k}");
+    }
+}
+
+#[test]
+fn a_scene_file_is_never_written_over_a_directory() {
+    let dir = workdir("scene_over_directory");
+    let target = dir.join("taken");
+    fs::create_dir_all(target.join("notes")).unwrap();
+    fs::write(target.join("notes/mine.txt"), "keep").unwrap();
+    let before = contents(&target);
+    let id = "identical-envelope_packing_j_none_H4.0";
+    for force in [false, true] {
+        let mut command = dem();
+        command
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(["slopes", "--scene", id, "--out"])
+            .arg(&target);
+        if force {
+            command.arg("--force");
+        }
+        let output = command.output().unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "force {force}: {stderr}");
+        assert!(stderr.contains("is a directory"), "{stderr}");
+        assert_eq!(contents(&target), before);
+        assert_eq!(names(&dir), ["taken"], "force {force}");
+    }
+}
+
+#[test]
+fn a_study_scene_cut_before_its_slope_table_is_refused() {
+    let dir = workdir("cut_slope");
+    let scene = dir.join("scene.toml");
+    let exported = dem()
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args([
+            "slopes",
+            "--scene",
+            "identical-envelope_packing_j_none_H4.0",
+            "--out",
+        ])
+        .arg(&scene)
+        .output()
+        .unwrap();
+    assert!(exported.status.success(), "{exported:?}");
+    let text = fs::read_to_string(&scene).unwrap();
+    assert!(
+        text.contains("\ntables = [\"slope\"]\n"),
+        "the header lists the table"
+    );
+    let cut = dir.join("cut.toml");
+    fs::write(&cut, &text[..text.find("\n[slope]").unwrap()]).unwrap();
+    let output = dem_run(&cut, &dir.join("out"));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("[slope] table but has none"), "{stderr}");
+    assert_eq!(names(&dir), ["cut.toml", "scene.toml"]);
 }

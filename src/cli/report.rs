@@ -52,14 +52,23 @@ pub fn revision() -> String {
     }
 }
 
-/// Writes `contents` to `path` through a temporary file in the same directory.
+/// Writes `contents` to `path` through a temporary file in the same directory, removed again
+/// when the write or the rename fails.
 pub fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
     if let Some(dir) = path.parent() {
         fs::create_dir_all(dir).map_err(|e| CliError::io("creating", dir, e))?;
     }
     let tmp = path.with_extension(format!("tmp-{}", std::process::id()));
-    fs::write(&tmp, contents).map_err(|e| CliError::io("writing", &tmp, e))?;
-    fs::rename(&tmp, path).map_err(|e| CliError::io("moving into place", path, e))
+    let written = fs::write(&tmp, contents)
+        .map_err(|e| CliError::io("writing", &tmp, e))
+        .and_then(|()| {
+            fs::rename(&tmp, path).map_err(|e| CliError::io("moving into place", path, e))
+        });
+    if written.is_err() {
+        // Nothing half-written stays behind.
+        let _ = fs::remove_file(&tmp);
+    }
+    written
 }
 
 /// Writes a page and its figures under `dir`; a figure identical to its file is not

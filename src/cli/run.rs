@@ -112,7 +112,7 @@ pub fn main(args: Args) -> Result<(), CliError> {
     for w in prediction.warnings(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", path.display());
     }
-    let staged = StagedDir::create_with(&out, force)?;
+    let staged = StagedDir::create_with(&out, force, &[&path])?;
     let csv = staged.path().join("trajectory.csv");
     let vtk_dir = staged.path().join("vtk");
     let mut sinks = Sinks {

@@ -136,6 +136,13 @@ fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError
             specs[0].id
         )));
     };
+    if file.is_dir() {
+        return Err(CliError::bad_input(format!(
+            "--out {}: is a directory; --scene writes a file (--force replaces a file, never \
+             a directory)",
+            file.display()
+        )));
+    }
     if file.exists() && !force {
         return Err(CliError::bad_input(format!(
             "--out {}: exists; give --force to replace it",
@@ -303,7 +310,7 @@ fn packings(args: Args) -> Result<(), CliError> {
     };
     // Before the settling runs: a refused --out costs nothing.
     let out = args.packing_dir();
-    let staged = StagedDir::create_with(&out, args.force)?;
+    let staged = StagedDir::create_with(&out, args.force, &[])?;
     let clock = Instant::now();
     let options = Options {
         seed: args.seed,

@@ -43,6 +43,7 @@ fn live() -> MutexGuard<'static, Vec<PathBuf>> {
 pub struct StagedDir {
     staging: PathBuf,
     target: PathBuf,
+    force: bool,
     committed: bool,
 }
 
@@ -61,11 +62,12 @@ fn replaceable(target: &Path) -> bool {
 
 impl StagedDir {
     /// Creates the empty staging directory for `target` (with its [`MARKER`]), after removing
-    /// stale staging directories of dead processes beside it. A target that names no
-    /// directory (`/`, `..`) is bad input, and so is an existing `target` that is not a
-    /// directory this program wrote (nor an empty one) unless `force`, with nothing written;
-    /// a failure to create the directory is an I/O error.
-    pub fn create_with(target: &Path, force: bool) -> Result<Self, CliError> {
+    /// stale staging directories of dead processes beside it. Bad input, with nothing
+    /// written: a target that names no directory (`/`, `..`); one that holds any of `reads`
+    /// (the files the command reads: its scene) or the working directory, whatever `force`
+    /// says; and an existing `target` that is not a directory this program wrote (nor an
+    /// empty one) unless `force`. A failure to create the directory is an I/O error.
+    pub fn create_with(target: &Path, force: bool, reads: &[&Path]) -> Result<Self, CliError> {
         let target: PathBuf = target.components().collect();
         let Some(name) = target.file_name() else {
             return Err(CliError::bad_input(format!(
@@ -73,6 +75,13 @@ impl StagedDir {
                 target.display()
             )));
         };
+        if let Some(held) = held_inside(&target, reads) {
+            return Err(CliError::bad_input(format!(
+                "--out {}: holds {}, which this command reads; replacing it would delete                  it (--force included): name another directory",
+                target.display(),
+                held.display()
+            )));
+        }
         if target.exists() && !force && !replaceable(&target) {
             return Err(CliError::bad_input(format!(
                 "--out {}: exists and was not written by dem (it has no {MARKER}); refusing \
@@ -103,6 +112,7 @@ impl StagedDir {
         let staged = StagedDir {
             staging,
             target,
+            force,
             committed: false,
         };
         let marker = staged.staging.join(MARKER);
@@ -115,9 +125,33 @@ impl StagedDir {
         &self.staging
     }
 
-    /// Replaces `target` with the staging directory.
+    /// Replaces `target` with the staging directory. A `target` that became something other
+    /// than a directory this program wrote while the command ran (made by the user meanwhile)
+    /// is not replaced unless `force`: the result is kept beside it, as `DIR.result-<pid>`
+    /// without the marker (so nothing removes it), and that is bad input.
     pub fn commit(mut self) -> Result<(), CliError> {
         let mut live = live();
+        if self.target.exists() && !self.force && !replaceable(&self.target) {
+            let kept = self.target.with_file_name(format!(
+                "{}.result-{}",
+                self.target
+                    .file_name()
+                    .unwrap_or_default()
+                    .to_string_lossy(),
+                std::process::id()
+            ));
+            let _ = fs::remove_file(self.staging.join(MARKER));
+            fs::rename(&self.staging, &kept)
+                .map_err(|e| CliError::io("moving aside", &self.staging, e))?;
+            live.retain(|d| *d != self.staging);
+            self.committed = true;
+            return Err(CliError::bad_input(format!(
+                "--out {}: appeared during the run and was not written by dem (it has no \
+                 {MARKER}); left as it is: the result is in {}",
+                self.target.display(),
+                kept.display()
+            )));
+        }
         if self.target.is_dir() {
             fs::remove_dir_all(&self.target)
                 .map_err(|e| CliError::io("replacing", &self.target, e))?;
@@ -143,6 +177,40 @@ impl Drop for StagedDir {
             live.retain(|d| *d != self.staging);
         }
     }
+}
+
+/// Removes the staging directory `dir` while other threads may still be writing into it (the
+/// signal handler's case: a VTK frame being written): it is first renamed to
+/// `<dir>-removing`, atomically, so that a file created by its old path afterwards fails
+/// instead of landing in a directory `remove_dir_all` has already emptied (which then cannot
+/// be removed and is left without its marker). Best effort.
+fn remove_under_writers(dir: &Path) {
+    let mut removing = dir.as_os_str().to_owned();
+    removing.push("-removing");
+    let removing = PathBuf::from(removing);
+    match fs::rename(dir, &removing) {
+        Ok(()) => {
+            let _ = fs::remove_dir_all(&removing);
+        }
+        Err(_) => {
+            let _ = fs::remove_dir_all(dir);
+        }
+    }
+}
+
+/// The first of `reads` that lies inside `target` (or is it), or the working directory if
+/// `target` is it or a folder above it: what replacing `target` must not delete. Paths are
+/// compared canonical (links resolved); a path that does not exist yet holds nothing.
+fn held_inside(target: &Path, reads: &[&Path]) -> Option<PathBuf> {
+    let target = fs::canonicalize(target).ok()?;
+    let cwd = std::env::current_dir()
+        .ok()
+        .and_then(|d| fs::canonicalize(d).ok());
+    reads
+        .iter()
+        .filter_map(|r| fs::canonicalize(r).ok())
+        .chain(cwd)
+        .find(|r| r.starts_with(&target))
 }
 
 /// Whether process `pid` is alive, where the system can tell (`/proc`); `true` where it
@@ -190,7 +258,7 @@ pub fn clean_up_on_signals() -> std::io::Result<()> {
                 // Held until exit: no staging directory is committed or made after this.
                 let live = live();
                 for dir in live.iter() {
-                    let _ = fs::remove_dir_all(dir);
+                    remove_under_writers(dir);
                 }
                 std::process::exit(128 + signal);
             }
@@ -223,13 +291,13 @@ mod tests {
         let out = dir.join("out");
         fs::create_dir_all(&out).unwrap();
         fs::write(out.join("mine.txt"), "keep").unwrap();
-        let e = StagedDir::create_with(&out, false).unwrap_err();
+        let e = StagedDir::create_with(&out, false, &[]).unwrap_err();
         assert_eq!(e.status, super::super::error::Status::BadInput);
         assert!(e.message.contains("--force"), "{}", e.message);
         assert!(!staging_of(&out).exists());
         assert_eq!(fs::read_to_string(out.join("mine.txt")).unwrap(), "keep");
 
-        let staged = StagedDir::create_with(&out, true).unwrap();
+        let staged = StagedDir::create_with(&out, true, &[]).unwrap();
         fs::write(staged.path().join("new.txt"), "new").unwrap();
         staged.commit().unwrap();
         assert!(!out.join("mine.txt").exists());
@@ -241,12 +309,12 @@ mod tests {
         let dir = scratch("replace");
         let out = dir.join("out");
         fs::create_dir_all(&out).unwrap();
-        StagedDir::create_with(&out, false)
+        StagedDir::create_with(&out, false, &[])
             .unwrap()
             .commit()
             .unwrap();
         fs::write(out.join("old.txt"), "old").unwrap();
-        StagedDir::create_with(&out, false)
+        StagedDir::create_with(&out, false, &[])
             .unwrap()
             .commit()
             .unwrap();
@@ -254,8 +322,8 @@ mod tests {
 
         let file = dir.join("file");
         fs::write(&file, "a file").unwrap();
-        assert!(StagedDir::create_with(&file, false).is_err());
-        StagedDir::create_with(&file, true)
+        assert!(StagedDir::create_with(&file, false, &[]).is_err());
+        StagedDir::create_with(&file, true, &[])
             .unwrap()
             .commit()
             .unwrap();
@@ -266,7 +334,7 @@ mod tests {
     fn a_dropped_stage_is_removed_and_unregistered() {
         let dir = scratch("drop");
         let out = dir.join("out");
-        let staged = StagedDir::create_with(&out, false).unwrap();
+        let staged = StagedDir::create_with(&out, false, &[]).unwrap();
         let staging = staged.path().to_path_buf();
         assert!(live().contains(&staging));
         drop(staged);
@@ -288,17 +356,17 @@ mod tests {
         }
         let unmarked = dir.join(format!("out.tmp-{}", u32::MAX - 2));
         fs::create_dir_all(&unmarked).unwrap();
-        drop(StagedDir::create_with(&out, false).unwrap());
+        drop(StagedDir::create_with(&out, false, &[]).unwrap());
         assert!(!dead.exists(), "the dead process's stage is left");
         assert!(parent.exists() && users.exists() && unmarked.exists());
         // A directory under this process's own staging name is reused only if dem wrote it.
         let own = staging_of(&out);
         fs::create_dir_all(&own).unwrap();
         fs::write(own.join("mine.txt"), "keep").unwrap();
-        assert!(StagedDir::create_with(&out, false).is_err());
+        assert!(StagedDir::create_with(&out, false, &[]).is_err());
         assert!(own.join("mine.txt").exists());
         fs::write(own.join(MARKER), MARKER_TEXT).unwrap();
-        drop(StagedDir::create_with(&out, false).unwrap());
+        drop(StagedDir::create_with(&out, false, &[]).unwrap());
         assert!(!own.exists());
     }
 }
