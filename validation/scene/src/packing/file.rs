@@ -161,6 +161,15 @@ pub fn to_toml(state: &PackingState, comment: &str) -> String {
     to_toml_with(state, comment, &SceneExtras::packing(state.dt))
 }
 
+/// The names of the single tables (`[slope]`) that `tail` opens, in order: what the header's
+/// `tables` lists, so that a file cut before them is refused like one cut in its entries.
+fn tail_tables(tail: &str) -> Vec<&str> {
+    tail.lines()
+        .filter_map(|l| l.trim().strip_prefix('[')?.strip_suffix(']'))
+        .filter(|name| !name.starts_with('['))
+        .collect()
+}
+
 /// Writes the state as a scene file with the given extras ([`to_toml`] for a packing file).
 pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -> String {
     let mut s = String::new();
@@ -172,6 +181,11 @@ pub fn to_toml_with(state: &PackingState, comment: &str, extras: &SceneExtras) -
     let _ = writeln!(s, "particle_count = {}", state.particles.len());
     let contacts = state.contacts.len();
     let _ = writeln!(s, "contact_count = {contacts}");
+    let tables = tail_tables(extras.tail);
+    if !tables.is_empty() {
+        let names: Vec<String> = tables.iter().map(|t| format!("\"{t}\"")).collect();
+        let _ = writeln!(s, "tables = [{}]", names.join(", "));
+    }
     let _ = writeln!(s, "gravity = {}\n", pair(state.gravity));
     s.push_str(&material_table(m, extras.sliding));
     let _ = writeln!(

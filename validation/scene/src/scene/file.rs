@@ -14,6 +14,7 @@ pub(super) struct SceneFile {
     pub format_version: Option<i64>,
     pub particle_count: Option<i64>,
     pub contact_count: Option<i64>,
+    pub tables: Option<Vec<String>>,
     pub gravity: Option<Pair>,
     #[serde(default)]
     pub material: MaterialFile,

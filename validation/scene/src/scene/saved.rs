@@ -51,7 +51,51 @@ pub(super) fn is_saved_state(file: &SceneFile) -> Result<bool, SceneError> {
         file.contacts.len(),
         "contacts",
     )?;
+    listed_tables(file)?;
     Ok(true)
+}
+
+/// The single tables a saved state holds after its entries (`[slope]`, `[settle]`,
+/// `[body_force]`), each once.
+const TABLES: [&str; 3] = ["slope", "settle", "body_force"];
+
+/// `tables`, where given, against the single tables the file holds: a table it lists but the
+/// file lacks was cut off (the counts cover only the entries before it), and one it holds but
+/// does not list was added by hand. Files without the key (packings, older scene files) are
+/// not checked.
+fn listed_tables(file: &SceneFile) -> Result<(), SceneError> {
+    let Some(listed) = &file.tables else {
+        return Ok(());
+    };
+    let key = Key::top("tables");
+    if let Some(unknown) = listed.iter().find(|t| !TABLES.contains(&t.as_str())) {
+        return Err(key.error(format!(
+            "{unknown:?} is not a table of a scene file (one of {TABLES:?})"
+        )));
+    }
+    let held = [
+        file.slope.is_some(),
+        file.settle.is_some(),
+        file.body_force.is_some(),
+    ];
+    for (name, held) in TABLES.iter().zip(held) {
+        match (listed.iter().any(|t| t == name), held) {
+            (true, false) => {
+                return Err(key.error(format!(
+                    "the file says it holds a [{name}] table but has none: it was cut short \
+                     or edited; regenerate it"
+                )))
+            }
+            (false, true) => {
+                return Err(key.error(format!(
+                    "the file holds a [{name}] table it does not list; add \"{name}\" to \
+                     tables if the edit was deliberate"
+                )))
+            }
+            _ => {}
+        }
+    }
+    Ok(())
 }
 
 /// A file without `format_version`: no saved-state key may be given.
@@ -60,6 +104,7 @@ fn plain_scene(file: &SceneFile) -> Result<(), SceneError> {
         ("contacts", !file.contacts.is_empty()),
         ("particle_count", file.particle_count.is_some()),
         ("contact_count", file.contact_count.is_some()),
+        ("tables", file.tables.is_some()),
     ];
     match given.iter().find(|(_, given)| *given) {
         None => Ok(()),

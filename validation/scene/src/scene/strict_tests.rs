@@ -183,6 +183,44 @@ fn a_saved_state_carries_counts_that_must_match() {
 }
 
 #[test]
+fn the_tables_a_saved_state_lists_must_be_the_ones_it_holds() {
+    let counts = "format_version = 2\nparticle_count = 2\ncontact_count = 2";
+    let settle = "[settle]\ncheck_every = 0.1\n";
+    let with =
+        |tables: &str, tail: &str| format!("{}{tail}", saved(&format!("{counts}\n{tables}")));
+    assert!(Scene::from_toml_str(&with("tables = [\"settle\"]", settle)).is_ok());
+    assert!(
+        Scene::from_toml_str(&with("", settle)).is_ok(),
+        "unlisted tables are not checked"
+    );
+    for (tables, tail, needle) in [
+        (
+            "tables = [\"settle\"]",
+            "",
+            "tables: the file says it holds a [settle] table but has none: it was cut short",
+        ),
+        (
+            "tables = []",
+            settle,
+            "tables: the file holds a [settle] table it does not list",
+        ),
+        (
+            "tables = [\"roots\"]",
+            "",
+            "tables: \"roots\" is not a table",
+        ),
+    ] {
+        let message = err(&with(tables, tail));
+        assert!(
+            message.contains(needle),
+            "{tables:?}: {message:?} lacks {needle:?}"
+        );
+    }
+    let plain = format!("tables = []\n{PARTICLE}");
+    assert!(err(&plain).starts_with("tables: belongs to a saved state"));
+}
+
+#[test]
 fn a_saved_state_cut_anywhere_is_refused() {
     let text = saved("format_version = 2\nparticle_count = 2\ncontact_count = 2");
     let whole = text.trim_end();
