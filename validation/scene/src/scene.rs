@@ -147,7 +147,7 @@ impl Scene {
         let settle = file
             .settle
             .as_ref()
-            .map(|t| settle_table::settle(t, timing.dt, t_end))
+            .map(|t| settle_table::settle(t, (timing.dt, t_end), &mut warnings))
             .transpose()?;
         let body_force = file
             .body_force
@@ -157,7 +157,7 @@ impl Scene {
         let slope = file
             .slope
             .as_ref()
-            .map(|t| slope_table::slope_table(t, &file.time, &walls))
+            .map(|t| slope_table::slope_table(t, &file.time, &walls, &mut warnings))
             .transpose()?;
         let particles = bodies::particles(&file.particles, &material, &walls)?;
         // The entries as written are freed once converted: with the validated forms beside them

@@ -10,23 +10,38 @@ use super::error::{Key, SceneError};
 use super::file::{ParticleFile, WallFile};
 use super::overlap::check_centres;
 
-/// The validated walls, normals normalised.
+/// The validated walls, normals normalised. A wall given twice (the same line and free side
+/// as an earlier entry, to 1e-12) is an error: every disk on it would feel twice its
+/// stiffness.
 pub(super) fn walls(files: &[WallFile]) -> Result<Vec<Wall>, SceneError> {
-    files
-        .iter()
-        .enumerate()
-        .map(|(w, file)| {
-            let point = Key::entry("walls", w, "point").vector(&file.point)?;
-            let key = Key::entry("walls", w, "normal");
-            let normal = key.vector(&file.normal)?;
-            Wall::new(point, normal).ok_or_else(|| {
-                key.error(format!(
-                    "must be a non-zero vector of finite length, got [{}, {}]",
-                    normal.x, normal.y
-                ))
-            })
-        })
-        .collect()
+    let mut walls: Vec<Wall> = Vec::with_capacity(files.len());
+    for (w, file) in files.iter().enumerate() {
+        let point = Key::entry("walls", w, "point").vector(&file.point)?;
+        let key = Key::entry("walls", w, "normal");
+        let normal = key.vector(&file.normal)?;
+        let wall = Wall::new(point, normal).ok_or_else(|| {
+            key.error(format!(
+                "must be a non-zero vector of finite length, got [{}, {}]",
+                normal.x, normal.y
+            ))
+        })?;
+        if let Some(k) = walls.iter().position(|earlier| same_wall(earlier, &wall)) {
+            return Err(Key::entry("walls", w, "").error(format!(
+                "the same wall as walls[{k}] (the same line and free side): a disk on it would \
+                 feel twice the wall's stiffness; give each wall once"
+            )));
+        }
+        walls.push(wall);
+    }
+    Ok(walls)
+}
+
+/// Whether `a` and `b` are one wall: unit normals within 1e-12 and each point on the other's
+/// line within 1e-12 of the points' size.
+fn same_wall(a: &Wall, b: &Wall) -> bool {
+    let scale = 1.0f64.max(a.point.norm()).max(b.point.norm());
+    (a.normal - b.normal).norm() <= 1e-12
+        && (b.point - a.point).dot(&a.normal).abs() <= 1e-12 * scale
 }
 
 /// A centre on or behind `wall` (index `w`), or so close to it that the overlap the kernel

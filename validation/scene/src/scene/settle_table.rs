@@ -45,7 +45,13 @@ pub struct Settle {
 /// Validates `[settle]` with the run's `dt` and `t_end`: `check_every` a whole number of steps
 /// (default 0.01 s), positive thresholds (defaults those of the packings, 1e-3 and 1e-4 m/s),
 /// `0 <= t_min < t_end` (default 0).
-pub(super) fn settle(file: &SettleFile, dt: f64, t_end: f64) -> Result<Settle, SceneError> {
+/// A `check_every` no shorter than the time from `t_min` to `t_end` never checks: noted in
+/// `warnings`.
+pub(super) fn settle(
+    file: &SettleFile,
+    (dt, t_end): (f64, f64),
+    warnings: &mut Vec<String>,
+) -> Result<Settle, SceneError> {
     let key = |name| Key::of("settle", name);
     let defaults = Criterion::packing(0.0, t_end);
     let check_every = file.check_every.unwrap_or(defaults.check_every);
@@ -55,6 +61,13 @@ pub(super) fn settle(file: &SettleFile, dt: f64, t_end: f64) -> Result<Settle, S
         return Err(key("t_min").error(format!(
             "must be before time.t_end = {t_end} s, got {t_min} s"
         )));
+    }
+    if check_every > t_end - t_min {
+        warnings.push(format!(
+            "settle.check_every = {check_every} s: has no effect: longer than the {} s from \
+             settle.t_min to time.t_end, so the criterion is never checked",
+            t_end - t_min
+        ));
     }
     Ok(Settle {
         criterion: Criterion {

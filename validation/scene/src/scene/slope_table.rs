@@ -102,11 +102,14 @@ impl SlopeTable {
 /// Validates `[slope]`: the box the surface rules read (a wall `x = 0` with normal `[1, 0]`
 /// and a wall `x = W > 0` with normal `[-1, 0]`), the plain scheme of `[time]` (no
 /// per-ingredient overrides), finite non-negative numbers and both perturbation keys or
-/// neither.
+/// neither. Optional keys the table's other choices make idle (`break_speed` of springs that
+/// do not break, `deep_anchor_depth` without deep anchors, `net_gap` without a net) are noted
+/// in `warnings`.
 pub(super) fn slope_table(
     file: &SlopeTable,
     time: &TimeFile,
     walls: &[Wall],
+    warnings: &mut Vec<String>,
 ) -> Result<SlopeTable, SceneError> {
     let left = walls
         .iter()
@@ -156,6 +159,31 @@ pub(super) fn slope_table(
     ] {
         if let Some(v) = v {
             Key::of("slope", name).positive(v)?;
+        }
+    }
+    let springs = file.pattern != PatternName::None;
+    for (name, given, idle, because) in [
+        (
+            "break_speed",
+            file.break_speed.is_some(),
+            !(springs && file.breakable),
+            "the springs do not break (slope.breakable = false or pattern = \"none\")",
+        ),
+        (
+            "deep_anchor_depth",
+            file.deep_anchor_depth.is_some(),
+            file.pattern != PatternName::Deep25,
+            "only pattern = \"25d\" has deep anchors",
+        ),
+        (
+            "net_gap",
+            file.net_gap.is_some(),
+            file.pattern != PatternName::Net,
+            "only pattern = \"net\" ties surface particles together",
+        ),
+    ] {
+        if given && idle {
+            warnings.push(format!("slope.{name}: has no effect: {because}"));
         }
     }
     Key::of("slope", "drag_h").non_negative(file.drag_h)?;

@@ -357,3 +357,79 @@ fn an_extremely_over_damped_contact_still_suggests_a_positive_dt() {
     );
     assert!((predict_scene(&scene).suggested_dt() / (0.5 * expected) - 1.0).abs() < 1e-6);
 }
+
+#[test]
+fn a_wall_given_twice_is_refused() {
+    let twice = format!("{FLOOR}{FLOOR}{PARTICLE}");
+    assert!(err(&twice).starts_with("walls[1]: the same wall as walls[0]"));
+    // The same line facing the other way is another wall (here: the disk is behind it).
+    let facing = format!("{FLOOR}[[walls]]\npoint = [5.0, 0.0]\nnormal = [0.0, -2.0]\n{PARTICLE}");
+    assert!(
+        err(&facing).starts_with("particles[0]: centre"),
+        "{}",
+        err(&facing)
+    );
+    let parallel =
+        format!("{FLOOR}[[walls]]\npoint = [0.0, -1.0]\nnormal = [0.0, 1.0]\n{PARTICLE}");
+    assert!(Scene::from_toml_str(&parallel).is_ok());
+}
+
+/// A plain scene with a `[slope]` table of `pattern`, `breakable` and `extra` keys.
+fn slope_scene(pattern: &str, breakable: bool, extra: &str) -> String {
+    format!(
+        "{FLOOR}[[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\n[[walls]]\n\
+         point = [0.5, 0.0]\nnormal = [-1.0, 0.0]\n[[particles]]\nx = 0.1\ny = 0.01\nr = 0.0075\n\
+         [slope]\nsurface_rule = \"envelope\"\npattern = \"{pattern}\"\nkr_over_kn = 0.2\n\
+         breakable = {breakable}\nresists_compression = false\ndrag_h = 4.0\n{extra}"
+    )
+}
+
+#[test]
+fn slope_keys_that_change_nothing_are_warned_about() {
+    let warnings = |text: &str| Scene::from_toml_str(text).unwrap().warnings().to_vec();
+    for (pattern, breakable, extra, key) in [
+        ("net", false, "break_speed = 0.04\n", "slope.break_speed"),
+        ("none", true, "break_speed = 0.04\n", "slope.break_speed"),
+        (
+            "25s",
+            true,
+            "deep_anchor_depth = 0.1\n",
+            "slope.deep_anchor_depth",
+        ),
+        ("25d", true, "net_gap = 0.005\n", "slope.net_gap"),
+    ] {
+        let w = warnings(&slope_scene(pattern, breakable, extra));
+        assert!(
+            w.iter()
+                .any(|w| w.starts_with(&format!("{key}: has no effect"))),
+            "{pattern} {extra}: {w:?}"
+        );
+    }
+    for (pattern, breakable, extra) in [
+        ("net", true, "break_speed = 0.04\nnet_gap = 0.005\n"),
+        ("25d", false, "deep_anchor_depth = 0.1\n"),
+    ] {
+        let w = warnings(&slope_scene(pattern, breakable, extra));
+        assert!(w.is_empty(), "{pattern} {extra}: {w:?}");
+    }
+}
+
+#[test]
+fn a_settle_check_longer_than_the_run_is_warned_about() {
+    let scene = |settle: &str| {
+        let text = format!("[time]\ndt = 1e-4\nt_end = 0.5\n{FLOOR}{PARTICLE}[settle]\n{settle}");
+        Scene::from_toml_str(&text).unwrap().warnings().to_vec()
+    };
+    let never = scene("check_every = 0.6\n");
+    assert!(
+        never
+            .iter()
+            .any(|w| w.starts_with("settle.check_every = 0.6 s: has no effect")),
+        "{never:?}"
+    );
+    let after_t_min = scene("check_every = 0.3\nt_min = 0.3\n");
+    assert!(after_t_min
+        .iter()
+        .any(|w| w.starts_with("settle.check_every")));
+    assert!(scene("check_every = 0.3\n").is_empty());
+}
