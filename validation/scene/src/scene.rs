@@ -160,6 +160,15 @@ impl Scene {
             .map(|t| slope_table::slope_table(t, &file.time, &walls, &mut warnings))
             .transpose()?;
         let particles = bodies::particles(&file.particles, &material, &walls)?;
+        if let Some((seed, amplitude)) = slope.as_ref().and_then(|t| t.perturbation()) {
+            let mut moved = particles.pos.clone();
+            crate::slope::spec::Perturbation { seed, amplitude }.displace(&mut moved);
+            bodies::check_placement(&moved, &particles.radius, &walls).map_err(|e| {
+                error::Key::of("slope", "perturbation_amplitude").error(format!(
+                    "{amplitude} m (seed {seed}) moves the particles so that {e}"
+                ))
+            })?;
+        }
         // The entries as written are freed once converted: with the validated forms beside them
         // they made the peak memory of reading a large packing file.
         file.particles = Vec::new();

@@ -16,7 +16,9 @@ use super::overlap::check_centres;
 pub(super) fn walls(files: &[WallFile]) -> Result<Vec<Wall>, SceneError> {
     let mut walls: Vec<Wall> = Vec::with_capacity(files.len());
     for (w, file) in files.iter().enumerate() {
-        let point = Key::entry("walls", w, "point").vector(&file.point)?;
+        let key = Key::entry("walls", w, "point");
+        let point = key.vector(&file.point)?;
+        coordinate(key, point.x.abs().max(point.y.abs()))?;
         let key = Key::entry("walls", w, "normal");
         let normal = key.vector(&file.normal)?;
         let wall = Wall::new(point, normal).ok_or_else(|| {
@@ -34,6 +36,39 @@ pub(super) fn walls(files: &[WallFile]) -> Result<Vec<Wall>, SceneError> {
         walls.push(wall);
     }
     Ok(walls)
+}
+
+/// The centres `pos` (radii `radius`) placed as [`particles`] requires: on the free side of
+/// every wall, clear of its guard rail, no centre inside another disk. For centres moved after
+/// validation (a `[slope]` perturbation).
+pub(super) fn check_placement(
+    pos: &[Vec2],
+    radius: &[f64],
+    walls: &[Wall],
+) -> Result<(), SceneError> {
+    for (i, (&p, &r)) in pos.iter().zip(radius).enumerate() {
+        for (w, wall) in walls.iter().enumerate() {
+            check_wall(Key::entry("particles", i, ""), p, r, wall, w)?;
+        }
+    }
+    check_centres(pos, radius)
+}
+
+/// The largest coordinate or radius a scene may give, m: the squares of distances between
+/// such points stay finite (`(2e150)^2 = 4e300`), where the contact search, the VTK wall
+/// lines and the plots' extents are computed; 1e308 made them NaN and infinite.
+pub const MAX_COORDINATE: f64 = 1e150;
+
+/// `v` (a coordinate or a radius as `key` gives it) when finite and within [`MAX_COORDINATE`].
+fn coordinate(key: Key, v: f64) -> Result<f64, SceneError> {
+    let v = key.finite(v)?;
+    if v.abs() > MAX_COORDINATE {
+        return Err(key.error(format!(
+            "{v:e} m is beyond the {MAX_COORDINATE:e} m a scene may span (squared distances \
+             must stay finite)"
+        )));
+    }
+    Ok(v)
 }
 
 /// Whether `a` and `b` are one wall: unit normals within 1e-12 and each point on the other's
@@ -84,10 +119,10 @@ pub(super) fn particles(
     let mut particles = Particles::new();
     for (i, file) in files.iter().enumerate() {
         let key = |name| Key::entry("particles", i, name);
-        let pos = Vec2::new(key("x").finite(file.x)?, key("y").finite(file.y)?);
+        let pos = Vec2::new(coordinate(key("x"), file.x)?, coordinate(key("y"), file.y)?);
         let vel = Vec2::new(key("vx").finite(file.vx)?, key("vy").finite(file.vy)?);
         let omega = key("omega").finite(file.omega)?;
-        let r = key("r").positive(file.r)?;
+        let r = coordinate(key("r"), key("r").positive(file.r)?)?;
         for (w, wall) in walls.iter().enumerate() {
             check_wall(key(""), pos, r, wall, w)?;
         }

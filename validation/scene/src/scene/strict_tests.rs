@@ -433,3 +433,36 @@ fn a_settle_check_longer_than_the_run_is_warned_about() {
         .any(|w| w.starts_with("settle.check_every")));
     assert!(scene("check_every = 0.3\n").is_empty());
 }
+
+#[test]
+fn coordinates_whose_squares_overflow_are_refused() {
+    let far = format!("{FLOOR}{PARTICLE}[[particles]]\nx = 1e308\ny = 0.01\nr = 0.0075\n");
+    assert!(
+        err(&far).starts_with("particles[1].x: 1e308 m is beyond the 1e150 m"),
+        "{}",
+        err(&far)
+    );
+    let big = format!("{FLOOR}[[particles]]\nx = 0.0\ny = 1e201\nr = 1e200\n");
+    assert!(err(&big).starts_with("particles[0].y: "), "{}", err(&big));
+    let wall = format!("[[walls]]\npoint = [0.0, -1e300]\nnormal = [0.0, 1.0]\n{PARTICLE}");
+    assert!(err(&wall).starts_with("walls[0].point: "), "{}", err(&wall));
+    let near = format!("{FLOOR}{PARTICLE}[[particles]]\nx = 1e150\ny = 0.01\nr = 0.0075\n");
+    assert!(Scene::from_toml_str(&near).is_ok());
+}
+
+#[test]
+fn a_perturbation_that_pushes_disks_out_of_place_is_bad_input() {
+    for seed in 1..=4 {
+        let extra = format!("perturbation_seed = {seed}\nperturbation_amplitude = 10.0\n");
+        let message = err(&slope_scene("none", false, &extra));
+        assert!(
+            message.starts_with(&format!(
+                "slope.perturbation_amplitude: 10 m (seed {seed}) moves the particles so that \
+                 particles[0]: centre"
+            )),
+            "{message}"
+        );
+    }
+    let small = "perturbation_seed = 1\nperturbation_amplitude = 1e-4\n";
+    assert!(Scene::from_toml_str(&slope_scene("none", false, small)).is_ok());
+}

@@ -24,8 +24,6 @@ use std::time::Instant;
 
 use crate::scene::SlidingSplit;
 use dem_kernel::{Coulomb, DissipativeCoulomb, Failure, Ledger, Setup, Simulation, TangentialLaw};
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
 
 use super::checkpoint::{Checkpoint, Tally};
 use super::drag::{Drag, RAMP};
@@ -112,11 +110,7 @@ pub fn packing_slope(state: &PackingState) -> f64 {
 fn initial(spec: &RunSpec, packing: &PackingState) -> PackingState {
     let mut s = packing.clone();
     if let Some(p) = spec.perturbation {
-        let mut rng = StdRng::seed_from_u64(p.seed);
-        for x in &mut s.particles.pos {
-            x.x += p.amplitude * rng.gen_range(-1.0..1.0);
-            x.y += p.amplitude * rng.gen_range(-1.0..1.0);
-        }
+        p.displace(&mut s.particles.pos);
     }
     s
 }

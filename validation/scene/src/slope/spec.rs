@@ -17,6 +17,18 @@ pub struct Perturbation {
     pub amplitude: f64,
 }
 
+impl Perturbation {
+    /// Moves the centres `pos` as the run's initial state does (module doc of the type).
+    pub fn displace(&self, pos: &mut [dem_kernel::Vec2]) {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(self.seed);
+        for x in pos {
+            x.x += self.amplitude * rng.gen_range(-1.0..1.0);
+            x.y += self.amplitude * rng.gen_range(-1.0..1.0);
+        }
+    }
+}
+
 /// The version of what a [`RunResult`] holds, part of [`RunSpec::key`]: results of an older
 /// format are run again rather than read with missing figures (2: `EnergyBook::carried`).
 const RESULT_FORMAT: &[u8] = b"result format 2\n";
