@@ -118,7 +118,8 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
     /// Threads of the contact pass (1, the default, runs everything on the calling thread).
     /// Results are bitwise the same for any count: the pair contacts are resolved in parallel
     /// over fixed chunks of the sorted candidate list and applied on the calling thread in
-    /// candidate order, so every force is summed in the same order.
+    /// candidate order, so every force is summed in the same order. At most one thread per
+    /// disk is started.
     pub fn threads(self, threads: usize) -> Self {
         Builder { threads, ..self }
     }
@@ -158,10 +159,17 @@ mod tests {
     use crate::testing::on_floor;
     use crate::{AllPairs, Simulation, Vec2};
 
-    /// The thread count a simulation reports is the pool it runs on: 1 without one.
+    /// The thread count a simulation reports is the pool it runs on: 1 without one, and no
+    /// more workers than disks.
     #[test]
     fn threads_reports_the_pool() {
-        let setup = on_floor(&[(Vec2::new(0.0, 0.01), Vec2::zeros(), 0.0)]);
+        let disk = |x| (Vec2::new(x, 0.01), Vec2::zeros(), 0.0);
+        let one_disk = Simulation::builder(on_floor(&[disk(0.0)]))
+            .detector(AllPairs)
+            .threads(5000)
+            .build();
+        assert_eq!(one_disk.threads(), 1);
+        let setup = on_floor(&[disk(0.0), disk(0.1), disk(0.2), disk(0.3)]);
         let serial = Simulation::builder(setup.clone())
             .detector(AllPairs)
             .build();

@@ -158,9 +158,10 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
     }
 
     /// Sets the contact pass's thread count ([`crate::Builder::threads`], which documents
-    /// why the results do not depend on it).
+    /// why the results do not depend on it), at most one worker per disk: a pool of more does
+    /// no more work and its start costs (5000 threads took 22 s of CPU for one disk).
     pub(crate) fn with_threads(mut self, threads: usize) -> Self {
-        self.pool = PairPool::new(threads);
+        self.pool = PairPool::new(threads.min(self.particles.len()));
         self
     }
 

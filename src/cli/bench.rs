@@ -16,7 +16,7 @@ use super::report::{revision, write_page};
 #[derive(clap::Args)]
 pub struct Args {
     /// Threads of the multi-thread column (1 skips it).
-    #[arg(long, value_name = "N", default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_name = "N", default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=super::MAX_THREADS))]
     threads: u32,
     /// Packing sizes (disks).
     #[arg(long, value_name = "N,..", value_delimiter = ',',

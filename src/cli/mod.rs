@@ -10,3 +10,7 @@ pub mod scene_file;
 pub mod slopes;
 pub mod slopes_study;
 pub mod staged_dir;
+
+/// The most threads any `--threads` takes: far above the cores of any machine this runs on,
+/// and a bound on the pool a typo could start (`--threads 99999` built 99999 threads).
+pub const MAX_THREADS: i64 = 256;

@@ -49,7 +49,7 @@ pub struct Args {
     #[arg(long)]
     force: bool,
     /// Threads of the contact force pass; results are bitwise the same for any value.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=super::MAX_THREADS))]
     threads: Option<u32>,
     /// Also write a ParaView series: DIR/vtk/run.pvd and one .vtp file per output time.
     #[arg(long)]

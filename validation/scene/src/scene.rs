@@ -160,6 +160,7 @@ impl Scene {
             .map(|t| slope_table::slope_table(t, &file.time, &walls, &mut warnings))
             .transpose()?;
         let particles = bodies::particles(&file.particles, &material, &walls)?;
+        time::check_output_size(&timing, particles.len())?;
         if let Some((seed, amplitude)) = slope.as_ref().and_then(|t| t.perturbation()) {
             let mut moved = particles.pos.clone();
             crate::slope::spec::Perturbation { seed, amplitude }.displace(&mut moved);

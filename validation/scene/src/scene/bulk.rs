@@ -216,16 +216,26 @@ pub(super) fn split(text: &str) -> Option<Bulk> {
 /// (a 10^6-disk packing file is about 465 bytes per disk). `None` also when the text is not
 /// UTF-8 or cannot be read; the caller then reads it whole, which reports what is wrong.
 pub(super) fn split_reader(mut reader: impl std::io::BufRead) -> Option<Bulk> {
+    use std::io::{BufRead, Read};
     let mut splitter = Splitter::default();
     let mut line = String::new();
     loop {
         line.clear();
-        if reader.read_line(&mut line).ok()? == 0 {
+        let read = reader.by_ref().take(MAX_LINE).read_line(&mut line).ok()?;
+        if read == 0 {
             return splitter.finish();
+        }
+        if read as u64 == MAX_LINE && !line.ends_with('\n') {
+            // Not a line dem writes (`/dev/zero` has none at all).
+            return None;
         }
         splitter.line(&line)?;
     }
 }
+
+/// The longest line the streamed reader takes, bytes: a packing file's longest is a comment
+/// of a few hundred; a longer one sends the file to the whole-text parser, which bounds it.
+const MAX_LINE: u64 = 64 * 1024;
 
 /// Where the splitter is in the file.
 #[derive(Default)]

@@ -24,10 +24,30 @@ pub enum SceneError {
 
 impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SceneError::Syntax(message) => write!(f, "{message}"),
-            SceneError::Invalid { key, problem } => write!(f, "{key}: {problem}"),
+        let text = match self {
+            SceneError::Syntax(message) => message.clone(),
+            SceneError::Invalid { key, problem } => format!("{key}: {problem}"),
+        };
+        for (k, line) in text.split('\n').enumerate() {
+            if k > 0 {
+                f.write_str("\n")?;
+            }
+            write_clipped(f, line)?;
         }
+        Ok(())
+    }
+}
+
+/// The most characters of one line of an error message: the parser quotes the offending line
+/// and the checks echo the value, which once put a 50 MB line (and 309-digit numbers) on the
+/// terminal.
+pub const MAX_ECHOED: usize = 1000;
+
+/// `line`, cut after [`MAX_ECHOED`] characters with a note of how much was left out.
+fn write_clipped(f: &mut fmt::Formatter<'_>, line: &str) -> fmt::Result {
+    match line.char_indices().nth(MAX_ECHOED) {
+        None => f.write_str(line),
+        Some((at, _)) => write!(f, "{}... ({} more bytes)", &line[..at], line.len() - at),
     }
 }
 
@@ -84,7 +104,7 @@ impl<'a> Key<'a> {
         if v.is_finite() {
             Ok(v)
         } else {
-            Err(self.error(format!("must be a finite number, got {v}")))
+            Err(self.error(format!("must be a finite number, got {v:?}")))
         }
     }
 
@@ -93,7 +113,7 @@ impl<'a> Key<'a> {
         if self.finite(v)? > 0.0 {
             Ok(v)
         } else {
-            Err(self.error(format!("must be > 0, got {v}")))
+            Err(self.error(format!("must be > 0, got {v:?}")))
         }
     }
 
@@ -102,7 +122,7 @@ impl<'a> Key<'a> {
         if self.finite(v)? >= 0.0 {
             Ok(v)
         } else {
-            Err(self.error(format!("must be >= 0, got {v}")))
+            Err(self.error(format!("must be >= 0, got {v:?}")))
         }
     }
 

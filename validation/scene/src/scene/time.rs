@@ -116,3 +116,23 @@ pub(super) fn whole_steps(key: Key, span: f64, dt: f64) -> Result<u64, SceneErro
         })
     })
 }
+
+/// The most rows `trajectory.csv` may get (one per particle and output time): about 100 GB at
+/// the ~100 bytes a row takes. `t_end = 1e10` with `output_every = dt` asked for 1e15 rows and
+/// wrote 90 MB/s until the disk was full.
+pub const MAX_TRAJECTORY_ROWS: f64 = 1e9;
+
+/// Bad input when the run's output times times its `particles` exceed [`MAX_TRAJECTORY_ROWS`].
+pub(super) fn check_output_size(timing: &Timing, particles: usize) -> Result<(), SceneError> {
+    let frames = (timing.steps / timing.output_steps.max(1)) as f64 + 1.0;
+    let rows = frames * particles as f64;
+    if rows > MAX_TRAJECTORY_ROWS {
+        return Err(Key::of("time", "output_every").error(format!(
+            "{frames:.3e} output times x {particles} particles = {rows:.3e} rows of \
+             trajectory.csv (about {:.0e} bytes), beyond the {MAX_TRAJECTORY_ROWS:e} rows dem \
+             writes: raise time.output_every or shorten time.t_end",
+            rows * 100.0
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,99 @@
+//! Nothing unbounded (issue 36): a thread count, an output size and an input size that once
+//! ran until the machine gave out are bad input (exit 2) before any work, with a message
+//! naming what to change, and nothing written.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+/// A fresh, empty directory for one test.
+fn workdir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("bounded_input")
+        .join(name);
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const ONE_DISK: &str = "[time]\ndt = 1e-4\nt_end = 0.01\n[[walls]]\npoint = [0.0, 0.0]\n\
+                        normal = [0.0, 1.0]\n[[particles]]\nx = 0.0\ny = 0.0075\nr = 0.0075\n";
+
+fn dem(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_dem"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Exit 2 with `needle` on stderr and no `out` beside the scene.
+fn assert_refused(output: &Output, needle: &str, dir: &Path) {
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains(needle), "{needle:?} not in {stderr}");
+    assert!(stderr.len() < 4000, "{} bytes of message", stderr.len());
+    assert!(!dir.join("out").exists());
+}
+
+#[test]
+fn a_thread_count_beyond_any_machine_is_refused_and_one_disk_starts_no_pool() {
+    let dir = workdir("threads");
+    let scene = dir.join("scene.toml");
+    fs::write(&scene, ONE_DISK).unwrap();
+    let (scene, out) = (scene.to_str().unwrap(), dir.join("out"));
+    let out = out.to_str().unwrap();
+    let output = dem(&["run", scene, "--out", out, "--threads", "99999"]);
+    assert_refused(&output, "--threads", &dir);
+    // The most it takes, for one disk: no pool of 256 threads is started (5000 took 22 s).
+    let clock = Instant::now();
+    let output = dem(&["run", scene, "--out", out, "--threads", "256"]);
+    assert!(output.status.success(), "{output:?}");
+    assert!(clock.elapsed() < Duration::from_secs(30));
+}
+
+#[test]
+fn an_output_beyond_the_disk_is_refused_before_the_run() {
+    let dir = workdir("output_size");
+    let scene = dir.join("scene.toml");
+    let text = ONE_DISK.replace("t_end = 0.01", "t_end = 1e10\noutput_every = 1e-4");
+    fs::write(&scene, text).unwrap();
+    let out = dir.join("out");
+    for command in ["check", "run"] {
+        let mut args = vec![command, scene.to_str().unwrap()];
+        if command == "run" {
+            args.extend(["--out", out.to_str().unwrap()]);
+        }
+        let output = dem(&args);
+        assert_refused(&output, "time.output_every: 1.000e14 output times", &dir);
+        assert!(String::from_utf8_lossy(&output.stderr).contains("rows of trajectory.csv"));
+    }
+}
+
+#[test]
+fn an_endless_input_and_a_huge_line_are_refused_in_bounded_memory() {
+    let dir = workdir("input_size");
+    let out = dir.join("out");
+    let output = dem(&["run", "/dev/zero", "--out", out.to_str().unwrap()]);
+    assert_refused(
+        &output,
+        "larger than the 256 MiB a scene file may have",
+        &dir,
+    );
+    // A 50 MB line is not echoed whole.
+    let scene = dir.join("long_line.toml");
+    let line = format!("{ONE_DISK}label = \"{}\"\n", "x".repeat(50_000_000));
+    fs::write(&scene, line).unwrap();
+    let output = dem(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_refused(&output, "more bytes)", &dir);
+    // Nor a value's 309 digits.
+    let scene = dir.join("huge_number.toml");
+    fs::write(&scene, ONE_DISK.replace("r = 0.0075", "r = -1e308")).unwrap();
+    let output = dem(&["check", scene.to_str().unwrap()]);
+    assert_refused(&output, "particles[0].r: must be > 0, got -1e308", &dir);
+}
