@@ -27,6 +27,12 @@ pub struct Args {
 pub fn main(args: Args) -> Result<(), CliError> {
     let scene = scene_file::load(&args.scene)?;
     let prediction = predict_scene(&scene);
+    if let Some(why) = prediction.unresolvable() {
+        return Err(CliError::bad_input(format!(
+            "{}: {why}",
+            args.scene.display()
+        )));
+    }
     println!("predicted_max_dt = {}", prediction.max_dt);
     print!("{}", prediction.detail(scene.dt()));
     for w in prediction.warnings(scene.dt()) {

@@ -109,6 +109,9 @@ pub fn main(args: Args) -> Result<(), CliError> {
     // At t = 0, once: the warnings of `dem check`, repeated before the run (and kept in
     // summary.json), the energy guard's scale and the time step suggested after a failure.
     let prediction = predict_scene(&scene);
+    if let Some(why) = prediction.unresolvable() {
+        return Err(CliError::bad_input(format!("{}: {why}", path.display())));
+    }
     for w in prediction.warnings(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", path.display());
     }

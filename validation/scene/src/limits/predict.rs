@@ -170,6 +170,8 @@ pub struct Prediction {
     pub damping: Damping,
     /// The kinematic bound of impacts, s ([`impact_dt`]).
     pub impact_dt: f64,
+    /// The largest speed a particle may arrive at a wall with, m/s ([`impact_dt`]'s estimate).
+    pub fastest_impact: f64,
 }
 
 /// The kinematic bound of impacts: the kernel's step guard stops a particle that moves more
@@ -182,20 +184,33 @@ pub struct Prediction {
 pub fn impact_dt(p: &Particles, walls: &[dem_kernel::Wall], gravity: Vec2) -> f64 {
     let mut best = f64::INFINITY;
     for i in 0..p.len() {
-        let fall = walls
-            .iter()
-            .filter_map(|w| {
-                let towards = -gravity.dot(&w.normal);
-                let gap = (w.distance(p.pos[i]) - p.radius[i]).max(0.0);
-                (towards > 0.0).then(|| (2.0 * towards * gap).sqrt())
-            })
-            .fold(0.0, f64::max);
-        let v = p.vel[i].norm() + fall;
+        let v = impact_speed(p, i, walls, gravity);
         if v > 0.0 {
             best = best.min(dem_kernel::guard::MAX_STEP_FRACTION * p.radius[i] / v);
         }
     }
     best
+}
+
+/// The speed particle `i` may arrive at a wall with ([`impact_dt`]): `|v0| + sqrt(2 |g.n| d)`
+/// over the walls facing against gravity, m/s.
+fn impact_speed(p: &Particles, i: usize, walls: &[dem_kernel::Wall], gravity: Vec2) -> f64 {
+    let fall = walls
+        .iter()
+        .filter_map(|w| {
+            let towards = -gravity.dot(&w.normal);
+            let gap = (w.distance(p.pos[i]) - p.radius[i]).max(0.0);
+            (towards > 0.0).then(|| (2.0 * towards * gap).sqrt())
+        })
+        .fold(0.0, f64::max);
+    p.vel[i].norm() + fall
+}
+
+/// The largest [`impact_speed`] of the scene's particles, m/s.
+fn fastest_impact(p: &Particles, walls: &[dem_kernel::Wall], gravity: Vec2) -> f64 {
+    (0..p.len())
+        .map(|i| impact_speed(p, i, walls, gravity))
+        .fold(0.0, f64::max)
 }
 
 /// Disk pairs `(i, j)` as the cell search gives them (8 bytes a pair).
@@ -293,6 +308,7 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
         alpha: m.alpha,
         damping,
         impact_dt: impact_dt(p, &setup.walls, setup.gravity),
+        fastest_impact: fastest_impact(p, &setup.walls, setup.gravity),
     }
 }
 
@@ -301,6 +317,22 @@ impl Prediction {
     /// within the global-damping accuracy limit and the kinematic bound of impacts.
     pub fn suggested_dt(&self) -> f64 {
         SAFETY_FACTOR * self.max_dt.min(self.accuracy_limit).min(self.impact_dt)
+    }
+
+    /// Why no time step can run the scene, if none can: its suggested dt is not a positive
+    /// normal number (a stiffness or a speed so large that the limit underflows to 0, as
+    /// `kn = 1e308` or `vx = 1e308` gave): then `dem check` and `dem run` refuse it as bad
+    /// input instead of suggesting dt = 0.
+    pub fn unresolvable(&self) -> Option<String> {
+        let dt = self.suggested_dt();
+        (!(dt.is_normal() && dt > 0.0)).then(|| {
+            format!(
+                "no time step can run this scene: its predicted stable limit is {:e} s and \
+                 its impact bound {:e} s (the stiffness material.kn and the particles' speeds \
+                 leave no positive step); give a softer kn or slower particles",
+                self.max_dt, self.impact_dt
+            )
+        })
     }
 
     /// The warning for a scene whose dt exceeds the prediction, if it does.
