@@ -104,8 +104,9 @@ fn a_settling_scene_that_is_not_at_rest_by_t_end_says_so_and_writes_no_packing()
     let summary = fs::read_to_string(out.join("summary.json")).unwrap();
     assert!(summary.contains("\"settled\": false"), "{summary}");
     assert!(summary.contains("\"settled_t\": null"), "{summary}");
-    // Checks at 0.01 s intervals up to t_end = 0.3 s.
-    assert!(summary.contains("\"checks\": 30,"), "{summary}");
+    // Checks at 0.01 s intervals from t_min = 0.2 s to t_end = 0.3 s, both included (the
+    // count once included the 19 residuals before t_min, which are never judged).
+    assert!(summary.contains("\"checks\": 11,"), "{summary}");
     assert!(!out.join("packing.toml").exists());
 }
 

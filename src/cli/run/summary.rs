@@ -142,7 +142,15 @@ impl Summary {
                 SettleSummary {
                     settled: s.settled.is_some(),
                     settled_t: s.settled.as_ref().map(|(k, _)| output_time(*k, scene.dt())),
-                    checks: s.history.len(),
+                    // From t_min on (docs/files.md): the residuals before it are kept
+                    // for the record, not judged.
+                    checks: scene.settle().map_or(0, |settle| {
+                        let dt = scene.dt();
+                        s.history
+                            .iter()
+                            .filter(|r| settle.criterion.due(r.t, dt))
+                            .count()
+                    }),
                     last_force_ratio: last.map(|r| r.force_ratio),
                     last_max_speed_m_s: last.map(|r| r.max_speed),
                 }

@@ -120,10 +120,14 @@ pub enum Verdict {
 }
 
 impl Criterion {
+    /// Whether a check at time `t` counts (`t >= t_min`, to half a step `dt`).
+    pub fn due(&self, t: f64, dt: f64) -> bool {
+        t >= self.t_min - 0.5 * dt
+    }
+
     /// The verdict of residual `r` at a check of a run with time step `dt`.
     pub fn judge(&self, r: &Residual, dt: f64) -> Verdict {
-        let due = r.t >= self.t_min - 0.5 * dt;
-        if due && r.force_ratio < self.force_ratio && r.max_speed < self.max_speed {
+        if self.due(r.t, dt) && r.force_ratio < self.force_ratio && r.max_speed < self.max_speed {
             Verdict::Settled
         } else if r.t >= self.t_max - 0.5 * dt {
             Verdict::GiveUp
