@@ -3,7 +3,8 @@
 //! - a run stopped twice and resumed from its checkpoints gives a result identical in every
 //!   field, energy ledger included, to the run in one piece;
 //! - a checkpoint that parses but does not fit the run (particle count, contact keys, order,
-//!   surface set, a NaN) is not used: the run starts over instead of panicking;
+//!   surface set, a NaN), or whose checksum does not match its contents, is not used: the run
+//!   starts over instead of panicking or resuming from an edited state;
 //! - a run that fails with non-finite figures is recorded as a failed result, read back, not
 //!   recomputed, and shown on the page;
 //! - two shards merged give the report of the unsharded study, byte for byte.
@@ -109,11 +110,21 @@ fn a_twice_resumed_run_is_the_uninterrupted_run_in_every_field() {
 /// A change to a checkpoint's JSON.
 type Doctor = dyn Fn(&mut serde_json::Value);
 
-/// Rewrites the checkpoint file's JSON with `doctor`.
+/// The JSON of a checkpoint file (after its checksum line).
+fn checkpoint_json(file: &str) -> &str {
+    let (line, json) = file.split_once('\n').unwrap();
+    assert!(line.starts_with("checksum "), "{line}");
+    json
+}
+
+/// Rewrites the checkpoint file's JSON with `doctor`, under a checksum that matches the edit
+/// (a deliberate one: what the consistency checks are for).
 fn doctored(path: &Path, good: &str, doctor: impl Fn(&mut serde_json::Value)) {
-    let mut v: serde_json::Value = serde_json::from_str(good).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(checkpoint_json(good)).unwrap();
     doctor(&mut v);
-    std::fs::write(path, serde_json::to_string(&v).unwrap()).unwrap();
+    let json = serde_json::to_string(&v).unwrap();
+    let sum = spec::digest(&[json.as_bytes()]);
+    std::fs::write(path, format!("checksum {sum:016x}\n{json}")).unwrap();
 }
 
 #[test]
@@ -171,6 +182,17 @@ fn an_inconsistent_checkpoint_restarts_the_run_instead_of_crashing_it() {
         let r = run(&s, heap(), checkpointing(&ck, None)).unwrap_or_else(|e| panic!("{what}: {e}"));
         assert_eq!(fields(&r), fresh, "{what}: not run from t = 0");
     }
+    // An edit the checksum does not cover: one position moved by an ulp, consistent with the
+    // run in every other way, so only the checksum can tell (it was resumed silently).
+    let json = checkpoint_json(&good);
+    let at = json.find("\"pos\":[[").unwrap() + 8;
+    let digits = json[at..].find(|c: char| !c.is_ascii_digit()).unwrap();
+    let bits: u64 = json[at..at + digits].parse().unwrap();
+    let edited = format!("{}{}{}", &json[..at], bits + 1, &json[at + digits..]);
+    let line = good.split_once('\n').unwrap().0;
+    std::fs::write(&ck, format!("{line}\n{edited}")).unwrap();
+    let r = run(&s, heap(), checkpointing(&ck, None)).unwrap();
+    assert_eq!(fields(&r), fresh, "an edited checkpoint was resumed");
     // The good checkpoint is still taken (and gives the same run).
     std::fs::write(&ck, &good).unwrap();
     let r = run(&s, heap(), checkpointing(&ck, None)).unwrap();

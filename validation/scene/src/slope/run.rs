@@ -212,8 +212,14 @@ fn build<T: TangentialLaw>(
     (sim, tally, steps)
 }
 
+/// Writes `c` to `path` (through a temporary file) as its checksum line,
+/// `checksum <16 hex digits>` ([`super::spec::digest`] of the JSON after it), then its JSON.
 fn save(path: &Path, c: &Checkpoint) -> Result<(), RunError> {
-    let text = serde_json::to_string(c).map_err(|e| RunError::Other(e.to_string()))?;
+    let json = serde_json::to_string(c).map_err(|e| RunError::Other(e.to_string()))?;
+    let text = format!(
+        "checksum {:016x}\n{json}",
+        super::spec::digest(&[json.as_bytes()])
+    );
     let tmp = path.with_extension("tmp");
     if let Some(d) = path.parent() {
         std::fs::create_dir_all(d).map_err(|e| RunError::Other(format!("{}: {e}", d.display())))?;
@@ -224,12 +230,13 @@ fn save(path: &Path, c: &Checkpoint) -> Result<(), RunError> {
 }
 
 /// The checkpoint at `path` if there is one and it continues this very run (`key`) on
-/// `state`: a file that does not parse, belongs to another run or fails
-/// [`Checkpoint::check`] is reported on stderr and ignored, so the run starts over.
+/// `state`: a file whose checksum does not match its JSON (edited or damaged), that does not
+/// parse, belongs to another run or fails [`Checkpoint::check`] is reported on stderr and
+/// ignored, so the run starts over.
 fn load(path: &Path, spec: &RunSpec, key: u64, state: &PackingState) -> Option<Checkpoint> {
     let text = std::fs::read_to_string(path).ok()?;
-    let checked = serde_json::from_str::<Checkpoint>(&text)
-        .map_err(|e| e.to_string())
+    let checked = checksummed(&text)
+        .and_then(|json| serde_json::from_str::<Checkpoint>(json).map_err(|e| e.to_string()))
         .and_then(|c| {
             if c.key != key {
                 return Err("saved by another spec or packing".into());
@@ -248,6 +255,19 @@ fn load(path: &Path, spec: &RunSpec, key: u64, state: &PackingState) -> Option<C
             )
         })
         .ok()
+}
+
+/// The JSON of a checkpoint file whose checksum line ([`save`]) matches it.
+fn checksummed(text: &str) -> Result<&str, String> {
+    let (line, json) = text.split_once('\n').unwrap_or((text, ""));
+    let written = line
+        .strip_prefix("checksum ")
+        .and_then(|h| u64::from_str_radix(h, 16).ok())
+        .ok_or("no checksum line (written by an older build?)")?;
+    if written != super::spec::digest(&[json.as_bytes()]) {
+        return Err("its checksum does not match its contents: edited or damaged".into());
+    }
+    Ok(json)
 }
 
 /// What watches a run step by step (`dem run`'s frames of a `[slope]` scene). Nothing it does

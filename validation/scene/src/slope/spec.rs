@@ -132,19 +132,25 @@ impl RunSpec {
         let options = self.scheme.options();
         let options = format!("{options:?}\n{}\n", options.numerics());
         let packing = file::to_toml(packing, "");
-        [
+        digest(&[
             RESULT_FORMAT,
             spec.as_bytes(),
             b"\n",
             options.as_bytes(),
             packing.as_bytes(),
-        ]
+        ])
+    }
+}
+
+/// The 64-bit FNV-1a digest of `parts` one after another: the run key's ([`RunSpec::key`])
+/// and a checkpoint's checksum. It finds edits and damage, not forgeries.
+pub fn digest(parts: &[&[u8]]) -> u64 {
+    parts
         .iter()
         .flat_map(|b| b.iter())
         .fold(0xcbf2_9ce4_8422_2325, |h: u64, &b| {
             (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
         })
-    }
 }
 
 /// Where the work done on the particles went over a run, J (thesis 3.7 energy identity, see
