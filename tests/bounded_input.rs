@@ -97,3 +97,43 @@ fn an_endless_input_and_a_huge_line_are_refused_in_bounded_memory() {
     let output = dem(&["check", scene.to_str().unwrap()]);
     assert_refused(&output, "particles[0].r: must be > 0, got -1e308", &dir);
 }
+
+#[test]
+fn one_huge_disk_among_many_tiny_ones_is_checked_and_run_in_linear_work() {
+    // One disk of r = 1e3 m far from 10^5 of r = 1e-9 m: the cells were the large disk's size
+    // and the 1 mm skin covered every tiny pair (check 22 s; run killed at 24 GB).
+    let dir = workdir("huge_and_tiny");
+    let mut text = String::from(
+        "gravity = [0.0, 0.0]\n[time]\ndt = 1e-12\nt_end = 1e-11\noutput_every = 1e-11\n",
+    );
+    for k in 0..100_000 {
+        let (a, b) = ((k % 300) as f64, (k / 300) as f64);
+        text.push_str(&format!(
+            "[[particles]]\nx = {:?}\ny = {:?}\nr = 1e-9\n",
+            a * 3e-9,
+            b * 3e-9
+        ));
+    }
+    text.push_str("[[particles]]\nx = 1e4\ny = 0.0\nr = 1e3\n");
+    let scene = dir.join("scene.toml");
+    fs::write(&scene, text).unwrap();
+    let out = dir.join("out");
+    let check = dem(&["check", scene.to_str().unwrap()]);
+    assert!(check.status.success(), "{check:?}");
+    let run = dem(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{run:?}");
+    let summary = fs::read_to_string(out.join("summary.json")).unwrap();
+    let peak: f64 = summary
+        .split("\"peak_rss_bytes\": ")
+        .nth(1)
+        .and_then(|s| s.split([',', '\n']).next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0.0);
+    // The state is about 200 bytes a disk; the candidate list of every pair was 4e10 bytes.
+    assert!(peak < 1e9, "peak {peak} bytes");
+}

@@ -103,8 +103,23 @@ pub struct Nbs {
     found: Vec<(u32, u32)>,
     /// Counting-sort offsets by `i`.
     offset: Vec<usize>,
+    /// The disks too large for the grid ([`LARGE`]), ascending; empty in most scenes.
+    large: Vec<u32>,
+    /// Scratch of the radii's median.
+    radii: Vec<f64>,
     grid: NbsGrid,
 }
+
+/// A disk of more than this many times the median radius is kept out of the grid, whose cells
+/// are then sized by the largest of the others, and tested against every disk instead: one
+/// disk of r = 1e3 m among 10^5 of 1e-9 m made cells of the large one's size and the search
+/// O(n^2) (22 s against 0.04 s). Only where the radii span more than this factor squared
+/// (`r_max > LARGE^2 r_min`) is the median taken; and only up to [`MAX_LARGE`] such disks, each
+/// costing O(n).
+pub const LARGE: f64 = 4.0;
+
+/// The most disks kept out of the grid ([`LARGE`]); with more, all are in it.
+pub const MAX_LARGE: usize = 64;
 
 impl Nbs {
     /// A detector with empty scratch arrays; they grow to the scene on the first call and are
@@ -130,12 +145,21 @@ impl Nbs {
         &self.row_next
     }
 
-    /// Steps 1 and 2: the grid and the row lists.
+    /// Steps 1 and 2: the grid and the row lists, of the disks not in `self.large`.
     fn map_rows(&mut self, pos: &[Vec2], r_max: f64) {
         let n = pos.len();
         let (mut x_min, mut x_max) = (f64::INFINITY, f64::NEG_INFINITY);
         let (mut y_min, mut y_max) = (f64::INFINITY, f64::NEG_INFINITY);
-        for p in pos {
+        let large = &self.large;
+        let mut next_large = large.iter().copied().peekable();
+        let gridded = pos.iter().enumerate().filter(|&(i, _)| {
+            let skip = next_large.peek() == Some(&(i as u32));
+            if skip {
+                next_large.next();
+            }
+            !skip
+        });
+        for (_, p) in gridded {
             x_min = x_min.min(p.x);
             x_max = x_max.max(p.x);
             y_min = y_min.min(p.y);
@@ -163,7 +187,12 @@ impl Nbs {
         self.row_next.resize(n, NONE);
         self.col.resize(n, 0);
         self.cell_next.resize(n, NONE);
+        let mut next_large = self.large.iter().copied().peekable();
         for (i, p) in pos.iter().enumerate() {
+            if next_large.peek() == Some(&(i as u32)) {
+                next_large.next();
+                continue;
+            }
             let (r, c) = grid.cell_of(*p);
             self.col[i] = c as u32;
             self.row_next[i] = self.row_head[r];
@@ -261,7 +290,46 @@ impl Nbs {
         assert!(pos.len() < NONE as usize, "particle ids must fit in u32");
         // |r| so that the filter agrees with d^2 < (r_i + r_j)^2 whatever the sign.
         let r_max = radius.iter().fold(0.0f64, |m, r| m.max(r.abs()));
-        self.map_rows(pos, r_max);
+        let r_min = radius.iter().fold(f64::INFINITY, |m, r| m.min(r.abs()));
+        self.large.clear();
+        let mut r_grid = r_max;
+        if r_max > LARGE * LARGE * r_min {
+            self.radii.clear();
+            self.radii.extend(radius.iter().map(|r| r.abs()));
+            let half = self.radii.len() / 2;
+            let median = *self.radii.select_nth_unstable_by(half, f64::total_cmp).1;
+            let large = radius
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| r.abs() > LARGE * median);
+            self.large
+                .extend(large.map(|(i, _)| i as u32).take(MAX_LARGE + 1));
+            if self.large.len() > MAX_LARGE {
+                self.large.clear();
+            } else {
+                r_grid = radius
+                    .iter()
+                    .map(|r| r.abs())
+                    .filter(|&r| r <= LARGE * median)
+                    .fold(0.0, f64::max);
+            }
+        }
+        self.map_rows(pos, r_grid);
+    }
+
+    /// The pairs with a disk kept out of the grid, `(lower id, higher id)`, each once: every
+    /// large disk against every other disk, large against large once.
+    fn visit_large(&self, n: usize, mut visit: impl FnMut(u32, u32)) {
+        let large = &self.large;
+        for &l in large {
+            for j in 0..n as u32 {
+                // A large partner below `l` had this pair when it was `l`.
+                let counted = j < l && large.binary_search(&j).is_ok();
+                if j != l && !counted {
+                    visit(l.min(j), l.max(j));
+                }
+            }
+        }
     }
 }
 
@@ -281,7 +349,7 @@ impl PairDetector for Nbs {
         self.prepare(pos, radius);
         let mut found = std::mem::take(&mut self.found);
         found.clear();
-        self.sweep(|i, j| {
+        let mut keep = |i: u32, j: u32| {
             let (i, j) = (i as usize, j as usize);
             // ContactGeometry::disks: dx = p_j - p_i, d^2 >= (r_i + r_j)^2 means no contact.
             let dx = pos[j] - pos[i];
@@ -289,7 +357,9 @@ impl PairDetector for Nbs {
             if dx.norm_squared() < reach * reach {
                 found.push((i as u32, j as u32));
             }
-        });
+        };
+        self.sweep(&mut keep);
+        self.visit_large(n, &mut keep);
 
         // Counting sort on i, then each particle's partners by j.
         let offset = &mut self.offset;
@@ -337,6 +407,8 @@ impl PairDetector for Nbs {
             .sum::<crate::memory::Bytes>()
             + of(&self.found)
             + of(&self.offset)
+            + of(&self.large)
+            + of(&self.radii)
     }
 }
 
@@ -543,6 +615,37 @@ mod tests {
         let out = check(&pos, &r);
         assert!(out.contains(&(0, 1)));
         assert!(out.len() > 60, "{}", out.len());
+    }
+
+    /// Disks beyond [`LARGE`] times the median radius stay out of the grid (cells sized by
+    /// the small ones) and still meet every disk they overlap, each other included, once; with
+    /// more than [`MAX_LARGE`] of them the grid takes them all.
+    #[test]
+    fn large_disks_are_searched_outside_the_grid() {
+        let scene = |large_at: &[usize]| {
+            let (mut pos, mut r) = (Vec::new(), Vec::new());
+            for k in 0..2000 {
+                let (a, b) = ((k % 45) as f64, (k / 45) as f64);
+                let jitter = ((k * 7919) % 13) as f64 * 1e-4;
+                pos.push(Vec2::new(0.0021 * a + jitter, 0.0021 * b - jitter));
+                r.push(0.00105);
+            }
+            for (m, &i) in large_at.iter().enumerate() {
+                pos[i] = Vec2::new(0.02 + 0.03 * (m % 3) as f64, 0.03 + 0.001 * m as f64);
+                r[i] = 0.02;
+            }
+            (pos, r)
+        };
+        let (pos, r) = scene(&[5, 700, 1999]);
+        let (d, out) = nbs(&pos, &r);
+        assert_eq!(out, overlapping_brute(&pos, &r));
+        assert!(d.grid().cell < 0.0022, "cell {}", d.grid().cell);
+        assert!(out.contains(&(5, 700)) && out.contains(&(700, 1999)));
+        let many: Vec<usize> = (0..MAX_LARGE + 1).map(|m| 30 * m).collect();
+        let (pos, r) = scene(&many);
+        let (d, out) = nbs(&pos, &r);
+        assert_eq!(out, overlapping_brute(&pos, &r));
+        assert!(d.grid().cell >= 0.04);
     }
 
     #[test]

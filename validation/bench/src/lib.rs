@@ -120,8 +120,9 @@ pub fn setup(disks: &[DataDisk], width: f64) -> Setup {
 
 /// The timed simulation of a packing.
 pub fn simulation(setup: Setup, threads: usize) -> BenchSim {
+    let skin = detector(&setup.particles.radius);
     Simulation::builder(setup)
-        .detector(detector())
+        .detector(skin)
         .law(Coulomb)
         .threads(threads)
         .build()

@@ -9,15 +9,27 @@ use dem_kernel::skin::Skin;
 use dem_kernel::Nbs;
 
 /// Verlet skin, m (LAMMPS `neighbor 0.001 bin` in `bench-data/in.dem2d`; a fifth of the
-/// smallest radius of the Table 4-1 disks).
+/// smallest radius of the Table 4-1 disks), the most a scene gets ([`skin_for`]).
 pub const SKIN: f64 = 0.001;
+
+/// The skin as a share of the scene's smallest radius, where that is below [`SKIN`]'s.
+pub const SKIN_SHARE: f64 = 0.2;
 
 /// The detector type.
 pub type Detector = Skin<Nbs>;
 
-/// A fresh detector.
-pub fn detector() -> Detector {
-    Skin::new(Nbs::new(), SKIN)
+/// A fresh detector for disks of radii `radius`, its skin [`skin_for`] them.
+pub fn detector(radius: &[f64]) -> Detector {
+    Skin::new(Nbs::new(), skin_for(radius))
+}
+
+/// The skin of a scene: [`SKIN`], or a fifth of its smallest radius where that is less. A
+/// fixed 1 mm around disks of 1e-9 m made every pair of a 10^4-disk scene a candidate (0.8 GB,
+/// and 24 GB at 10^5 before the kernel was killed). The skin changes how often the list is
+/// rebuilt, never a result (the pairs are those NBS finds at every step).
+pub fn skin_for(radius: &[f64]) -> f64 {
+    let r_min = radius.iter().fold(f64::INFINITY, |m, &r| m.min(r));
+    SKIN.min(SKIN_SHARE * r_min).max(0.0)
 }
 
 /// Scenes with fewer particles than this test every pair each step; from this size on NBS
@@ -64,6 +76,13 @@ impl Detection {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_skin_is_a_fifth_of_the_smallest_radius_at_most_1_mm() {
+        assert_eq!(skin_for(&[0.0075, 0.005]), SKIN);
+        assert_eq!(skin_for(&[0.0075, 0.001]), 0.2 * 0.001);
+        assert_eq!(skin_for(&[1e3, 1e-9]), 0.2 * 1e-9);
+    }
 
     #[test]
     fn detection_follows_the_particle_count() {

@@ -271,6 +271,7 @@ fn dispatch<E>(
 ) -> (Result<Outcome, E>, Particles) {
     let c = scene.composition();
     let particles = start.0.particles.len();
+    let skinned = detector(&start.0.particles.radius);
     let detection = match options.detection {
         // A single particle has no pairs to test, whatever was asked for.
         Some(d) if particles > 1 && d != Detection::None => d,
@@ -303,7 +304,7 @@ fn dispatch<E>(
     match detection {
         Detection::None => with_law!(NoPairs),
         Detection::AllPairs => with_law!(AllPairs),
-        Detection::NbsSkin => with_law!(detector()),
+        Detection::NbsSkin => with_law!(skinned),
     }
 }
 
@@ -590,7 +591,7 @@ mod tests {
         // A heap stopped mid-collapse, written as a packing file: contacts with history.
         let heap = Scene::from_toml_str(&heap(60)).unwrap();
         let mut sim = Simulation::builder(heap.setup().clone())
-            .detector(detector())
+            .detector(detector(&heap.setup().particles.radius))
             .law(DissipativeCoulomb)
             .build();
         for _ in 0..3000 {

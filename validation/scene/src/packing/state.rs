@@ -17,8 +17,9 @@ pub type PackingSim<E> = Simulation<Detector, SettlingLaw, E, NoLedger>;
 
 /// A fresh settling simulation of `setup` with the external forces `external`.
 pub fn settling_sim<E: ExternalForces>(setup: Setup, external: E) -> PackingSim<E> {
+    let skin = detector(&setup.particles.radius);
     Simulation::builder(setup)
-        .detector(detector())
+        .detector(skin)
         .law(SettlingLaw::default())
         .external(external)
         .build()

@@ -1,5 +1,5 @@
-//! The "centre inside another disk" check of docs/files.md ("Scene files") on a uniform cell grid,
-//! O(n log n) for any arrangement: scenes may hold 10^5 particles, also in one column.
+//! The "centre inside another disk" check of docs/files.md ("Scene files"), about O(n) for any
+//! arrangement and radii: scenes may hold 10^5 particles, also in one column.
 //!
 //! Two disks are rejected when their overlap is at least the smaller radius,
 //! `r_i + r_j - d >= min(r_i, r_j)`, which is the same as `d <= max(r_i, r_j)`: the centre of
@@ -9,10 +9,9 @@
 //! step. Deeply overlapping settled packings (overlap up to about 0.9 of the smaller radius)
 //! pass.
 //!
-//! Grid ([`Grid`]): square cells of side `2 r_max` (larger only when the centres spread over
-//! more than 2^20 cells per axis), so every pair closer than `r_i + r_j` lies in the same or
-//! in adjacent cells. Cells are visited in sorted order and the reported pair is the least in
-//! a fixed order ([`sweep_order`]), so the result never depends on how cells are stored.
+//! The pairs examined are the overlapping ones of the kernel's NBS search
+//! ([`for_each_overlapping_pair`]); the reported pair is the least in a fixed order
+//! ([`sweep_order`]), so the result never depends on the order of the search.
 
 use std::cmp::Ordering;
 
@@ -21,9 +20,6 @@ use dem_kernel::guard::MAX_OVERLAP_FRACTION;
 use dem_kernel::Vec2;
 
 use super::error::{Key, SceneError};
-
-/// The most cells per axis: beyond it the cell side grows, so cell indices stay exact.
-const MAX_CELLS_PER_AXIS: f64 = 1_048_576.0;
 
 /// The first offending pair (see [`sweep_order`]), as an error naming both particles.
 pub(super) fn check_centres(pos: &[Vec2], radius: &[f64]) -> Result<(), SceneError> {
@@ -78,7 +74,7 @@ fn sweep_order(pos: &[Vec2], a: (usize, usize), b: (usize, usize)) -> Ordering {
 /// The least offending pair in [`sweep_order`], indices ordered.
 fn nested_pair(pos: &[Vec2], radius: &[f64]) -> Option<(usize, usize)> {
     let mut first: Option<(usize, usize)> = None;
-    Grid::new(pos, radius).for_each_pair(|i, j| {
+    for_each_overlapping_pair(pos, radius, |i, j| {
         if nested(pos, radius, i, j) && first.is_none_or(|f| sweep_order(pos, (i, j), f).is_lt()) {
             first = Some((i, j));
         }
@@ -86,85 +82,21 @@ fn nested_pair(pos: &[Vec2], radius: &[f64]) -> Option<(usize, usize)> {
     first.map(|(i, j)| (i.min(j), i.max(j)))
 }
 
-/// A uniform grid over the particle centres: every pair of disks that may overlap lies in the
-/// same cell or in two adjacent ones.
-pub(super) struct Grid {
-    /// `(cell x, cell y, particle)`, sorted.
-    cells: Vec<(i64, i64, usize)>,
-}
-
-impl Grid {
-    /// The grid of cell side `2 r_max` (module doc) over `pos`.
-    pub fn new(pos: &[Vec2], radius: &[f64]) -> Self {
-        let r_max = radius.iter().copied().fold(0.0, f64::max);
-        let lo = pos
-            .iter()
-            .fold(Vec2::repeat(f64::INFINITY), |a, p| a.inf(p));
-        let hi = pos
-            .iter()
-            .fold(Vec2::repeat(f64::NEG_INFINITY), |a, p| a.sup(p));
-        let extent = (hi.x - lo.x).max(hi.y - lo.y);
-        let side = (2.0 * r_max).max(extent / MAX_CELLS_PER_AXIS);
-        // An extent beyond f64 (centres near +-1e308) gives one cell: correct, if slow.
-        let index = |v: f64, lo: f64| {
-            if side.is_finite() && side > 0.0 {
-                ((v - lo) / side).floor() as i64
-            } else {
-                0
-            }
-        };
-        let mut cells: Vec<(i64, i64, usize)> = pos
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (index(p.x, lo.x), index(p.y, lo.y), i))
-            .collect();
-        cells.sort_unstable();
-        Grid { cells }
-    }
-
-    /// The entries of cell `target`, found from `cursor` onwards, which is moved past every
-    /// smaller cell: the cells are visited in sorted order, so the cell at a fixed offset from
-    /// the visited one only grows, and a cursor per offset sweeps the list once (a binary
-    /// search per lookup was a fifth of reading a 10^6-disk file).
-    fn cell_from(&self, cursor: &mut usize, target: (i64, i64)) -> &[(i64, i64, usize)] {
-        let key = |k: usize| (self.cells[k].0, self.cells[k].1);
-        while *cursor < self.cells.len() && key(*cursor) < target {
-            *cursor += 1;
-        }
-        let mut end = *cursor;
-        while end < self.cells.len() && key(end) == target {
-            end += 1;
-        }
-        &self.cells[*cursor..end]
-    }
-
-    /// Calls `f(i, j)` once for every pair of particles in the same or adjacent cells (each
-    /// unordered pair once), cells in sorted order.
-    pub fn for_each_pair(&self, mut f: impl FnMut(usize, usize)) {
-        // The forward half of the 8 neighbours: each adjacent pair of cells once.
-        const AHEAD: [(i64, i64); 4] = [(0, 1), (1, -1), (1, 0), (1, 1)];
-        let mut cursors = [0; AHEAD.len()];
-        let mut start = 0;
-        while start < self.cells.len() {
-            let (cx, cy, _) = self.cells[start];
-            let here = self.cell_from(&mut start, (cx, cy));
-            for (k, a) in here.iter().enumerate() {
-                for b in &here[k + 1..] {
-                    f(a.2, b.2);
-                }
-            }
-            for ((dx, dy), cursor) in AHEAD.into_iter().zip(&mut cursors) {
-                let (Some(nx), Some(ny)) = (cx.checked_add(dx), cy.checked_add(dy)) else {
-                    continue;
-                };
-                for a in here {
-                    for b in self.cell_from(cursor, (nx, ny)) {
-                        f(a.2, b.2);
-                    }
-                }
-            }
-            start += here.len();
-        }
+/// Calls `f(i, j)` (`i < j`) once for every pair of disks that overlap, `d < r_i + r_j`, in
+/// increasing `(i, j)`: the kernel's NBS search ([`dem_kernel::Nbs`]), which sizes its cells by
+/// the disks of ordinary size and searches the few very large ones apart, so a scene of any
+/// radii and arrangement costs about O(n) (one 1e3 m disk among 10^5 of 1e-9 m once made a
+/// grid of the large disk's cells and this check O(n^2), 22 s).
+pub(super) fn for_each_overlapping_pair(
+    pos: &[Vec2],
+    radius: &[f64],
+    mut f: impl FnMut(usize, usize),
+) {
+    use dem_kernel::PairDetector;
+    let mut pairs = Vec::new();
+    dem_kernel::Nbs::new().candidates(pos, radius, &mut pairs);
+    for (i, j) in pairs {
+        f(i as usize, j as usize);
     }
 }
 
@@ -204,7 +136,7 @@ mod tests {
 
     proptest! {
         #[test]
-        fn grid_agrees_with_brute_force_and_with_the_sweep(
+        fn the_search_agrees_with_brute_force_and_with_the_sweep(
             disks in prop::collection::vec((0.0..0.1f64, 0.0..0.1f64, 0.001..0.02f64), 1..40)
         ) {
             let pos: Vec<Vec2> = disks.iter().map(|d| Vec2::new(d.0, d.1)).collect();
@@ -215,13 +147,13 @@ mod tests {
         }
 
         #[test]
-        fn grid_pairs_include_every_overlapping_pair(
+        fn the_search_gives_every_overlapping_pair_once(
             disks in prop::collection::vec((-1.0..1.0f64, -1.0..1.0f64, 0.001..0.3f64), 1..40)
         ) {
             let pos: Vec<Vec2> = disks.iter().map(|d| Vec2::new(d.0, d.1)).collect();
             let radius: Vec<f64> = disks.iter().map(|d| d.2).collect();
             let mut seen = Vec::new();
-            Grid::new(&pos, &radius).for_each_pair(|i, j| seen.push((i.min(j), i.max(j))));
+            for_each_overlapping_pair(&pos, &radius, |i, j| seen.push((i.min(j), i.max(j))));
             let total = seen.len();
             seen.sort_unstable();
             seen.dedup();
@@ -271,7 +203,7 @@ mod tests {
     }
 
     #[test]
-    fn centres_spread_over_all_of_f64_fall_back_to_one_cell() {
+    fn centres_spread_over_all_of_f64_are_searched() {
         let pos = [
             Vec2::new(-1e308, 0.0),
             Vec2::new(1e308, 0.0),

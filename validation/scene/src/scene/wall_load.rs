@@ -24,7 +24,7 @@
 
 use dem_kernel::{Particles, Vec2, Wall};
 
-use super::overlap::Grid;
+use super::overlap::for_each_overlapping_pair;
 
 /// The overlap may be this many times what the load explains (module doc).
 pub const FACTOR: f64 = 2.0;
@@ -91,10 +91,10 @@ fn wall_overlap(p: &Particles, i: usize, wall: &Wall) -> f64 {
 }
 
 /// The sum of the t = 0 contact pushes `K_n x overlap` on each particle, from the disks and
-/// walls it overlaps, in the grid's pair order (a fixed order).
+/// walls it overlaps, in increasing pair order.
 fn pushes(p: &Particles, walls: &[Wall], kn: f64) -> Vec<Vec2> {
     let mut push = vec![Vec2::zeros(); p.len()];
-    Grid::new(&p.pos, &p.radius).for_each_pair(|i, j| {
+    for_each_overlapping_pair(&p.pos, &p.radius, |i, j| {
         let d = p.pos[i] - p.pos[j];
         let norm = d.norm();
         let overlap = p.radius[i] + p.radius[j] - norm;

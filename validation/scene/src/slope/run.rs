@@ -190,8 +190,9 @@ fn build<T: TangentialLaw>(
         dt: spec.dt,
         options: spec.scheme.options(),
     };
+    let skin = detector(&setup.particles.radius);
     let mut sim = Simulation::builder(setup)
-        .detector(detector())
+        .detector(skin)
         .law(T::default())
         .external(forces)
         .ledger(ledger)

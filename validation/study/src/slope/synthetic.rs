@@ -78,8 +78,9 @@ mod tests {
             dt,
             options,
         };
+        let skin = detector(&setup.particles.radius);
         let mut sim = Simulation::builder(setup)
-            .detector(detector())
+            .detector(skin)
             .law(DissipativeCoulomb)
             .ledger(ledger)
             .build();
