@@ -187,29 +187,41 @@ fn wait_for(child: &mut Child, path: &Path) {
     }
 }
 
+/// `dem run scene --out out` with `extra` arguments, started in the background, stdout
+/// discarded.
+fn spawn_run(scene: &Path, out: &Path, extra: &[&str], stderr: Stdio) -> Child {
+    dem()
+        .arg("run")
+        .arg(scene)
+        .arg("--out")
+        .arg(out)
+        .args(extra)
+        .stdout(Stdio::null())
+        .stderr(stderr)
+        .spawn()
+        .unwrap()
+}
+
+/// Sends SIG`signal` (`"INT"`, `"TERM"`) to `child`.
+fn send(child: &Child, signal: &str) {
+    let kill = Command::new("kill")
+        .arg(format!("-{signal}"))
+        .arg(child.id().to_string())
+        .status()
+        .unwrap();
+    assert!(kill.success());
+}
+
 #[test]
 fn a_signal_removes_the_staging_directory_and_leaves_the_old_output() {
     let (dir, out) = with_output("signal");
     let before = contents(&out);
     let scene = long_scene(&dir);
     for (signal, status) in [("INT", 130), ("TERM", 143)] {
-        let mut child = dem()
-            .arg("run")
-            .arg(&scene)
-            .arg("--out")
-            .arg(&out)
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap();
+        let mut child = spawn_run(&scene, &out, &[], Stdio::null());
         let staging = dir.join(format!("out.tmp-{}", child.id()));
         wait_for(&mut child, &staging.join("trajectory.csv"));
-        let kill = Command::new("kill")
-            .arg(format!("-{signal}"))
-            .arg(child.id().to_string())
-            .status()
-            .unwrap();
-        assert!(kill.success());
+        send(&child, signal);
         let code = child.wait().unwrap().code();
         assert_eq!(code, Some(status), "SIG{signal}");
         assert_eq!(names(&dir), ["long.toml", "out"], "SIG{signal}");
@@ -351,15 +363,7 @@ fn a_directory_made_at_out_during_the_run_is_left_and_the_result_kept_beside_it(
                 [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n\
                 [[particles]]\nx = 0.0\ny = 0.0075\nr = 0.0075\n";
     fs::write(&scene, text).unwrap();
-    let mut child = dem()
-        .arg("run")
-        .arg(&scene)
-        .arg("--out")
-        .arg(&out)
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_run(&scene, &out, &[], Stdio::piped());
     let pid = child.id();
     wait_for(
         &mut child,
@@ -391,26 +395,11 @@ fn signals_during_vtk_frames_leave_no_staging_directory() {
     fs::write(&scene, text).unwrap();
     let out = dir.join("out");
     for k in 0..8 {
-        let mut child = dem()
-            .arg("run")
-            .arg(&scene)
-            .arg("--out")
-            .arg(&out)
-            .arg("--vtk")
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap();
+        let mut child = spawn_run(&scene, &out, &["--vtk"], Stdio::null());
         let staging = dir.join(format!("out.tmp-{}", child.id()));
         wait_for(&mut child, &staging.join("vtk"));
         std::thread::sleep(Duration::from_millis(5 * k));
-        let signal = if k % 2 == 0 { "-INT" } else { "-TERM" };
-        assert!(Command::new("kill")
-            .arg(signal)
-            .arg(child.id().to_string())
-            .status()
-            .unwrap()
-            .success());
+        send(&child, if k % 2 == 0 { "INT" } else { "TERM" });
         child.wait().unwrap();
         assert_eq!(names(&dir), ["frames.toml"], "signal {k}");
     }
