@@ -25,7 +25,7 @@ pub struct Args {
     #[arg(long, value_name = "DIR", default_value = "reports")]
     out: PathBuf,
     /// Worker threads for the sweeps (default: all cores). Results do not depend on it.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=super::MAX_THREADS))]
     threads: Option<u32>,
     /// Measure every run time again instead of reusing `DIR/timings.csv`.
     #[arg(long)]
@@ -52,14 +52,23 @@ pub fn revision() -> String {
     }
 }
 
-/// Writes `contents` to `path` through a temporary file in the same directory.
+/// Writes `contents` to `path` through a temporary file in the same directory, removed again
+/// when the write or the rename fails.
 pub fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
     if let Some(dir) = path.parent() {
         fs::create_dir_all(dir).map_err(|e| CliError::io("creating", dir, e))?;
     }
     let tmp = path.with_extension(format!("tmp-{}", std::process::id()));
-    fs::write(&tmp, contents).map_err(|e| CliError::io("writing", &tmp, e))?;
-    fs::rename(&tmp, path).map_err(|e| CliError::io("moving into place", path, e))
+    let written = fs::write(&tmp, contents)
+        .map_err(|e| CliError::io("writing", &tmp, e))
+        .and_then(|()| {
+            fs::rename(&tmp, path).map_err(|e| CliError::io("moving into place", path, e))
+        });
+    if written.is_err() {
+        // Nothing half-written stays behind.
+        let _ = fs::remove_file(&tmp);
+    }
+    written
 }
 
 /// Writes a page and its figures under `dir`; a figure identical to its file is not

@@ -49,7 +49,7 @@ pub struct Args {
     #[arg(long)]
     force: bool,
     /// Threads of the contact force pass; results are bitwise the same for any value.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=super::MAX_THREADS))]
     threads: Option<u32>,
     /// Also write a ParaView series: DIR/vtk/run.pvd and one .vtp file per output time.
     #[arg(long)]
@@ -109,10 +109,13 @@ pub fn main(args: Args) -> Result<(), CliError> {
     // At t = 0, once: the warnings of `dem check`, repeated before the run (and kept in
     // summary.json), the energy guard's scale and the time step suggested after a failure.
     let prediction = predict_scene(&scene);
+    if let Some(why) = prediction.unresolvable() {
+        return Err(CliError::bad_input(format!("{}: {why}", path.display())));
+    }
     for w in prediction.warnings(scene.dt()) {
         eprintln!("dem: warning: {}: {w}", path.display());
     }
-    let staged = StagedDir::create_with(&out, force)?;
+    let staged = StagedDir::create_with(&out, force, &[&path])?;
     let csv = staged.path().join("trajectory.csv");
     let vtk_dir = staged.path().join("vtk");
     let mut sinks = Sinks {

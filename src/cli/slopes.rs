@@ -44,7 +44,7 @@ pub struct Args {
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Worker threads (default: all cores). Results do not depend on it.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=super::MAX_THREADS))]
     threads: Option<u32>,
     /// Where the packing files go (default `packings`; replaced whole if dem wrote it; see
     /// --force). With --scene: the scene file to write.
@@ -136,6 +136,13 @@ fn scene(id: &str, quick: bool, file: &Path, force: bool) -> Result<(), CliError
             specs[0].id
         )));
     };
+    if file.is_dir() {
+        return Err(CliError::bad_input(format!(
+            "--out {}: is a directory; --scene writes a file (--force replaces a file, never \
+             a directory)",
+            file.display()
+        )));
+    }
     if file.exists() && !force {
         return Err(CliError::bad_input(format!(
             "--out {}: exists; give --force to replace it",
@@ -303,7 +310,7 @@ fn packings(args: Args) -> Result<(), CliError> {
     };
     // Before the settling runs: a refused --out costs nothing.
     let out = args.packing_dir();
-    let staged = StagedDir::create_with(&out, args.force)?;
+    let staged = StagedDir::create_with(&out, args.force, &[])?;
     let clock = Instant::now();
     let options = Options {
         seed: args.seed,

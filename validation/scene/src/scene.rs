@@ -147,7 +147,7 @@ impl Scene {
         let settle = file
             .settle
             .as_ref()
-            .map(|t| settle_table::settle(t, timing.dt, t_end))
+            .map(|t| settle_table::settle(t, (timing.dt, t_end), &mut warnings))
             .transpose()?;
         let body_force = file
             .body_force
@@ -157,9 +157,19 @@ impl Scene {
         let slope = file
             .slope
             .as_ref()
-            .map(|t| slope_table::slope_table(t, &file.time, &walls))
+            .map(|t| slope_table::slope_table(t, &file.time, &walls, &mut warnings))
             .transpose()?;
         let particles = bodies::particles(&file.particles, &material, &walls)?;
+        time::check_output_size(&timing, particles.len())?;
+        if let Some((seed, amplitude)) = slope.as_ref().and_then(|t| t.perturbation()) {
+            let mut moved = particles.pos.clone();
+            crate::slope::spec::Perturbation { seed, amplitude }.displace(&mut moved);
+            bodies::check_placement(&moved, &particles.radius, &walls).map_err(|e| {
+                error::Key::of("slope", "perturbation_amplitude").error(format!(
+                    "{amplitude} m (seed {seed}) moves the particles so that {e}"
+                ))
+            })?;
+        }
         // The entries as written are freed once converted: with the validated forms beside them
         // they made the peak memory of reading a large packing file.
         file.particles = Vec::new();

@@ -10,23 +10,73 @@ use super::error::{Key, SceneError};
 use super::file::{ParticleFile, WallFile};
 use super::overlap::check_centres;
 
-/// The validated walls, normals normalised.
+/// The validated walls, normals normalised. A wall given twice (the same line and free side
+/// as an earlier entry, to 1e-12) is an error: every disk on it would feel twice its
+/// stiffness.
 pub(super) fn walls(files: &[WallFile]) -> Result<Vec<Wall>, SceneError> {
-    files
-        .iter()
-        .enumerate()
-        .map(|(w, file)| {
-            let point = Key::entry("walls", w, "point").vector(&file.point)?;
-            let key = Key::entry("walls", w, "normal");
-            let normal = key.vector(&file.normal)?;
-            Wall::new(point, normal).ok_or_else(|| {
-                key.error(format!(
-                    "must be a non-zero vector of finite length, got [{}, {}]",
-                    normal.x, normal.y
-                ))
-            })
-        })
-        .collect()
+    let mut walls: Vec<Wall> = Vec::with_capacity(files.len());
+    for (w, file) in files.iter().enumerate() {
+        let key = Key::entry("walls", w, "point");
+        let point = key.vector(&file.point)?;
+        coordinate(key, point.x.abs().max(point.y.abs()))?;
+        let key = Key::entry("walls", w, "normal");
+        let normal = key.vector(&file.normal)?;
+        let wall = Wall::new(point, normal).ok_or_else(|| {
+            key.error(format!(
+                "must be a non-zero vector of finite length, got [{}, {}]",
+                normal.x, normal.y
+            ))
+        })?;
+        if let Some(k) = walls.iter().position(|earlier| same_wall(earlier, &wall)) {
+            return Err(Key::entry("walls", w, "").error(format!(
+                "the same wall as walls[{k}] (the same line and free side): a disk on it would \
+                 feel twice the wall's stiffness; give each wall once"
+            )));
+        }
+        walls.push(wall);
+    }
+    Ok(walls)
+}
+
+/// The centres `pos` (radii `radius`) placed as [`particles`] requires: on the free side of
+/// every wall, clear of its guard rail, no centre inside another disk. For centres moved after
+/// validation (a `[slope]` perturbation).
+pub(super) fn check_placement(
+    pos: &[Vec2],
+    radius: &[f64],
+    walls: &[Wall],
+) -> Result<(), SceneError> {
+    for (i, (&p, &r)) in pos.iter().zip(radius).enumerate() {
+        for (w, wall) in walls.iter().enumerate() {
+            check_wall(Key::entry("particles", i, ""), p, r, wall, w)?;
+        }
+    }
+    check_centres(pos, radius)
+}
+
+/// The largest coordinate or radius a scene may give, m: the squares of distances between
+/// such points stay finite (`(2e150)^2 = 4e300`), where the contact search, the VTK wall
+/// lines and the plots' extents are computed; 1e308 made them NaN and infinite.
+pub const MAX_COORDINATE: f64 = 1e150;
+
+/// `v` (a coordinate or a radius as `key` gives it) when finite and within [`MAX_COORDINATE`].
+fn coordinate(key: Key, v: f64) -> Result<f64, SceneError> {
+    let v = key.finite(v)?;
+    if v.abs() > MAX_COORDINATE {
+        return Err(key.error(format!(
+            "{v:e} m is beyond the {MAX_COORDINATE:e} m a scene may span (squared distances \
+             must stay finite)"
+        )));
+    }
+    Ok(v)
+}
+
+/// Whether `a` and `b` are one wall: unit normals within 1e-12 and each point on the other's
+/// line within 1e-12 of the points' size.
+fn same_wall(a: &Wall, b: &Wall) -> bool {
+    let scale = 1.0f64.max(a.point.norm()).max(b.point.norm());
+    (a.normal - b.normal).norm() <= 1e-12
+        && (b.point - a.point).dot(&a.normal).abs() <= 1e-12 * scale
 }
 
 /// A centre on or behind `wall` (index `w`), or so close to it that the overlap the kernel
@@ -69,10 +119,10 @@ pub(super) fn particles(
     let mut particles = Particles::new();
     for (i, file) in files.iter().enumerate() {
         let key = |name| Key::entry("particles", i, name);
-        let pos = Vec2::new(key("x").finite(file.x)?, key("y").finite(file.y)?);
+        let pos = Vec2::new(coordinate(key("x"), file.x)?, coordinate(key("y"), file.y)?);
         let vel = Vec2::new(key("vx").finite(file.vx)?, key("vy").finite(file.vy)?);
         let omega = key("omega").finite(file.omega)?;
-        let r = key("r").positive(file.r)?;
+        let r = coordinate(key("r"), key("r").positive(file.r)?)?;
         for (w, wall) in walls.iter().enumerate() {
             check_wall(key(""), pos, r, wall, w)?;
         }

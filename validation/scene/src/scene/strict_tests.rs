@@ -183,6 +183,44 @@ fn a_saved_state_carries_counts_that_must_match() {
 }
 
 #[test]
+fn the_tables_a_saved_state_lists_must_be_the_ones_it_holds() {
+    let counts = "format_version = 2\nparticle_count = 2\ncontact_count = 2";
+    let settle = "[settle]\ncheck_every = 0.1\n";
+    let with =
+        |tables: &str, tail: &str| format!("{}{tail}", saved(&format!("{counts}\n{tables}")));
+    assert!(Scene::from_toml_str(&with("tables = [\"settle\"]", settle)).is_ok());
+    assert!(
+        Scene::from_toml_str(&with("", settle)).is_ok(),
+        "unlisted tables are not checked"
+    );
+    for (tables, tail, needle) in [
+        (
+            "tables = [\"settle\"]",
+            "",
+            "tables: the file says it holds a [settle] table but has none: it was cut short",
+        ),
+        (
+            "tables = []",
+            settle,
+            "tables: the file holds a [settle] table it does not list",
+        ),
+        (
+            "tables = [\"roots\"]",
+            "",
+            "tables: \"roots\" is not a table",
+        ),
+    ] {
+        let message = err(&with(tables, tail));
+        assert!(
+            message.contains(needle),
+            "{tables:?}: {message:?} lacks {needle:?}"
+        );
+    }
+    let plain = format!("tables = []\n{PARTICLE}");
+    assert!(err(&plain).starts_with("tables: belongs to a saved state"));
+}
+
+#[test]
 fn a_saved_state_cut_anywhere_is_refused() {
     let text = saved("format_version = 2\nparticle_count = 2\ncontact_count = 2");
     let whole = text.trim_end();
@@ -318,4 +356,113 @@ fn an_extremely_over_damped_contact_still_suggests_a_positive_dt() {
         p.max_dt
     );
     assert!((predict_scene(&scene).suggested_dt() / (0.5 * expected) - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn a_wall_given_twice_is_refused() {
+    let twice = format!("{FLOOR}{FLOOR}{PARTICLE}");
+    assert!(err(&twice).starts_with("walls[1]: the same wall as walls[0]"));
+    // The same line facing the other way is another wall (here: the disk is behind it).
+    let facing = format!("{FLOOR}[[walls]]\npoint = [5.0, 0.0]\nnormal = [0.0, -2.0]\n{PARTICLE}");
+    assert!(
+        err(&facing).starts_with("particles[0]: centre"),
+        "{}",
+        err(&facing)
+    );
+    let parallel =
+        format!("{FLOOR}[[walls]]\npoint = [0.0, -1.0]\nnormal = [0.0, 1.0]\n{PARTICLE}");
+    assert!(Scene::from_toml_str(&parallel).is_ok());
+}
+
+/// A plain scene with a `[slope]` table of `pattern`, `breakable` and `extra` keys.
+fn slope_scene(pattern: &str, breakable: bool, extra: &str) -> String {
+    format!(
+        "{FLOOR}[[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\n[[walls]]\n\
+         point = [0.5, 0.0]\nnormal = [-1.0, 0.0]\n[[particles]]\nx = 0.1\ny = 0.01\nr = 0.0075\n\
+         [slope]\nsurface_rule = \"envelope\"\npattern = \"{pattern}\"\nkr_over_kn = 0.2\n\
+         breakable = {breakable}\nresists_compression = false\ndrag_h = 4.0\n{extra}"
+    )
+}
+
+#[test]
+fn slope_keys_that_change_nothing_are_warned_about() {
+    let warnings = |text: &str| Scene::from_toml_str(text).unwrap().warnings().to_vec();
+    for (pattern, breakable, extra, key) in [
+        ("net", false, "break_speed = 0.04\n", "slope.break_speed"),
+        ("none", true, "break_speed = 0.04\n", "slope.break_speed"),
+        (
+            "25s",
+            true,
+            "deep_anchor_depth = 0.1\n",
+            "slope.deep_anchor_depth",
+        ),
+        ("25d", true, "net_gap = 0.005\n", "slope.net_gap"),
+    ] {
+        let w = warnings(&slope_scene(pattern, breakable, extra));
+        assert!(
+            w.iter()
+                .any(|w| w.starts_with(&format!("{key}: has no effect"))),
+            "{pattern} {extra}: {w:?}"
+        );
+    }
+    for (pattern, breakable, extra) in [
+        ("net", true, "break_speed = 0.04\nnet_gap = 0.005\n"),
+        ("25d", false, "deep_anchor_depth = 0.1\n"),
+    ] {
+        let w = warnings(&slope_scene(pattern, breakable, extra));
+        assert!(w.is_empty(), "{pattern} {extra}: {w:?}");
+    }
+}
+
+#[test]
+fn a_settle_check_longer_than_the_run_is_warned_about() {
+    let scene = |settle: &str| {
+        let text = format!("[time]\ndt = 1e-4\nt_end = 0.5\n{FLOOR}{PARTICLE}[settle]\n{settle}");
+        Scene::from_toml_str(&text).unwrap().warnings().to_vec()
+    };
+    let never = scene("check_every = 0.6\n");
+    assert!(
+        never
+            .iter()
+            .any(|w| w.starts_with("settle.check_every = 0.6 s: has no effect")),
+        "{never:?}"
+    );
+    let after_t_min = scene("check_every = 0.3\nt_min = 0.3\n");
+    assert!(after_t_min
+        .iter()
+        .any(|w| w.starts_with("settle.check_every")));
+    assert!(scene("check_every = 0.3\n").is_empty());
+}
+
+#[test]
+fn coordinates_whose_squares_overflow_are_refused() {
+    let far = format!("{FLOOR}{PARTICLE}[[particles]]\nx = 1e308\ny = 0.01\nr = 0.0075\n");
+    assert!(
+        err(&far).starts_with("particles[1].x: 1e308 m is beyond the 1e150 m"),
+        "{}",
+        err(&far)
+    );
+    let big = format!("{FLOOR}[[particles]]\nx = 0.0\ny = 1e201\nr = 1e200\n");
+    assert!(err(&big).starts_with("particles[0].y: "), "{}", err(&big));
+    let wall = format!("[[walls]]\npoint = [0.0, -1e300]\nnormal = [0.0, 1.0]\n{PARTICLE}");
+    assert!(err(&wall).starts_with("walls[0].point: "), "{}", err(&wall));
+    let near = format!("{FLOOR}{PARTICLE}[[particles]]\nx = 1e150\ny = 0.01\nr = 0.0075\n");
+    assert!(Scene::from_toml_str(&near).is_ok());
+}
+
+#[test]
+fn a_perturbation_that_pushes_disks_out_of_place_is_bad_input() {
+    for seed in 1..=4 {
+        let extra = format!("perturbation_seed = {seed}\nperturbation_amplitude = 10.0\n");
+        let message = err(&slope_scene("none", false, &extra));
+        assert!(
+            message.starts_with(&format!(
+                "slope.perturbation_amplitude: 10 m (seed {seed}) moves the particles so that \
+                 particles[0]: centre"
+            )),
+            "{message}"
+        );
+    }
+    let small = "perturbation_seed = 1\nperturbation_amplitude = 1e-4\n";
+    assert!(Scene::from_toml_str(&slope_scene("none", false, small)).is_ok());
 }

@@ -24,8 +24,6 @@ use std::time::Instant;
 
 use crate::scene::SlidingSplit;
 use dem_kernel::{Coulomb, DissipativeCoulomb, Failure, Ledger, Setup, Simulation, TangentialLaw};
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
 
 use super::checkpoint::{Checkpoint, Tally};
 use super::drag::{Drag, RAMP};
@@ -112,11 +110,7 @@ pub fn packing_slope(state: &PackingState) -> f64 {
 fn initial(spec: &RunSpec, packing: &PackingState) -> PackingState {
     let mut s = packing.clone();
     if let Some(p) = spec.perturbation {
-        let mut rng = StdRng::seed_from_u64(p.seed);
-        for x in &mut s.particles.pos {
-            x.x += p.amplitude * rng.gen_range(-1.0..1.0);
-            x.y += p.amplitude * rng.gen_range(-1.0..1.0);
-        }
+        p.displace(&mut s.particles.pos);
     }
     s
 }
@@ -196,8 +190,9 @@ fn build<T: TangentialLaw>(
         dt: spec.dt,
         options: spec.scheme.options(),
     };
+    let skin = detector(&setup.particles.radius);
     let mut sim = Simulation::builder(setup)
-        .detector(detector())
+        .detector(skin)
         .law(T::default())
         .external(forces)
         .ledger(ledger)
@@ -218,8 +213,14 @@ fn build<T: TangentialLaw>(
     (sim, tally, steps)
 }
 
+/// Writes `c` to `path` (through a temporary file) as its checksum line,
+/// `checksum <16 hex digits>` ([`super::spec::digest`] of the JSON after it), then its JSON.
 fn save(path: &Path, c: &Checkpoint) -> Result<(), RunError> {
-    let text = serde_json::to_string(c).map_err(|e| RunError::Other(e.to_string()))?;
+    let json = serde_json::to_string(c).map_err(|e| RunError::Other(e.to_string()))?;
+    let text = format!(
+        "checksum {:016x}\n{json}",
+        super::spec::digest(&[json.as_bytes()])
+    );
     let tmp = path.with_extension("tmp");
     if let Some(d) = path.parent() {
         std::fs::create_dir_all(d).map_err(|e| RunError::Other(format!("{}: {e}", d.display())))?;
@@ -230,12 +231,13 @@ fn save(path: &Path, c: &Checkpoint) -> Result<(), RunError> {
 }
 
 /// The checkpoint at `path` if there is one and it continues this very run (`key`) on
-/// `state`: a file that does not parse, belongs to another run or fails
-/// [`Checkpoint::check`] is reported on stderr and ignored, so the run starts over.
+/// `state`: a file whose checksum does not match its JSON (edited or damaged), that does not
+/// parse, belongs to another run or fails [`Checkpoint::check`] is reported on stderr and
+/// ignored, so the run starts over.
 fn load(path: &Path, spec: &RunSpec, key: u64, state: &PackingState) -> Option<Checkpoint> {
     let text = std::fs::read_to_string(path).ok()?;
-    let checked = serde_json::from_str::<Checkpoint>(&text)
-        .map_err(|e| e.to_string())
+    let checked = checksummed(&text)
+        .and_then(|json| serde_json::from_str::<Checkpoint>(json).map_err(|e| e.to_string()))
         .and_then(|c| {
             if c.key != key {
                 return Err("saved by another spec or packing".into());
@@ -254,6 +256,19 @@ fn load(path: &Path, spec: &RunSpec, key: u64, state: &PackingState) -> Option<C
             )
         })
         .ok()
+}
+
+/// The JSON of a checkpoint file whose checksum line ([`save`]) matches it.
+fn checksummed(text: &str) -> Result<&str, String> {
+    let (line, json) = text.split_once('\n').unwrap_or((text, ""));
+    let written = line
+        .strip_prefix("checksum ")
+        .and_then(|h| u64::from_str_radix(h, 16).ok())
+        .ok_or("no checksum line (written by an older build?)")?;
+    if written != super::spec::digest(&[json.as_bytes()]) {
+        return Err("its checksum does not match its contents: edited or damaged".into());
+    }
+    Ok(json)
 }
 
 /// What watches a run step by step (`dem run`'s frames of a `[slope]` scene). Nothing it does

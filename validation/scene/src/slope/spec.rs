@@ -17,6 +17,18 @@ pub struct Perturbation {
     pub amplitude: f64,
 }
 
+impl Perturbation {
+    /// Moves the centres `pos` as the run's initial state does (module doc of the type).
+    pub fn displace(&self, pos: &mut [dem_kernel::Vec2]) {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(self.seed);
+        for x in pos {
+            x.x += self.amplitude * rng.gen_range(-1.0..1.0);
+            x.y += self.amplitude * rng.gen_range(-1.0..1.0);
+        }
+    }
+}
+
 /// The version of what a [`RunResult`] holds, part of [`RunSpec::key`]: results of an older
 /// format are run again rather than read with missing figures (2: `EnergyBook::carried`).
 const RESULT_FORMAT: &[u8] = b"result format 2\n";
@@ -120,19 +132,25 @@ impl RunSpec {
         let options = self.scheme.options();
         let options = format!("{options:?}\n{}\n", options.numerics());
         let packing = file::to_toml(packing, "");
-        [
+        digest(&[
             RESULT_FORMAT,
             spec.as_bytes(),
             b"\n",
             options.as_bytes(),
             packing.as_bytes(),
-        ]
+        ])
+    }
+}
+
+/// The 64-bit FNV-1a digest of `parts` one after another: the run key's ([`RunSpec::key`])
+/// and a checkpoint's checksum. It finds edits and damage, not forgeries.
+pub fn digest(parts: &[&[u8]]) -> u64 {
+    parts
         .iter()
         .flat_map(|b| b.iter())
         .fold(0xcbf2_9ce4_8422_2325, |h: u64, &b| {
             (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
         })
-    }
 }
 
 /// Where the work done on the particles went over a run, J (thesis 3.7 energy identity, see
