@@ -10,6 +10,7 @@ pub mod detection;
 pub mod heap;
 pub mod limits;
 pub mod packing;
+pub mod perturb;
 pub mod run;
 pub mod run_loop;
 pub mod scene;

@@ -163,7 +163,7 @@ impl Scene {
         time::check_output_size(&timing, particles.len())?;
         if let Some((seed, amplitude)) = slope.as_ref().and_then(|t| t.perturbation()) {
             let mut moved = particles.pos.clone();
-            crate::slope::spec::Perturbation { seed, amplitude }.displace(&mut moved);
+            crate::perturb::displace(seed, amplitude, &mut moved);
             bodies::check_placement(&moved, &particles.radius, &walls).map_err(|e| {
                 error::Key::of("slope", "perturbation_amplitude").error(format!(
                     "{amplitude} m (seed {seed}) moves the particles so that {e}"

@@ -18,14 +18,9 @@ pub struct Perturbation {
 }
 
 impl Perturbation {
-    /// Moves the centres `pos` as the run's initial state does (module doc of the type).
+    /// Moves the centres `pos` as the run's initial state does ([`crate::perturb`]).
     pub fn displace(&self, pos: &mut [dem_kernel::Vec2]) {
-        use rand::{Rng, SeedableRng};
-        let mut rng = rand::rngs::StdRng::seed_from_u64(self.seed);
-        for x in pos {
-            x.x += self.amplitude * rng.gen_range(-1.0..1.0);
-            x.y += self.amplitude * rng.gen_range(-1.0..1.0);
-        }
+        crate::perturb::displace(self.seed, self.amplitude, pos);
     }
 }
 
