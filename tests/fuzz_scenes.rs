@@ -269,7 +269,13 @@ fn generated_scenes_through_the_command_line_exit_0_2_or_3() {
         if split.chance(0.5) {
             text = text.replacen("[material]\n", "[material]\nsliding = \"spring\"\n", 1);
         }
-        let is_valid = Scene::from_toml_str(&text).is_ok();
+        // Valid: the scene validates and some time step can run it (`dem check` and `dem run`
+        // refuse one whose suggested dt is not a positive number, e.g. gravity = 1e308).
+        let is_valid = Scene::from_toml_str(&text).is_ok_and(|s| {
+            dem_scene::limits::predict_scene(&s)
+                .unresolvable()
+                .is_none()
+        });
         if !is_valid && g.chance(0.8) {
             continue; // mostly valid scenes: they exercise the runs; a few bad ones exit 2
         }

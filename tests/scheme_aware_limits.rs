@@ -177,7 +177,8 @@ fn a_physical_overlap_is_reported_as_such_with_no_dt_advice() {
 }
 
 /// An energy-growth stop under `sliding = "spring"` names the split, not the step; under the
-/// default split the same stop suggests a dt.
+/// default split the same stop is the step's: at a dt beyond the prediction it suggests the
+/// predicted dt, and at one within it (where the prediction failed) no dt at all, only why.
 #[test]
 fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
     use dem_scene::limits::advice;
@@ -200,11 +201,18 @@ fn an_energy_growth_stop_under_the_spring_split_names_the_split() {
     assert_eq!(a.suggested_dt, None);
     assert!(a.cause.unwrap().contains("sliding = \"spring\""));
     let dissipative = Scene::from_toml_str(&base).unwrap();
-    let a = advice(&dissipative, &predict_scene(&dissipative), &failure);
-    assert_eq!(
-        a.suggested_dt,
-        Some(predict_scene(&dissipative).suggested_dt())
-    );
+    let prediction = predict_scene(&dissipative);
+    assert!(prediction.suggested_dt() > dissipative.dt());
+    let a = advice(&dissipative, &prediction, &failure);
+    assert_eq!(a.suggested_dt, None);
+    assert!(a.cause.unwrap().contains("within the predicted limit"));
+    let coarse = base.replace("dt = 1e-5 ", "dt = 1e-2 ");
+    assert_ne!(coarse, base, "the example's dt is 1e-5 s");
+    let coarse = Scene::from_toml_str(&coarse).unwrap();
+    let prediction = predict_scene(&coarse);
+    let a = advice(&coarse, &prediction, &failure);
+    assert_eq!(a.suggested_dt, Some(prediction.suggested_dt()));
+    assert!(prediction.suggested_dt() < coarse.dt());
     assert_eq!(a.cause, None);
 }
 
