@@ -35,6 +35,14 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // Rust starts programs with SIGPIPE ignored, so printing to a closed pipe (`dem check
+    // SCENE | head -1`) made println! panic (exit 101, a backtrace); the default action ends
+    // the process quietly, as for any Unix tool. A staging directory it leaves is removed by
+    // the next run on the same DIR, as after a kill.
+    // SAFETY: called first, before any other thread exists; SIG_DFL is a valid disposition.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     if let Err(e) = cli::staged_dir::clean_up_on_signals() {
         eprintln!("dem: warning: no SIGINT/SIGTERM clean-up of output directories: {e}");

@@ -137,3 +137,24 @@ fn one_huge_disk_among_many_tiny_ones_is_checked_and_run_in_linear_work() {
     // The state is about 200 bytes a disk; the candidate list of every pair was 4e10 bytes.
     assert!(peak < 1e9, "peak {peak} bytes");
 }
+
+#[test]
+fn a_closed_pipe_on_stdout_ends_the_command_quietly() {
+    use std::process::Stdio;
+    let dir = workdir("closed_pipe");
+    let scene = dir.join("scene.toml");
+    fs::write(&scene, ONE_DISK).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dem"))
+        .arg("check")
+        .arg(&scene)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The reading end closed before dem prints: its first write meets a closed pipe.
+    drop(child.stdout.take());
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_ne!(output.status.code(), Some(101), "{stderr}");
+}
