@@ -178,13 +178,20 @@ pub struct Prediction {
 /// than [`dem_kernel::guard::MAX_STEP_FRACTION`] of its radius in one step, so a disk that
 /// falls onto a wall must arrive at `v dt <= r/4`. Estimated per particle from its initial
 /// speed plus free fall onto each wall facing against gravity, `v = |v0| + sqrt(2 |g.n| d)`,
-/// `d` its gap to that wall; the bound is the smallest `r/(4 v)` (infinite when nothing moves
-/// or falls). A dropped 7.5 mm disk 1 cm above a floor: 0.44 x the spring's limit, where the
-/// linear stability limit alone (1x) let such runs stop on the guard from 0.5x.
-pub fn impact_dt(p: &Particles, walls: &[dem_kernel::Wall], gravity: Vec2) -> f64 {
+/// `d` its gap to that wall, except for a disk `supported` at t = 0 (resting on such a wall, or
+/// on a disk below it that is supported: [`supported`]), which does not fall; the bound is the
+/// smallest `r/(4 v)` (infinite when nothing moves or falls). A dropped 7.5 mm disk 1 cm above
+/// a floor: 0.44 x the spring's limit, where the linear stability limit alone (1x) let such
+/// runs stop on the guard from 0.5x.
+pub fn impact_dt(
+    p: &Particles,
+    walls: &[dem_kernel::Wall],
+    gravity: Vec2,
+    supported: &[bool],
+) -> f64 {
     let mut best = f64::INFINITY;
-    for i in 0..p.len() {
-        let v = impact_speed(p, i, walls, gravity);
+    for (i, &held) in supported.iter().enumerate() {
+        let v = impact_speed(p, i, walls, gravity, held);
         if v > 0.0 {
             best = best.min(dem_kernel::guard::MAX_STEP_FRACTION * p.radius[i] / v);
         }
@@ -193,8 +200,17 @@ pub fn impact_dt(p: &Particles, walls: &[dem_kernel::Wall], gravity: Vec2) -> f6
 }
 
 /// The speed particle `i` may arrive at a wall with ([`impact_dt`]): `|v0| + sqrt(2 |g.n| d)`
-/// over the walls facing against gravity, m/s.
-fn impact_speed(p: &Particles, i: usize, walls: &[dem_kernel::Wall], gravity: Vec2) -> f64 {
+/// over the walls facing against gravity, or `|v0|` alone for a supported disk, m/s.
+fn impact_speed(
+    p: &Particles,
+    i: usize,
+    walls: &[dem_kernel::Wall],
+    gravity: Vec2,
+    supported: bool,
+) -> f64 {
+    if supported {
+        return p.vel[i].norm();
+    }
     let fall = walls
         .iter()
         .filter_map(|w| {
@@ -207,10 +223,56 @@ fn impact_speed(p: &Particles, i: usize, walls: &[dem_kernel::Wall], gravity: Ve
 }
 
 /// The largest [`impact_speed`] of the scene's particles, m/s.
-fn fastest_impact(p: &Particles, walls: &[dem_kernel::Wall], gravity: Vec2) -> f64 {
+fn fastest_impact(
+    p: &Particles,
+    walls: &[dem_kernel::Wall],
+    gravity: Vec2,
+    supported: &[bool],
+) -> f64 {
     (0..p.len())
-        .map(|i| impact_speed(p, i, walls, gravity))
+        .map(|i| impact_speed(p, i, walls, gravity, supported[i]))
         .fold(0.0, f64::max)
+}
+
+/// Which disks rest at t = 0 on something that holds them against gravity: on a wall facing
+/// against it (`pairs` and `on_walls` the overlapping contacts), or on a disk below them (its
+/// centre further along gravity) that does, passed up the stack. A disk resting on another
+/// disk was treated as falling freely to the floor (the impact warning of a settled stack).
+fn supported(
+    p: &Particles,
+    walls: &[dem_kernel::Wall],
+    gravity: Vec2,
+    (pairs, on_walls): (&Pairs, &WallContacts),
+) -> Vec<bool> {
+    let mut held = vec![false; p.len()];
+    let mut todo: Vec<usize> = Vec::new();
+    for &(w, i) in on_walls {
+        if -gravity.dot(&walls[w].normal) > 0.0 && !held[i] {
+            held[i] = true;
+            todo.push(i);
+        }
+    }
+    // Each disk's partners above it: those it holds up when it is held.
+    let mut above: Vec<Vec<u32>> = vec![Vec::new(); p.len()];
+    for &(i, j) in pairs {
+        let (a, b) = (i as usize, j as usize);
+        let along = (p.pos[b] - p.pos[a]).dot(&gravity);
+        if along > 0.0 {
+            above[b].push(i);
+        } else if along < 0.0 {
+            above[a].push(j);
+        }
+    }
+    while let Some(k) = todo.pop() {
+        for &u in &above[k] {
+            let u = u as usize;
+            if !held[u] {
+                held[u] = true;
+                todo.push(u);
+            }
+        }
+    }
+    held
 }
 
 /// Disk pairs `(i, j)` as the cell search gives them (8 bytes a pair).
@@ -253,6 +315,7 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
         0.0
     };
     let (pairs, on_walls) = contacts_now(p, &setup.walls);
+    let held = supported(p, &setup.walls, setup.gravity, (&pairs, &on_walls));
     let contacts = pairs.len() + on_walls.len();
     let pairs = pairs.into_iter().map(|(i, j)| (i as usize, j as usize));
     let network = Network::from_contacts(p, &setup.walls, pairs, on_walls, m.kn, kt);
@@ -307,8 +370,8 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
         beta: m.beta,
         alpha: m.alpha,
         damping,
-        impact_dt: impact_dt(p, &setup.walls, setup.gravity),
-        fastest_impact: fastest_impact(p, &setup.walls, setup.gravity),
+        impact_dt: impact_dt(p, &setup.walls, setup.gravity, &held),
+        fastest_impact: fastest_impact(p, &setup.walls, setup.gravity, &held),
     }
 }
 

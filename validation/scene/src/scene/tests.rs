@@ -326,6 +326,29 @@ fn suggested_dt_is_the_halved_spring_limit_without_damping() {
     assert!((predict_scene(&falling).suggested_dt() - impact).abs() < 1e-12 * impact);
 }
 
+/// A disk resting on a disk that rests on the floor does not fall: no impact bound; the same
+/// pair held 1 cm above the floor (touching each other only) falls, the top one included.
+#[test]
+fn a_disk_resting_on_a_supported_disk_is_not_taken_for_falling() {
+    let stack = |lift: f64| {
+        Scene::from_toml_str(&format!(
+            "[[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n[[particles]]\nx = 0.0\n\
+             y = {}\nr = 0.0075\n[[particles]]\nx = 0.0\ny = {}\nr = 0.0075\n",
+            0.00749 + lift,
+            0.02248 + lift
+        ))
+        .unwrap()
+    };
+    let resting = predict_scene(&stack(0.0));
+    assert_eq!(resting.impact_dt, f64::INFINITY);
+    assert_eq!(resting.fastest_impact, 0.0);
+    // Lifted, the top disk (centre 0.03248 m) is taken to fall to the floor.
+    let lifted = predict_scene(&stack(0.01));
+    let v_top = (2.0f64 * 9.81 * (0.02248 + 0.01 - 0.0075)).sqrt();
+    assert!((lifted.fastest_impact - v_top).abs() < 1e-12 * v_top);
+    assert!(lifted.impact_dt.is_finite());
+}
+
 /// One random edit of a scene text.
 #[derive(Clone, Debug)]
 enum Mutation {
