@@ -5,7 +5,6 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-use std::time::{Duration, Instant};
 
 /// A fresh, empty directory for one test.
 fn workdir(name: &str) -> PathBuf {
@@ -45,11 +44,9 @@ fn a_thread_count_beyond_any_machine_is_refused_and_one_disk_starts_no_pool() {
     let out = out.to_str().unwrap();
     let output = dem(&["run", scene, "--out", out, "--threads", "99999"]);
     assert_refused(&output, "--threads", &dir);
-    // The most it takes, for one disk: no pool of 256 threads is started (5000 took 22 s).
-    let clock = Instant::now();
+    // The most it takes runs (that one disk starts no pool is the kernel builder's test).
     let output = dem(&["run", scene, "--out", out, "--threads", "256"]);
     assert!(output.status.success(), "{output:?}");
-    assert!(clock.elapsed() < Duration::from_secs(30));
 }
 
 #[test]
@@ -133,7 +130,7 @@ fn one_huge_disk_among_many_tiny_ones_is_checked_and_run_in_linear_work() {
         .nth(1)
         .and_then(|s| s.split([',', '\n']).next())
         .and_then(|s| s.parse().ok())
-        .unwrap_or(0.0);
+        .expect("summary.json gives peak_rss_bytes");
     // The state is about 200 bytes a disk; the candidate list of every pair was 4e10 bytes.
     assert!(peak < 1e9, "peak {peak} bytes");
 }

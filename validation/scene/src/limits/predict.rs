@@ -178,25 +178,18 @@ pub struct Prediction {
 /// than [`dem_kernel::guard::MAX_STEP_FRACTION`] of its radius in one step, so a disk that
 /// falls onto a wall must arrive at `v dt <= r/4`. Estimated per particle from its initial
 /// speed plus free fall onto each wall facing against gravity, `v = |v0| + sqrt(2 |g.n| d)`,
-/// `d` its gap to that wall, except for a disk `supported` at t = 0 (resting on such a wall, or
-/// on a disk below it that is supported: [`supported`]), which does not fall; the bound is the
-/// smallest `r/(4 v)` (infinite when nothing moves or falls). A dropped 7.5 mm disk 1 cm above
+/// `d` its gap to that wall, except for a disk supported at t = 0 (resting on such a wall, or
+/// on a disk below it that is supported: [`supported`]), which does not fall ([`impact_speeds`]
+/// gives these `v`); the bound is the smallest `r/(4 v)` (infinite when nothing moves or falls). A dropped 7.5 mm disk 1 cm above
 /// a floor: 0.44 x the spring's limit, where the linear stability limit alone (1x) let such
 /// runs stop on the guard from 0.5x.
-pub fn impact_dt(
-    p: &Particles,
-    walls: &[dem_kernel::Wall],
-    gravity: Vec2,
-    supported: &[bool],
-) -> f64 {
-    let mut best = f64::INFINITY;
-    for (i, &held) in supported.iter().enumerate() {
-        let v = impact_speed(p, i, walls, gravity, held);
-        if v > 0.0 {
-            best = best.min(dem_kernel::guard::MAX_STEP_FRACTION * p.radius[i] / v);
-        }
-    }
-    best
+pub fn impact_dt(p: &Particles, speeds: &[f64]) -> f64 {
+    speeds
+        .iter()
+        .zip(&p.radius)
+        .filter(|(v, _)| **v > 0.0)
+        .map(|(v, r)| dem_kernel::guard::MAX_STEP_FRACTION * r / v)
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The speed particle `i` may arrive at a wall with ([`impact_dt`]): `|v0| + sqrt(2 |g.n| d)`
@@ -222,16 +215,17 @@ fn impact_speed(
     p.vel[i].norm() + fall
 }
 
-/// The largest [`impact_speed`] of the scene's particles, m/s.
-fn fastest_impact(
+/// Every particle's [`impact_speed`], m/s: what [`impact_dt`] bounds and whose largest a
+/// failed run's physics is judged by.
+fn impact_speeds(
     p: &Particles,
     walls: &[dem_kernel::Wall],
     gravity: Vec2,
     supported: &[bool],
-) -> f64 {
+) -> Vec<f64> {
     (0..p.len())
         .map(|i| impact_speed(p, i, walls, gravity, supported[i]))
-        .fold(0.0, f64::max)
+        .collect()
 }
 
 /// Which disks rest at t = 0 on something that holds them against gravity: on a wall facing
@@ -316,6 +310,7 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
     };
     let (pairs, on_walls) = contacts_now(p, &setup.walls);
     let held = supported(p, &setup.walls, setup.gravity, (&pairs, &on_walls));
+    let speeds = impact_speeds(p, &setup.walls, setup.gravity, &held);
     let contacts = pairs.len() + on_walls.len();
     let pairs = pairs.into_iter().map(|(i, j)| (i as usize, j as usize));
     let network = Network::from_contacts(p, &setup.walls, pairs, on_walls, m.kn, kt);
@@ -370,8 +365,8 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
         beta: m.beta,
         alpha: m.alpha,
         damping,
-        impact_dt: impact_dt(p, &setup.walls, setup.gravity, &held),
-        fastest_impact: fastest_impact(p, &setup.walls, setup.gravity, &held),
+        impact_dt: impact_dt(p, &speeds),
+        fastest_impact: speeds.iter().copied().fold(0.0, f64::max),
     }
 }
 
