@@ -1,6 +1,9 @@
 //! `dem check` and `dem run` know the scheme (issue "Verified where the study runs", item 5):
 //! the predicted limit is that of the scene's dashpot method, the accuracy limits below it are
-//! warned about, and every warning also reaches `summary.json`'s `warnings`.
+//! warned about, and every warning also reaches `summary.json`'s `warnings`. The limit is
+//! that of persistent contacts; impacts are judged by the restitution of one normal impact per
+//! contact family at the scene's dt against the no-tension closed form (issue 34, items 2, 4
+//! and 7), on a floor scene below.
 //!
 //! The scene is the head-on collision of `examples/two_disk_collision.toml` with beta = 10 s at
 //! dt = 1e-5 s: c dT / m = 8.8 for the pair (mu = m/2), far beyond the lagged dashpot's limit
@@ -57,17 +60,8 @@ fn dem(args: &[&std::ffi::OsStr]) -> Output {
 
 /// `dem check`'s predicted limit (first line) and its stderr warnings.
 fn check(scene: &Path) -> (f64, String) {
-    let out = dem(&["check".as_ref(), scene.as_os_str()]);
-    assert!(out.status.success(), "{out:?}");
-    let stdout = String::from_utf8(out.stdout).unwrap();
-    let limit = stdout
-        .lines()
-        .next()
-        .and_then(|l| l.strip_prefix("predicted_max_dt = "))
-        .unwrap()
-        .parse()
-        .unwrap();
-    (limit, String::from_utf8(out.stderr).unwrap())
+    let (stdout, stderr) = check_output(scene);
+    (predicted_limit(&stdout), stderr)
 }
 
 /// `summary.json`'s `warnings` after `dem run`.
@@ -114,8 +108,15 @@ fn the_trapezoidal_dashpot_is_warned_bounded_but_wrong_in_the_summary_too() {
     assert!(!stderr.contains("blow up"), "{stderr}");
     assert!(stderr.contains("bounded but wrong"), "{stderr}");
     let warnings = run_warnings(&path, &dir.join("out"));
-    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert_eq!(warnings.len(), 2, "{warnings:?}");
     assert!(warnings[0].contains("trapezoidal dashpot's factor per step is -6.31e-1"));
+    // What the overshoot does to an impact, measured: the pair lets go early and restitutes
+    // far above the closed form's 1.1e-7 (the restitution map's beta = 10 s row).
+    assert!(
+        warnings[1].contains("the restitution of a normal impact, disk on disk")
+            && warnings[1].contains("against 1.131"),
+        "{warnings:?}"
+    );
 }
 
 #[test]
@@ -265,4 +266,162 @@ fn the_impact_bound_is_warned_and_is_where_the_step_guard_trips() {
     assert_eq!(code, Some(0));
     // The suggestion after the failure is half the impact bound: below it.
     assert!(suggested < 0.25 * limit, "{suggested} {limit}");
+}
+
+// Impacts: the restitution of one impact, and a limit said to be for persistent contacts.
+
+/// Table 4-1's material at contact damping `beta`, no global damping, a floor, and disks of
+/// radius `r` (the first on the floor, the others 5 cm apart beside it), at `dt` for `steps`.
+fn floor_scene(
+    dir: &Path,
+    (beta, scheme): (f64, &str),
+    (r, disks): (f64, usize),
+    (dt, steps): (f64, u32),
+) -> PathBuf {
+    let mut text = format!(
+        "gravity = [0.0, -9.81]\n[material]\ndensity = 2560.0\nkn = 200.0\nkt = 20.0\n\
+         friction_angle_deg = 35.0\nbeta = {beta}\nalpha = 0.0\nmass_model = \"sphere\"\n\
+         [time]\ndt = {dt}\nt_end = {}\noutput_every = {}\nscheme = \"{scheme}\"\n\
+         [[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n",
+        steps as f64 * dt,
+        steps as f64 * dt,
+    );
+    for k in 0..disks {
+        text += &format!("[[particles]]\nx = {}\ny = {r}\nr = {r}\n", 0.05 * k as f64);
+    }
+    let path = dir.join("scene.toml");
+    fs::write(&path, text).unwrap();
+    path
+}
+
+/// `dem check`'s stdout (the limit and the detail) and stderr (the warnings).
+fn check_output(scene: &Path) -> (String, String) {
+    let out = dem(&["check".as_ref(), scene.as_os_str()]);
+    assert!(out.status.success(), "{out:?}");
+    (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn predicted_limit(stdout: &str) -> f64 {
+    stdout
+        .lines()
+        .next()
+        .and_then(|l| l.strip_prefix("predicted_max_dt = "))
+        .unwrap()
+        .parse()
+        .unwrap()
+}
+
+/// Item 4: an undamped 7.5 mm disk set on a floor under the thesis scheme at 0.9x the limit
+/// `dem check` predicts. Before, check said nothing and the run exited 3 (too_fast): the
+/// limit is that of persistent contacts, and the increment onset adds energy at every
+/// re-contact. Now check says its limit is for persistent contacts, measures the impact's
+/// restitution above 1 and warns that impacts add energy; and the run still stops, as warned.
+#[test]
+fn a_limit_for_persistent_contacts_says_so_and_impacts_that_add_energy_are_warned() {
+    let dir = workdir("undamped");
+    let probe = floor_scene(&dir, (0.0, "thesis"), (0.0075, 1), (1e-5, 2000));
+    let limit = predicted_limit(&check_output(&probe).0);
+    // The spring's own limit 2 sqrt(m / k): nothing damps it.
+    let m = 2560.0 * 4.0 / 3.0 * std::f64::consts::PI * 0.0075f64.powi(3);
+    assert!((limit - 2.0 * (m / 200.0f64).sqrt()).abs() <= 1e-9 * limit);
+    let dt = 0.9 * limit;
+    let path = floor_scene(&dir, (0.0, "thesis"), (0.0075, 1), (dt, 2000));
+    let (stdout, stderr) = check_output(&path);
+    assert!(
+        stdout.contains("limit is that of persistent contacts"),
+        "{stdout}"
+    );
+    assert!(stderr.contains("can add energy"), "{stderr}");
+    assert!(stderr.contains("disk on a wall"), "{stderr}");
+    let o = dem(&[
+        "run".as_ref(),
+        path.as_os_str(),
+        "--out".as_ref(),
+        dir.join("out").as_os_str(),
+    ]);
+    assert_eq!(o.status.code(), Some(3), "{o:?}");
+}
+
+/// Item 2: two 5 mm disks at beta = 0.01 s under the L-stable dashpot at dt = 1e-4 s restitute
+/// 0.0297 against 0.0281: check names the unresolved mode (the dashpot's, c dT / m*) and a dt
+/// within 1e-3; at the study's beta = 0.15 s no restitution warning; a 5 mm disk on the floor
+/// at dt = 5e-4 s (omega dT = 0.19, inside the "resolved" range) is warned too.
+#[test]
+fn an_unresolved_dashpot_is_named_with_the_dt_that_resolves_it() {
+    let dir = workdir("l_stable");
+    let path = floor_scene(&dir, (0.01, "second_order"), (0.005, 2), (1e-4, 2000));
+    let (_, stderr) = check_output(&path);
+    let warning = stderr
+        .lines()
+        .find(|l| l.contains("disk on disk"))
+        .unwrap_or_else(|| panic!("{stderr}"));
+    assert!(
+        warning.contains("the dashpot's is the less resolved"),
+        "{warning}"
+    );
+    assert!(warning.contains("s is within 0.001"), "{warning}");
+    let study = floor_scene(&dir, (0.15, "second_order"), (0.005, 2), (1e-4, 2000));
+    let (stdout, stderr) = check_output(&study);
+    assert!(!stderr.contains("restitution"), "{stderr}");
+    assert!(
+        stdout.contains("impact restitution (disk on disk"),
+        "{stdout}"
+    );
+    let coarse = floor_scene(&dir, (0.01, "second_order"), (0.005, 1), (5e-4, 2000));
+    let (_, stderr) = check_output(&coarse);
+    assert!(stderr.contains("disk on a wall"), "{stderr}");
+}
+
+/// Item 7: a disk resting on a floor at 1.18x the lagged dashpot's limit (Table 4-1's beta =
+/// 0.15 s, thesis scheme) stays bounded to t_end and exits 0; its summary no longer says the
+/// run "is expected to blow up" (what dem check says before a run), but that it stayed bounded.
+#[test]
+fn a_run_that_stays_bounded_beyond_the_limit_is_not_said_to_blow_up() {
+    let dir = workdir("lagged");
+    let probe = floor_scene(&dir, (0.15, "thesis"), (0.0075, 1), (1e-5, 2000));
+    let dt = 1.18 * predicted_limit(&check_output(&probe).0);
+    let path = floor_scene(&dir, (0.15, "thesis"), (0.0075, 1), (dt, 2000));
+    assert!(check_output(&path).1.contains("expected to blow up"));
+    let warnings = run_warnings(&path, &dir.join("out"));
+    let first = &warnings[0];
+    assert!(!first.contains("expected to blow up"), "{first}");
+    assert!(first.contains("stayed bounded to its end"), "{first}");
+}
+
+/// Item 7: the lagged dashpot's overshoot warning on a settling run that is right. A 7.5 mm
+/// disk at rest on a floor, Table 4-1's beta = 0.15 s, thesis scheme at dt = 2.5e-4 s
+/// (c dT / m = 1.66: the factor per step is negative) settles within 1e-5 of the static
+/// overlap m g / k in 2 s; the warning said the run was "bounded but wrong" with no
+/// qualification, and now says that its transients are and a state at rest is not moved.
+#[test]
+fn the_overshoot_warning_does_not_call_a_right_rest_state_wrong() {
+    let dir = workdir("overshoot");
+    let dt = 2.5e-4;
+    let path = floor_scene(&dir, (0.15, "thesis"), (0.0075, 1), (dt, 8000));
+    let (_, stderr) = check_output(&path);
+    let warning = stderr
+        .lines()
+        .find(|l| l.contains("lagged dashpot's factor per step"))
+        .unwrap_or_else(|| panic!("{stderr}"));
+    assert!(warning.contains("transients"), "{warning}");
+    assert!(warning.contains("a state at rest"), "{warning}");
+    let out = dir.join("out");
+    run_warnings(&path, &out);
+    let csv = fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let last: Vec<f64> = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let (t, y) = (last[0], last[3]);
+    assert!((t - 8000.0 * dt).abs() < 1e-12, "{t}");
+    let m = 2560.0 * 4.0 / 3.0 * std::f64::consts::PI * 0.0075f64.powi(3);
+    let overlap = m * 9.81 / 200.0;
+    let err = ((0.0075 - y) - overlap).abs() / overlap;
+    assert!(err < 1e-5, "relative overlap error {err}");
 }

@@ -134,7 +134,7 @@ impl Summary {
             initial_contacts_note: INITIAL_CONTACTS_NOTE,
             steps_taken: outcome.steps_taken,
             output_times: outcome.frames,
-            warnings: warnings(scene, prediction),
+            warnings: warnings(scene, prediction, outcome.stable()),
             ds_time_avg_m: outcome.slope.as_ref().map(|r| r.ds_time_avg),
             ds_end_m: outcome.slope.as_ref().map(|r| r.ds_end),
             settle: outcome.settling.as_ref().map(|s| {
@@ -169,9 +169,14 @@ impl Summary {
 }
 
 /// The scene's own warnings and those of its time step for its scheme (what `dem check`
-/// prints, from `prediction`): every warning of a run, in `summary.json`.
-pub fn warnings(scene: &Scene, prediction: &Prediction) -> Vec<String> {
+/// prints, from `prediction`): every warning of a run, in `summary.json`; a run that
+/// `finished` is not said to be expected to blow up ([`Prediction::warnings_of_finished_run`]).
+pub fn warnings(scene: &Scene, prediction: &Prediction, finished: bool) -> Vec<String> {
     let mut all = scene.warnings().to_vec();
-    all.extend(prediction.warnings(scene.dt()));
+    all.extend(if finished {
+        prediction.warnings_of_finished_run(scene.dt())
+    } else {
+        prediction.warnings(scene.dt())
+    });
     all
 }

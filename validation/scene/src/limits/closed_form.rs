@@ -98,6 +98,36 @@ pub fn global_damping_accuracy_limit(alpha: f64) -> f64 {
     }
 }
 
+/// The restitution of a no-tension linear spring-dashpot contact, `e = -delta'(t_f)/v0` at the
+/// first time `t_f` at which the total force `k delta + c delta'` returns to zero (the contact
+/// then lets go and the bodies coast apart), as a function of the damping ratio
+/// `zeta = c / (2 sqrt(k m*))` (Schwager & Pöschel 2007, Granular Matter 9:465):
+///
+/// * `zeta < 1`: `delta = (v0/omega_d) e^{-zeta omega t} sin(omega_d t)`; the force vanishes at
+///   `omega_d t_f = 2 arccos(zeta)`, where `delta' = -v0 e^{-zeta omega t_f}`, so
+///   `e = exp(-2 zeta arccos(zeta) / sqrt(1 - zeta^2))`;
+/// * `zeta > 1`: the same with `arccosh(zeta) / sqrt(zeta^2 - 1)` (`zeta = cosh(eta)`);
+/// * `zeta = 1`: `e = exp(-2)`; near it both ratios tend to 1 with slope `-1/3`, and the one
+///   used is evaluated without cancellation (`theta / sin(theta)`, `eta / sinh(eta)`).
+///
+/// The same as `dem_oracles::collision::no_tension` (the tests hold it to the oracle and to
+/// the equation of motion); the run layer keeps its own copy so that what users run does not
+/// depend on the closed forms that check it.
+pub fn no_tension_restitution(zeta: f64) -> f64 {
+    let ratio = if zeta < 1.0 {
+        let theta = zeta.acos();
+        theta / theta.sin()
+    } else if zeta > 1.0 {
+        // eta = arccosh(zeta) = ln(zeta + sqrt(zeta^2 - 1)), with t = zeta - 1 for accuracy.
+        let t = zeta - 1.0;
+        let eta = (t + (t * (2.0 + t)).sqrt()).ln_1p();
+        eta / eta.sinh()
+    } else {
+        1.0
+    };
+    (-2.0 * zeta * ratio).exp()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -188,5 +218,48 @@ mod tests {
             assert!(u.abs() <= 1.0, "bounded: {u}");
         }
         assert_eq!(global_damping_accuracy_limit(0.0), f64::INFINITY);
+    }
+
+    /// The restitution is the oracle's from no damping through critical to heavy damping,
+    /// and the separating speed of the equation of motion `m* delta'' = -(k delta + c delta')`
+    /// integrated (RK4, 2e5 steps per natural period) up to the first zero of the force.
+    #[test]
+    fn no_tension_restitution_is_the_oracles_and_the_equation_of_motion() {
+        use dem_oracles::collision::no_tension::no_tension_restitution as oracle;
+        for zeta in [0.0, 0.01, 0.3, 0.7, 0.999, 1.0, 1.001, 2.0, 22.3, 1e3] {
+            let (ours, theirs) = (no_tension_restitution(zeta), oracle(zeta));
+            assert!(
+                (ours - theirs).abs() <= 1e-14 * theirs,
+                "zeta {zeta}: {ours} vs {theirs}"
+            );
+        }
+        for zeta in [0.05, 0.5, 1.0, 3.0] {
+            // omega = 1, m* = 1, v0 = 1: x'' = -x - 2 zeta x'.
+            let f = |x: f64, v: f64| -x - 2.0 * zeta * v;
+            let h = 2.0 * std::f64::consts::PI / 2e5;
+            let (mut x, mut v) = (0.0f64, 1.0f64);
+            loop {
+                let (k1x, k1v) = (v, f(x, v));
+                let (k2x, k2v) = (v + 0.5 * h * k1v, f(x + 0.5 * h * k1x, v + 0.5 * h * k1v));
+                let (k3x, k3v) = (v + 0.5 * h * k2v, f(x + 0.5 * h * k2x, v + 0.5 * h * k2v));
+                let (k4x, k4v) = (v + h * k3v, f(x + h * k3x, v + h * k3v));
+                let (nx, nv) = (
+                    x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x),
+                    v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v),
+                );
+                if nx + 2.0 * zeta * nv <= 0.0 {
+                    // The force's zero within this step, linearly: the speed there.
+                    let (fa, fb) = (x + 2.0 * zeta * v, nx + 2.0 * zeta * nv);
+                    let e = -(v + (nv - v) * fa / (fa - fb));
+                    let exact = no_tension_restitution(zeta);
+                    assert!(
+                        (e - exact).abs() <= 1e-6 * exact,
+                        "zeta {zeta}: {e} vs {exact}"
+                    );
+                    break;
+                }
+                (x, v) = (nx, nv);
+            }
+        }
     }
 }

@@ -5,6 +5,8 @@
 //! * [`network`] — `M`, `K` of the contact network and its modes (faer).
 //! * [`predict`] — the scene's predicted limit (what `dem check` prints).
 //! * [`guard`] — the energy-growth guard of a run.
+//! * [`restitution`] — the restitution a scene's step gives a normal impact, against the
+//!   no-tension closed form (the accuracy of impacts, and the energy an onset adds).
 //! * [`advice`] — what to do about a failed run: the time step to retry with, or the cause
 //!   when it is not the step.
 //!
@@ -15,6 +17,7 @@ pub mod closed_form;
 pub mod guard;
 pub mod network;
 pub mod predict;
+pub mod restitution;
 
 pub use advice::{advice, Advice};
 pub use predict::{predict_scene, Prediction, SAFETY_FACTOR};

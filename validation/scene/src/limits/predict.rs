@@ -27,6 +27,7 @@ use dem_pages::markdown::sig;
 
 use super::closed_form::{dashpot_factor, global_damping_accuracy_limit, lagged_dashpot_limit};
 use super::network::{Link, Method, Network, Spectrum};
+use super::restitution::{families, restitution, Restitution};
 use crate::scene::Scene;
 
 /// `summary.json`'s `suggested_dt` is this fraction of the predicted limit: it covers a network
@@ -172,6 +173,10 @@ pub struct Prediction {
     pub impact_dt: f64,
     /// The largest speed a particle may arrive at a wall with, m/s ([`impact_dt`]'s estimate).
     pub fastest_impact: f64,
+    /// The restitution of a normal impact at the scene's dt, per contact family, against the
+    /// no-tension closed form ([`super::restitution`]); a family whose impact does not end is
+    /// left out.
+    pub restitution: Vec<Restitution>,
 }
 
 /// The kinematic bound of impacts: the kernel's step guard stops a particle that moves more
@@ -367,6 +372,10 @@ pub fn predict_scene(scene: &Scene) -> Prediction {
         damping,
         impact_dt: impact_dt(p, &speeds),
         fastest_impact: speeds.iter().copied().fold(0.0, f64::max),
+        restitution: families(&p.mass, &p.radius, !setup.walls.is_empty())
+            .into_iter()
+            .filter_map(|bodies| restitution(m, setup.options, bodies, setup.dt))
+            .collect(),
     }
 }
 
@@ -393,12 +402,21 @@ impl Prediction {
         })
     }
 
-    /// The warning for a scene whose dt exceeds the prediction, if it does.
+    /// The warning for a scene whose dt exceeds the prediction, if it does, before its run.
     pub fn warning(&self, dt: f64) -> Option<String> {
+        self.limit_warning(
+            dt,
+            "the linearised step grows there, so the run is expected to blow up",
+        )
+    }
+
+    /// [`Self::warning`] with `outcome` said of the run: what it expects before the run, what
+    /// happened after one that finished.
+    fn limit_warning(&self, dt: f64, outcome: &str) -> Option<String> {
         (dt > self.max_dt).then(|| {
             format!(
                 "time.dt = {dt} s exceeds the predicted stable limit {} s of its dashpot \
-                 method (damping = \"{}\") ({:.3}x); the run is expected to blow up \
+                 method (damping = \"{}\") for persistent contacts ({:.3}x): {outcome} \
                  (suggested dt = {} s)",
                 self.max_dt,
                 self.damping.name(),
@@ -406,6 +424,23 @@ impl Prediction {
                 self.suggested_dt()
             )
         })
+    }
+
+    /// The warnings of a run that finished (reached t_end, exit 0): [`Self::warnings`], but a
+    /// dt beyond the limit is said to have stayed bounded, not to be expected to blow up (a
+    /// no-tension contact whose dashpot overshoots lets go instead of pulling, which bounds
+    /// it; or the contacts that bind did not persist).
+    pub fn warnings_of_finished_run(&self, dt: f64) -> Vec<String> {
+        let mut out = self.warnings(dt);
+        if let Some(w) = self.limit_warning(
+            dt,
+            "this run stayed bounded to its end nonetheless (a no-tension contact whose \
+             dashpot overshoots lets go instead of pulling, or the binding contacts did not \
+             persist): bounded, but its transients are not verified",
+        ) {
+            out[0] = w;
+        }
+        out
     }
 
     /// `z = c dT / m` of the binding mode at `dt`: `(beta omega^2 + alpha) dT` for the implicit
@@ -434,9 +469,11 @@ impl Prediction {
             let r = dashpot_factor(self.damping, z);
             out.push(format!(
                 "c dT / m = {} in the stiffest mode: the {name} dashpot's factor per step is \
-                 {} (exact e^-z = {}), so relative velocities flip sign every step instead of \
-                 dying out and a no-tension contact can let go early: bounded but wrong \
-                 (scheme = \"second_order\" keeps the factor positive; or dt <= {} s)",
+                 {} (exact e^-z = {}), so relative velocities in that mode flip sign every step \
+                 instead of dying out and a no-tension contact can let go early: its transients \
+                 (impacts, rebounds, the path to rest) are bounded but wrong, while a state at \
+                 rest, where no velocity is left to flip, is not moved by it (scheme = \
+                 \"second_order\" keeps the factor positive; or dt <= {} s)",
                 sig(z, 3),
                 sig(r, 3),
                 sig((-z).exp(), 3),
@@ -463,14 +500,15 @@ impl Prediction {
         if w > RESOLVED_OMEGA_DT {
             out.push(format!(
                 "omega dT = {} > {RESOLVED_OMEGA_DT} in the stiffest mode: the contact spring \
-                 is resolved by fewer than {:.0} steps per contact, and restitution and \
-                 contact durations are off by several 1e-3 or more (reports/validation.md, \
-                 restitution map; dt <= {} s resolves it)",
+                 is resolved by fewer than {:.0} steps per contact, so contact durations and \
+                 the network's vibrations are off by several 1e-3 or more (dt <= {} s resolves \
+                 it; the restitution of single impacts is measured apart)",
                 sig(w, 3),
                 std::f64::consts::PI / RESOLVED_OMEGA_DT,
                 sig(RESOLVED_OMEGA_DT / self.limit.omega, 3)
             ));
         }
+        out.extend(self.restitution.iter().filter_map(|e| e.warning(dt)));
         out
     }
 
@@ -533,6 +571,25 @@ impl Prediction {
             dt / self.max_dt,
             self.suggested_dt()
         );
+        s += "the limit is that of persistent contacts (their linearised step); contacts that \
+              open and close are judged by the restitution of one impact per contact family \
+              (frictionless, no gravity or global damping, the worst of five moments of touch \
+              within a step) against the no-tension closed form, where e > 1 is energy an \
+              impact adds:\n";
+        for e in &self.restitution {
+            s += &format!(
+                "impact restitution ({}, m* = {} kg): e = {} at dt (largest {}), closed form \
+                 {}, error {}; c dT / m* = {}, omega dT = {}\n",
+                e.bodies.family.name(),
+                sig(e.bodies.reduced_mass(), 4),
+                sig(e.at_dt, 6),
+                sig(e.largest, 6),
+                sig(e.exact, 6),
+                sig(e.error(), 2),
+                sig(e.z, 3),
+                sig(e.omega_dt, 3)
+            );
+        }
         for w in self.warnings(dt) {
             s += &format!("warning: {w}\n");
         }
