@@ -230,3 +230,27 @@ fn l_stable_restitution_is_within_1e_3_for_every_beta_up_to_1e_4_s() {
     let e = cell(trapezoidal, 10.0, 1e-5).error().unwrap();
     assert!(e > 0.5, "{e}");
 }
+
+/// The restitution map's 5 mm pair, as `dem check` measures it (worst of five moments of
+/// touch): under the L-stable dashpot it is beyond 1e-3 at the study's dt = 1e-4 s where the
+/// damping is moderate (beta = 1e-2 s, the 0.0297 against 0.0281), within 1e-3 for
+/// every beta of the map at dt <= 3e-5 s, and under heavy damping (beta >= 1 s) off by about
+/// dt / beta, the page's first-order reading (ratio within 0.8 to 1.1).
+#[test]
+fn the_small_pair_map_holds_what_the_page_reads() {
+    use dem_verify::sweep::restitution::{small_pair_cell, BETAS, DTS};
+    let scheme = SchemeOptions::second_order();
+    let moderate = small_pair_cell(scheme, 1e-2, 1e-4).error().unwrap();
+    assert!(moderate.abs() > 1e-3, "{moderate}");
+    for beta in BETAS {
+        for dt in DTS.into_iter().filter(|&dt| dt <= 3e-5) {
+            let e = small_pair_cell(scheme, beta, dt).error().unwrap();
+            assert!(e.abs() <= 1e-3, "beta {beta} dt {dt}: {e}");
+        }
+    }
+    for beta in BETAS.into_iter().filter(|&b| b >= 1.0) {
+        let e = small_pair_cell(scheme, beta, 1e-4).error().unwrap();
+        let ratio = e.abs() * beta / 1e-4;
+        assert!((0.8..=1.1).contains(&ratio), "beta {beta}: {ratio}");
+    }
+}

@@ -11,7 +11,8 @@ use rayon::prelude::*;
 use crate::cases::collision::{record, setup};
 use crate::cases::CaseOptions;
 use crate::compare::collision::{evaluate, oracle};
-use dem_oracles::collision::ContactModel;
+use dem_oracles::collision::{ContactModel, HeadOnCollision};
+use dem_scene::limits::restitution::{families, restitution};
 
 /// The contact damping constants of the map, s.
 pub const BETAS: [f64; 12] = [
@@ -19,8 +20,13 @@ pub const BETAS: [f64; 12] = [
 ];
 
 /// The time steps of the map, s. 2e-4 s puts this pair (7.5 mm) at omega dT = 0.059, about the
-/// study's contact (two 5 mm disks at dt = 1e-4 s: omega dT = 0.055).
-pub const DTS: [f64; 9] = [1e-6, 3e-6, 1e-5, 3e-5, 1e-4, 2e-4, 3e-4, 6e-4, 1e-3];
+/// study's contact (two 5 mm disks at dt = 1e-4 s: omega dT = 0.055); 5e-4 s puts a 5 mm disk
+/// on a wall at omega dT = 0.19, inside the "resolved" bound 0.2.
+pub const DTS: [f64; 10] = [1e-6, 3e-6, 1e-5, 3e-5, 1e-4, 2e-4, 3e-4, 5e-4, 6e-4, 1e-3];
+
+/// The radius of the study's smallest disks, m: the pair of them is the lightest contact
+/// `dem check` measures in a study heap.
+pub const SMALL_RADIUS: f64 = 0.005;
 
 /// The schemes of the map: the thesis reading and the second-order scheme with each implicit
 /// dashpot method (the L-stable one is `second_order`'s).
@@ -89,8 +95,41 @@ pub fn cell(scheme: SchemeOptions, beta: f64, dt: f64) -> Cell {
     }
 }
 
-/// The map of one scheme: rows of [`BETAS`], columns of [`DTS`].
-pub fn map(scheme: SchemeOptions) -> Vec<Vec<Cell>> {
+/// The restitution `dem check` measures for a head-on pair of [`SMALL_RADIUS`] disks (sphere
+/// mass, Table 4-1) at `beta` and `dt`: the worst of its five moments of touch within a step
+/// against the no-tension closed form ([`dem_scene::limits::restitution`]); `None` measured
+/// where the impact did not end.
+pub fn small_pair_cell(scheme: SchemeOptions, beta: f64, dt: f64) -> Cell {
+    let material = CaseOptions::thesis(dt, beta, 0.0).material();
+    let m = material.mass_model.mass(SMALL_RADIUS, material.density);
+    let pair = families(&[m, m], &[SMALL_RADIUS; 2], false)[0];
+    let measured = restitution(&material, scheme, pair, dt);
+    let exact = CaseOptions::thesis(dt, beta, 0.0);
+    Cell {
+        beta,
+        dt,
+        exact: measured.map_or_else(|| small_pair_exact(&exact), |r| r.exact),
+        measured: measured.map(|r| r.at_dt),
+    }
+}
+
+/// The no-tension closed form of the [`SMALL_RADIUS`] pair (the oracle's).
+fn small_pair_exact(opt: &CaseOptions) -> f64 {
+    let m = opt.mass_model.mass(SMALL_RADIUS, opt.material().density);
+    HeadOnCollision {
+        m1: m,
+        m2: m,
+        ..oracle(opt, ContactModel::NoTension)
+    }
+    .restitution()
+    .expect("the no-tension contact always ends")
+}
+
+/// The map of one scheme: rows of [`BETAS`], columns of [`DTS`], each cell from `cell`.
+pub fn map_of(
+    scheme: SchemeOptions,
+    cell: impl Fn(SchemeOptions, f64, f64) -> Cell + Sync,
+) -> Vec<Vec<Cell>> {
     let cases: Vec<(f64, f64)> = BETAS
         .iter()
         .flat_map(|&b| DTS.iter().map(move |&dt| (b, dt)))
@@ -100,4 +139,14 @@ pub fn map(scheme: SchemeOptions) -> Vec<Vec<Cell>> {
         .map(|&(beta, dt)| cell(scheme, beta, dt))
         .collect();
     cells.chunks(DTS.len()).map(|r| r.to_vec()).collect()
+}
+
+/// The map of the 5.1.2 collision (7.5 mm) under one scheme.
+pub fn map(scheme: SchemeOptions) -> Vec<Vec<Cell>> {
+    map_of(scheme, cell)
+}
+
+/// The map of the [`SMALL_RADIUS`] pair as `dem check` measures it, under one scheme.
+pub fn small_pair_map(scheme: SchemeOptions) -> Vec<Vec<Cell>> {
+    map_of(scheme, small_pair_cell)
 }
