@@ -14,6 +14,8 @@
 //!   against the exact flow.
 //! * [`column`]: a vertical column of disks of different radii on a floor: static
 //!   overlaps and heights, and the chain's frequencies (Sturm bisection).
+//! * [`oblique`]: a disk's oblique impact on a wall with friction (Chung & Ooi 2011, 2D
+//!   linear form): onset, gross sliding, undamped sticking, and an RK4 reference.
 //! * [`derived`]: frequencies, damping ratio, critical damping, `dt` limit.
 //! * [`discrete`]: the exact solution of the kernel's discrete cycle for the
 //!   same linear problems, and its exact stability limit.
@@ -36,6 +38,7 @@ pub mod column;
 pub mod damped;
 pub mod derived;
 pub mod discrete;
+pub mod oblique;
 pub mod thesis_quotes;
 pub mod wall;
 
