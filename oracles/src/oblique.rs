@@ -485,7 +485,8 @@ mod tests {
     /// Mixed stick-slip with damping: at [`STEPS`], halving the step changes the reference
     /// by less than 3e-7 m/s in `v_t` and `omega r` (measured: 1.2e-7 m/s at 60 deg, as at
     /// 10x the steps: where the slip reverses the modes switch at the step's scale, and
-    /// that part does not converge with the step), two decades below the errors it measures.
+    /// that part does not converge with the step), a decade or more below the kernel's errors
+    /// at dt = 1e-5 s (1e-6 to 4e-5 m/s, `tests/chung_ooi.rs`).
     #[test]
     fn reference_converges_in_its_step() {
         for deg in [5.0, 30.0, 60.0, 80.0] {

@@ -1,6 +1,7 @@
 //! The validation scenes of thesis section 5.1, built on the kernel and recorded step by step
 //! so that they can be held against the oracles.
 
+pub mod chung_ooi;
 pub mod collision;
 pub mod column;
 pub mod friction;

@@ -3,6 +3,7 @@
 //! [`dem_oracles::thesis_quotes`] and are labelled as quotes.
 
 pub mod amplification;
+pub mod chung_ooi;
 pub mod collision;
 pub mod column;
 pub mod convergence;
@@ -26,6 +27,7 @@ pub fn validation_sections() -> Vec<Box<dyn Fn() -> Section + Send + Sync>> {
         Box::new(amplification::section),
         Box::new(restitution::section),
         Box::new(friction::section),
+        Box::new(chung_ooi::section),
         Box::new(modes::section),
         Box::new(figures::sweep_tables::section),
         Box::new(figures::settling::section),
