@@ -383,8 +383,9 @@ const READING: &str = "Reading it (measured at the commit of this section). Norm
      scheme's falls 10x. Where the contact sticks and slides in turn (incidence 5-80 deg, \
      spins |x| <= 4) the kernel converges to the RK4 reference only at first order under \
      either scheme: the second-order scheme's worst spin error is 4.2e-3 rad/s at 1e-4 s and \
-     still 3.8e-3 at 1e-5 s (0.046 and 0.043 deg in the rebound angle), and falls 10x per \
-     decade below that; the thesis scheme at 1e-6 s (6.1e-4 rad/s) is closer to the reference \
+     still 3.8e-3 at 1e-5 s (0.046 and 0.043 deg in the rebound angle), and below that its \
+     error in v_t and omega r falls 21x (15 deg) to 57x (45 deg) over the two decades to 1e-7 \
+     s (`tests/chung_ooi.rs`); the thesis scheme's falls 0.77 decades per decade; the thesis scheme at 1e-6 s (6.1e-4 rad/s) is closer to the reference \
      than the second-order one at 1e-5 s. The kernel applies one regime to the whole step in \
      which the Coulomb limit switches (a non-smooth switch evaluated once per step), an \
      impulse error of O(dT) whose size depends on where in the step the switch falls; these \
