@@ -276,7 +276,7 @@ pub fn section() -> Section {
             .collect(),
     };
     s.figure(
-        "chung_ooi_restitution.svg",
+        "figures/chung_ooi_restitution.svg",
         "Tests 1-3: the wall impact's |restitution error| against the target e, per run \
          (points; zero errors are left out of the log axis)",
         restitution.to_svg_styled(&Style {
@@ -326,7 +326,7 @@ pub fn section() -> Section {
         &mut s,
         &t4,
         0,
-        "chung_ooi_test4_restitution.svg",
+        "figures/chung_ooi_test4_restitution.svg",
         "Test 4: tangential restitution",
         ("incidence angle (deg)", "v_t' / v_t"),
     );
@@ -334,7 +334,7 @@ pub fn section() -> Section {
         &mut s,
         &t4,
         1,
-        "chung_ooi_test4_rebound.svg",
+        "figures/chung_ooi_test4_rebound.svg",
         "Test 4: rebound angle of the contact point",
         ("incidence angle (deg)", "rebound angle (deg)"),
     );
@@ -342,7 +342,7 @@ pub fn section() -> Section {
         &mut s,
         &t4,
         2,
-        "chung_ooi_test4_spin.svg",
+        "figures/chung_ooi_test4_spin.svg",
         "Test 4: final spin",
         ("incidence angle (deg)", "omega' (rad/s)"),
     );
@@ -358,7 +358,7 @@ pub fn section() -> Section {
         &mut s,
         &t6,
         2,
-        "chung_ooi_test6_spin.svg",
+        "figures/chung_ooi_test6_spin.svg",
         "Test 6: final spin against the initial spin",
         (
             "initial slip over normal speed, omega r / v_n",
