@@ -48,7 +48,7 @@ pub use detect::{AllPairs, NoPairs, PairDetector};
 pub use external::{ExternalForces, NoExternal};
 pub use guard::Failure;
 pub use ledger::{Books, EnergyLedger, GlobalDamping, GuardLedger, Ledger, LedgerTotals, NoLedger};
-pub use material::{ContactPhysics, MassModel, Material};
+pub use material::{ContactPhysics, MassModel, Material, NormalLaw};
 pub use math::Vec2;
 pub use memory::{Bytes, HeapBytes};
 pub use nbs::Nbs;

@@ -43,6 +43,31 @@ impl MassModel {
     }
 }
 
+/// What the normal dashpot may do while the disks overlap.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum NormalLaw {
+    /// The total normal force `F_n + D_n` is clamped so it never pulls (the default: thesis
+    /// 3.5's "no-tension linear spring-dashpot"); a contact whose dashpot would pull lets go
+    /// and coasts apart while it still overlaps.
+    #[default]
+    NoTension,
+    /// The total normal force may pull while the disks overlap (the dashpot resists
+    /// separation); the contact ends when the overlap does. The thesis's analytic model of
+    /// 5.1, whose numbers its figures fit (`reports/errata.md`); friction needs compression
+    /// (no Coulomb capacity but cohesion while the total pulls).
+    DashpotPulls,
+}
+
+impl NormalLaw {
+    /// The name used in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            NormalLaw::NoTension => "no_tension",
+            NormalLaw::DashpotPulls => "dashpot_pulls",
+        }
+    }
+}
+
 /// Material and damping properties, SI units (thesis Table 4-1 is in N/cm).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
@@ -62,6 +87,8 @@ pub struct Material {
     pub alpha: f64,
     /// Mass model.
     pub mass_model: MassModel,
+    /// What the normal dashpot may do while the disks overlap.
+    pub normal_law: NormalLaw,
 }
 
 impl Material {
@@ -76,6 +103,7 @@ impl Material {
             beta: 0.15,
             alpha: 3.0,
             mass_model: MassModel::Sphere,
+            normal_law: NormalLaw::NoTension,
         }
     }
 
@@ -88,6 +116,7 @@ impl Material {
             ct: self.beta * self.kt,
             tan_phi: self.friction_angle_deg.to_radians().tan(),
             cohesion: self.cohesion,
+            pulls: self.normal_law == NormalLaw::DashpotPulls,
         }
     }
 }
@@ -108,4 +137,6 @@ pub struct ContactPhysics {
     pub tan_phi: f64,
     /// Cohesion, N.
     pub cohesion: f64,
+    /// Whether the total normal force may pull ([`NormalLaw::DashpotPulls`]).
+    pub pulls: bool,
 }

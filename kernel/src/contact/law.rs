@@ -8,7 +8,9 @@
 //! - springs, incremental: `F_n = F^T . n + K_n dV_n dT`, `F_t = F^T . t + K_t dV_t dT`,
 //! - dashpots: `D_n = beta K_n dV_n`, `D_t = beta K_t dV_t`,
 //! - no tension: the total normal force `F_n + D_n` is clamped so it never pulls (never > 0);
-//!   the contact and its spring history stay (a reading of the thesis, which is silent),
+//!   the contact and its spring history stay (a reading of the thesis, which is silent);
+//!   under [`crate::NormalLaw::DashpotPulls`] it is not clamped (the dashpot pulls while the
+//!   disks overlap, the thesis's analytic model of 5.1),
 //! - Coulomb: `|F_t + D_t| <= |F_n + D_n| tan(phi) + c` (see [`TangentialLaw`]),
 //! - torque on i: `-(F_t + D_t) r(i)`; on j: `-(F_t + D_t) r(j)`.
 //!
@@ -133,8 +135,8 @@ pub fn limits<T: TangentialLaw>(
     dv: RelativeVelocity,
 ) -> ContactForces {
     let d_n = phys.cn * dv.normal;
-    // No tension: the total normal force on i never points from i to j.
-    let clamped = f_n + d_n > 0.0;
+    // No tension: the total normal force on i never points from i to j (unless it may pull).
+    let clamped = !phys.pulls && f_n + d_n > 0.0;
     let (spring_n, dashpot_n) = if clamped { (0.0, 0.0) } else { (f_n, d_n) };
     let tangential = T::limit(phys, f_t, phys.ct * dv.tangential, spring_n + dashpot_n);
     ContactForces {

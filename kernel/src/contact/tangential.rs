@@ -80,7 +80,10 @@ fn coulomb_limit(
     normal: f64,
     split: impl FnOnce(f64, f64) -> (f64, f64),
 ) -> TangentialForce {
-    let cap = normal.abs() * phys.tan_phi + phys.cohesion;
+    // Compression gives friction; a pulling total (NormalLaw::DashpotPulls) gives none. For
+    // every normal <= 0 this is |normal|, bit for bit.
+    let compression = if normal < 0.0 { -normal } else { 0.0 };
+    let cap = compression * phys.tan_phi + phys.cohesion;
     let total = f_t + d_t;
     if total.abs() <= cap {
         return TangentialForce {
@@ -145,7 +148,10 @@ mod tests {
     fn dissipative_split_never_gains_energy() {
         let phys = Material::table_4_1().contact_physics();
         let normal: f64 = -0.05;
-        let cap = normal.abs() * phys.tan_phi + phys.cohesion;
+        // Compression gives friction; a pulling total (NormalLaw::DashpotPulls) gives none. For
+        // every normal <= 0 this is |normal|, bit for bit.
+        let compression = if normal < 0.0 { -normal } else { 0.0 };
+        let cap = compression * phys.tan_phi + phys.cohesion;
         let values = [-3.0, -1.5, -1.0, -0.5, -0.1, 0.0, 0.1, 0.5, 1.0, 1.5, 3.0].map(|x| x * cap);
         let mut coulomb_gains = 0;
         for &f_t in &values {

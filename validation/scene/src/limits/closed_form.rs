@@ -128,6 +128,16 @@ pub fn no_tension_restitution(zeta: f64) -> f64 {
     (-2.0 * zeta * ratio).exp()
 }
 
+/// The restitution of a linear spring-dashpot contact whose dashpot may pull while the bodies
+/// overlap ([`dem_kernel::NormalLaw::DashpotPulls`]; the contact ends when the overlap does),
+/// `e = exp(-zeta pi / sqrt(1 - zeta^2))` for `zeta < 1`: `delta = (v0/omega_d) e^{-zeta omega
+/// t} sin(omega_d t)` returns to zero at `omega_d t = pi`, where `delta' = -v0 e^{-zeta omega
+/// t}` (thesis 5.1.2's model). At `zeta >= 1` the overlap never returns to zero: `None`, the
+/// bodies never part.
+pub fn pulling_restitution(zeta: f64) -> Option<f64> {
+    (zeta < 1.0).then(|| (-zeta * std::f64::consts::PI / (1.0 - zeta * zeta).sqrt()).exp())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -259,6 +269,30 @@ mod tests {
                     break;
                 }
                 (x, v) = (nx, nv);
+            }
+        }
+    }
+
+    /// The pulling dashpot's restitution is the oracle's (its `PullingDashpot` model, a head-on
+    /// pair at the same zeta), and none from critical damping on.
+    #[test]
+    fn pulling_restitution_is_the_oracles() {
+        use dem_oracles::collision::{ContactModel, HeadOnCollision};
+        let pair = |beta: f64| HeadOnCollision {
+            m1: 4.5e-3,
+            m2: 4.5e-3,
+            kn: 200.0,
+            beta,
+            v0: 0.01,
+            model: ContactModel::PullingDashpot,
+        };
+        for beta in [0.0, 1e-3, 3e-3, 6e-3, 6.7e-3, 1e-2, 0.15] {
+            let o = pair(beta);
+            let (ours, theirs) = (pulling_restitution(o.zeta()), o.restitution());
+            match (ours, theirs) {
+                (Some(a), Some(b)) => assert!((a - b).abs() <= 1e-14, "beta {beta}: {a} {b}"),
+                (None, None) => {}
+                _ => panic!("beta {beta}: {ours:?} vs {theirs:?}"),
             }
         }
     }

@@ -20,12 +20,13 @@
 use std::ops::ControlFlow;
 
 use dem_kernel::{
-    AllPairs, Frictionless, Material, Particles, SchemeOptions, Setup, Simulation, Vec2, Wall,
+    AllPairs, Frictionless, Material, NormalLaw, Particles, SchemeOptions, Setup, Simulation, Vec2,
+    Wall,
 };
 
 use dem_pages::markdown::sig;
 
-use super::closed_form::no_tension_restitution;
+use super::closed_form::{no_tension_restitution, pulling_restitution};
 use crate::run_loop::advance;
 
 /// The restitution error above which `dem check` and `dem run` warn (absolute in `e`).
@@ -198,7 +199,13 @@ pub fn restitution(
     let m = bodies.reduced_mass();
     let omega = (material.kn / m).sqrt();
     let c = material.beta * material.kn;
-    let exact = no_tension_restitution(0.5 * c / (material.kn * m).sqrt());
+    let zeta = 0.5 * c / (material.kn * m).sqrt();
+    // The closed form of the scene's normal law; a pulling contact from critical damping on
+    // never ends, and gives no figure.
+    let exact = match material.normal_law {
+        NormalLaw::NoTension => no_tension_restitution(zeta),
+        NormalLaw::DashpotPulls => pulling_restitution(zeta)?,
+    };
     // The restitutions of the phases at step h.
     let phases = |h: f64| -> Option<Vec<f64>> {
         PHASES

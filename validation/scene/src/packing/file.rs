@@ -12,7 +12,7 @@
 use std::fmt::Write;
 
 use dem_kernel::contact::SpringHistory;
-use dem_kernel::{MassModel, Material, Named, SchemeOptions, Vec2, Wall};
+use dem_kernel::{MassModel, Material, Named, NormalLaw, SchemeOptions, Vec2, Wall};
 
 use super::state::PackingState;
 use crate::scene::{Scene, SceneError, FORMAT_VERSION};
@@ -88,7 +88,8 @@ pub fn option_keys(o: SchemeOptions) -> String {
 }
 
 /// The `[material]` table of `m` (every key, numbers in shortest round-trip form, so the
-/// scene's material is `m` to the bit), with `sliding` when given.
+/// scene's material is `m` to the bit; `normal_law` when not the default), with `sliding` when
+/// given.
 pub fn material_table(m: &Material, sliding: Option<&str>) -> String {
     let mut s = String::from("[material]\n");
     for (k, v) in [
@@ -109,6 +110,9 @@ pub fn material_table(m: &Material, sliding: Option<&str>) -> String {
         MassModel::Disk { thickness } => {
             let _ = writeln!(s, "mass_model = \"disk\"\nthickness = {}", num(thickness));
         }
+    }
+    if m.normal_law != NormalLaw::default() {
+        let _ = writeln!(s, "normal_law = \"{}\"", m.normal_law.name());
     }
     if let Some(sliding) = sliding {
         let _ = writeln!(s, "sliding = \"{sliding}\"");

@@ -46,6 +46,7 @@ pub(super) struct MaterialFile {
     pub mass_model: Option<MassModelName>,
     pub thickness: Option<f64>,
     pub sliding: Option<SlidingSplit>,
+    pub normal_law: Option<NormalLawName>,
 }
 
 /// One `[[walls]]` entry.
@@ -139,6 +140,18 @@ pub(super) enum MassModelName {
     Sphere,
     /// m = pi r^2 rho t.
     Disk,
+}
+
+/// `material.normal_law`: whether the normal dashpot may pull while the disks overlap
+/// ([`dem_kernel::NormalLaw`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum NormalLawName {
+    /// The total normal force never pulls (thesis 3.5).
+    #[default]
+    NoTension,
+    /// The dashpot may pull while the disks overlap (the thesis's analytic model of 5.1).
+    DashpotPulls,
 }
 
 /// `material.sliding`: how a sliding contact's capped tangential force is split between its

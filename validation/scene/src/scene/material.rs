@@ -8,10 +8,10 @@
 //! particle of that radius under the scene's density and mass model (a wall contact; two equal
 //! particles have the reduced mass m/2 and hence the ratio `zeta / sqrt(2)`).
 
-use dem_kernel::{MassModel, Material};
+use dem_kernel::{MassModel, Material, NormalLaw};
 
 use super::error::{Key, SceneError};
-use super::file::{MassModelName, MaterialFile};
+use super::file::{MassModelName, MaterialFile, NormalLawName};
 
 /// The validated material. `warnings` receives notes about keys that have no effect.
 pub(super) fn material(
@@ -55,6 +55,10 @@ pub(super) fn material(
         beta,
         alpha,
         mass_model,
+        normal_law: match file.normal_law.unwrap_or_default() {
+            NormalLawName::NoTension => NormalLaw::NoTension,
+            NormalLawName::DashpotPulls => NormalLaw::DashpotPulls,
+        },
     })
 }
 
