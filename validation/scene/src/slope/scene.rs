@@ -7,6 +7,8 @@
 
 use std::fmt::Write;
 
+use dem_kernel::NormalLaw;
+
 use super::pattern::Pattern;
 use super::run::Start;
 use super::spec::{Perturbation, Readings, RunSpec};
@@ -25,6 +27,10 @@ pub const OUTPUT_EVERY: f64 = 0.05;
 pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
     let mut state = packing.clone();
     state.dt = spec.dt;
+    // The pulling dashpot is the material's law: the scene's [material] says it.
+    if spec.readings.dashpot_pulls {
+        state.material.normal_law = NormalLaw::DashpotPulls;
+    }
     let mut tail = format!(
         "\n[slope]\nid = \"{}\"\nsurface_rule = \"{}\"\npattern = \"{}\"\nkr_over_kn = {:?}\n\
          breakable = {}\nresists_compression = {}\ndrag_h = {:?}\n",
@@ -119,6 +125,7 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState, Start)> {
             net_gap: table.net_gap,
             break_speed: table.break_speed,
             drag_ramp: table.drag_ramp,
+            dashpot_pulls: scene.setup().material.normal_law == NormalLaw::DashpotPulls,
         },
     };
     let start = match saved_state(scene) {

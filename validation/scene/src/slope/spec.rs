@@ -92,6 +92,11 @@ pub struct Readings {
     /// 1 s; 0: the full drag from the first step).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub drag_ramp: Option<f64>,
+    /// The normal dashpot may pull while the disks overlap ([`dem_kernel::NormalLaw::
+    /// DashpotPulls`], the model `reports/errata.md` infers behind 5.1's numbers) instead of
+    /// the no-tension contact of thesis 3.5.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub dashpot_pulls: bool,
 }
 
 impl Readings {

@@ -27,6 +27,8 @@ use dem_scene::slope::surface::SurfaceRule;
 pub const SET: &str = "identical-envelope";
 /// The sets with breakable springs, which the breaking-speed ablations rerun.
 const BREAKABLE_SETS: &[&str] = &["random", "identical-linear"];
+/// The sets the pulling dashpot reruns: every set whose findings the page reads.
+const PULLING_SETS: &[&str] = &[SET, "identical-linear", "random"];
 
 /// The silent choices of the page's list that have no column, and why; the mass-model
 /// figures behind the `disk-mass` column's thickness, from [`mass_readings`].
@@ -328,6 +330,19 @@ fn singles() -> Vec<Ablation> {
             change: Change::Rerun(|a| {
                 a.scheme = Scheme::Thesis;
                 a.dt = DT_THESIS;
+                true
+            }),
+        },
+        Ablation {
+            name: "dashpot-pulls",
+            sets: PULLING_SETS,
+            study: "no tension: the total normal force F_n + D_n is clamped so it never pulls \
+                (3.5's no-tension spring-dashpot)",
+            alternative: "the dashpot pulls while the disks overlap and the contact ends with \
+                the overlap (5.1's analytic model, which `errata.md` infers behind 5.1's \
+                numbers; `material.normal_law = \"dashpot_pulls\"`)",
+            change: Change::Rerun(|a| {
+                a.readings.dashpot_pulls = true;
                 true
             }),
         },

@@ -8,7 +8,7 @@ pub mod friction;
 pub mod modes;
 pub mod wall;
 
-use dem_kernel::{Failure, MassModel, SchemeOptions};
+use dem_kernel::{Failure, MassModel, NormalLaw, SchemeOptions};
 
 /// A run that stopped early: the failure and what was recorded before it (boxed in the
 /// `Result`s, being large).
@@ -66,6 +66,8 @@ pub struct CaseOptions {
     pub mass_model: MassModel,
     /// Scheme options.
     pub scheme: SchemeOptions,
+    /// The normal law (the kernel's no-tension contact unless a table says otherwise).
+    pub normal_law: NormalLaw,
 }
 
 impl CaseOptions {
@@ -77,6 +79,7 @@ impl CaseOptions {
             alpha,
             mass_model: MassModel::Sphere,
             scheme: SchemeOptions::default(),
+            normal_law: NormalLaw::NoTension,
         }
     }
 
@@ -88,6 +91,7 @@ impl CaseOptions {
             alpha: self.alpha,
             friction_angle_deg: 0.0,
             mass_model: self.mass_model,
+            normal_law: self.normal_law,
             ..dem_kernel::Material::table_4_1()
         }
     }

@@ -1,7 +1,7 @@
 //! Section: the two-disk collision: restitution, duration, momentum and energy.
 
 use crate::cases::CaseOptions;
-use crate::compare::collision::{measure, oracle};
+use crate::compare::collision::{evaluate, measure, oracle};
 use dem_oracles::collision::ContactModel;
 use dem_pages::markdown::{sig, Table};
 use dem_pages::page::Section;
@@ -72,6 +72,7 @@ pub fn section() -> Section {
         ]);
     }
     s.push(&t.render());
+    s.push(&pulling_table());
     s.push(&second_order_table());
     s.push(
         "With no tension the disks always separate (e > 0 for every zeta, about 1/(4 zeta^2) for \
@@ -81,6 +82,65 @@ pub fn section() -> Section {
          never reaches 50 %.",
     );
     s
+}
+
+/// The same collisions under the normal law whose dashpot may pull while the disks overlap
+/// (`material.normal_law = "dashpot_pulls"`), against the thesis's analytic (pulling) model.
+fn pulling_table() -> String {
+    use dem_kernel::{NormalLaw, SchemeOptions};
+    let mut t = Table::new(&[
+        "beta (s)",
+        "zeta",
+        "e pulling-dashpot oracle",
+        "e kernel, dashpot_pulls, second_order dt=1e-5",
+        "e kernel, dashpot_pulls, thesis dt=1e-6",
+        "overlap left at 0.03 s (mm), second_order",
+        "KE change, second_order",
+    ]);
+    for beta in betas() {
+        let run = |scheme, dt| {
+            let opt = CaseOptions {
+                scheme,
+                normal_law: NormalLaw::DashpotPulls,
+                ..CaseOptions::thesis(dt, beta, 0.0)
+            };
+            let steps = dem_kernel::steps_in(0.03, dt) as usize;
+            let s = crate::cases::collision::run(&opt, steps);
+            (evaluate(&opt, &s), s.overlap.overlap[s.overlap.len() - 1])
+        };
+        let (second, overlap) = run(SchemeOptions::second_order(), 1e-5);
+        let (thesis, _) = run(SchemeOptions::thesis(), 1e-6);
+        let o = oracle(
+            &CaseOptions::thesis(1e-6, beta, 0.0),
+            ContactModel::PullingDashpot,
+        );
+        t.row(vec![
+            sig(beta, 4),
+            format!("{:.3}", o.zeta()),
+            o.restitution()
+                .map_or("none (zeta >= 1)".into(), |e| format!("{e:.6}")),
+            format!("{:.6}", second.restitution),
+            format!("{:.6}", thesis.restitution),
+            if overlap > 0.0 {
+                format!("{:.4}", 1e3 * overlap)
+            } else {
+                "parted".into()
+            },
+            format!("{:.2} %", 100.0 * second.kinetic_change),
+        ]);
+    }
+    format!(
+        "The same collisions with the dashpot allowed to pull while the disks overlap \
+         (`material.normal_law = \"dashpot_pulls\"`, the model `errata.md` infers behind 5.1's \
+         numbers): the kernel follows the thesis's analytic model, the restitution \
+         `exp(-zeta pi / sqrt(1 - zeta^2))` below critical damping (first order in dt: the \
+         pulling force still acts where the overlap ends, and the step does not place that \
+         end; `tests/dashpot_pulls.rs`) and, from zeta = 1 on, disks that never part: they \
+         move on together, the kinetic energy lost tending to the 50 % of a perfectly plastic \
+         collision (Fig. 5-12's plateau). \"e\" of disks still in contact is their closing \
+         speed over v0 at 0.03 s.\n\n{}",
+        t.render()
+    )
 }
 
 /// The restitution error at beta = 0.001 s, sphere mass: the thesis scheme, the second-order

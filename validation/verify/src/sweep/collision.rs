@@ -10,7 +10,7 @@ use super::{runner, Outcome};
 use crate::cases::collision::{CollisionSeries, V0};
 use crate::cases::CaseOptions;
 use crate::compare::collision::{evaluate, oracle, CollisionResult};
-use dem_kernel::{MassModel, SchemeOptions};
+use dem_kernel::{MassModel, NormalLaw, SchemeOptions};
 use dem_oracles::collision::ContactModel;
 
 /// Run length in undamped contact durations `pi / omega` (the disks separate and drift).
@@ -104,6 +104,7 @@ pub fn grid(scheme: SchemeOptions) -> Vec<CaseOptions> {
                     alpha: 0.0,
                     mass_model,
                     scheme,
+                    normal_law: NormalLaw::NoTension,
                 });
             }
         }

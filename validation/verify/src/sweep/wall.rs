@@ -10,7 +10,7 @@ use super::grid::{dts, to_standard_gravity, wall_betas, ALPHAS, MASS_MODELS};
 use super::{runner, Outcome};
 use crate::cases::{CaseOptions, OverlapSeries};
 use crate::compare::wall::{errors, oracle, WallErrors};
-use dem_kernel::{MassModel, SchemeOptions};
+use dem_kernel::{MassModel, NormalLaw, SchemeOptions};
 
 /// Length of each run in undamped periods `2 pi / omega` of its mass model.
 pub const PERIODS: f64 = 4.0;
@@ -86,6 +86,7 @@ pub fn grid(scheme: SchemeOptions) -> Vec<CaseOptions> {
                         alpha,
                         mass_model,
                         scheme,
+                        normal_law: NormalLaw::NoTension,
                     });
                 }
             }
