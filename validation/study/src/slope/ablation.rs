@@ -12,7 +12,7 @@
 
 use dem_kernel::{MassModel, Material};
 
-use super::findings::{findings, format, over_copies, study_runs, Finding};
+use super::findings::{distance, findings, format, one_realisation, study_runs, Finding};
 use crate::packing::design;
 use crate::packing::study::{DISK_SUFFIX, GRAVITY};
 use crate::slope::ensemble::DT_THESIS;
@@ -477,16 +477,6 @@ fn tally(count: &mut (usize, usize), distance: f64) {
     }
 }
 
-/// How far `v` is from the thesis's numbers `t` in units `sd`: the largest
-/// `|v_i - t_i| / sd_i`.
-fn distance(v: &[f64], t: &[f64], sd: &[f64]) -> f64 {
-    v.iter()
-        .zip(t)
-        .zip(sd)
-        .map(|((v, t), sd)| (v - t).abs() / sd)
-        .fold(0.0, f64::max)
-}
-
 /// One finding under one alternative.
 enum Cell {
     /// The finding reads a set the alternative does not rerun.
@@ -508,13 +498,27 @@ enum Cell {
     Bare(Vec<f64>),
 }
 
+/// How the readings run here leave one finding: what the page's conclusion says of it.
+pub struct Judged {
+    /// The finding.
+    pub name: &'static str,
+    /// The study's reading's distance from the thesis, sd of one realisation.
+    pub study: f64,
+    /// The alternatives within 2 sd of the thesis: name, distance, and how far they moved
+    /// the finding from the study's run; nearest first.
+    pub within: Vec<(&'static str, f64, f64)>,
+    /// The nearest alternative, with its distance, if any was judged.
+    pub nearest: Option<(&'static str, f64)>,
+}
+
 /// Shifts below this many sd of one realisation are within what one realisation moves.
 const NOISE_SD: f64 = 2.0;
 
 /// The ablation table (a row per affected finding, a column per ablation: the finding with
 /// the alternative, its distance from the thesis and its shift from the study's run in sd of
-/// one realisation) and the conclusions drawn from it.
-pub fn section(all: &[RunResult]) -> String {
+/// one realisation) and the conclusions drawn from it; and how each finding is left
+/// ([`Judged`], for the page's conclusion).
+pub fn section(all: &[RunResult]) -> (String, Vec<Judged>) {
     let abs = ablations();
     let alternatives: Vec<Option<Vec<RunResult>>> =
         abs.iter().map(|ab| with_alternative(all, ab)).collect();
@@ -522,7 +526,8 @@ pub fn section(all: &[RunResult]) -> String {
     let mut head = vec![
         "finding".to_string(),
         "thesis".to_string(),
-        "the study's run (sd from the thesis); its copies (mean ± SE)".to_string(),
+        "the study's run; one realisation (mean ± sd over it and its copies), sd from the thesis"
+            .to_string(),
     ];
     head.extend(abs.iter().map(|ab| format!("`{}`", ab.name)));
     let head: Vec<&str> = head.iter().map(String::as_str).collect();
@@ -533,18 +538,14 @@ pub fn section(all: &[RunResult]) -> String {
     // of those it was judged on.
     let mut within = vec![(0usize, 0usize); abs.len() + 1];
     let mut unreproduced = Vec::new();
+    let mut judged = Vec::new();
     for f in affected(&abs) {
-        let copies = over_copies(all, &f);
-        // The spread of one realisation: the copies' sd, SE x sqrt(n).
-        let sd: Option<Vec<f64>> = copies
-            .as_ref()
-            .map(|(_, se, n)| se.iter().map(|e| e * (*n as f64).sqrt()).collect());
+        // The yardstick of the whole page: the distribution of one realisation (the study's
+        // runs and their copies), its mean for the study's reading, its sd for every distance.
+        let one = one_realisation(all, &f);
+        let sd: Option<Vec<f64>> = one.as_ref().map(|o| o.sd.clone());
         let own = (f.values)(&base);
-        // One run per case on both sides: the study's own run and the rerun.
-        let own_distance = own
-            .as_ref()
-            .zip(sd.as_ref())
-            .map(|(v, sd)| distance(v, &f.thesis, sd));
+        let own_distance = one.as_ref().map(|o| o.distance(&f.thesis));
         let cells: Vec<Cell> = abs
             .iter()
             .zip(alternatives.iter().zip(&stopped))
@@ -567,11 +568,12 @@ pub fn section(all: &[RunResult]) -> String {
         let mut row = vec![
             f.name.to_string(),
             f.quote.clone(),
-            match (&own, &copies, own_distance) {
-                (Some(v), Some((mean, se, n)), Some(d)) => format!(
-                    "{} ({d:.1} sd); copies {} ({n})",
+            match (&own, &one, own_distance) {
+                (Some(v), Some(o), Some(d)) => format!(
+                    "{}; one realisation {} ({}), {d:.1} sd from the thesis",
                     format(f.shape, v, None),
-                    format(f.shape, mean, Some(se)),
+                    format(f.shape, &o.mean, Some(&o.sd)),
+                    o.n,
                 ),
                 (Some(v), ..) => format(f.shape, v, None),
                 (None, ..) => "–".into(),
@@ -631,19 +633,38 @@ pub fn section(all: &[RunResult]) -> String {
             )
         };
         let nearest = match best {
-            _ if now <= NOISE_SD => format!("the study's run is within 2 sd already ({now:.1} sd)"),
+            _ if now <= NOISE_SD => {
+                format!("the study's reading is within 2 sd already ({now:.1} sd)")
+            }
             Some((d, shift, name)) if d <= NOISE_SD => format!(
-                "`{name}` brings it within 2 sd ({d:.1} sd; the study's run {now:.1} sd; a move \
-                 of {shift:.1} sd)"
+                "`{name}` brings it within 2 sd ({d:.1} sd; the study's reading {now:.1} sd; a \
+                 move of {shift:.1} sd)"
             ),
             Some((d, _, name)) if d < now => {
-                format!("nearest with `{name}`, {d:.1} sd (the study's run {now:.1} sd)")
+                format!("nearest with `{name}`, {d:.1} sd (the study's reading {now:.1} sd)")
             }
-            _ => format!("no alternative comes nearer than the study's run ({now:.1} sd)"),
+            _ => format!("no alternative comes nearer than the study's reading ({now:.1} sd)"),
         };
         if now > NOISE_SD && best.is_none_or(|(d, ..)| d > NOISE_SD) {
             unreproduced.push(f.name);
         }
+        let mut within: Vec<(&'static str, f64, f64)> = abs
+            .iter()
+            .zip(&cells)
+            .filter_map(|(ab, c)| match c {
+                Cell::Moved {
+                    to_thesis, shift, ..
+                } if *to_thesis <= NOISE_SD => Some((ab.name, *to_thesis, *shift)),
+                _ => None,
+            })
+            .collect();
+        within.sort_by(|a, b| a.1.total_cmp(&b.1));
+        judged.push(Judged {
+            name: f.name,
+            study: now,
+            within,
+            nearest: best.map(|(d, _, name)| (name, d)),
+        });
         conclusions.push(format!("- {}: {nearest}; {moved}.", f.name));
     }
     let mut out = String::from(
@@ -652,16 +673,18 @@ pub fn section(all: &[RunResult]) -> String {
          --ablation [NAME...]`), or, for a choice of measure, the stored runs are read \
          differently, and every envelope-rule finding is computed again. The breaking speed \
          acts only where springs break: its alternatives rerun the breakable runs of the random \
-         and identical-linear sets and are read on their findings (`–`: a finding a column's \
-         reruns do not reach). Distances are in \
-         standard deviations of one realisation (the sd of the finding over the study's \
-         perturbed copies, SE x sqrt(n); the largest over the finding's numbers). Like the \
-         study's own run, an alternative is one run per case, so it is compared with the \
-         study's run, not with the copies' mean: a cell gives the finding with the \
-         alternative, its distance from the thesis's numbers and how far it moved from the \
-         study's run. A reading reproduces a thesis number when within 2 sd of it, and moves a \
-         finding when by more than 2 sd. The single readings come first, then combinations \
-         (`a+b`: both at once) of the readings that moved findings towards the thesis alone. \
+         and identical-linear sets and are read on their findings; the pulling dashpot reruns \
+         all three sets and is read on every finding (`–`: a finding a column's reruns do not \
+         reach). One yardstick, the side-by-side table's: distances are in standard \
+         deviations of one realisation (the sample sd of the finding over the study's runs \
+         and their perturbed copies; the largest over the finding's numbers). The study's \
+         reading is placed at its realisations' mean, as in the side-by-side table; an \
+         alternative has one realisation only (no copies of its reruns), so its run is its \
+         best estimate: a cell gives the finding with the alternative, its distance from the \
+         thesis's numbers and how far it moved from the study's run. A reading reproduces a \
+         thesis number when within 2 sd of it, and moves a finding when by more than 2 sd. The \
+         single readings come first, then combinations (`a+b`: both at once) of the readings \
+         that moved findings towards the thesis alone. \
          An alternative that changes the measure (`end-value`, `all-particles`) has a spread of \
          its own, which the study's copies do not give: its distances are read in the \
          surface measure's sd.\n\n",
@@ -718,7 +741,87 @@ pub fn section(all: &[RunResult]) -> String {
             )
         });
     }
-    out
+    (out, judged)
+}
+
+/// The page's conclusion, from how the readings leave each finding: reproduced as the study
+/// reads the thesis, reproduced under a named reading (the readings that bring it within 2 sd,
+/// and by how much each moved it), or not reproduced by any reading tried (the nearest).
+pub fn conclusion(judged: &[Judged]) -> String {
+    let (mut as_read, mut under, mut none) = (Vec::new(), Vec::new(), Vec::new());
+    for j in judged {
+        if j.study <= NOISE_SD {
+            as_read.push(format!("{} ({:.1} sd)", j.name, j.study));
+        } else if let Some(&(name, d, shift)) = j.within.first() {
+            let also: Vec<String> = j.within[1..]
+                .iter()
+                .map(|(n, d, _)| format!("`{n}` {d:.1} sd"))
+                .collect();
+            under.push(format!(
+                "{}: `{name}` moves it {shift:.1} sd, to {d:.1} sd (the study's reading {:.1}){}",
+                j.name,
+                j.study,
+                if also.is_empty() {
+                    String::new()
+                } else {
+                    format!("; also within 2 sd: {}", also.join(", "))
+                }
+            ));
+        } else {
+            none.push(format!(
+                "{}: no reading tried explains it (the study's reading {:.1} sd{})",
+                j.name,
+                j.study,
+                j.nearest
+                    .map_or(String::new(), |(n, d)| format!(", nearest `{n}` {d:.1} sd"))
+            ));
+        }
+    }
+    let list = |v: &[String]| v.iter().map(|x| format!("- {x}\n")).collect::<String>();
+    // Each reading by the findings it brings within 2 sd, most first (then by name).
+    let mut counts: std::collections::BTreeMap<&str, usize> = Default::default();
+    for j in judged {
+        for w in &j.within {
+            *counts.entry(w.0).or_default() += 1;
+        }
+    }
+    let mut ranked: Vec<(&str, usize)> = counts.into_iter().collect();
+    ranked.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
+    let ranked: Vec<String> = ranked
+        .iter()
+        .take(4)
+        .map(|(n, k)| format!("`{n}` {k}"))
+        .collect();
+    format!(
+        "Of the {} numeric findings of 5.2 and chapter 6 (the side-by-side table; each judged \
+         by the distance of the thesis's numbers from the distribution of one of our \
+         realisations, within 2 sd, the ablation table's readings alike):\n\n\
+         **Reproduced as the study reads the thesis ({}):**\n{}\n\
+         **Reproduced under a named reading ({}):**\n{}\n\
+         **Not reproduced by any reading tried ({}):**\n{}\n\
+         The readings that bring the most findings within 2 sd of the thesis (of the {}): {} \
+         (`dashpot-pulls` is the dashpot that pulls while the disks overlap, the model \
+         `errata.md` infers behind 5.1's numbers). Caveats: every \
+         finding rests on one specimen per packing (its copies perturb one heap; other \
+         specimens are not yet run), so \"not reproduced\" may be a difference of specimens; \
+         a reading is one realisation of each run (no copies of the reruns); and at 2 sd about \
+         one of these findings reads \"differs\" by chance alone (the side-by-side table's \
+         count). The directional claims are judged in their own table below, under the \
+         study's reading only.\n",
+        judged.len(),
+        as_read.len(),
+        list(&as_read),
+        under.len(),
+        list(&under),
+        none.len(),
+        list(&none),
+        judged.len(),
+        if ranked.is_empty() {
+            "none".to_string()
+        } else {
+            ranked.join(", ")
+        },
+    )
 }
 
 #[cfg(test)]
@@ -792,11 +895,76 @@ mod tests {
                 *s
             );
         }
-        // linear-rule, all-particles, drag-per-cm, disk-mass, spring-split, thesis-scheme:
-        // every run; springs-push, wider-net: the net runs; deeper-anchors: none here; the
-        // combinations with all-particles: every run, once each (all-particles+end-value
+        // linear-rule, all-particles, drag-per-cm, disk-mass, spring-split, thesis-scheme,
+        // dashpot-pulls: every run; springs-push, wider-net: the net runs; deeper-anchors: none
+        // here; the combinations with all-particles: every run, once each (all-particles+end-value
         // reads all-particles's).
-        assert_eq!(reruns(&specs, &[]).len(), 6 * 6 + 3 + 3 + 2 * 6);
+        assert_eq!(reruns(&specs, &[]).len(), 7 * 6 + 3 + 3 + 2 * 6);
+    }
+
+    /// The conclusion sorts each finding by how the readings leave it: within 2 sd as read,
+    /// within 2 sd under a reading (named, with its move), or by none (with the nearest).
+    #[test]
+    fn the_conclusion_names_what_reproduces_each_finding() {
+        let judged = [
+            Judged {
+                name: "as read",
+                study: 1.5,
+                within: vec![],
+                nearest: Some(("spring-split", 1.8)),
+            },
+            Judged {
+                name: "under a reading",
+                study: 5.1,
+                within: vec![("dashpot-pulls", 1.9, 4.4), ("spring-split", 2.0, 3.0)],
+                nearest: Some(("dashpot-pulls", 1.9)),
+            },
+            Judged {
+                name: "by none",
+                study: 6.7,
+                within: vec![],
+                nearest: Some(("disk-mass", 3.8)),
+            },
+        ];
+        let text = conclusion(&judged);
+        let after = |head: &str| text.split(head).nth(1).expect(head).to_string();
+        assert!(after("as the study reads the thesis (1)").contains("- as read (1.5 sd)"));
+        assert!(after("under a named reading (1)").contains(
+            "- under a reading: `dashpot-pulls` moves it 4.4 sd, to 1.9 sd (the study's \
+             reading 5.1); also within 2 sd: `spring-split` 2.0 sd"
+        ));
+        assert!(after("any reading tried (1)").contains(
+            "- by none: no reading tried explains it (the study's reading 6.7 sd, nearest \
+             `disk-mass` 3.8 sd)"
+        ));
+        assert!(
+            text.contains("`dashpot-pulls` 1, `spring-split` 1"),
+            "{text}"
+        );
+    }
+
+    /// The pulling dashpot reruns every run of the three sets with the pulling normal law and
+    /// is read on every finding of the side-by-side table.
+    #[test]
+    fn the_pulling_dashpot_reruns_every_set_and_is_read_on_every_finding() {
+        let mut specs: Vec<RunSpec> = Vec::new();
+        for set in PULLING_SETS {
+            let all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, _, s, _| {
+                (seed == 0).then_some(0.01 * s)
+            });
+            specs.extend(all.into_iter().map(|r| RunSpec {
+                set: (*set).into(),
+                id: format!("{set}_{}", r.spec.id),
+                ..r.spec
+            }));
+        }
+        let pulls = reruns(&specs, &["dashpot-pulls".into()]);
+        assert_eq!(pulls.len(), specs.len());
+        assert!(pulls
+            .iter()
+            .all(|s| s.readings.dashpot_pulls && is_rerun(s)));
+        let ab = named("dashpot-pulls");
+        assert!(findings().iter().all(|f| reads_on(&ab, f)));
     }
 
     /// The breaking-speed ablations rerun the breakable reinforced runs of the random and
@@ -918,7 +1086,7 @@ mod tests {
         assert!(end.iter().all(|r| r.ds_time_avg == r.ds_end));
         // A rerun the kernel stopped voids the column: no finding over partial runs.
         all.last_mut().expect("a rerun").failure = Some("overlap at t = 0.2 s".into());
-        let page = section(&all);
+        let (page, _) = section(&all);
         let row = page
             .lines()
             .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))

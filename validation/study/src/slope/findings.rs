@@ -1,14 +1,15 @@
 //! The side-by-side table: each finding the thesis states (quotes from
 //! [`dem_oracles::thesis_quotes`]) beside the same quantity computed from our runs, and, where
 //! the study's runs were repeated on perturbed copies of their packings
-//! ([`super::study::uncertainty_copies`]), its mean and standard error over the copies and a
-//! verdict.
+//! ([`super::study::uncertainty_copies`]), the distribution of one realisation and a verdict.
 //!
 //! A finding is a statistic of a whole set of runs (a fit over packings, a range over patterns,
 //! a count), so its uncertainty is taken over *realisations* of the study: realisation k is
 //! every run replaced by its copy k (the same spec, positions perturbed with seed k), and the
 //! finding is computed on each realisation whose copies of all the runs it reads are present.
-//! The standard error is the sample sd over realisations over sqrt(n).
+//! The thesis's number is one realisation of its model, so it is held against the distribution
+//! of one of ours ([`OneRealisation`]: the study's runs and every complete set of copies, their
+//! mean and sample sd), the same yardstick in every table of the page.
 
 use dem_oracles::thesis_quotes as q;
 
@@ -325,12 +326,12 @@ pub(super) fn realisations(all: &[RunResult], reads: &[(&str, f64)]) -> Vec<Vec<
         .collect()
 }
 
-/// Verdict of our copies' means against the thesis's numbers.
-fn verdict(thesis: &[f64], mean: &[f64], se: &[f64]) -> &'static str {
+/// Verdict of the thesis's numbers against the distribution of one of our realisations.
+fn verdict(thesis: &[f64], ours: &OneRealisation) -> &'static str {
     let each = |ok: &dyn Fn(usize) -> bool| (0..thesis.len()).all(ok);
-    if each(&|i| (thesis[i] - mean[i]).abs() <= 2.0 * se[i]) {
-        "agrees within 2 SE"
-    } else if each(&|i| thesis[i].signum() == mean[i].signum()) {
+    if ours.distance(thesis) <= WITHIN_SD {
+        "within 2 sd of one realisation"
+    } else if each(&|i| thesis[i].signum() == ours.mean[i].signum()) {
         "same sign, differs in size"
     } else {
         "contradicts (a sign differs)"
@@ -345,54 +346,123 @@ pub(super) fn study_runs(all: &[RunResult]) -> Vec<RunResult> {
         .collect()
 }
 
-/// The finding's numbers over the realisations of the copies in `all`: their means, standard
-/// errors and the number of realisations (`None` below two).
-pub(super) fn over_copies(all: &[RunResult], f: &Finding) -> Option<(Vec<f64>, Vec<f64>, usize)> {
-    let values: Vec<Vec<f64>> = realisations(all, f.reads)
-        .iter()
-        .filter_map(|runs| (f.values)(runs))
-        .filter(|v| v.len() == f.thesis.len())
+/// The distribution of one realisation of a finding: over every realisation there is, the
+/// study's own runs and each complete set of copies, the mean and the sample sd of one
+/// realisation (the yardstick of the whole page: the thesis's number is one realisation too).
+pub(super) struct OneRealisation {
+    /// Mean over the realisations, per number of the finding.
+    pub(super) mean: Vec<f64>,
+    /// Sample sd of one realisation, per number.
+    pub(super) sd: Vec<f64>,
+    /// How many realisations (the study's runs and the copies).
+    pub(super) n: usize,
+}
+
+impl OneRealisation {
+    /// How far `v` is from the mean, in sd of one realisation: the largest over the numbers.
+    pub(super) fn distance(&self, v: &[f64]) -> f64 {
+        distance(v, &self.mean, &self.sd)
+    }
+}
+
+/// The largest `|v_i - t_i| / sd_i`.
+pub(super) fn distance(v: &[f64], t: &[f64], sd: &[f64]) -> f64 {
+    v.iter()
+        .zip(t)
+        .zip(sd)
+        .map(|((v, t), sd)| (v - t).abs() / sd)
+        .fold(0.0, f64::max)
+}
+
+/// [`OneRealisation`] of finding `f` over the runs of `all` (`None` with fewer than three
+/// realisations, or without the study's own runs).
+pub(super) fn one_realisation(all: &[RunResult], f: &Finding) -> Option<OneRealisation> {
+    let own = (f.values)(&study_runs(all)).filter(|v| v.len() == f.thesis.len())?;
+    let values: Vec<Vec<f64>> = std::iter::once(own)
+        .chain(
+            realisations(all, f.reads)
+                .iter()
+                .filter_map(|runs| (f.values)(runs))
+                .filter(|v| v.len() == f.thesis.len()),
+        )
         .collect();
     let n = values.len();
-    (n >= 2).then(|| {
-        let (mean, se) = (0..f.thesis.len())
-            .map(|i| {
-                let column: Vec<f64> = values.iter().map(|v| v[i]).collect();
-                let (mean, sd) = mean_sd(&column);
-                (mean, sd / (n as f64).sqrt())
-            })
+    (n >= 3).then(|| {
+        let (mean, sd) = (0..f.thesis.len())
+            .map(|i| mean_sd(&values.iter().map(|v| v[i]).collect::<Vec<f64>>()))
             .unzip();
-        (mean, se, n)
+        OneRealisation { mean, sd, n }
     })
 }
 
-/// The Markdown table; with copies in `all`, their mean ± standard error and a verdict.
+/// The criterion of the page: within this many sd of one realisation.
+pub(super) const WITHIN_SD: f64 = 2.0;
+
+/// The chance that one number of a realisation falls outside [`WITHIN_SD`] sd of its
+/// distribution's mean, were that distribution normal: `erfc(2 / sqrt 2)` = 4.55 %.
+pub(super) const OUTSIDE_BY_CHANCE: f64 = 0.0455;
+
+/// The Markdown table; with copies in `all`, the distribution of one realisation and a
+/// verdict; then how many comparisons it makes and what the criterion lets through by chance.
 pub fn table(all: &[RunResult]) -> String {
     let base = study_runs(all);
     let mut t = Table::new(&[
         "finding (section)",
         "thesis (quote)",
         "ours (the study's runs)",
-        "ours over perturbed copies (mean ± SE)",
+        "ours, one realisation (mean ± sd over the study's runs and their copies)",
+        "sd from the thesis",
         "verdict",
     ]);
+    let (mut findings_judged, mut numbers, mut expected_out) = (0usize, 0usize, 0.0);
     for f in findings() {
         let ours = (f.values)(&base).map_or("– (runs missing)".into(), |v| {
             format!("{}{}", format(f.shape, &v, None), (f.note)(&base))
         });
-        let (copies, verdict) = match over_copies(all, &f) {
+        let (spread, distance, verdict) = match one_realisation(all, &f) {
             None => (
                 "not run yet (`dem slopes --uncertainty`)".to_string(),
                 "–".to_string(),
+                "–".to_string(),
             ),
-            Some((mean, se, n)) => (
-                format!("{} ({n} copies)", format(f.shape, &mean, Some(&se))),
-                verdict(&f.thesis, &mean, &se).to_string(),
-            ),
+            Some(one) => {
+                findings_judged += 1;
+                numbers += f.thesis.len();
+                expected_out += 1.0 - (1.0 - OUTSIDE_BY_CHANCE).powi(f.thesis.len() as i32);
+                (
+                    format!(
+                        "{} ({} realisations)",
+                        format(f.shape, &one.mean, Some(&one.sd)),
+                        one.n
+                    ),
+                    format!("{:.1}", one.distance(&f.thesis)),
+                    verdict(&f.thesis, &one).to_string(),
+                )
+            }
         };
-        t.row(vec![f.name.into(), f.quote, ours, copies, verdict]);
+        t.row(vec![
+            f.name.into(),
+            f.quote,
+            ours,
+            spread,
+            distance,
+            verdict,
+        ]);
     }
-    t.render()
+    let mut out = t.render();
+    if findings_judged > 0 {
+        out.push_str(&format!(
+            "\nComparisons: {findings_judged} findings, {numbers} numbers, each judged within \
+             {WITHIN_SD} sd of one realisation. Were our model the thesis's, each number would \
+             fall outside by chance with probability {:.1} % (a normal spread), so about {:.1} \
+             of the {findings_judged} findings would read \"differs\" by chance alone; and a \
+             criterion this wide lets through any reading whose mean lies within 2 sd of the \
+             thesis's number, so two readings closer than that are not told apart by it.\n",
+            100.0 * OUTSIDE_BY_CHANCE,
+            expected_out
+        ));
+    }
+    out
 }
 
 fn best_patterns(all: &[RunResult], a: &[&RunResult], b: &[&RunResult]) -> String {
@@ -471,7 +541,7 @@ mod tests {
     }
 
     #[test]
-    fn findings_carry_the_copies_mean_and_standard_error_and_a_verdict() {
+    fn findings_carry_one_realisations_distribution_and_a_verdict() {
         let table = table(&study(None));
         let row = table
             .lines()
@@ -479,7 +549,7 @@ mod tests {
             .expect("the H = 3.2 fit row");
         assert!(row.contains("0.520 x slope (fit through 0)"), "{row}");
         assert!(
-            row.contains("(5 copies)") && row.contains("agrees within 2 SE"),
+            row.contains("(6 realisations)") && row.contains("within 2 sd of one realisation"),
             "{row}"
         );
         let other = table
@@ -492,18 +562,31 @@ mod tests {
         );
         // A realisation that lacks one run's copy is left out, not computed on two runs.
         let partial = super::table(&study(Some((3, 1))));
-        assert!(partial.contains("(4 copies)"), "{partial}");
+        assert!(partial.contains("(5 realisations)"), "{partial}");
+        assert!(
+            partial.contains("Comparisons: 1 findings, 1 numbers"),
+            "{partial}"
+        );
     }
 
     #[test]
-    fn verdicts_compare_means_with_twice_their_standard_error() {
-        assert_eq!(verdict(&[0.5], &[0.6], &[0.06]), "agrees within 2 SE");
+    fn verdicts_hold_the_thesis_against_one_realisations_spread() {
+        let one = |mean: &[f64], sd: &[f64]| OneRealisation {
+            mean: mean.to_vec(),
+            sd: sd.to_vec(),
+            n: 6,
+        };
+        // 1.7 sd: within; with the standard error of six (sd / 2.45) it would not be.
         assert_eq!(
-            verdict(&[0.5], &[0.8], &[0.06]),
+            verdict(&[0.5], &one(&[0.6], &[0.06])),
+            "within 2 sd of one realisation"
+        );
+        assert_eq!(
+            verdict(&[0.5], &one(&[0.8], &[0.06])),
             "same sign, differs in size"
         );
         assert_eq!(
-            verdict(&[-10.0, -65.0], &[5.0, -40.0], &[1.0, 2.0]),
+            verdict(&[-10.0, -65.0], &one(&[5.0, -40.0], &[1.0, 2.0])),
             "contradicts (a sign differs)"
         );
     }

@@ -332,14 +332,17 @@ pub fn page(
          moved by up to {:e} m per coordinate (the settled yardstick for chaotic flows; `dem \
          slopes --uncertainty [SET...]`, resumable, one copy of every run after another). A \
          finding is a statistic over many runs (a fit over packings, a range over patterns, a \
-         count), so it is computed once per *realisation*, copy k of every run it reads, and \
-         the column gives the mean over realisations ± its standard error (sample sd / \
-         sqrt(n)). Verdict: *agrees within 2 SE* when every number of the thesis's statement \
-         lies within twice the standard error of ours; *same sign, differs in size* when it \
-         does not but every number has the thesis's sign; *contradicts* otherwise. The copies \
-         need not be centred on the study's own run (compare the two columns: the opt-in test \
-         `tests/slope_quick_regression.rs` records such a shift for packing (a)), so the \
-         verdict reads the copies.",
+         count), so it is computed once per *realisation*: the study's own runs, and copy k of \
+         every run it reads. The thesis's number is one realisation of its model, so it is held \
+         against the distribution of one of ours, not against our mean's standard error: the \
+         column gives the mean over the realisations ± the sample sd of one, and the distance \
+         of the thesis's numbers from that mean in those sd (the largest over its numbers). \
+         Verdict: *within 2 sd of one realisation* when that distance is at most 2; *same \
+         sign, differs in size* when it is not but every number has the thesis's sign; \
+         *contradicts* otherwise. The ablation table below reads the same yardstick. The \
+         copies need not be centred on the study's own run (the opt-in test \
+         `tests/slope_quick_regression.rs` records such a shift for packing (a)); both enter \
+         the distribution.",
         study::UNCERTAINTY_COPIES,
         study::UNCERTAINTY_AMPLITUDE
     ));
@@ -356,9 +359,14 @@ pub fn page(
     );
     s.push(&claims::table(with_copies));
     sections.push(s);
+    let (ablations, judged) = ablation::section(with_copies);
     let mut s = Section::new("Ablations: the silent choices, one at a time");
-    s.push(&ablation::section(with_copies));
+    s.push(&ablations);
     sections.push(s);
+    // The conclusion first: what the readings leave of each finding.
+    let mut s = Section::new("Conclusion: which findings of 5.2 are reproduced, and why not");
+    s.push(&ablation::conclusion(&judged));
+    sections.insert(0, s);
     let mut s = Section::new("All runs");
     s.push("Delta-S in cm; `<dS>` the time average over the run; change: of `<dS>` against the unreinforced run of the same set, packing and H; max T the largest spring tension.");
     s.push(&runs_table(all));
