@@ -13,7 +13,7 @@
 
 use dem_oracles::thesis_quotes as q;
 
-use super::analysis::{at_drag, change_vs_unreinforced, most_reducing, percent};
+use super::analysis::{at_drag, baseline, change_vs_unreinforced, most_reducing, percent};
 use super::study::{uncertainty_copy, UNCERTAINTY_COPIES};
 use crate::stats::{fit, fit_origin, mean_sd, range};
 use dem_pages::markdown::Table;
@@ -61,6 +61,31 @@ pub(super) fn changes(all: &[RunResult], runs: &[&RunResult]) -> Vec<f64> {
     runs.iter()
         .filter(|r| r.spec.pattern != Pattern::None)
         .filter_map(|r| change_vs_unreinforced(all, r))
+        .collect()
+}
+
+/// The reinforced runs among `runs` whose `<dS>` is their unreinforced run's to the bit: a net
+/// with no spring, or springs that carry no load, leave the run as it was, and such a run
+/// counts as "not reduced" though reinforcement did nothing. Named with why.
+pub(super) fn unchanged_by_reinforcement(all: &[RunResult], runs: &[&RunResult]) -> Vec<String> {
+    runs.iter()
+        .filter(|r| r.spec.pattern != Pattern::None)
+        .filter(|r| baseline(all, r).is_some_and(|b| b.ds_time_avg == r.ds_time_avg))
+        .map(|r| {
+            format!(
+                "{} {}: {}",
+                r.spec.packing,
+                r.spec.pattern.label(),
+                if r.springs == 0 {
+                    "no spring".to_string()
+                } else {
+                    format!(
+                        "{} springs, largest tension {:.1e} N",
+                        r.springs, r.max_tension
+                    )
+                }
+            )
+        })
         .collect()
 }
 
@@ -273,10 +298,24 @@ pub(super) fn findings() -> Vec<Finding> {
                 (!rc.is_empty()).then(|| vec![rc.iter().filter(|&&c| c < 0.0).count() as f64])
             },
             note: |all| {
-                let rc = changes(all, &of_set(all, "random", 4.0));
+                let runs = of_set(all, "random", 4.0);
+                let rc = changes(all, &runs);
                 let r = range(rc.iter().copied())
                     .map_or("–".into(), |(a, b)| format!("{a:.1} to {b:.1} %"));
-                format!(" of {} ({r})", rc.len())
+                let same = unchanged_by_reinforcement(all, &runs);
+                let reduced = rc.iter().filter(|&&c| c < 0.0).count();
+                let can_differ = rc.len() - same.len();
+                if same.is_empty() {
+                    format!(" of {} ({r})", rc.len())
+                } else {
+                    format!(
+                        " of {} ({r}); {} cannot differ from their unreinforced run, bit for \
+                         bit the same ({}): {reduced} of the {can_differ} that can",
+                        rc.len(),
+                        same.len(),
+                        same.join("; ")
+                    )
+                }
             },
         },
     ]
@@ -567,6 +606,25 @@ mod tests {
             partial.contains("Comparisons: 1 findings, 1 numbers"),
             "{partial}"
         );
+    }
+
+    /// A reinforced run whose time average is its unreinforced run's to the bit is named (it
+    /// cannot differ), one that differs by a rounding is not.
+    #[test]
+    fn runs_reinforcement_leaves_alone_are_named() {
+        let all = synthetic_envelope_study(&[Pattern::None, Pattern::Net], |seed, k, s, p| {
+            let base = 0.01 * s;
+            (seed == 0).then_some(match (k, p) {
+                (1, Pattern::Net) => base,
+                (2, Pattern::Net) => base * (1.0 + f64::EPSILON),
+                (_, Pattern::Net) => 0.5 * base,
+                _ => base,
+            })
+        });
+        let runs: Vec<&RunResult> = all.iter().collect();
+        let same = unchanged_by_reinforcement(&all, &runs);
+        assert_eq!(same.len(), 1, "{same:?}");
+        assert!(same[0].contains("net"), "{same:?}");
     }
 
     #[test]
