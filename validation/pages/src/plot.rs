@@ -99,6 +99,9 @@ pub struct Style {
     /// Palette index of each series (by series index); series beyond its length, or all when
     /// empty, take their own index.
     pub colours: Vec<usize>,
+    /// Indices of the series drawn as lines even with [`Style::points_only`]: a reference
+    /// among separate cases, such as a published fit drawn over one point per packing.
+    pub lines: Vec<usize>,
 }
 
 /// Points of each series.
@@ -451,7 +454,8 @@ impl LinePlot {
         for (k, pts) in data.iter().enumerate() {
             let color = PALETTE[style.colours.get(k).copied().unwrap_or(k) % PALETTE.len()];
             let line = color.stroke_width(2);
-            let drawn = if style.points_only {
+            let points_only = style.points_only && !style.lines.contains(&k);
+            let drawn = if points_only {
                 chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))?
             } else if style.dashed.contains(&k) {
                 chart.draw_series(DashedLineSeries::new(pts.iter().copied(), 6, 4, line))?
@@ -462,7 +466,6 @@ impl LinePlot {
             if labels[k].is_empty() {
                 continue;
             }
-            let points_only = style.points_only;
             drawn.label(labels[k].clone()).legend(move |(x, y)| {
                 // A dashed series shows two dashes in the legend, a solid one a line (drawn as
                 // two abutting halves, so both are the same element type), a points-only one
@@ -643,6 +646,15 @@ mod tests {
         });
         assert!(lines(&points) + 3 <= lines(&svg), "three curves fewer");
         assert!(points.matches("<circle").count() >= 6);
+        // A reference series among the points is drawn as a line (one curve more), its points
+        // not as dots.
+        let with_line = p.to_svg_styled(&Style {
+            points_only: true,
+            lines: vec![2],
+            ..Style::default()
+        });
+        assert_eq!(lines(&with_line), lines(&points) + 1);
+        assert!(with_line.matches("<circle").count() < points.matches("<circle").count());
     }
 
     #[test]

@@ -5,6 +5,7 @@
 use std::collections::BTreeMap;
 
 use dem_kernel::Vec2;
+use dem_oracles::thesis_quotes as q;
 
 use super::analysis::{at_drag, change_vs_unreinforced, percent};
 use super::study::RANDOM;
@@ -29,12 +30,73 @@ fn plot(title: &str, x: &str, y: &str, series: Vec<Series>) -> LinePlot {
 }
 
 /// A plot against slope: one point per packing, not joined (nothing lies between two
-/// packings to interpolate).
-fn markers(p: &LinePlot) -> String {
-    p.to_svg_styled(&Style {
-        points_only: true,
-        ..Style::default()
-    })
+/// packings to interpolate), each pattern in its own colour in every figure (its place in
+/// [`Pattern::ALL`]), and the thesis's numbers, where a figure has them, as dashed lines.
+struct SlopePlot {
+    series: Vec<Series>,
+    colours: Vec<usize>,
+    references: Vec<usize>,
+}
+
+impl SlopePlot {
+    /// Adds a reference drawn as a dashed line through `points`, in a colour no pattern has.
+    fn reference(mut self, label: String, points: Vec<(f64, f64)>) -> Self {
+        self.references.push(self.series.len());
+        self.colours
+            .push(Pattern::ALL.len() + self.references.len() - 1);
+        self.series.push(Series { label, points });
+        self
+    }
+
+    /// The thesis's fit `a x slope + b` (cm, degrees) across the slopes of the points.
+    fn thesis_fit(self, (a, b): (f64, f64)) -> Self {
+        let xs = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.0));
+        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+            (l.min(x), h.max(x))
+        });
+        if lo > hi {
+            return self;
+        }
+        let label = if b == 0.0 {
+            format!("thesis: {a} x slope")
+        } else {
+            format!("thesis: {a} x slope + {b}")
+        };
+        self.reference(label, vec![(lo, a * lo + b), (hi, a * hi + b)])
+    }
+
+    /// A horizontal reference at `y` across the slopes of the points.
+    fn thesis_level(self, label: String, y: f64) -> Self {
+        let xs = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.0));
+        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+            (l.min(x), h.max(x))
+        });
+        if lo > hi {
+            return self;
+        }
+        self.reference(label, vec![(lo, y), (hi, y)])
+    }
+
+    fn has_points(&self) -> bool {
+        self.series.iter().any(|s| !s.points.is_empty())
+    }
+
+    fn svg(self, title: &str, x: &str, y: &str) -> String {
+        let style = Style {
+            points_only: true,
+            colours: self.colours,
+            lines: self.references.clone(),
+            dashed: self.references,
+            ..Style::default()
+        };
+        plot(title, x, y, self.series).to_svg_styled(&style)
+    }
 }
 
 fn select<'a>(all: &'a [RunResult], set: &str, h: f64) -> Vec<&'a RunResult> {
@@ -48,8 +110,8 @@ fn per_pattern(
     runs: &[&RunResult],
     patterns: &[Pattern],
     value: &dyn Fn(&RunResult) -> Option<f64>,
-) -> Vec<Series> {
-    patterns
+) -> SlopePlot {
+    let series = patterns
         .iter()
         .map(|&pat| {
             let mut points: Vec<(f64, f64)> = runs
@@ -63,7 +125,16 @@ fn per_pattern(
                 points,
             }
         })
-        .collect()
+        .collect();
+    let colours = patterns
+        .iter()
+        .map(|p| Pattern::ALL.iter().position(|q| q == p).expect("a pattern"))
+        .collect();
+    SlopePlot {
+        series,
+        colours,
+        references: Vec::new(),
+    }
 }
 
 fn time_series(runs: &[&RunResult], label: &dyn Fn(&RunResult) -> String) -> Vec<Series> {
@@ -86,19 +157,37 @@ fn add(sec: &mut Section, name: &str, caption: &str, svg: String) {
     sec.figure(&format!("figures/slopes_{name}.svg"), caption, svg);
 }
 
-/// Figures of one set at one drag: time average and percent change (and tension if stiff).
-fn set_figures(sec: &mut Section, all: &[RunResult], set: &str, h: f64, figs: (&str, &str)) {
+/// Figures of one set at one drag: time average (with the thesis's fit, where it gives one)
+/// and percent change.
+fn set_figures(
+    sec: &mut Section,
+    all: &[RunResult],
+    (set, h): (&str, f64),
+    figs: (&str, &str),
+    fit: Option<(f64, f64)>,
+) {
     let runs = select(all, set, h);
     if runs.is_empty() {
         return;
     }
-    let avg = per_pattern(&runs, &Pattern::ALL, &|r| Some(100.0 * r.ds_time_avg));
+    let mut avg = per_pattern(&runs, &Pattern::ALL, &|r| Some(100.0 * r.ds_time_avg));
+    if let Some(fit) = fit {
+        avg = avg.thesis_fit(fit);
+    }
     let title = format!("{set}, H = {h} N/m");
     add(
         sec,
         &format!("{}_{set}_h{:.0}", figs.0.replace('-', "_"), 10.0 * h),
-        &format!("Fig. {} redrawn: time-averaged Delta-S, {title}", figs.0),
-        markers(&plot(&title, "slope (degrees)", "<Delta-S> (cm)", avg)),
+        &format!(
+            "Fig. {} redrawn: time-averaged Delta-S, {title}{}",
+            figs.0,
+            if fit.is_some() {
+                " (dashed: the thesis's fit)"
+            } else {
+                ""
+            }
+        ),
+        avg.svg(&title, "slope (degrees)", "<Delta-S> (cm)"),
     );
     let chg = per_pattern(&runs, &REINFORCED, &|r| change_vs_unreinforced(all, r));
     add(
@@ -108,7 +197,7 @@ fn set_figures(sec: &mut Section, all: &[RunResult], set: &str, h: f64, figs: (&
             "Fig. {} redrawn: percent change of <Delta-S> against unreinforced, {title}",
             figs.1
         ),
-        markers(&plot(&title, "slope (degrees)", "change (%)", chg)),
+        chg.svg(&title, "slope (degrees)", "change (%)"),
     );
 }
 
@@ -278,14 +367,13 @@ pub fn sections(
         &mut s,
         "5_14",
         "Fig. 5-14 redrawn: Delta-S at the end of the run against the slope",
-        markers(&plot(
+        per_pattern(&random, &[Pattern::None], &|r| Some(100.0 * r.ds_end)).svg(
             "unreinforced, end of run",
             "slope (degrees)",
             "Delta-S(T) (cm)",
-            per_pattern(&random, &[Pattern::None], &|r| Some(100.0 * r.ds_end)),
-        )),
+        ),
     );
-    set_figures(&mut s, all, "random", 4.0, ("5-20", "5-21"));
+    set_figures(&mut s, all, ("random", 4.0), ("5-20", "5-21"), None);
     out.push(s);
     let mut s = Section::new("Identical-particle packings, linear rule every step (5.2.2)");
     let lin = select(all, "identical-linear", 4.0);
@@ -308,21 +396,22 @@ pub fn sections(
             .to_svg(),
         );
     }
-    set_figures(&mut s, all, "identical-linear", 4.0, ("5-23", "5-24"));
+    set_figures(
+        &mut s,
+        all,
+        ("identical-linear", 4.0),
+        ("5-23", "5-24"),
+        None,
+    );
     let inc = per_pattern(&select(all, "identical-linear", 4.4), &Pattern::ALL, &|r| {
         at_drag(all, r, 4.0).map(|b| percent(r.ds_time_avg, b.ds_time_avg))
     });
-    if inc.iter().any(|s| !s.points.is_empty()) {
+    if inc.has_points() {
         add(
             &mut s,
             "5_25",
             "Fig. 5-25 redrawn: percent change of <Delta-S> for +10 % drag (H = 4.4 vs 4.0)",
-            markers(&plot(
-                "linear rule, 4.4 vs 4.0",
-                "slope (degrees)",
-                "change (%)",
-                inc,
-            )),
+            inc.svg("linear rule, 4.4 vs 4.0", "slope (degrees)", "change (%)"),
         );
     }
     let mid: Vec<&RunResult> = all
@@ -349,8 +438,16 @@ pub fn sections(
     }
     out.push(s);
     let mut s = Section::new("Identical-particle packings, envelope rule, K_r = 100 K_n (5.2.2)");
-    set_figures(&mut s, all, "identical-envelope", 3.2, ("5-27", "5-28"));
-    set_figures(&mut s, all, "identical-envelope", 4.0, ("5-30", "5-31"));
+    let envelope = "identical-envelope";
+    let fit_32 = (q::FIT_H32_SLOPE, 0.0);
+    set_figures(&mut s, all, (envelope, 3.2), ("5-27", "5-28"), Some(fit_32));
+    set_figures(
+        &mut s,
+        all,
+        (envelope, 4.0),
+        ("5-30", "5-31"),
+        Some(q::FIT_H40),
+    );
     for h in [3.2, 4.0] {
         let runs = select(all, "identical-envelope", h);
         if runs.is_empty() {
@@ -359,13 +456,26 @@ pub fn sections(
         add(
             &mut s,
             &format!("5_29_h{:.0}", 10.0 * h),
-            &format!("Fig. 5-29 redrawn: maximum spring tension, H = {h}"),
-            markers(&plot(
-                &format!("envelope rule, H = {h} N/m"),
-                "slope (degrees)",
-                "max tension (N)",
-                per_pattern(&runs, &REINFORCED, &|r| Some(r.max_tension)),
-            )),
+            &format!(
+                "Fig. 5-29 redrawn: maximum spring tension, H = {h} (dashed: the thesis's range \
+                 of maximum spring forces, {} to {} N)",
+                q::MAX_SPRING_FORCE.0,
+                q::MAX_SPRING_FORCE.1
+            ),
+            per_pattern(&runs, &REINFORCED, &|r| Some(r.max_tension))
+                .thesis_level(
+                    format!("thesis: least, {} N", q::MAX_SPRING_FORCE.0),
+                    q::MAX_SPRING_FORCE.0,
+                )
+                .thesis_level(
+                    format!("thesis: most, {} N", q::MAX_SPRING_FORCE.1),
+                    q::MAX_SPRING_FORCE.1,
+                )
+                .svg(
+                    &format!("envelope rule, H = {h} N/m"),
+                    "slope (degrees)",
+                    "max tension (N)",
+                ),
         );
     }
     let inc = per_pattern(
@@ -373,17 +483,12 @@ pub fn sections(
         &Pattern::ALL,
         &|r| at_drag(all, r, 3.2).map(|b| percent(r.ds_time_avg, b.ds_time_avg)),
     );
-    if inc.iter().any(|s| !s.points.is_empty()) {
+    if inc.has_points() {
         add(
             &mut s,
             "5_32",
             "Fig. 5-32 redrawn: percent change of <Delta-S> for +25 % drag (H = 4.0 vs 3.2)",
-            markers(&plot(
-                "envelope rule, 4.0 vs 3.2",
-                "slope (degrees)",
-                "change (%)",
-                inc,
-            )),
+            inc.svg("envelope rule, 4.0 vs 3.2", "slope (degrees)", "change (%)"),
         );
     }
     out.push(s);
