@@ -744,6 +744,29 @@ pub fn section(all: &[RunResult]) -> (String, Vec<Judged>) {
     (out, judged)
 }
 
+/// The directional claims under every reading whose reruns reach them
+/// ([`super::claims::under_readings`]), readings that only re-read a measure included.
+pub fn claims_under_readings(all: &[RunResult]) -> String {
+    let abs = ablations();
+    let readings: Vec<super::claims::Reading<'_>> = abs
+        .iter()
+        .map(|ab| {
+            let complete = stopped_reruns(all, ab).is_none();
+            (
+                ab.name,
+                ab.sets,
+                with_alternative(all, ab).filter(|_| complete),
+            )
+        })
+        .collect();
+    format!(
+        "Each directional claim under each reading of the ablations (the rule on that reading's \
+         one realisation of its runs; a reading that does not rerun every set a claim reads is \
+         not listed for it):\n\n{}",
+        super::claims::under_readings(all, &readings)
+    )
+}
+
 /// The page's conclusion, from how the readings leave each finding: reproduced as the study
 /// reads the thesis, reproduced under a named reading (the readings that bring it within 2 sd,
 /// and by how much each moved it), or not reproduced by any reading tried (the nearest).

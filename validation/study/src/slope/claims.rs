@@ -384,6 +384,61 @@ pub fn table(all: &[RunResult]) -> String {
     t.render()
 }
 
+/// One reading's runs for [`under_readings`]: its name, the sets it reruns, and the study's
+/// runs with its alternative in place (`None`: its reruns are not all there).
+pub(super) type Reading<'a> = (&'a str, &'a [&'a str], Option<Vec<RunResult>>);
+
+/// Every claim under every reading that reaches the sets it reads: where it holds, fails or is
+/// not resolved (the rule on that reading's one realisation), so a reader sees which silent
+/// choice, if any, a direction depends on.
+pub(super) fn under_readings(all: &[RunResult], readings: &[Reading<'_>]) -> String {
+    let base = study_runs(all);
+    let mut t = Table::new(&[
+        "claim (section)",
+        "the study's runs",
+        "holds under",
+        "fails under",
+        "not resolved under",
+    ]);
+    for c in claims() {
+        let d = c.decimals;
+        let word = |m: &Measure| c.rule.standing(m.value, m.se);
+        let study = (c.measure)(&base).map_or("–".to_string(), |m| {
+            format!("{:.d$}: {}", m.value, standing_word(word(&m)))
+        });
+        let mut by = [Vec::new(), Vec::new(), Vec::new()];
+        for (name, sets, runs) in readings {
+            if !c.reads.iter().all(|(set, _)| sets.contains(set)) {
+                continue;
+            }
+            let Some(m) = runs.as_ref().and_then(|r| (c.measure)(r)) else {
+                continue;
+            };
+            let k = match word(&m) {
+                Standing::Holds => 0,
+                Standing::Fails => 1,
+                Standing::NotResolved => 2,
+            };
+            by[k].push(format!("`{name}` ({:.d$})", m.value));
+        }
+        let list = |v: &Vec<String>| {
+            if v.is_empty() {
+                "–".to_string()
+            } else {
+                v.join(", ")
+            }
+        };
+        t.row(vec![
+            c.name.into(),
+            study,
+            list(&by[0]),
+            list(&by[1]),
+            list(&by[2]),
+        ]);
+    }
+    t.render()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -458,6 +513,35 @@ mod tests {
         let lowest = row(&bad, LOWEST);
         // Lowest packing 20 % mean reduction, steepest 35 %: 15 points above it.
         assert!(lowest.contains("| 15.0: fails |"), "{lowest}");
+    }
+
+    /// Under readings: a claim that holds on the study's runs is listed as failing under a
+    /// reading whose runs break it, and a reading that does not rerun the claim's set is not
+    /// listed for it.
+    #[test]
+    fn claims_are_read_under_each_reading_that_reaches_them() {
+        let good = study(|_, _| 20.0);
+        let bad = study(|k, p| match (k, p) {
+            (1, Pattern::Shallow25) => -5.0,
+            _ => 20.0,
+        });
+        let sets: &[&str] = &["identical-envelope"];
+        let other: &[&str] = &["random"];
+        let readings = [
+            ("breaks-it", sets, Some(study_runs(&bad))),
+            ("keeps-it", sets, Some(study_runs(&good))),
+            ("elsewhere", other, Some(study_runs(&bad))),
+        ];
+        let text = under_readings(&good, &readings);
+        let r = text
+            .lines()
+            .find(|l| l.contains("envelope rule, H = 3.2: reinforcement reduced"))
+            .expect("the claim's row");
+        assert!(
+            r.contains("| 0: holds | `keeps-it` (0) | `breaks-it` (1) |"),
+            "{r}"
+        );
+        assert!(!r.contains("elsewhere"), "{r}");
     }
 
     /// A statistic known to +-2 SE holds or fails only when the whole interval is on one side.

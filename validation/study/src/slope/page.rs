@@ -358,6 +358,7 @@ pub fn page(
          this study.",
     );
     s.push(&claims::table(with_copies));
+    s.push(&ablation::claims_under_readings(with_copies));
     sections.push(s);
     let (ablations, judged) = ablation::section(with_copies);
     let mut s = Section::new("Ablations: the silent choices, one at a time");
