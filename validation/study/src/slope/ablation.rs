@@ -829,8 +829,8 @@ pub fn conclusion(judged: &[Judged]) -> String {
          specimens are not yet run), so \"not reproduced\" may be a difference of specimens; \
          a reading is one realisation of each run (no copies of the reruns); and at 2 sd about \
          one of these findings reads \"differs\" by chance alone (the side-by-side table's \
-         count). The directional claims are judged in their own table below, under the \
-         study's reading only.\n",
+         count). The directional claims are judged in their own tables below, under the \
+         study's reading and under each of these readings.\n",
         judged.len(),
         as_read.len(),
         list(&as_read),
