@@ -770,7 +770,7 @@ pub fn claims_under_readings(all: &[RunResult]) -> String {
 /// The page's conclusion, from how the readings leave each finding: reproduced as the study
 /// reads the thesis, reproduced under a named reading (the readings that bring it within 2 sd,
 /// and by how much each moved it), or not reproduced by any reading tried (the nearest).
-pub fn conclusion(judged: &[Judged]) -> String {
+pub fn conclusion(judged: &[Judged], by_chance: f64) -> String {
     let (mut as_read, mut under, mut none) = (Vec::new(), Vec::new(), Vec::new());
     for j in judged {
         if j.study <= NOISE_SD {
@@ -828,8 +828,8 @@ pub fn conclusion(judged: &[Judged]) -> String {
          finding rests on one specimen per packing (its copies perturb one heap; other \
          specimens are not yet run), so \"not reproduced\" may be a difference of specimens; \
          a reading is one realisation of each run (no copies of the reruns); and at 2 sd about \
-         one of these findings reads \"differs\" by chance alone (the side-by-side table's \
-         count). The directional claims are judged in their own tables below, under the \
+         {by_chance:.1} of these findings read \"differs\" by chance alone (the side-by-side \
+         table's count). The directional claims are judged in their own tables below, under the \
          study's reading and under each of these readings.\n",
         judged.len(),
         as_read.len(),
@@ -949,7 +949,7 @@ mod tests {
                 nearest: Some(("disk-mass", 3.8)),
             },
         ];
-        let text = conclusion(&judged);
+        let text = conclusion(&judged, 0.9);
         let after = |head: &str| text.split(head).nth(1).expect(head).to_string();
         assert!(after("as the study reads the thesis (1)").contains("- as read (1.5 sd)"));
         assert!(after("under a named reading (1)").contains(

@@ -10,6 +10,7 @@ use dem_oracles::thesis_quotes as q;
 use super::analysis::{at_drag, change_vs_unreinforced, percent};
 use super::study::RANDOM;
 use crate::packing::svg::{colour, Panel, PanelGrid};
+use crate::stats::range;
 use dem_pages::page::Section;
 use dem_pages::plot::{LinePlot, Scale, Series, Style};
 use dem_scene::packing::PackingState;
@@ -48,18 +49,20 @@ impl SlopePlot {
         self
     }
 
+    /// The range of the points' slopes (`None` without points): where a reference is drawn.
+    fn slopes(&self) -> Option<(f64, f64)> {
+        range(
+            self.series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.0)),
+        )
+    }
+
     /// The thesis's fit `a x slope + b` (cm, degrees) across the slopes of the points.
     fn thesis_fit(self, (a, b): (f64, f64)) -> Self {
-        let xs = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.0));
-        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
-            (l.min(x), h.max(x))
-        });
-        if lo > hi {
+        let Some((lo, hi)) = self.slopes() else {
             return self;
-        }
+        };
         let label = if b == 0.0 {
             format!("thesis: {a} x slope")
         } else {
@@ -70,16 +73,9 @@ impl SlopePlot {
 
     /// A horizontal reference at `y` across the slopes of the points.
     fn thesis_level(self, label: String, y: f64) -> Self {
-        let xs = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.0));
-        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
-            (l.min(x), h.max(x))
-        });
-        if lo > hi {
+        let Some((lo, hi)) = self.slopes() else {
             return self;
-        }
+        };
         self.reference(label, vec![(lo, y), (hi, y)])
     }
 

@@ -441,6 +441,32 @@ pub(super) const WITHIN_SD: f64 = 2.0;
 /// distribution's mean, were that distribution normal: `erfc(2 / sqrt 2)` = 4.55 %.
 pub(super) const OUTSIDE_BY_CHANCE: f64 = 0.0455;
 
+/// What the page's yardstick judges: findings with a distribution of one realisation, their
+/// numbers, and how many of those findings would read "differs" by chance alone were our
+/// model the thesis's (each number outside with [`OUTSIDE_BY_CHANCE`], independently).
+pub(super) struct Comparisons {
+    pub(super) findings: usize,
+    pub(super) numbers: usize,
+    pub(super) by_chance: f64,
+}
+
+/// [`Comparisons`] of the runs in `all`.
+pub(super) fn comparisons(all: &[RunResult]) -> Comparisons {
+    let judged: Vec<usize> = findings()
+        .iter()
+        .filter(|f| one_realisation(all, f).is_some())
+        .map(|f| f.thesis.len())
+        .collect();
+    Comparisons {
+        findings: judged.len(),
+        numbers: judged.iter().sum(),
+        by_chance: judged
+            .iter()
+            .map(|&k| 1.0 - (1.0 - OUTSIDE_BY_CHANCE).powi(k as i32))
+            .sum(),
+    }
+}
+
 /// The Markdown table; with copies in `all`, the distribution of one realisation and a
 /// verdict; then how many comparisons it makes and what the criterion lets through by chance.
 pub fn table(all: &[RunResult]) -> String {
@@ -453,7 +479,6 @@ pub fn table(all: &[RunResult]) -> String {
         "sd from the thesis",
         "verdict",
     ]);
-    let (mut findings_judged, mut numbers, mut expected_out) = (0usize, 0usize, 0.0);
     for f in findings() {
         let ours = (f.values)(&base).map_or("– (runs missing)".into(), |v| {
             format!("{}{}", format(f.shape, &v, None), (f.note)(&base))
@@ -464,20 +489,15 @@ pub fn table(all: &[RunResult]) -> String {
                 "–".to_string(),
                 "–".to_string(),
             ),
-            Some(one) => {
-                findings_judged += 1;
-                numbers += f.thesis.len();
-                expected_out += 1.0 - (1.0 - OUTSIDE_BY_CHANCE).powi(f.thesis.len() as i32);
-                (
-                    format!(
-                        "{} ({} realisations)",
-                        format(f.shape, &one.mean, Some(&one.sd)),
-                        one.n
-                    ),
-                    format!("{:.1}", one.distance(&f.thesis)),
-                    verdict(&f.thesis, &one).to_string(),
-                )
-            }
+            Some(one) => (
+                format!(
+                    "{} ({} realisations)",
+                    format(f.shape, &one.mean, Some(&one.sd)),
+                    one.n
+                ),
+                format!("{:.1}", one.distance(&f.thesis)),
+                verdict(&f.thesis, &one).to_string(),
+            ),
         };
         t.row(vec![
             f.name.into(),
@@ -489,6 +509,11 @@ pub fn table(all: &[RunResult]) -> String {
         ]);
     }
     let mut out = t.render();
+    let Comparisons {
+        findings: findings_judged,
+        numbers,
+        by_chance,
+    } = comparisons(all);
     if findings_judged > 0 {
         out.push_str(&format!(
             "\nComparisons: {findings_judged} findings, {numbers} numbers, each judged within \
@@ -498,7 +523,7 @@ pub fn table(all: &[RunResult]) -> String {
              criterion this wide lets through any reading whose mean lies within 2 sd of the \
              thesis's number, so two readings closer than that are not told apart by it.\n",
             100.0 * OUTSIDE_BY_CHANCE,
-            expected_out
+            by_chance
         ));
     }
     out
@@ -625,6 +650,31 @@ mod tests {
         let same = unchanged_by_reinforcement(&all, &runs);
         assert_eq!(same.len(), 1, "{same:?}");
         assert!(same[0].contains("net"), "{same:?}");
+    }
+
+    /// The chance a normal number lies beyond 2 sd, `1 - 2 int_0^2 phi`, by Simpson's rule
+    /// on the standard normal density: the constant to its printed digits.
+    #[test]
+    fn outside_by_chance_is_the_normal_tail_beyond_two_sd() {
+        let phi = |x: f64| (-0.5 * x * x).exp() / (2.0 * std::f64::consts::PI).sqrt();
+        let n = 1000;
+        let h = WITHIN_SD / n as f64;
+        let inner: f64 = (0..=n)
+            .map(|i| {
+                let w = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                w * phi(i as f64 * h)
+            })
+            .sum::<f64>()
+            * h
+            / 3.0;
+        let tail = 1.0 - 2.0 * inner;
+        assert!((tail - OUTSIDE_BY_CHANCE).abs() < 5e-5, "{tail}");
     }
 
     #[test]

@@ -366,7 +366,10 @@ pub fn page(
     sections.push(s);
     // The conclusion first: what the readings leave of each finding.
     let mut s = Section::new("Conclusion: which findings of 5.2 are reproduced, and why not");
-    s.push(&ablation::conclusion(&judged));
+    s.push(&ablation::conclusion(
+        &judged,
+        findings::comparisons(with_copies).by_chance,
+    ));
     sections.insert(0, s);
     let mut s = Section::new("All runs");
     s.push("Delta-S in cm; `<dS>` the time average over the run; change: of `<dS>` against the unreinforced run of the same set, packing and H; max T the largest spring tension.");

@@ -96,33 +96,27 @@ pub fn cell(scheme: SchemeOptions, beta: f64, dt: f64) -> Cell {
 }
 
 /// The restitution `dem check` measures for a head-on pair of [`SMALL_RADIUS`] disks (sphere
-/// mass, Table 4-1) at `beta` and `dt`: the worst of its five moments of touch within a step
-/// against the no-tension closed form ([`dem_scene::limits::restitution`]); `None` measured
-/// where the impact did not end.
+/// mass, Table 4-1) at `beta` and `dt`, the worst of its five moments of touch within a step
+/// ([`dem_scene::limits::restitution`]), against the oracle's no-tension closed form; `None`
+/// measured where the impact did not end.
 pub fn small_pair_cell(scheme: SchemeOptions, beta: f64, dt: f64) -> Cell {
-    let material = CaseOptions::thesis(dt, beta, 0.0).material();
+    let opt = CaseOptions::thesis(dt, beta, 0.0);
+    let material = opt.material();
     let m = material.mass_model.mass(SMALL_RADIUS, material.density);
     let pair = families(&[m, m], &[SMALL_RADIUS; 2], false)[0];
-    let measured = restitution(&material, scheme, pair, dt);
-    let exact = CaseOptions::thesis(dt, beta, 0.0);
+    let exact = HeadOnCollision {
+        m1: m,
+        m2: m,
+        ..oracle(&opt, ContactModel::NoTension)
+    }
+    .restitution()
+    .expect("the no-tension contact always ends");
     Cell {
         beta,
         dt,
-        exact: measured.map_or_else(|| small_pair_exact(&exact), |r| r.exact),
-        measured: measured.map(|r| r.at_dt),
+        exact,
+        measured: restitution(&material, scheme, pair, dt).map(|r| r.at_dt),
     }
-}
-
-/// The no-tension closed form of the [`SMALL_RADIUS`] pair (the oracle's).
-fn small_pair_exact(opt: &CaseOptions) -> f64 {
-    let m = opt.mass_model.mass(SMALL_RADIUS, opt.material().density);
-    HeadOnCollision {
-        m1: m,
-        m2: m,
-        ..oracle(opt, ContactModel::NoTension)
-    }
-    .restitution()
-    .expect("the no-tension contact always ends")
 }
 
 /// The map of one scheme: rows of [`BETAS`], columns of [`DTS`], each cell from `cell`.
