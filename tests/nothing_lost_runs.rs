@@ -63,6 +63,7 @@ fn spec(pattern: Pattern) -> RunSpec {
         perturbation: None,
         sliding: Default::default(),
         readings: Default::default(),
+        specimen: None,
     }
 }
 

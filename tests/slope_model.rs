@@ -34,6 +34,7 @@ fn spec(pattern: Pattern, rule: SurfaceRule, stiff: bool, t_end: f64) -> RunSpec
         perturbation: None,
         sliding: Default::default(),
         readings: Default::default(),
+        specimen: None,
     }
 }
 
@@ -167,6 +168,7 @@ fn saved_runs_are_reused_only_for_the_same_spec_and_packing() {
     let other = RunSpec {
         sliding: dem_scene::scene::SlidingSplit::Spring,
         readings: Default::default(),
+        specimen: None,
         ..s.clone()
     };
     let fresh = run(&other, heap(), Checkpointing::none()).unwrap();

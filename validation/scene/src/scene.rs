@@ -30,7 +30,7 @@ pub use error::SceneError;
 pub use file::SlidingSplit;
 pub use saved::FORMAT_VERSION;
 pub use settle_table::Settle;
-pub use slope_table::{DeltaSOver, PatternName, SlopeTable, SurfaceRuleName};
+pub use slope_table::{DeltaSOver, PatternName, SlopeTable, SpreadName, SurfaceRuleName};
 pub use time::Scheme;
 
 /// A validated scene: everything a run needs, in SI units.

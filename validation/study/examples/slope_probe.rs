@@ -49,6 +49,7 @@ fn main() {
             }),
             sliding: Default::default(),
             readings: Default::default(),
+            specimen: None,
         };
         let c = Instant::now();
         let r = run(&spec, &packing, Checkpointing::none()).unwrap();

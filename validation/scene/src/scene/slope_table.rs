@@ -57,6 +57,17 @@ pub enum DeltaSOver {
     All,
 }
 
+/// `slope.spring_spread`: which surface particle of each equal block an anchored pattern ties.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum SpreadName {
+    /// The middle one (the study's reading).
+    #[serde(rename = "middles")]
+    Middles,
+    /// The first one, from the crest at x = 0.
+    #[serde(rename = "starts")]
+    Starts,
+}
+
 /// `[slope]`, as written and, once [`slope_table`] has accepted it, validated.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -82,6 +93,8 @@ pub struct SlopeTable {
     /// Largest gap between the surfaces of two surface particles the net ties, m (`None`:
     /// 2.5 mm).
     pub net_gap: Option<f64>,
+    /// Which surface particles the anchored patterns tie (`None`: the middle of each block).
+    pub spring_spread: Option<SpreadName>,
     /// Whether the springs also push (resist compression), not only pull.
     pub resists_compression: bool,
     /// Drag coefficient H, N/m: the drag on a surface particle of radius r is H r.
@@ -180,6 +193,12 @@ pub(super) fn slope_table(
             file.net_gap.is_some(),
             file.pattern != PatternName::Net,
             "only pattern = \"net\" ties surface particles together",
+        ),
+        (
+            "spring_spread",
+            file.spring_spread.is_some(),
+            matches!(file.pattern, PatternName::None | PatternName::Net),
+            "only the anchored patterns (\"25s\", \"25d\", \"50s\") choose surface particles",
         ),
     ] {
         if given && idle {

@@ -6,7 +6,9 @@
 //!   fraction of a millimetre apart on the layer below).
 //! - **25 % shallow / 50 % shallow**: `m = round(f N_s)` of the `N_s` surface particles, spread
 //!   evenly along the surface: with the set ordered by `x`, the `k`-th chosen one is number
-//!   `floor((k + 1/2) N_s / m)`, `k = 0..m`. Each gets one spring to its shallow anchor.
+//!   `floor((k + 1/2) N_s / m)`, `k = 0..m` (the middle of each of m equal blocks; the reading
+//!   [`Spread::Starts`] takes the first of each block, `floor(k N_s / m)`, instead: the thesis
+//!   says only "distributed evenly"). Each gets one spring to its shallow anchor.
 //! - **25 % deep**: the same surface particles as 25 % shallow, each tied to its deep anchor.
 //!
 //! The anchor of surface particle `s` at depth `d` is the non-surface particle whose centre is
@@ -90,14 +92,27 @@ impl Pattern {
         match self {
             Pattern::None => Vec::new(),
             Pattern::Net => net(surface, pos, radius, reach.net_gap),
-            Pattern::Shallow25 => anchored(surface, pos, 0.25, reach.shallow_depth),
-            Pattern::Deep25 => anchored(surface, pos, 0.25, reach.deep_depth),
-            Pattern::Shallow50 => anchored(surface, pos, 0.5, reach.shallow_depth),
+            Pattern::Shallow25 => anchored(surface, pos, 0.25, reach.shallow_depth, reach.spread),
+            Pattern::Deep25 => anchored(surface, pos, 0.25, reach.deep_depth, reach.spread),
+            Pattern::Shallow50 => anchored(surface, pos, 0.5, reach.shallow_depth, reach.spread),
         }
     }
 }
 
-/// How far the patterns reach: the net's largest gap and the anchor depths, m.
+/// Which surface particle of each of the `m` equal blocks (ordered by x) an anchored pattern
+/// ties: the thesis says only that the reinforcement "is distributed evenly" (4.3, 5.2.1).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Spread {
+    /// The middle one, `floor((k + 1/2) N_s / m)` (the study's reading).
+    #[default]
+    Middles,
+    /// The first one, `floor(k N_s / m)`: the leftmost surface particle (at the crest) is
+    /// always tied.
+    Starts,
+}
+
+/// How far the patterns reach and where their springs sit: the net's largest gap and the
+/// anchor depths, m, and the spread of the anchored surface particles.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Reach {
     /// Largest surface-to-surface gap of two surface particles the net ties.
@@ -106,6 +121,8 @@ pub struct Reach {
     pub shallow_depth: f64,
     /// Depth of a deep anchor.
     pub deep_depth: f64,
+    /// Which surface particles the anchored patterns tie.
+    pub spread: Spread,
 }
 
 impl Reach {
@@ -114,6 +131,7 @@ impl Reach {
         net_gap: NET_GAP,
         shallow_depth: SHALLOW_DEPTH,
         deep_depth: DEEP_DEPTH,
+        spread: Spread::Middles,
     };
 }
 
@@ -137,17 +155,28 @@ fn by_x(surface: &[usize], pos: &[Vec2]) -> Vec<usize> {
     s
 }
 
-/// `round(fraction N_s)` surface particles spread evenly along x.
-pub fn evenly_spread(surface: &[usize], pos: &[Vec2], fraction: f64) -> Vec<usize> {
+/// `round(fraction N_s)` surface particles spread evenly along x: one of each of that many
+/// equal blocks, the one `spread` says.
+pub fn evenly_spread(surface: &[usize], pos: &[Vec2], fraction: f64, spread: Spread) -> Vec<usize> {
     let s = by_x(surface, pos);
     let n = s.len();
     let m = ((fraction * n as f64).round() as usize).min(n);
-    (0..m).map(|k| s[((2 * k + 1) * n) / (2 * m)]).collect()
+    let at = |k: usize| match spread {
+        Spread::Middles => ((2 * k + 1) * n) / (2 * m),
+        Spread::Starts => (k * n) / m,
+    };
+    (0..m).map(|k| s[at(k)]).collect()
 }
 
-fn anchored(surface: &[usize], pos: &[Vec2], fraction: f64, depth: f64) -> Vec<(usize, usize)> {
+fn anchored(
+    surface: &[usize],
+    pos: &[Vec2],
+    fraction: f64,
+    depth: f64,
+    spread: Spread,
+) -> Vec<(usize, usize)> {
     let is_surface = |k: usize| surface.binary_search(&k).is_ok();
-    evenly_spread(surface, pos, fraction)
+    evenly_spread(surface, pos, fraction, spread)
         .into_iter()
         .filter_map(|s| {
             let target = pos[s] - Vec2::new(0.0, depth);
@@ -169,11 +198,24 @@ mod tests {
     use super::*;
 
     #[test]
-    fn even_spread_picks_middles() {
+    fn even_spread_picks_middles_or_starts() {
         let pos: Vec<Vec2> = (0..8).map(|k| Vec2::new(k as f64, 0.0)).collect();
         let s: Vec<usize> = (0..8).collect();
-        assert_eq!(evenly_spread(&s, &pos, 0.25), vec![2, 6]);
-        assert_eq!(evenly_spread(&s, &pos, 0.5), vec![1, 3, 5, 7]);
+        assert_eq!(evenly_spread(&s, &pos, 0.25, Spread::Middles), vec![2, 6]);
+        assert_eq!(
+            evenly_spread(&s, &pos, 0.5, Spread::Middles),
+            vec![1, 3, 5, 7]
+        );
+        assert_eq!(evenly_spread(&s, &pos, 0.25, Spread::Starts), vec![0, 4]);
+        assert_eq!(
+            evenly_spread(&s, &pos, 0.5, Spread::Starts),
+            vec![0, 2, 4, 6]
+        );
+        // Nine particles, a quarter of them: two blocks of 4.5.
+        let pos: Vec<Vec2> = (0..9).map(|k| Vec2::new(k as f64, 0.0)).collect();
+        let s: Vec<usize> = (0..9).collect();
+        assert_eq!(evenly_spread(&s, &pos, 0.25, Spread::Middles), vec![2, 6]);
+        assert_eq!(evenly_spread(&s, &pos, 0.25, Spread::Starts), vec![0, 4]);
     }
 
     #[test]

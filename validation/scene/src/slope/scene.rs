@@ -15,7 +15,9 @@ use super::spec::{Perturbation, Readings, RunSpec};
 use super::surface::SurfaceRule;
 use crate::packing::file::{saved_state, to_toml_with, SceneExtras};
 use crate::packing::PackingState;
-use crate::scene::{self, DeltaSOver, PatternName, Scene, SlidingSplit, SurfaceRuleName};
+use crate::scene::{
+    self, DeltaSOver, PatternName, Scene, SlidingSplit, SpreadName, SurfaceRuleName,
+};
 
 /// Output interval of an exported study run, s.
 pub const OUTPUT_EVERY: f64 = 0.05;
@@ -45,6 +47,9 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
     let r = &spec.readings;
     if r.all_particles {
         let _ = writeln!(tail, "delta_s_over = \"all\"");
+    }
+    if r.spread_starts {
+        let _ = writeln!(tail, "spring_spread = \"starts\"");
     }
     for (key, value) in [
         ("break_speed", r.break_speed),
@@ -126,7 +131,9 @@ pub fn spec_of(scene: &Scene) -> Option<(RunSpec, PackingState, Start)> {
             break_speed: table.break_speed,
             drag_ramp: table.drag_ramp,
             dashpot_pulls: scene.setup().material.normal_law == NormalLaw::DashpotPulls,
+            spread_starts: table.spring_spread == Some(SpreadName::Starts),
         },
+        specimen: None,
     };
     let start = match saved_state(scene) {
         Some(state) => (state, Start::Resume),

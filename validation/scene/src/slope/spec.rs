@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::pattern::{Pattern, Reach};
+use super::pattern::{Pattern, Reach, Spread};
 use super::surface::SurfaceRule;
 use crate::packing::{file, PackingState};
 use crate::scene::{Scheme, SlidingSplit};
@@ -66,6 +66,12 @@ pub struct RunSpec {
     /// own reading is the default and is left out of the spec's text, so its keys stand.
     #[serde(default, skip_serializing_if = "Readings::is_study")]
     pub readings: Readings,
+    /// Seed of the specimen set the packing comes from (`None`: the study's own specimens,
+    /// `packings/`; `Some(s)`: the packing of the same name generated and settled from base
+    /// seed `s`, [`RunSpec::packing_key`]). Left out of the spec's text when `None`, so the
+    /// study's keys stand.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub specimen: Option<u64>,
 }
 
 /// Alternative readings of the study's silent choices, for the ablations
@@ -97,6 +103,10 @@ pub struct Readings {
     /// the no-tension contact of thesis 3.5.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub dashpot_pulls: bool,
+    /// The anchored patterns tie the first surface particle of each block instead of the
+    /// middle one ([`Spread::Starts`]).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub spread_starts: bool,
 }
 
 impl Readings {
@@ -111,12 +121,29 @@ impl Readings {
         Reach {
             net_gap: self.net_gap.unwrap_or(study.net_gap),
             deep_depth: self.deep_depth.unwrap_or(study.deep_depth),
+            spread: if self.spread_starts {
+                Spread::Starts
+            } else {
+                Spread::Middles
+            },
             ..study
         }
     }
 }
 
+/// Prefix of the directory of a specimen set under the specimens directory (`seed101/`).
+pub const SPECIMEN_PREFIX: &str = "seed";
+
 impl RunSpec {
+    /// The name its packing is loaded and looked up by: the packing's own name for the
+    /// study's specimens, `seed<s>/<packing>` for those of specimen set `s`.
+    pub fn packing_key(&self) -> String {
+        match self.specimen {
+            None => self.packing.clone(),
+            Some(s) => format!("{SPECIMEN_PREFIX}{s}/{}", self.packing),
+        }
+    }
+
     /// Number of steps (t_end / dt, rounded).
     pub fn steps(&self) -> u64 {
         dem_kernel::steps_in(self.t_end, self.dt)

@@ -145,6 +145,7 @@ impl Config {
             }),
             sliding: self.sliding,
             readings: Default::default(),
+            specimen: None,
         }
     }
 

@@ -85,6 +85,7 @@ fn spec(
         perturbation: None,
         sliding: Default::default(),
         readings: Default::default(),
+        specimen: None,
     }
 }
 
