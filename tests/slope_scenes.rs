@@ -328,6 +328,7 @@ fn every_study_run_round_trips_through_its_scene() {
             set: String::new(),
             packing: String::new(),
             t_end: 0.0,
+            specimen: None,
             ..s.clone()
         };
         assert_eq!(names(&back), names(spec), "{}", spec.id);

@@ -23,6 +23,9 @@ use super::error::CliError;
 use super::report::{revision, write_atomically, write_page};
 use super::staged_dir::StagedDir;
 
+/// The base seed of the study's own specimens (`packings/`).
+const DEFAULT_SEED: u64 = 1;
+
 /// Arguments of `dem slopes`.
 #[derive(clap::Args)]
 pub struct Args {
@@ -40,8 +43,10 @@ pub struct Args {
     /// `packings-disk`).
     #[arg(long, requires = "packings_only", conflicts_with_all = ["quick", "stiff"])]
     disk_mass: bool,
-    /// Base seed of the specimen generation (packing k uses seed + k).
-    #[arg(long, default_value_t = 1)]
+    /// Base seed of the specimen generation (packing k uses seed + k). With another seed than
+    /// the default the packings page goes to `DIR/report/` beside the packings, not to
+    /// `reports/` (the other specimen sets, `packings-specimens/seed<S>/`).
+    #[arg(long, default_value_t = DEFAULT_SEED)]
     seed: u64,
     /// Worker threads (default: all cores). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=super::MAX_THREADS))]
@@ -83,16 +88,20 @@ pub struct Args {
     #[arg(long, value_name = "SET", num_args = 0..,
           conflicts_with_all = ["packings_only", "merge", "ensemble_check", "scene"])]
     uncertainty: Option<Vec<String>>,
-    /// Study: also run the ablation reruns of the named silent choices (`linear-rule`,
-    /// `all-particles`, `drag-per-cm`, `springs-push`, `deeper-anchors`, `wider-net`,
-    /// `spring-split`, and the combinations `all-particles+end-value`,
-    /// `all-particles+springs-push`, `all-particles+spring-split`; every one when none is
-    /// named): the identical-envelope runs made again with the alternative reading, resumable
-    /// like the study; the page's ablation table shows the reruns present in the study
-    /// directory.
+    /// Study: also run the ablation reruns of the named silent choices (the names of the
+    /// page's ablation table and docs/command-line.md, e.g. `linear-rule`, `dashpot-pulls`,
+    /// `shorter-run`; every one when none is named): the runs of the sets each reading
+    /// touches made again with the alternative, resumable like the study; the page's
+    /// ablation table shows the reruns present in the study directory.
     #[arg(long, value_name = "NAME", num_args = 0..,
           conflicts_with_all = ["packings_only", "merge", "ensemble_check", "scene"])]
     ablation: Option<Vec<String>>,
+    /// Study: also run the study's runs (every set but the dt-check) on the other specimen
+    /// sets, `packings-specimens/seed<S>/` for S = 101, 201, 301, 401 (made first where
+    /// missing, about 2 min each), one set after another, resumable like the study; the page
+    /// reads the runs present whether or not this is given.
+    #[arg(long, conflicts_with_all = ["packings_only", "merge", "ensemble_check", "scene", "quick"])]
+    specimens: bool,
     /// Ensemble check: perturbed copies per arm (default 15, 5 with --quick).
     #[arg(long, value_name = "N", requires = "ensemble_check",
           value_parser = clap::value_parser!(u64).range(2..))]
@@ -217,12 +226,27 @@ pub fn main(args: Args) -> Result<(), CliError> {
     {
         make_first(&args, true, study::disk_dir(&args.packing_dir()))?;
     }
+    if args.specimens {
+        for seed in super::slopes_study::missing_specimen_sets(args.quick, &args.packing_dir()) {
+            let out = study::specimens_dir(&args.packing_dir())
+                .join(format!("{}{seed}", dem_scene::slope::spec::SPECIMEN_PREFIX));
+            make_first(
+                &Args {
+                    seed,
+                    ..args_clone(&args)
+                },
+                false,
+                out,
+            )?;
+        }
+    }
     let quick = args.quick;
     let packings = args.packing_dir();
     super::slopes_study::main(super::slopes_study::StudyArgs {
         quick,
         uncertainty: args.uncertainty,
         ablation: args.ablation,
+        specimens: args.specimens,
         shard: args.shard,
         merge: args.merge,
         packings,
@@ -276,6 +300,7 @@ fn args_clone(a: &Args) -> Args {
         copies: a.copies,
         uncertainty: a.uncertainty.clone(),
         ablation: a.ablation.clone(),
+        specimens: a.specimens,
         sliding: a.sliding.clone(),
         amplitude: a.amplitude,
     }
@@ -353,23 +378,25 @@ fn packings(args: Args) -> Result<(), CliError> {
         ("packings.md", "packing_")
     };
     let page = page::page(&study, &prov, file, prefix);
-    let reports = if args.quick {
+    // A smoke run's page, or that of another specimen set, stays beside its packings.
+    let beside = args.quick || args.seed != DEFAULT_SEED;
+    let reports = if beside {
         staged.path().join("report")
     } else {
         args.reports.clone()
     };
-    if args.quick {
+    if beside {
         write_page(&reports, &page)?;
     }
     staged.commit()?;
-    if !args.quick {
+    if !beside {
         write_page(&reports, &page)?;
     }
     println!(
         "wrote {} packings to {} and {} ({:.1} s)",
         study.packings.len(),
         out.display(),
-        if args.quick {
+        if beside {
             out.join("report").join(file)
         } else {
             reports.join(file)

@@ -35,6 +35,8 @@ pub struct StudyArgs {
     pub uncertainty: Option<Vec<String>>,
     /// Run the ablation reruns of these choices (`Some(empty)`: all).
     pub ablation: Option<Vec<String>>,
+    /// Run the study's runs on the other specimen sets.
+    pub specimens: bool,
     /// Shard `(i, n)`.
     pub shard: Option<(usize, usize)>,
     /// Directories to merge (merge mode when non-empty).
@@ -73,10 +75,30 @@ pub fn packings_present(dir: &Path, quick: bool) -> bool {
 /// The packings the ablation reruns need that the study's runs do not (the disk-mass
 /// packings), sorted.
 fn rerun_packings(specs: &[RunSpec], names: &[String]) -> Vec<String> {
+    extra_packings(specs, &ablation::reruns(specs, names))
+}
+
+/// The packings `more` runs need that the study's `specs` do not, sorted.
+fn extra_packings(specs: &[RunSpec], more: &[RunSpec]) -> Vec<String> {
     let own = study::needed_packings(specs);
-    let mut extra = study::needed_packings(&ablation::reruns(specs, names));
+    let mut extra = study::needed_packings(more);
     extra.retain(|n| !own.contains(n));
     extra
+}
+
+/// The specimen sets ([`study::SPECIMEN_SEEDS`]) with a packing missing beside the packing
+/// directory `dir`.
+pub fn missing_specimen_sets(quick: bool, dir: &Path) -> Vec<u64> {
+    let specs = study::runs(quick);
+    study::SPECIMEN_SEEDS
+        .into_iter()
+        .filter(|&seed| {
+            let on: Vec<RunSpec> = specs.iter().map(|s| study::on_specimen(s, seed)).collect();
+            extra_packings(&specs, &on)
+                .iter()
+                .any(|n| !packing_study::packing_file(dir, n).exists())
+        })
+        .collect()
 }
 
 /// Whether `--ablation NAMES` asks for reruns on packings of their own (the disk-mass
@@ -95,7 +117,9 @@ pub fn load_all_packings(
     specs: &[RunSpec],
 ) -> Result<BTreeMap<String, PackingState>, CliError> {
     let mut packings = load_packings(dir, &study::needed_packings(specs))?;
-    let present: Vec<String> = rerun_packings(specs, &[])
+    let mut more = ablation::reruns(specs, &[]);
+    more.extend(study::specimen_runs(specs));
+    let present: Vec<String> = extra_packings(specs, &more)
         .into_iter()
         .filter(|n| packing_study::packing_file(dir, n).exists())
         .collect();
@@ -129,6 +153,9 @@ pub fn main(a: StudyArgs) -> Result<(), CliError> {
         );
         if let Some(sets) = &a.uncertainty {
             run_copies(&specs, sets, a.shard, &packings, &a.out)?;
+        }
+        if a.specimens {
+            run_on_specimens(&specs, a.shard, &packings, &a.out)?;
         }
         if let Some(names) = &a.ablation {
             run_ablations(&specs, names, a.shard, &packings, &a.out)?;
@@ -237,6 +264,39 @@ fn run_ablations(
         mine.len() - computed,
         clock.elapsed().as_secs_f64()
     );
+    Ok(())
+}
+
+/// `--specimens`: the study's runs on the other specimen sets, one set after another; with
+/// `shard`, only that shard of each set.
+fn run_on_specimens(
+    specs: &[RunSpec],
+    shard: Option<(usize, usize)>,
+    packings: &BTreeMap<String, PackingState>,
+    out: &Path,
+) -> Result<(), CliError> {
+    let all = study::specimen_runs(specs);
+    for seed in study::SPECIMEN_SEEDS {
+        let set: Vec<RunSpec> = all
+            .iter()
+            .filter(|s| s.specimen == Some(seed))
+            .cloned()
+            .collect();
+        let mine = study::shard(set, shard);
+        let clock = Instant::now();
+        let computed = study::execute(&mine, packings, out, &|r| {
+            eprintln!(
+                "slopes: specimen {seed} {} done ({:.1} s)",
+                r.spec.id, r.wall_s
+            );
+        })
+        .map_err(|e| CliError::unstable(format!("slopes --specimens: {e}")))?;
+        eprintln!(
+            "slopes: specimen set {seed}: {computed} computed, {} already finished, in {:.1} s",
+            mine.len() - computed,
+            clock.elapsed().as_secs_f64()
+        );
+    }
     Ok(())
 }
 

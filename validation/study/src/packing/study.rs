@@ -62,10 +62,21 @@ pub fn disk_dir(dir: &Path) -> PathBuf {
     dir.with_file_name(name)
 }
 
+/// The directory of the other specimen sets beside the packing directory `dir`:
+/// `<dir>-specimens` (`packings-specimens/`), one directory `seed<s>/` per set.
+pub fn specimens_dir(dir: &Path) -> PathBuf {
+    let mut name = dir.file_name().unwrap_or_default().to_os_string();
+    name.push("-specimens");
+    dir.with_file_name(name)
+}
+
 /// The file of packing `name` under the packing directory `dir`: a disk-mass packing's in
-/// [`disk_dir`], every other one's in `dir`.
+/// [`disk_dir`], one of another specimen set (`seed<s>/<packing>`, the run spec's
+/// `packing_key`) under [`specimens_dir`], every other one's in `dir`.
 pub fn packing_file(dir: &Path, name: &str) -> PathBuf {
-    let home = if name.ends_with(DISK_SUFFIX) {
+    let home = if name.contains('/') {
+        specimens_dir(dir)
+    } else if name.ends_with(DISK_SUFFIX) {
         disk_dir(dir)
     } else {
         dir.to_path_buf()
@@ -738,6 +749,10 @@ mod tests {
     fn disk_mass_packings_lie_beside_the_packing_directory() {
         let dir = Path::new("some/packings");
         assert_eq!(disk_dir(dir), Path::new("some/packings-disk"));
+        assert_eq!(
+            packing_file(dir, "seed101/packing_a"),
+            Path::new("some/packings-specimens/seed101/packing_a.toml")
+        );
         assert_eq!(
             packing_file(dir, "packing_j_bf025_disk"),
             Path::new("some/packings-disk/packing_j_bf025_disk.toml")

@@ -5,12 +5,14 @@
 use dem_scene::slope::pattern::Pattern;
 use dem_scene::slope::spec::RunResult;
 
-/// The unreinforced run matching `r` (same set, packing, H, step and perturbation).
+/// The unreinforced run matching `r` (same set, packing, specimen set, H, step and
+/// perturbation).
 pub fn baseline<'a>(all: &'a [RunResult], r: &RunResult) -> Option<&'a RunResult> {
     all.iter().find(|b| {
         b.spec.pattern == Pattern::None
             && b.spec.set == r.spec.set
             && b.spec.packing == r.spec.packing
+            && b.spec.specimen == r.spec.specimen
             && b.spec.h == r.spec.h
             && b.spec.dt == r.spec.dt
             && b.spec.perturbation == r.spec.perturbation
@@ -27,11 +29,12 @@ pub fn change_vs_unreinforced(all: &[RunResult], r: &RunResult) -> Option<f64> {
     baseline(all, r).map(|b| percent(r.ds_time_avg, b.ds_time_avg))
 }
 
-/// The run of the same set, packing and pattern at drag `h`.
+/// The run of the same set, packing, specimen set and pattern at drag `h`.
 pub fn at_drag<'a>(all: &'a [RunResult], r: &RunResult, h: f64) -> Option<&'a RunResult> {
     all.iter().find(|b| {
         b.spec.set == r.spec.set
             && b.spec.packing == r.spec.packing
+            && b.spec.specimen == r.spec.specimen
             && b.spec.pattern == r.spec.pattern
             && b.spec.h == h
             && b.spec.dt == r.spec.dt

@@ -1,6 +1,7 @@
 //! Every run the study stores: its own ([`super::study::runs`]), the uncertainty copies of
-//! every set ([`super::study::uncertainty_copies`]) and the ablation reruns
-//! ([`super::ablation::reruns`]), and the results of them a page shows.
+//! every set ([`super::study::uncertainty_copies`]), the runs on the other specimen sets
+//! ([`super::study::specimen_runs`]) and the ablation reruns ([`super::ablation::reruns`]),
+//! and the results of them a page shows.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -9,23 +10,24 @@ use dem_scene::packing::PackingState;
 use dem_scene::slope::spec::{RunResult, RunSpec};
 
 use super::ablation::reruns;
-use super::study::{collect, keyed, read_result, runs, uncertainty_copies};
+use super::study::{collect, keyed, read_result, runs, specimen_runs, uncertainty_copies};
 
-/// Every run the study makes: its own runs, the uncertainty copies of every set and the
-/// ablation reruns (what `dem slopes --scene ID` can export).
+/// Every run the study makes: its own runs, the uncertainty copies of every set, the runs on
+/// the other specimen sets and the ablation reruns (what `dem slopes --scene ID` can export).
 pub fn every_run(quick: bool) -> Vec<RunSpec> {
     let own = runs(quick);
     let mut all = own.clone();
     all.extend(uncertainty_copies(&own, &[]).into_iter().flatten());
+    all.extend(specimen_runs(&own));
     all.extend(reruns(&own, &[]));
     all
 }
 
 /// What the study page shows: the finished results of `specs` ([`collect`]: all must be
-/// there) and the uncertainty copies and ablation reruns ([`reruns`]) of them
-/// present in any of `dirs`, which the page shows as far as they have run (a rerun on a
-/// packing of its own that is not loaded, the disk-mass packings not made yet, counts as not
-/// run).
+/// there) and the uncertainty copies, the runs on other specimen sets and the ablation reruns
+/// ([`reruns`]) of them present in any of `dirs`, which the page shows as far as they have run
+/// (a run on a packing that is not loaded, the disk-mass packings or a specimen set not made
+/// yet, counts as not run).
 pub fn collect_with_copies(
     specs: &[RunSpec],
     packings: &BTreeMap<String, PackingState>,
@@ -37,9 +39,10 @@ pub fn collect_with_copies(
         .flatten()
         .collect();
     copies.extend(
-        reruns(specs, &[])
+        specimen_runs(specs)
             .into_iter()
-            .filter(|r| packings.contains_key(&r.packing)),
+            .chain(reruns(specs, &[]))
+            .filter(|r| packings.contains_key(&r.packing_key())),
     );
     out.extend(
         keyed(&copies, packings)?

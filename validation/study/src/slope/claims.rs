@@ -3,8 +3,9 @@
 //! holds, beside the thesis's line ([`dem_oracles::thesis_quotes::claim_lines`]).
 //!
 //! Like the numeric findings ([`super::findings`]), a claim is a statement about a whole set
-//! of runs, so it is evaluated on the study's own runs and once per realisation of the
-//! perturbed copies; the verdict counts the realisations in which it holds.
+//! of runs, so it is evaluated on the study's own runs and once per other realisation (the
+//! perturbed copies and the other specimen sets); the verdict counts the realisations in which
+//! it holds.
 
 use dem_oracles::thesis_quotes::claim_lines as lines;
 use dem_oracles::thesis_quotes::Line;
@@ -292,7 +293,7 @@ fn claims() -> Vec<Claim> {
         Claim {
             name: "envelope rule: effectiveness independent of the drag (5.2.2, 6)",
             quote: lines::INDEPENDENT_OF_DRAG,
-            test: "mean over the 12 (packing, pattern) pairs of change at H = 4.0 minus change at H = 3.2, percentage points; holds when within 2 standard errors of the 12 differences (paired test) of 0; over the copies, when their mean is within 2 SE of 0",
+            test: "mean over the 12 (packing, pattern) pairs of change at H = 4.0 minus change at H = 3.2, percentage points; holds when within 2 standard errors of the 12 differences (paired test) of 0; over the other realisations, when their mean is within 2 SE of 0",
             reads: ENV,
             decimals: 1,
             rule: Rule::Zero,
@@ -335,8 +336,8 @@ pub fn table(all: &[RunResult]) -> String {
         "thesis (line)",
         "statistic and rule",
         "ours (the study's runs)",
-        "ours over perturbed copies (mean ± SE)",
-        "verdict (the rule on the copies' mean ± 2 SE)",
+        "ours over the other realisations, copies and specimens (mean ± SE)",
+        "verdict (the rule on their mean ± 2 SE)",
     ]);
     for c in claims() {
         let d = c.decimals;
@@ -346,7 +347,7 @@ pub fn table(all: &[RunResult]) -> String {
         });
         let measures: Vec<Measure> = realisations(all, c.reads)
             .iter()
-            .filter_map(|runs| (c.measure)(runs))
+            .filter_map(|(_, runs)| (c.measure)(runs))
             .collect();
         let (copies, verdict) = if measures.len() < 2 {
             (
@@ -365,7 +366,7 @@ pub fn table(all: &[RunResult]) -> String {
             // Counts are integers per realisation; their mean gets one more decimal.
             let dm = d.max(1);
             (
-                format!("{mean:.dm$} ± {se:.dm$} ({n} copies)"),
+                format!("{mean:.dm$} ± {se:.dm$} ({n} realisations)"),
                 format!(
                     "{} (holds in {held} of {n} realisations)",
                     standing_word(c.rule.standing(mean, se))
@@ -507,7 +508,7 @@ mod tests {
         let r = row(&bad, "envelope rule, H = 3.2: reinforcement reduced");
         assert!(r.contains("| 1: fails |"), "{r}");
         assert!(
-            r.contains("| 1.0 ± 0.0 (5 copies) | fails (holds in 0 of 5"),
+            r.contains("| 1.0 ± 0.0 (5 realisations) | fails (holds in 0 of 5"),
             "{r}"
         );
         let lowest = row(&bad, LOWEST);

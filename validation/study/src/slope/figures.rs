@@ -8,9 +8,9 @@ use dem_kernel::Vec2;
 use dem_oracles::thesis_quotes as q;
 
 use super::analysis::{at_drag, change_vs_unreinforced, percent};
-use super::study::RANDOM;
+use super::study::{on_specimen, uncertainty_copy, RANDOM, SPECIMEN_SEEDS, UNCERTAINTY_COPIES};
 use crate::packing::svg::{colour, Panel, PanelGrid};
-use crate::stats::range;
+use crate::stats::{mean_sd, range};
 use dem_pages::page::Section;
 use dem_pages::plot::{LinePlot, Scale, Series, Style};
 use dem_scene::packing::PackingState;
@@ -37,6 +37,10 @@ struct SlopePlot {
     series: Vec<Series>,
     colours: Vec<usize>,
     references: Vec<usize>,
+    /// The error bars (two-point series drawn as solid lines, unlabelled).
+    bars: Vec<usize>,
+    /// How many patterns stand side by side at each packing.
+    patterns: usize,
 }
 
 impl SlopePlot {
@@ -83,11 +87,30 @@ impl SlopePlot {
         self.series.iter().any(|s| !s.points.is_empty())
     }
 
+    /// The caption's note on the error bars and the patterns' places (empty for neither).
+    fn bars_note(&self) -> String {
+        let mut note = String::new();
+        if !self.bars.is_empty() {
+            note.push_str(
+                "; bars: ± 1 sd of one realisation over the study's run, its copies and its runs \
+                 on the other specimens",
+            );
+        }
+        if self.patterns > 1 {
+            note.push_str(&format!(
+                "; the patterns stand {DODGE_DEG} deg apart about each packing's slope"
+            ));
+        }
+        note
+    }
+
     fn svg(self, title: &str, x: &str, y: &str) -> String {
+        let mut lines = self.references.clone();
+        lines.extend(&self.bars);
         let style = Style {
             points_only: true,
             colours: self.colours,
-            lines: self.references.clone(),
+            lines,
             dashed: self.references,
             ..Style::default()
         };
@@ -101,36 +124,82 @@ fn select<'a>(all: &'a [RunResult], set: &str, h: f64) -> Vec<&'a RunResult> {
         .collect()
 }
 
-/// `(slope, value)` per pattern, sorted by slope.
+/// How far apart the patterns' markers stand at one packing, degrees of slope.
+const DODGE_DEG: f64 = 0.12;
+
+/// A run's figure on one of the page's plots, computed in the context of the runs `all`
+/// (where its unreinforced run, or its run at another drag, is looked up).
+type Value<'a> = &'a dyn Fn(&[RunResult], &RunResult) -> Option<f64>;
+
+/// `(slope, value)` per pattern, sorted by slope, the patterns [`DODGE_DEG`] apart about each
+/// packing's slope; with `spread`, each point's error bar: ± the
+/// sample sd of one realisation of that run's value over the study's run, its perturbed copies
+/// and its runs on the other specimen sets present in `spread` (drawn in the pattern's colour,
+/// with three values at least).
 fn per_pattern(
     runs: &[&RunResult],
     patterns: &[Pattern],
-    value: &dyn Fn(&RunResult) -> Option<f64>,
+    context: &[RunResult],
+    value: Value,
+    spread: Option<&[RunResult]>,
 ) -> SlopePlot {
-    let series = patterns
-        .iter()
-        .map(|&pat| {
-            let mut points: Vec<(f64, f64)> = runs
-                .iter()
-                .filter(|r| r.spec.pattern == pat)
-                .filter_map(|r| value(r).map(|v| (r.slope_deg, v)))
-                .collect();
-            points.sort_by(|a, b| a.0.total_cmp(&b.0));
-            Series {
-                label: pat.label().into(),
-                points,
-            }
-        })
-        .collect();
-    let colours = patterns
-        .iter()
-        .map(|p| Pattern::ALL.iter().position(|q| q == p).expect("a pattern"))
-        .collect();
-    SlopePlot {
-        series,
-        colours,
+    let colour_of = |p: Pattern| {
+        Pattern::ALL
+            .iter()
+            .position(|q| *q == p)
+            .expect("a pattern")
+    };
+    let mut plot = SlopePlot {
+        series: Vec::new(),
+        colours: Vec::new(),
         references: Vec::new(),
+        bars: Vec::new(),
+        patterns: patterns.len(),
+    };
+    let mut bars = Vec::new();
+    for (k, &pat) in patterns.iter().enumerate() {
+        // Side by side about the packing's slope, so no pattern's marker or bar hides another.
+        let dodge = (k as f64 - (patterns.len() as f64 - 1.0) / 2.0) * DODGE_DEG;
+        let mut points: Vec<(f64, f64)> = Vec::new();
+        for r in runs.iter().filter(|r| r.spec.pattern == pat) {
+            let Some(v) = value(context, r) else { continue };
+            let x = r.slope_deg + dodge;
+            points.push((x, v));
+            if let Some(sd) = spread.and_then(|every| realisation_sd(every, r, value)) {
+                bars.push((colour_of(pat), x, v, sd));
+            }
+        }
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        plot.series.push(Series {
+            label: pat.label().into(),
+            points,
+        });
+        plot.colours.push(colour_of(pat));
     }
+    for (colour, x, y, sd) in bars {
+        plot.bars.push(plot.series.len());
+        plot.colours.push(colour);
+        plot.series.push(Series {
+            label: String::new(),
+            points: vec![(x, y - sd), (x, y + sd)],
+        });
+    }
+    plot
+}
+
+/// The sample sd of `value` over one realisation of run `r`: `r` itself, its uncertainty
+/// copies and its runs on the other specimen sets found in `every` (each computed in the
+/// context of `every`); `None` with fewer than three.
+fn realisation_sd(every: &[RunResult], r: &RunResult, value: Value) -> Option<f64> {
+    let copies = (1..=UNCERTAINTY_COPIES).map(|k| uncertainty_copy(&r.spec, k));
+    let specimens = SPECIMEN_SEEDS.into_iter().map(|s| on_specimen(&r.spec, s));
+    let values: Vec<f64> = std::iter::once(r.spec.clone())
+        .chain(copies)
+        .chain(specimens)
+        .filter_map(|spec| every.iter().find(|x| x.spec == spec))
+        .filter_map(|x| value(every, x))
+        .collect();
+    (values.len() >= 3).then(|| mean_sd(&values).1)
 }
 
 fn time_series(runs: &[&RunResult], label: &dyn Fn(&RunResult) -> String) -> Vec<Series> {
@@ -154,10 +223,10 @@ fn add(sec: &mut Section, name: &str, caption: &str, svg: String) {
 }
 
 /// Figures of one set at one drag: time average (with the thesis's fit, where it gives one)
-/// and percent change.
+/// and percent change, with error bars from the realisations in `every`.
 fn set_figures(
     sec: &mut Section,
-    all: &[RunResult],
+    (all, every): (&[RunResult], &[RunResult]),
     (set, h): (&str, f64),
     figs: (&str, &str),
     fit: Option<(f64, f64)>,
@@ -166,16 +235,17 @@ fn set_figures(
     if runs.is_empty() {
         return;
     }
-    let mut avg = per_pattern(&runs, &Pattern::ALL, &|r| Some(100.0 * r.ds_time_avg));
+    let mut avg = per_pattern(&runs, &Pattern::ALL, all, &time_average, Some(every));
     if let Some(fit) = fit {
         avg = avg.thesis_fit(fit);
     }
-    let title = format!("{set}, H = {h} N/m");
+    let title = format!("Fig. {}: {set}, H = {h} N/m", figs.0);
+    let note = avg.bars_note();
     add(
         sec,
         &format!("{}_{set}_h{:.0}", figs.0.replace('-', "_"), 10.0 * h),
         &format!(
-            "Fig. {} redrawn: time-averaged Delta-S, {title}{}",
+            "Fig. {} redrawn: time-averaged Delta-S, {set}, H = {h} N/m{}{note}",
             figs.0,
             if fit.is_some() {
                 " (dashed: the thesis's fit)"
@@ -185,16 +255,35 @@ fn set_figures(
         ),
         avg.svg(&title, "slope (degrees)", "<Delta-S> (cm)"),
     );
-    let chg = per_pattern(&runs, &REINFORCED, &|r| change_vs_unreinforced(all, r));
+    let chg = per_pattern(
+        &runs,
+        &REINFORCED,
+        all,
+        &change_vs_unreinforced,
+        Some(every),
+    );
+    let title = format!("Fig. {}: {set}, H = {h} N/m", figs.1);
+    let note = chg.bars_note();
     add(
         sec,
         &format!("{}_{set}_h{:.0}", figs.1.replace('-', "_"), 10.0 * h),
         &format!(
-            "Fig. {} redrawn: percent change of <Delta-S> against unreinforced, {title}",
+            "Fig. {} redrawn: percent change of <Delta-S> against unreinforced, {set}, H = {h} \
+             N/m{note}",
             figs.1
         ),
         chg.svg(&title, "slope (degrees)", "change (%)"),
     );
+}
+
+/// The time-averaged Delta-S of `r`, cm.
+fn time_average(_: &[RunResult], r: &RunResult) -> Option<f64> {
+    Some(100.0 * r.ds_time_avg)
+}
+
+/// The percent change of `<Delta-S>` of `r` for a drag raised from `from`.
+fn drag_effect(from: f64) -> impl Fn(&[RunResult], &RunResult) -> Option<f64> {
+    move |all, r| at_drag(all, r, from).map(|b| percent(r.ds_time_avg, b.ds_time_avg))
 }
 
 /// Panels of each packing in `names` with each of `patterns`, two to a row.
@@ -308,9 +397,11 @@ fn surface_rules(packings: &BTreeMap<String, PackingState>, name: &str) -> Optio
     )
 }
 
-/// The figure sections.
+/// The figure sections of the page: `all` the study's own runs, `every` them with their
+/// copies and their runs on other specimen sets (the error bars).
 pub fn sections(
     all: &[RunResult],
+    every: &[RunResult],
     packings: &BTreeMap<String, PackingState>,
     quick: bool,
 ) -> Vec<Section> {
@@ -350,7 +441,7 @@ pub fn sections(
         "5_13",
         "Fig. 5-13 redrawn: Delta-S(t) of the unreinforced random packings, H = 4.0",
         plot(
-            "unreinforced, H = 4.0 N/m",
+            "Fig. 5-13: unreinforced, H = 4.0 N/m",
             "t (s)",
             "Delta-S (cm)",
             time_series(&none, &|r| {
@@ -359,17 +450,33 @@ pub fn sections(
         )
         .to_svg(),
     );
+    let end = per_pattern(
+        &random,
+        &[Pattern::None],
+        all,
+        &|_, r| Some(100.0 * r.ds_end),
+        Some(every),
+    );
     add(
         &mut s,
         "5_14",
-        "Fig. 5-14 redrawn: Delta-S at the end of the run against the slope",
-        per_pattern(&random, &[Pattern::None], &|r| Some(100.0 * r.ds_end)).svg(
-            "unreinforced, end of run",
+        &format!(
+            "Fig. 5-14 redrawn: Delta-S at the end of the run against the slope{}",
+            end.bars_note()
+        ),
+        end.svg(
+            "Fig. 5-14: unreinforced, end of run",
             "slope (degrees)",
             "Delta-S(T) (cm)",
         ),
     );
-    set_figures(&mut s, all, ("random", 4.0), ("5-20", "5-21"), None);
+    set_figures(
+        &mut s,
+        (all, every),
+        ("random", 4.0),
+        ("5-20", "5-21"),
+        None,
+    );
     out.push(s);
     let mut s = Section::new("Identical-particle packings, linear rule every step (5.2.2)");
     let lin = select(all, "identical-linear", 4.0);
@@ -384,7 +491,7 @@ pub fn sections(
             "5_15",
             "Fig. 5-15 redrawn: Delta-S(t), unreinforced identical-particle packings, H = 4.0",
             plot(
-                "linear rule every step, H = 4.0 N/m",
+                "Fig. 5-15: linear rule every step, H = 4.0 N/m",
                 "t (s)",
                 "Delta-S (cm)",
                 time_series(&lin_none, &|r| format!("{:.1} deg", r.slope_deg)),
@@ -394,20 +501,32 @@ pub fn sections(
     }
     set_figures(
         &mut s,
-        all,
+        (all, every),
         ("identical-linear", 4.0),
         ("5-23", "5-24"),
         None,
     );
-    let inc = per_pattern(&select(all, "identical-linear", 4.4), &Pattern::ALL, &|r| {
-        at_drag(all, r, 4.0).map(|b| percent(r.ds_time_avg, b.ds_time_avg))
-    });
+    let inc = per_pattern(
+        &select(all, "identical-linear", 4.4),
+        &Pattern::ALL,
+        all,
+        &drag_effect(4.0),
+        Some(every),
+    );
     if inc.has_points() {
         add(
             &mut s,
             "5_25",
-            "Fig. 5-25 redrawn: percent change of <Delta-S> for +10 % drag (H = 4.4 vs 4.0)",
-            inc.svg("linear rule, 4.4 vs 4.0", "slope (degrees)", "change (%)"),
+            &format!(
+                "Fig. 5-25 redrawn: percent change of <Delta-S> for +10 % drag (H = 4.4 vs \
+                 4.0){}",
+                inc.bars_note()
+            ),
+            inc.svg(
+                "Fig. 5-25: linear rule, 4.4 vs 4.0",
+                "slope (degrees)",
+                "change (%)",
+            ),
         );
     }
     let mid: Vec<&RunResult> = all
@@ -424,7 +543,7 @@ pub fn sections(
             "5_26",
             "Fig. 5-26 redrawn: Delta-S(t) of the unreinforced 12.9 degree packing, H = 4.0 and 4.4",
             plot(
-                "packing_j_bf025, unreinforced",
+                "Fig. 5-26: packing_j_bf025, unreinforced",
                 "t (s)",
                 "Delta-S (cm)",
                 time_series(&mid, &|r| format!("H = {}", r.spec.h)),
@@ -436,10 +555,16 @@ pub fn sections(
     let mut s = Section::new("Identical-particle packings, envelope rule, K_r = 100 K_n (5.2.2)");
     let envelope = "identical-envelope";
     let fit_32 = (q::FIT_H32_SLOPE, 0.0);
-    set_figures(&mut s, all, (envelope, 3.2), ("5-27", "5-28"), Some(fit_32));
     set_figures(
         &mut s,
-        all,
+        (all, every),
+        (envelope, 3.2),
+        ("5-27", "5-28"),
+        Some(fit_32),
+    );
+    set_figures(
+        &mut s,
+        (all, every),
         (envelope, 4.0),
         ("5-30", "5-31"),
         Some(q::FIT_H40),
@@ -449,42 +574,59 @@ pub fn sections(
         if runs.is_empty() {
             continue;
         }
+        let tension = per_pattern(
+            &runs,
+            &REINFORCED,
+            all,
+            &|_, r| Some(r.max_tension),
+            Some(every),
+        )
+        .thesis_level(
+            format!("thesis: least, {} N", q::MAX_SPRING_FORCE.0),
+            q::MAX_SPRING_FORCE.0,
+        )
+        .thesis_level(
+            format!("thesis: most, {} N", q::MAX_SPRING_FORCE.1),
+            q::MAX_SPRING_FORCE.1,
+        );
         add(
             &mut s,
             &format!("5_29_h{:.0}", 10.0 * h),
             &format!(
                 "Fig. 5-29 redrawn: maximum spring tension, H = {h} (dashed: the thesis's range \
-                 of maximum spring forces, {} to {} N)",
+                 of maximum spring forces, {} to {} N){}",
                 q::MAX_SPRING_FORCE.0,
-                q::MAX_SPRING_FORCE.1
+                q::MAX_SPRING_FORCE.1,
+                tension.bars_note()
             ),
-            per_pattern(&runs, &REINFORCED, &|r| Some(r.max_tension))
-                .thesis_level(
-                    format!("thesis: least, {} N", q::MAX_SPRING_FORCE.0),
-                    q::MAX_SPRING_FORCE.0,
-                )
-                .thesis_level(
-                    format!("thesis: most, {} N", q::MAX_SPRING_FORCE.1),
-                    q::MAX_SPRING_FORCE.1,
-                )
-                .svg(
-                    &format!("envelope rule, H = {h} N/m"),
-                    "slope (degrees)",
-                    "max tension (N)",
-                ),
+            tension.svg(
+                &format!("Fig. 5-29: envelope rule, H = {h} N/m"),
+                "slope (degrees)",
+                "max tension (N)",
+            ),
         );
     }
     let inc = per_pattern(
         &select(all, "identical-envelope", 4.0),
         &Pattern::ALL,
-        &|r| at_drag(all, r, 3.2).map(|b| percent(r.ds_time_avg, b.ds_time_avg)),
+        all,
+        &drag_effect(3.2),
+        Some(every),
     );
     if inc.has_points() {
         add(
             &mut s,
             "5_32",
-            "Fig. 5-32 redrawn: percent change of <Delta-S> for +25 % drag (H = 4.0 vs 3.2)",
-            inc.svg("envelope rule, 4.0 vs 3.2", "slope (degrees)", "change (%)"),
+            &format!(
+                "Fig. 5-32 redrawn: percent change of <Delta-S> for +25 % drag (H = 4.0 vs \
+                 3.2){}",
+                inc.bars_note()
+            ),
+            inc.svg(
+                "Fig. 5-32: envelope rule, 4.0 vs 3.2",
+                "slope (degrees)",
+                "change (%)",
+            ),
         );
     }
     out.push(s);

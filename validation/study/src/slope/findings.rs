@@ -14,11 +14,11 @@
 use dem_oracles::thesis_quotes as q;
 
 use super::analysis::{at_drag, baseline, change_vs_unreinforced, most_reducing, percent};
-use super::study::{uncertainty_copy, UNCERTAINTY_COPIES};
+use super::study::{on_specimen, uncertainty_copy, SPECIMEN_SEEDS, UNCERTAINTY_COPIES};
 use crate::stats::{fit, fit_origin, mean_sd, range};
 use dem_pages::markdown::Table;
 use dem_scene::slope::pattern::Pattern;
-use dem_scene::slope::spec::RunResult;
+use dem_scene::slope::spec::{RunResult, RunSpec};
 
 /// How a finding's numbers are printed.
 #[derive(Clone, Copy)]
@@ -345,24 +345,44 @@ pub(super) fn format(shape: Shape, v: &[f64], se: Option<&[f64]>) -> String {
     }
 }
 
-/// The realisations a finding can be computed on: for each copy seed, copy k
-/// ([`uncertainty_copy`]) of every unperturbed run it reads, where all of them are present.
-pub(super) fn realisations(all: &[RunResult], reads: &[(&str, f64)]) -> Vec<Vec<RunResult>> {
-    let base: Vec<&RunResult> = all
-        .iter()
-        .filter(|r| r.spec.perturbation.is_none())
+/// Where a realisation of the study comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Origin {
+    /// Copy k ([`uncertainty_copy`]) of every run: the study's heaps, perturbed by 1e-4 m.
+    Copy,
+    /// Every run on the packings of another specimen set ([`on_specimen`]): other heaps of
+    /// the same generation, settling and targets.
+    Specimen,
+}
+
+/// The realisations a finding can be computed on besides the study's own runs: for each copy
+/// seed, copy k ([`uncertainty_copy`]) of every study run it reads, and for each other
+/// specimen set ([`SPECIMEN_SEEDS`]) every such run on that set's packings ([`on_specimen`]),
+/// where all of them are present.
+pub(super) fn realisations(
+    all: &[RunResult],
+    reads: &[(&str, f64)],
+) -> Vec<(Origin, Vec<RunResult>)> {
+    let base: Vec<RunResult> = study_runs(all)
+        .into_iter()
         .filter(|r| reads.iter().any(|&(s, h)| r.spec.set == s && r.spec.h == h))
         .collect();
-    (1..=UNCERTAINTY_COPIES)
-        .filter_map(|seed| {
-            base.iter()
-                .map(|b| {
-                    let copy = uncertainty_copy(&b.spec, seed);
-                    all.iter().find(|r| r.spec == copy).cloned()
-                })
-                .collect()
-        })
-        .collect()
+    let complete = |variant: &dyn Fn(&RunSpec) -> RunSpec| -> Option<Vec<RunResult>> {
+        base.iter()
+            .map(|b| {
+                let v = variant(&b.spec);
+                all.iter().find(|r| r.spec == v).cloned()
+            })
+            .collect()
+    };
+    let copies = (1..=UNCERTAINTY_COPIES)
+        .filter_map(|seed| complete(&|s| uncertainty_copy(s, seed)))
+        .map(|runs| (Origin::Copy, runs));
+    let specimens = SPECIMEN_SEEDS
+        .into_iter()
+        .filter_map(|seed| complete(&|s| on_specimen(s, seed)))
+        .map(|runs| (Origin::Specimen, runs));
+    copies.chain(specimens).collect()
 }
 
 /// Verdict of the thesis's numbers against the distribution of one of our realisations.
@@ -377,24 +397,31 @@ fn verdict(thesis: &[f64], ours: &OneRealisation) -> &'static str {
     }
 }
 
-/// The study's own runs of `all` (no perturbed copy).
+/// The study's own runs of `all`: no perturbed copy, no run on another specimen set.
 pub(super) fn study_runs(all: &[RunResult]) -> Vec<RunResult> {
     all.iter()
-        .filter(|r| r.spec.perturbation.is_none())
+        .filter(|r| r.spec.perturbation.is_none() && r.spec.specimen.is_none())
         .cloned()
         .collect()
 }
 
 /// The distribution of one realisation of a finding: over every realisation there is, the
-/// study's own runs and each complete set of copies, the mean and the sample sd of one
-/// realisation (the yardstick of the whole page: the thesis's number is one realisation too).
+/// study's own runs, each complete set of copies and each other specimen set, the mean and the
+/// sample sd of one realisation (the yardstick of the whole page: the thesis's number is one
+/// realisation too).
 pub(super) struct OneRealisation {
     /// Mean over the realisations, per number of the finding.
     pub(super) mean: Vec<f64>,
     /// Sample sd of one realisation, per number.
     pub(super) sd: Vec<f64>,
-    /// How many realisations (the study's runs and the copies).
+    /// How many realisations (the study's runs, the copies and the other specimens).
     pub(super) n: usize,
+    /// How many of them are other specimen sets.
+    pub(super) specimens: usize,
+    /// The largest over the numbers of the sd over the study's runs and the other specimens
+    /// divided by the sd over the study's runs and their copies (`None`: fewer than two of
+    /// either, or no spread among the copies).
+    pub(super) specimens_over_copies: Option<f64>,
 }
 
 impl OneRealisation {
@@ -417,20 +444,51 @@ pub(super) fn distance(v: &[f64], t: &[f64], sd: &[f64]) -> f64 {
 /// realisations, or without the study's own runs).
 pub(super) fn one_realisation(all: &[RunResult], f: &Finding) -> Option<OneRealisation> {
     let own = (f.values)(&study_runs(all)).filter(|v| v.len() == f.thesis.len())?;
-    let values: Vec<Vec<f64>> = std::iter::once(own)
+    let values: Vec<(Option<Origin>, Vec<f64>)> = std::iter::once((None, own))
         .chain(
             realisations(all, f.reads)
                 .iter()
-                .filter_map(|runs| (f.values)(runs))
-                .filter(|v| v.len() == f.thesis.len()),
+                .filter_map(|(origin, runs)| Some((Some(*origin), (f.values)(runs)?)))
+                .filter(|(_, v)| v.len() == f.thesis.len()),
         )
         .collect();
     let n = values.len();
+    let sd_of = |keep: &dyn Fn(Option<Origin>) -> bool| -> Vec<(f64, usize)> {
+        let kept: Vec<&Vec<f64>> = values
+            .iter()
+            .filter(|(o, _)| keep(*o))
+            .map(|(_, v)| v)
+            .collect();
+        (0..f.thesis.len())
+            .map(|i| {
+                let column: Vec<f64> = kept.iter().map(|v| v[i]).collect();
+                (mean_sd(&column).1, column.len())
+            })
+            .collect()
+    };
+    let of_copies = sd_of(&|o| o != Some(Origin::Specimen));
+    let of_specimens = sd_of(&|o| o != Some(Origin::Copy));
+    let specimens = values
+        .iter()
+        .filter(|(o, _)| *o == Some(Origin::Specimen))
+        .count();
+    let specimens_over_copies = of_copies
+        .iter()
+        .zip(&of_specimens)
+        .map(|(&(c, nc), &(s, ns))| (nc >= 3 && ns >= 3 && c > 0.0).then_some(s / c))
+        .collect::<Option<Vec<f64>>>()
+        .map(|ratios| ratios.into_iter().fold(0.0, f64::max));
     (n >= 3).then(|| {
         let (mean, sd) = (0..f.thesis.len())
-            .map(|i| mean_sd(&values.iter().map(|v| v[i]).collect::<Vec<f64>>()))
+            .map(|i| mean_sd(&values.iter().map(|(_, v)| v[i]).collect::<Vec<f64>>()))
             .unzip();
-        OneRealisation { mean, sd, n }
+        OneRealisation {
+            mean,
+            sd,
+            n,
+            specimens,
+            specimens_over_copies,
+        }
     })
 }
 
@@ -475,7 +533,8 @@ pub fn table(all: &[RunResult]) -> String {
         "finding (section)",
         "thesis (quote)",
         "ours (the study's runs)",
-        "ours, one realisation (mean ± sd over the study's runs and their copies)",
+        "ours, one realisation (mean ± sd over the study's runs, their copies and the other specimens)",
+        "sd over specimens / over copies",
         "sd from the thesis",
         "verdict",
     ]);
@@ -483,18 +542,22 @@ pub fn table(all: &[RunResult]) -> String {
         let ours = (f.values)(&base).map_or("– (runs missing)".into(), |v| {
             format!("{}{}", format(f.shape, &v, None), (f.note)(&base))
         });
-        let (spread, distance, verdict) = match one_realisation(all, &f) {
+        let (spread, ratio, distance, verdict) = match one_realisation(all, &f) {
             None => (
                 "not run yet (`dem slopes --uncertainty`)".to_string(),
+                "–".to_string(),
                 "–".to_string(),
                 "–".to_string(),
             ),
             Some(one) => (
                 format!(
-                    "{} ({} realisations)",
+                    "{} ({} realisations, {} of them other specimens)",
                     format(f.shape, &one.mean, Some(&one.sd)),
-                    one.n
+                    one.n,
+                    one.specimens
                 ),
+                one.specimens_over_copies
+                    .map_or("–".into(), |r| format!("{r:.1}")),
                 format!("{:.1}", one.distance(&f.thesis)),
                 verdict(&f.thesis, &one).to_string(),
             ),
@@ -504,6 +567,7 @@ pub fn table(all: &[RunResult]) -> String {
             f.quote,
             ours,
             spread,
+            ratio,
             distance,
             verdict,
         ]);
@@ -613,7 +677,8 @@ mod tests {
             .expect("the H = 3.2 fit row");
         assert!(row.contains("0.520 x slope (fit through 0)"), "{row}");
         assert!(
-            row.contains("(6 realisations)") && row.contains("within 2 sd of one realisation"),
+            row.contains("(6 realisations, 0 of them other specimens)")
+                && row.contains("within 2 sd of one realisation"),
             "{row}"
         );
         let other = table
@@ -626,11 +691,52 @@ mod tests {
         );
         // A realisation that lacks one run's copy is left out, not computed on two runs.
         let partial = super::table(&study(Some((3, 1))));
-        assert!(partial.contains("(5 realisations)"), "{partial}");
+        assert!(
+            partial.contains("(5 realisations, 0 of them other specimens)"),
+            "{partial}"
+        );
         assert!(
             partial.contains("Comparisons: 1 findings, 1 numbers"),
             "{partial}"
         );
+    }
+
+    /// Runs on other specimen sets are realisations of their own: counted apart, their spread
+    /// set beside the copies', and never taken for the study's own runs.
+    #[test]
+    fn other_specimens_widen_one_realisation_and_stay_out_of_the_study_runs() {
+        let mut all = study(None);
+        let own: Vec<RunResult> = study_runs(&all);
+        for (j, seed) in SPECIMEN_SEEDS.into_iter().enumerate() {
+            for r in &own {
+                let mut s = r.clone();
+                s.spec = on_specimen(&r.spec, seed);
+                // Other heaps: +-10 % instead of the copies' +-1 %.
+                s.ds_time_avg *= 1.0 + 0.1 * (j as f64 - 1.5) / 1.5;
+                all.push(s);
+            }
+        }
+        assert_eq!(study_runs(&all).len(), own.len());
+        let table = table(&all);
+        let row = table
+            .lines()
+            .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))
+            .expect("the H = 3.2 fit row");
+        assert!(row.contains("0.520 x slope (fit through 0)"), "{row}");
+        assert!(
+            row.contains("(10 realisations, 4 of them other specimens)"),
+            "{row}"
+        );
+        let f = findings()
+            .into_iter()
+            .find(|f| f.name.contains("H = 3.2 (6, Fig. 5-27)"))
+            .unwrap();
+        let one = one_realisation(&all, &f).unwrap();
+        let ratio = one.specimens_over_copies.unwrap();
+        assert!(ratio > 5.0, "{ratio}");
+        // A specimen set that lacks a run is left out whole.
+        all.retain(|r| r.spec.id != on_specimen(&own[0].spec, SPECIMEN_SEEDS[0]).id);
+        assert_eq!(one_realisation(&all, &f).unwrap().specimens, 3);
     }
 
     /// A reinforced run whose time average is its unreinforced run's to the bit is named (it
@@ -683,6 +789,8 @@ mod tests {
             mean: mean.to_vec(),
             sd: sd.to_vec(),
             n: 6,
+            specimens: 0,
+            specimens_over_copies: None,
         };
         // 1.7 sd: within; with the standard error of six (sd / 2.45) it would not be.
         assert_eq!(

@@ -11,7 +11,7 @@ use dem_oracles::thesis_quotes as q;
 
 use super::analysis::change_vs_unreinforced;
 use super::study::{self, DT, DT_FACTORS};
-use super::{ablation, claims, figures, findings};
+use super::{ablation, claims, figures, findings, specimens};
 use crate::stats::mean_sd;
 use dem_pages::markdown::Table;
 use dem_pages::page::{Figure, Page, Provenance, Section};
@@ -347,13 +347,25 @@ pub fn page(
         study::UNCERTAINTY_AMPLITUDE
     ));
     s.push(&findings::table(with_copies));
+    s.push(&format!(
+        "\nOther specimens: every run of the three sets is made again on {} other specimen \
+         sets (`dem slopes --specimens`; `packings-specimens/seed<S>/`, made by `dem slopes \
+         --packings-only --seed S --out packings-specimens/seedS` for S = {}): the same \
+         generation, settling and targets from other seeds, so other heaps, where a copy moves \
+         one heap's centres by 1e-4 m. Each is one more realisation above; the column *sd over \
+         specimens / over copies* divides the sd over the study's runs and the other specimens \
+         by that over the study's runs and their copies (the largest over a finding's numbers).\n\n{}",
+        study::SPECIMEN_SEEDS.len(),
+        study::SPECIMEN_SEEDS.map(|s| s.to_string()).join(", "),
+        specimens::table(with_copies)
+    ));
     sections.push(s);
     let mut s = Section::new("Side by side: the thesis's directional claims");
     s.push(
         "The statements of 5.2 and chapter 6 that give a direction, a trend or \"all cases\" \
          rather than a number, each tested by one statistic of the runs it speaks of (the rule \
-         in the third column). Evaluated on the study's own runs and on every realisation of \
-         the perturbed copies (as above); the verdict counts the realisations in which the \
+         in the third column). Evaluated on the study's own runs and on every other realisation \
+         (the perturbed copies and the other specimen sets, as above); the verdict counts the realisations in which the \
          claim holds, and a claim that holds in some and fails in others is not resolved by \
          this study.",
     );
@@ -387,7 +399,7 @@ pub fn page(
     s.push("Stability and accuracy on packing (j), envelope rule, K_r = 100 K_n net (the stiffest springs), H = 4.0 N/m, 1 s, second-order scheme. Granular flow is chaotic: single runs at two steps differ by about as much as two runs whose initial positions differ by 1e-9 m, so accuracy is judged on ensemble means against their spread.");
     s.push(&dt_section(all));
     sections.push(s);
-    let figure_sections = figures::sections(all, packings, quick);
+    let figure_sections = figures::sections(all, with_copies, packings, quick);
     sections.extend(figure_sections);
     for sec in sections {
         md.push_str(&sec.markdown);

@@ -24,7 +24,7 @@ use dem_scene::packing::PackingState;
 use dem_scene::scene::Scheme;
 use dem_scene::slope::pattern::Pattern;
 use dem_scene::slope::run::{run, Checkpointing, RunError};
-use dem_scene::slope::spec::{Perturbation, RunResult, RunSpec};
+use dem_scene::slope::spec::{Perturbation, RunResult, RunSpec, SPECIMEN_PREFIX};
 use dem_scene::slope::surface::SurfaceRule;
 
 /// Time step of the study, s: the measured stability limit of the stiffest run (K_r = 100 K_n
@@ -249,10 +249,41 @@ pub fn is_rerun(spec: &RunSpec) -> bool {
     spec.set.starts_with(ABLATION_PREFIX)
 }
 
-/// Whether `spec` is a run of the study itself: neither an uncertainty copy nor an ablation
-/// rerun ([`is_rerun`]).
+/// The base seeds of the other specimen sets (issue 33, item 2): the same generation and
+/// settling as `packings/` (base seed 1, [`crate::packing::study::Options::seed`]), the same
+/// targets, other random draws; each set is `packings-specimens/seed<s>/`, made by `dem
+/// slopes --packings-only --seed <s> --out packings-specimens/seed<s>`. Four, so that with the
+/// study's own specimens the spread over specimens rests on five heaps of every packing.
+pub const SPECIMEN_SEEDS: [u64; 4] = [101, 201, 301, 401];
+
+/// The study's run `spec` on the packing of the same name of specimen set `seed`
+/// ([`SPECIMEN_SEEDS`]), id `<id>_seed<seed>`.
+pub fn on_specimen(spec: &RunSpec, seed: u64) -> RunSpec {
+    let mut s = spec.clone();
+    s.id = format!("{}_{SPECIMEN_PREFIX}{seed}", spec.id);
+    s.specimen = Some(seed);
+    s
+}
+
+/// The runs of the study's sets (not the dt-check) on every other specimen set, one specimen
+/// set after another, so an interrupted run leaves whole specimen sets behind.
+pub fn specimen_runs(specs: &[RunSpec]) -> Vec<RunSpec> {
+    SPECIMEN_SEEDS
+        .iter()
+        .flat_map(|&seed| {
+            specs
+                .iter()
+                .filter(|s| s.set != DT_CHECK_SET && s.perturbation.is_none())
+                .filter(|s| s.specimen.is_none() && !is_rerun(s))
+                .map(move |s| on_specimen(s, seed))
+        })
+        .collect()
+}
+
+/// Whether `spec` is a run of the study itself: neither an uncertainty copy, an ablation
+/// rerun ([`is_rerun`]) nor a run on another specimen set ([`specimen_runs`]).
 pub fn is_study_run(spec: &RunSpec) -> bool {
-    !is_uncertainty_copy(spec) && !is_rerun(spec)
+    !is_uncertainty_copy(spec) && !is_rerun(spec) && spec.specimen.is_none()
 }
 
 /// Parses `i/n` (1 <= i <= n).
@@ -312,8 +343,8 @@ pub(super) fn keyed<'a>(
         .iter()
         .map(|s| {
             let p = packings
-                .get(&s.packing)
-                .ok_or_else(|| format!("run {}: packing {} not loaded", s.id, s.packing))?;
+                .get(&s.packing_key())
+                .ok_or_else(|| format!("run {}: packing {} not loaded", s.id, s.packing_key()))?;
             Ok((s, p, s.key(p)))
         })
         .collect()
@@ -395,9 +426,9 @@ pub fn collect(
     }
 }
 
-/// The packing names the runs need.
+/// The packings the runs need, by [`RunSpec::packing_key`].
 pub fn needed_packings(specs: &[RunSpec]) -> Vec<String> {
-    let mut v: Vec<String> = specs.iter().map(|s| s.packing.clone()).collect();
+    let mut v: Vec<String> = specs.iter().map(|s| s.packing_key()).collect();
     v.sort();
     v.dedup();
     v
