@@ -29,17 +29,19 @@ pub const SET: &str = "identical-envelope";
 const BREAKABLE_SETS: &[&str] = &["random", "identical-linear"];
 /// The sets the pulling dashpot reruns: every set whose findings the page reads.
 const PULLING_SETS: &[&str] = &[SET, "identical-linear", "random"];
+/// The sets of 5.2.2 (the identical particles), whose run length the thesis does not give.
+const IDENTICAL_SETS: &[&str] = &[SET, "identical-linear"];
+/// How much shorter the `shorter-run` reading's runs are, s (3 s -> 2.5 s).
+const SHORTER_BY: f64 = 0.5;
 
 /// The silent choices of the page's list that have no column, and why; the mass-model
 /// figures behind the `disk-mass` column's thickness, from [`mass_readings`].
 fn not_ablated() -> String {
     let m = mass_readings();
     format!(
-        "\nNot ablated here: **which surface particles get springs** (the 25 % and 50 % \
-         patterns take every fourth or second one along x; another spread is another pattern, \
-         not another reading of one); **when the surface is evaluated** (every 0.01 s, as \
-         5.2.2 says; the `linear-rule` column changes the rule and evaluates it every \
-         step).\n\nThe `disk-mass` column's thickness: a disk 1 m thick (the plane-strain \
+        "\nNot ablated here: **when the surface is evaluated** (every 0.01 s, as 5.2.2 \
+         says; the `linear-rule` column changes the rule and evaluates it every step).\n\nThe \
+         `disk-mass` column's thickness: a disk 1 m thick (the plane-strain \
          convention, and the mass 5.1's figures fit, `reports/errata.md`) of the largest \
          radius, {r_mm} mm, would sink {disk_1m:.2} r into the floor under its own weight on \
          Table 4-1's K_n = {kn} N/m (the sphere: {sphere:.4} r), so no heap of such disks \
@@ -347,6 +349,45 @@ fn singles() -> Vec<Ablation> {
             }),
         },
         Ablation {
+            name: "shorter-run",
+            sets: IDENTICAL_SETS,
+            study: "3 s, 5.2.1's length (5.2.2 gives none; the time average grows with it)",
+            alternative: "2.5 s (the drag ramped over 1 s, held 1.5 s): shorter, as the text \
+                allows (5.2.2 on Fig. 5-26 has the flow change at about t = 2 s and that change \
+                lower the run's average, so the runs went on past 2 s)",
+            change: Change::Rerun(|a| {
+                a.t_end -= SHORTER_BY;
+                true
+            }),
+        },
+        Ablation {
+            name: "random-envelope",
+            sets: &["random"],
+            study: "the random set's surface: 5.2.2's linear rule at t = 0, kept (6 of the 10 \
+                heaps get 9 to 20 surface disks)",
+            alternative: "the upper envelope every 0.01 s, 5.2.2's better rule (many more \
+                surface disks, so more springs and more drag)",
+            change: Change::Rerun(|a| {
+                a.rule = SurfaceRule::Envelope;
+                true
+            }),
+        },
+        Ablation {
+            name: "spread-starts",
+            sets: PULLING_SETS,
+            study: "the anchored patterns tie the middle surface disk of each of m equal blocks \
+                along x (\"distributed evenly\", 4.3)",
+            alternative: "the first of each block, from the crest (as evenly distributed, half a \
+                block over: which disks get springs, not how many)",
+            change: Change::Rerun(|a| {
+                a.readings.spread_starts = true;
+                matches!(
+                    a.pattern,
+                    Pattern::Shallow25 | Pattern::Deep25 | Pattern::Shallow50
+                )
+            }),
+        },
+        Ablation {
             name: "slower-break",
             sets: BREAKABLE_SETS,
             study: "a breakable spring breaks when either end moves faster than 2 cm/s (4.3)",
@@ -526,7 +567,8 @@ pub fn section(all: &[RunResult]) -> (String, Vec<Judged>) {
     let mut head = vec![
         "finding".to_string(),
         "thesis".to_string(),
-        "the study's run; one realisation (mean ± sd over it and its copies), sd from the thesis"
+        "the study's run; one realisation (mean ± sd over it, its copies and the other \
+         specimens), sd from the thesis"
             .to_string(),
     ];
     head.extend(abs.iter().map(|ab| format!("`{}`", ab.name)));
@@ -673,13 +715,17 @@ pub fn section(all: &[RunResult]) -> (String, Vec<Judged>) {
          --ablation [NAME...]`), or, for a choice of measure, the stored runs are read \
          differently, and every envelope-rule finding is computed again. The breaking speed \
          acts only where springs break: its alternatives rerun the breakable runs of the random \
-         and identical-linear sets and are read on their findings; the pulling dashpot reruns \
-         all three sets and is read on every finding (`–`: a finding a column's reruns do not \
-         reach). One yardstick, the side-by-side table's: distances are in standard \
-         deviations of one realisation (the sample sd of the finding over the study's runs \
-         and their perturbed copies; the largest over the finding's numbers). The study's \
+         and identical-linear sets and are read on their findings; the pulling dashpot and the \
+         spread of the anchored springs rerun all three sets (the spread only the anchored \
+         patterns' runs), the run length both identical sets, the random set's surface rule \
+         that set, each read on the findings of the sets it reruns (`–`: a finding a column's \
+         reruns do not reach). One yardstick, the side-by-side table's: distances are in \
+         standard deviations of one realisation (the sample sd of the finding over the \
+         study's runs, their perturbed copies and the other specimen sets; the largest over \
+         the finding's numbers). The study's \
          reading is placed at its realisations' mean, as in the side-by-side table; an \
-         alternative has one realisation only (no copies of its reruns), so its run is its \
+         alternative has one realisation only (no copies or other specimens of its reruns), so \
+         its run is its \
          best estimate: a cell gives the finding with the alternative, its distance from the \
          thesis's numbers and how far it moved from the study's run. A reading reproduces a \
          thesis number when within 2 sd of it, and moves a finding when by more than 2 sd. The \
@@ -824,10 +870,10 @@ pub fn conclusion(judged: &[Judged], by_chance: f64) -> String {
          **Not reproduced by any reading tried ({}):**\n{}\n\
          The readings that bring the most findings within 2 sd of the thesis (of the {}): {} \
          (`dashpot-pulls` is the dashpot that pulls while the disks overlap, the model \
-         `errata.md` infers behind 5.1's numbers). Caveats: every \
-         finding rests on one specimen per packing (its copies perturb one heap; other \
-         specimens are not yet run), so \"not reproduced\" may be a difference of specimens; \
-         a reading is one realisation of each run (no copies of the reruns); and at 2 sd about \
+         `errata.md` infers behind 5.1's numbers). Caveats: the spread of one realisation \
+         includes the other specimen sets (the side-by-side table sets the sd over specimens \
+         beside that over copies), but a reading is one realisation of each run, on the \
+         study's specimens only (no copies or other specimens of the reruns); and at 2 sd about \
          {by_chance:.1} of these findings read \"differs\" by chance alone (the side-by-side \
          table's count). The directional claims are judged in their own tables below, under the \
          study's reading and under each of these readings.\n",
@@ -918,11 +964,18 @@ mod tests {
                 *s
             );
         }
+        // The shorter runs are half a second shorter, 2.5 s at the study's dt.
+        let shorter = reruns(&specs, &["shorter-run".into()]);
+        assert_eq!(shorter.len(), 6, "every run");
+        assert!(shorter
+            .iter()
+            .all(|s| s.t_end == 2.5 && s.steps() == 25_000));
         // linear-rule, all-particles, drag-per-cm, disk-mass, spring-split, thesis-scheme,
-        // dashpot-pulls: every run; springs-push, wider-net: the net runs; deeper-anchors: none
-        // here; the combinations with all-particles: every run, once each (all-particles+end-value
-        // reads all-particles's).
-        assert_eq!(reruns(&specs, &[]).len(), 7 * 6 + 3 + 3 + 2 * 6);
+        // dashpot-pulls, shorter-run: every run; springs-push, wider-net: the net runs;
+        // deeper-anchors, spread-starts: none here (no anchored pattern), random-envelope: none
+        // (another set); the combinations with all-particles: every run, once each
+        // (all-particles+end-value reads all-particles's).
+        assert_eq!(reruns(&specs, &[]).len(), 8 * 6 + 3 + 3 + 2 * 6);
     }
 
     /// The conclusion sorts each finding by how the readings leave it: within 2 sd as read,
