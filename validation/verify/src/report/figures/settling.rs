@@ -5,7 +5,7 @@ use super::overlap_plot;
 use super::{conventions, failed, slug, thin, wall_oracle, wall_run, CONVENTIONS};
 use crate::cases::{CaseOptions, OverlapSeries};
 use crate::sweep::grid::wall_betas;
-use dem_kernel::MassModel;
+use dem_kernel::{MassModel, NormalLaw};
 use dem_oracles::thesis_quotes as q;
 use dem_pages::markdown::{sig, Table};
 use dem_pages::page::Section;
@@ -74,7 +74,9 @@ pub fn section() -> Section {
         "max overlap / (m g/k), kernel",
         "settled, kernel",
         "settled, oracle",
+        "dashpot_pulls: max |overlap change| / (m g/k)",
     ]);
+    let mut largest_change = 0.0_f64;
     for (mass_model, name) in CONVENTIONS {
         let mut curves = Vec::new();
         for beta in wall_betas(mass_model) {
@@ -84,6 +86,20 @@ pub fn section() -> Section {
             let ds = o.static_deflection();
             let exact: Vec<f64> = (0..run.len()).map(|i| o.overlap(run.time(i))).collect();
             let max = run.overlap.iter().fold(0.0f64, |m, d| m.max(*d));
+            // The same run with the dashpot free to pull while the disk overlaps the wall.
+            let pulling = CaseOptions {
+                normal_law: NormalLaw::DashpotPulls,
+                ..opt
+            };
+            let (pulled, _) = wall_run(&pulling, RUN_TIME);
+            let change = run
+                .overlap
+                .iter()
+                .zip(&pulled.overlap)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+                / ds;
+            largest_change = largest_change.max(change);
             t.row(vec![
                 slug(mass_model).into(),
                 sig(beta, 3),
@@ -91,6 +107,7 @@ pub fn section() -> Section {
                 sig(max / ds, 3),
                 settled(settling_time(&run.overlap, opt.dt, ds)),
                 settled(settling_time(&exact, opt.dt, ds)),
+                sig(change, 2),
             ]);
             let label = format!(
                 "beta = {} s, zeta = {}{}",
@@ -107,7 +124,28 @@ pub fn section() -> Section {
         );
     }
     s.push(&t.render());
+    s.push(&pulling_note(largest_change));
     s
+}
+
+/// What the pulling dashpot does to these runs, from the largest overlap change it makes.
+fn pulling_note(largest_change: f64) -> String {
+    let effect = if largest_change == 0.0 {
+        "every run is the same to the bit: settling from rest, the total normal force never \
+         pulls, so the no-tension clamp never acts and the figure is the same under either law"
+            .to_string()
+    } else {
+        format!(
+            "the overlaps change by at most {} m g / k, where the total normal force of the \
+             no-tension runs would pull and is clamped",
+            sig(largest_change, 2)
+        )
+    };
+    format!(
+        "\nThe last column reruns each case with the dashpot free to pull while the disk \
+         overlaps the wall (`material.normal_law = \"dashpot_pulls\"`, the model `errata.md` \
+         infers behind 5.1's numbers): {effect}.\n"
+    )
 }
 
 #[cfg(test)]
