@@ -26,7 +26,7 @@ pub enum SurfaceRuleName {
     Envelope,
 }
 
-/// `slope.pattern`: the reinforcing pattern (thesis 5.2.3).
+/// `slope.pattern`: the reinforcing pattern (thesis 4.3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 pub enum PatternName {
     /// No springs.
