@@ -4,9 +4,9 @@
 //! `beta + alpha m / k`.
 
 use super::overlap_plot;
-use super::settling::{window, RUN_TIME};
+use super::settling::{settling_time, window, RUN_TIME};
 use super::{failed, slug, thin, wall_oracle, wall_run, CONVENTIONS};
-use crate::cases::CaseOptions;
+use crate::cases::{CaseOptions, OverlapSeries};
 use crate::compare::wall::errors;
 use crate::sweep::grid::{to_standard_gravity, ALPHAS};
 use dem_oracles::derived::damped_frequency;
@@ -42,7 +42,7 @@ pub fn section() -> Section {
     ]);
     for (fig, beta) in [("5-6", 0.0), ("5-7", q::WALL_BETA_CALLED_UNDER_DAMPED)] {
         for (mass_model, name) in CONVENTIONS {
-            let mut curves = Vec::new();
+            let mut runs = Vec::new();
             for alpha in ALPHAS {
                 let opt =
                     CaseOptions::thesis(q::WALL_TIME_STEP, beta, alpha).with_mass_model(mass_model);
@@ -70,32 +70,91 @@ pub fn section() -> Section {
                         )
                     },
                 ]);
-                let n =
-                    (dem_kernel::steps_in(window(mass_model), opt.dt) as usize + 1).min(run.len());
-                curves.push(Series {
-                    label: format!(
-                        "alpha = {alpha} 1/s, zeta = {}{}",
-                        sig(z, 2),
-                        failed(&failure)
-                    ),
-                    points: thin(n, 1500)
+                let label = format!(
+                    "alpha = {alpha} 1/s, zeta = {}{}",
+                    sig(z, 3),
+                    failed(&failure)
+                );
+                runs.push((label, run, o.static_deflection()));
+            }
+            let dt = q::WALL_TIME_STEP;
+            let shown = plotted_window(&runs, dt, window(mass_model));
+            let n = dem_kernel::steps_in(shown, dt) as usize + 1;
+            let curves: Vec<Series> = runs
+                .iter()
+                .map(|(label, run, _)| Series {
+                    label: label.clone(),
+                    points: thin(n.min(run.len()), 1500)
                         .into_iter()
                         .map(|i| (run.time(i), 1e3 * run.overlap[i]))
                         .collect(),
-                });
-            }
+                })
+                .collect();
             let what = format!("{name}, beta = {beta} s");
+            let file = format!("fig{}_{}", fig.replace('-', "_"), slug(mass_model));
             s.figure(
+                &format!("figures/{file}.svg"),
                 &format!(
-                    "figures/fig{}_{}.svg",
-                    fig.replace('-', "_"),
-                    slug(mass_model)
+                    "Fig. {fig} recomputed: overlap over time for several alpha, {what} (to {} s{})",
+                    sig(shown, 2),
+                    if shown < window(mass_model) {
+                        ": twice the time the slowest run takes to settle"
+                    } else {
+                        ""
+                    }
                 ),
-                &format!("Fig. {fig} recomputed: overlap over time for several alpha, {what}"),
                 overlap_plot(format!("Fig. {fig}, {what}"), curves),
             );
+            if beta > 0.0 {
+                s.figure(
+                    &format!("figures/{file}_change.svg"),
+                    &format!(
+                        "Fig. {fig}: what global damping changes, the overlap minus the alpha = 0 \
+                         run's, {what}: how much alpha still does beside the contact dashpot"
+                    ),
+                    change_plot(format!("Fig. {fig}, change by alpha, {what}"), &runs, n),
+                );
+            }
         }
     }
     s.push(&t.render());
     s
+}
+
+/// The plotted time: twice the time the slowest of `runs` takes to settle within
+/// [`super::settling::SETTLED_BAND`] of its static deflection, at most `longest` (all of it when one does not
+/// settle).
+fn plotted_window(runs: &[(String, OverlapSeries, f64)], dt: f64, longest: f64) -> f64 {
+    runs.iter()
+        .map(|(_, run, ds)| settling_time(&run.overlap, dt, *ds))
+        .collect::<Option<Vec<f64>>>()
+        .map_or(longest, |t| {
+            (2.0 * t.into_iter().fold(0.0, f64::max)).clamp(dt, longest)
+        })
+}
+
+/// The overlap of each run but the first (alpha = 0) minus the first's, micrometres, over the
+/// first `n` steps.
+fn change_plot(title: String, runs: &[(String, OverlapSeries, f64)], n: usize) -> String {
+    use dem_pages::plot::{LinePlot, Scale};
+    let (_, first, _) = &runs[0];
+    let series = runs[1..]
+        .iter()
+        .map(|(label, run, _)| Series {
+            label: label.clone(),
+            points: thin(n.min(run.len()).min(first.len()), 1500)
+                .into_iter()
+                .map(|i| (run.time(i), 1e6 * (run.overlap[i] - first.overlap[i])))
+                .collect(),
+        })
+        .collect();
+    LinePlot {
+        title,
+        x_label: "t (s)".into(),
+        y_label: "overlap change (um)".into(),
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        series,
+    }
+    .to_svg()
 }
