@@ -136,7 +136,7 @@ fn plotted_window(runs: &[(String, OverlapSeries, f64)], dt: f64, longest: f64) 
 /// The overlap of each run but the first (alpha = 0) minus the first's, micrometres, over the
 /// first `n` steps.
 fn change_plot(title: String, runs: &[(String, OverlapSeries, f64)], n: usize) -> String {
-    use dem_pages::plot::{LinePlot, Scale};
+    use dem_pages::plot::{LinePlot, Scale, Style};
     let (_, first, _) = &runs[0];
     let series = runs[1..]
         .iter()
@@ -156,5 +156,9 @@ fn change_plot(title: String, runs: &[(String, OverlapSeries, f64)], n: usize) -
         y_scale: Scale::Linear,
         series,
     }
-    .to_svg()
+    // Each alpha in the colour it has in the overlap figure (alpha = 0 is the first).
+    .to_svg_styled(&Style {
+        colours: (1..runs.len()).collect(),
+        ..Style::default()
+    })
 }
