@@ -363,8 +363,8 @@ fn singles() -> Vec<Ablation> {
         Ablation {
             name: "random-envelope",
             sets: &["random"],
-            study: "the random set's surface: 5.2.2's linear rule at t = 0, kept (6 of the 10 \
-                heaps get 9 to 20 surface disks)",
+            study: "the random set's surface: 5.2.2's linear rule at t = 0, kept (the surface \
+                counts at t = 0 are in the table of all runs)",
             alternative: "the upper envelope every 0.01 s, 5.2.2's better rule (many more \
                 surface disks, so more springs and more drag)",
             change: Change::Rerun(|a| {
