@@ -457,6 +457,16 @@ pub mod lines {
         number: 904,
         text: r"Figure 5-31 Percent change in flow-generated displacements of packings with the same particle size distribution for $H=4.0 \text{ N/m}$",
     };
+    /// 5.1.2: Fig. 5-9's final errors, from the undamped collision to beta = 0.1.
+    pub const FINAL_ERRORS: Line = Line {
+        number: 769,
+        text: r"The final error in calculating particle velocity after collision decreased from about 6% to 0.01% as the damping coefficient, $\beta$ , increased from zero to 0.1.",
+    };
+    /// 6: the same final errors in the conclusions.
+    pub const FINAL_ERRORS_CONCLUDED: Line = Line {
+        number: 919,
+        text: "The error in calculation of particle velocities after collision, decreased from 6% to 0.01% as the contact damping coefficient was increased from zero to 0.1.",
+    };
     /// 6: the number of packings.
     pub const PACKING_COUNT: Line = Line {
         number: 913,
@@ -494,6 +504,7 @@ pub mod lines {
         CASE_OVER_DAMPED,
         UNDER_DAMPED_X1_DOT,
         OVER_DAMPED_ERROR,
+        FINAL_ERRORS,
         JOINT_PARTICLE,
         RANDOM_SET_AND_DRAG,
         TEN_RANDOM_PACKINGS,
@@ -513,6 +524,7 @@ pub mod lines {
         FIG_5_30_CAPTION,
         FIG_5_31_CAPTION,
         PACKING_COUNT,
+        FINAL_ERRORS_CONCLUDED,
     ];
 }
 
