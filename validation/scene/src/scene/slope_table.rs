@@ -52,7 +52,7 @@ pub enum DeltaSOver {
     /// The surface set of each step (thesis 5.2.1's definition).
     #[serde(rename = "surface")]
     Surface,
-    /// Every particle (the captions of Figs. 5-27 and 5-30).
+    /// Every particle (5.2.2's text on Figs. 5-27 and 5-30, lines 879 and 894).
     #[serde(rename = "all")]
     All,
 }

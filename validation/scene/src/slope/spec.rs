@@ -78,8 +78,8 @@ pub struct RunSpec {
 /// ([`dem_study::slope::ablation`]). The default is the study's reading.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Readings {
-    /// Delta-S over every particle rather than the step's surface set (the captions of
-    /// Figs. 5-27 and 5-30 say "all particles").
+    /// Delta-S over every particle rather than the step's surface set (5.2.2's text on
+    /// Figs. 5-27 and 5-30, lines 879 and 894, says "all particles"; their captions do not).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub all_particles: bool,
     /// Depth of a deep anchor below its surface particle's centre, m (`None`:

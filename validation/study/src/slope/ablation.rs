@@ -253,7 +253,7 @@ fn singles() -> Vec<Ablation> {
             name: "all-particles",
             sets: &[SET],
             study: "Delta-S over the surface set of each step (5.2.1's definition)",
-            alternative: "Delta-S over every particle (the captions of Figs. 5-27 and 5-30)",
+            alternative: "Delta-S over every particle (5.2.2's text on Figs. 5-27 and 5-30, lines 879 and 894)",
             change: Change::Rerun(|a| {
                 a.readings.all_particles = true;
                 true

@@ -229,7 +229,7 @@ fn dt_section(all: &[RunResult]) -> String {
     let mut t = Table::new(&[
         "dt (s)",
         "copy",
-        "stable",
+        "stable over the check's 1 s (not beyond)",
         "dS(1 s) (cm)",
         "<dS> (cm)",
         "max T (N)",
