@@ -374,6 +374,36 @@ fn errata() -> Vec<Erratum> {
         checked: quotes_test("under_damped_velocity_formula_has_a_spurious_half"),
     });
 
+    // The undamped collision of Fig. 5-9: equal disks swap velocities, so v1 ends at 0.
+    let undamped = CaseOptions::thesis(1e-4, 0.0, 0.0).with_mass_model(DISK);
+    let (swap, _) = collision_run(&undamped, duration(DISK));
+    let end = swap.v1.len() - 1;
+    let exact_end = oracle(&undamped, ContactModel::NoTension).v1(swap.overlap.time(end));
+    v.push(Erratum {
+        title: "Final velocity error of the undamped collision (5.1.2, 6)",
+        at: l::FINAL_ERRORS,
+        context: vec![l::FINAL_ERRORS_CONCLUDED],
+        wrong: "the final error's \"about 6%\" at beta = 0 is a percentage of nothing: two \
+                equal disks without damping exchange their velocities, so disk 1 ends at \
+                v1 = 0 exactly, and `(v1_exact - v1_sim) / v1_exact` divides by zero (or by \
+                round-off). The range \"from 6% to 0.01%\" repeated in chapter 6 starts from \
+                an undefined number."
+            .into(),
+        evidence: format!(
+            "disk mass, dt = 1e-4 s (Fig. 5-9): after the contact the exact v1 is {} v0 and the \
+             kernel's {} v0, an error of {} % of v0; by the thesis's measure it is {} % \
+             (`validation.md`, Fig. 5-9 table: \"x/0 points\").",
+            sig(exact_end / q::COLLISION_V0, 3),
+            sig(swap.v1[end] / q::COLLISION_V0, 3),
+            sig(
+                100.0 * (swap.v1[end] - exact_end).abs() / q::COLLISION_V0,
+                3
+            ),
+            sig(thesis_percent(exact_end, swap.v1[end]).abs(), 3),
+        ),
+        checked: "`validation.md`, Fig. 5-9: the table's beta = 0 rows".into(),
+    });
+
     let over = measure(&CaseOptions::thesis(1e-6, 0.1, 0.0), 0.03);
     let fig_5_9 =
         CaseOptions::thesis(1e-4, q::COLLISION_BETA_CALLED_OVER_DAMPED, 0.0).with_mass_model(DISK);
@@ -436,36 +466,6 @@ fn errata() -> Vec<Erratum> {
             "{}; `tests/collision.rs` for the kernel's restitution and energy",
             quotes_test("over_damped_disks_part_unless_the_dashpot_pulls")
         ),
-    });
-
-    // The undamped collision of Fig. 5-9: equal disks swap velocities, so v1 ends at 0.
-    let undamped = CaseOptions::thesis(1e-4, 0.0, 0.0).with_mass_model(DISK);
-    let (swap, _) = collision_run(&undamped, duration(DISK));
-    let end = swap.v1.len() - 1;
-    let exact_end = oracle(&undamped, ContactModel::NoTension).v1(swap.overlap.time(end));
-    v.push(Erratum {
-        title: "Final velocity error of the undamped collision (5.1.2, 6)",
-        at: l::FINAL_ERRORS,
-        context: vec![l::FINAL_ERRORS_CONCLUDED],
-        wrong: "the final error's \"about 6%\" at beta = 0 is a percentage of nothing: two \
-                equal disks without damping exchange their velocities, so disk 1 ends at \
-                v1 = 0 exactly, and `(v1_exact - v1_sim) / v1_exact` divides by zero (or by \
-                round-off). The range \"from 6% to 0.01%\" repeated in chapter 6 starts from \
-                an undefined number."
-            .into(),
-        evidence: format!(
-            "disk mass, dt = 1e-4 s (Fig. 5-9): after the contact the exact v1 is {} v0 and the \
-             kernel's {} v0, an error of {} % of v0; by the thesis's measure it is {} % \
-             (`validation.md`, Fig. 5-9 table: \"x/0 points\").",
-            sig(exact_end / q::COLLISION_V0, 3),
-            sig(swap.v1[end] / q::COLLISION_V0, 3),
-            sig(
-                100.0 * (swap.v1[end] - exact_end).abs() / q::COLLISION_V0,
-                3
-            ),
-            sig(thesis_percent(exact_end, swap.v1[end]).abs(), 3),
-        ),
-        checked: "`validation.md`, Fig. 5-9: the table's beta = 0 rows".into(),
     });
 
     v.push(Erratum {
