@@ -26,6 +26,7 @@
 use std::marker::PhantomData;
 
 use crate::contact::tangential::{Frictionless, TangentialLaw};
+use crate::cycle::pairs::PoolError;
 use crate::detect::{NoPairs, PairDetector};
 use crate::external::{ExternalForces, NoExternal};
 use crate::ledger::{EnergyLedger, NoLedger};
@@ -140,7 +141,18 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
     /// The simulation at t = 0. Contacts that exist then start with `F_n = -K_n overlap`
     /// (compression) and `F_t = 0` (docs/files.md, Scene files), unless it resumes from a saved
     /// history ([`Self::history`]).
+    ///
+    /// # Panics
+    /// When the workers of [`Self::threads`] cannot be started; [`Self::try_build`] returns
+    /// that as an error. One thread, the default, never fails.
     pub fn build(self) -> Simulation<D, T, E, L> {
+        self.try_build()
+            .unwrap_or_else(|e| panic!("{e} (Builder::try_build returns this as an error)"))
+    }
+
+    /// [`Self::build`], with the workers of [`Self::threads`] that cannot be started an error
+    /// instead of a panic (never a quiet fall back to one thread).
+    pub fn try_build(self) -> Result<Simulation<D, T, E, L>, PoolError> {
         let sim = Simulation::compose(
             self.setup,
             (self.detector, self.external, self.ledger),
@@ -149,7 +161,7 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Buil
         if self.threads > 1 {
             sim.with_threads(self.threads)
         } else {
-            sim
+            Ok(sim)
         }
     }
 }

@@ -44,6 +44,7 @@ pub mod wall;
 pub use builder::Builder;
 pub use clock::{interval_steps, steps_covering, steps_in, whole_steps, StepClock, StepsError};
 pub use contact::tangential::{Coulomb, DissipativeCoulomb, Frictionless, TangentialLaw};
+pub use cycle::pairs::PoolError;
 pub use detect::{AllPairs, NoPairs, PairDetector};
 pub use external::{ExternalForces, NoExternal};
 pub use guard::Failure;

@@ -11,7 +11,7 @@ use crate::contact::tangential::TangentialLaw;
 use crate::contact::SpringHistory;
 use crate::cycle::explicit_velocities::{explicit_velocities, Loads};
 use crate::cycle::implicit_velocities::{implicit_velocities, ImplicitStep};
-use crate::cycle::pairs::{self, PairPool};
+use crate::cycle::pairs::{self, PairPool, PoolError};
 use crate::cycle::positions::advance_positions;
 use crate::cycle::record::{ContactInput, ContactOutput};
 use crate::cycle::start::start_contacts;
@@ -160,13 +160,13 @@ impl<D: PairDetector, T: TangentialLaw, E: ExternalForces, L: EnergyLedger> Simu
     /// Sets the contact pass's thread count ([`crate::Builder::threads`], which documents
     /// why the results do not depend on it), at most one worker per disk: a pool of more does
     /// no more work and its start costs (5000 threads took 22 s of CPU for one disk).
-    pub(crate) fn with_threads(mut self, threads: usize) -> Self {
-        self.pool = PairPool::new(threads.min(self.particles.len()));
-        self
+    pub(crate) fn with_threads(mut self, threads: usize) -> Result<Self, PoolError> {
+        self.pool = PairPool::new(threads.min(self.particles.len()))?;
+        Ok(self)
     }
 
-    /// The threads of the contact pass: [`crate::Builder::threads`]'s count, or 1 where no
-    /// pool could be started (the pass then runs serially, with the same results).
+    /// The threads of the contact pass: [`crate::Builder::threads`]'s count, at most one per
+    /// disk.
     pub fn threads(&self) -> usize {
         self.pool.as_ref().map_or(1, PairPool::threads)
     }

@@ -125,24 +125,55 @@ pub(crate) struct PairPool {
     min_candidates: usize,
 }
 
+/// A pool of worker threads that could not be started ([`crate::Builder::try_build`]): the
+/// count asked for and the operating system's reason.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PoolError {
+    /// The workers asked for.
+    pub threads: usize,
+    /// Why they could not be started.
+    pub reason: String,
+}
+
+impl std::fmt::Display for PoolError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "could not start {} worker threads for the contact pass: {}",
+            self.threads, self.reason
+        )
+    }
+}
+
+impl std::error::Error for PoolError {}
+
 impl PairPool {
-    /// A pool of `threads` workers; `None` for one thread or when no pool can be started
-    /// (the pass then runs serially, with the same results).
-    pub fn new(threads: usize) -> Option<Self> {
+    /// A pool of `threads` workers; `Ok(None)` for one thread (the pass runs serially), an
+    /// error when the workers cannot be started (a thread count asked for is never quietly
+    /// dropped).
+    pub fn new(threads: usize) -> Result<Option<Self>, PoolError> {
+        Self::start(threads, rayon::ThreadPoolBuilder::new())
+    }
+
+    /// [`PairPool::new`] from `builder` (the tests give one that cannot start).
+    fn start(threads: usize, builder: rayon::ThreadPoolBuilder) -> Result<Option<Self>, PoolError> {
         if threads < 2 {
-            return None;
+            return Ok(None);
         }
-        let pool = rayon::ThreadPoolBuilder::new()
+        let pool = builder
             .num_threads(threads)
             .build()
-            .ok()?;
-        Some(PairPool {
+            .map_err(|e| PoolError {
+                threads,
+                reason: e.to_string(),
+            })?;
+        Ok(Some(PairPool {
             pool,
             threads,
             chunks: Vec::new(),
             firsts: Vec::new(),
             min_candidates: MIN_THREADED_CANDIDATES,
-        })
+        }))
     }
 
     /// Its worker count.
@@ -371,6 +402,24 @@ mod tests {
         (q, physics)
     }
 
+    /// A pool whose workers cannot start is an error naming the count and the reason; one
+    /// thread needs no pool.
+    #[test]
+    fn a_pool_that_cannot_start_is_an_error() {
+        // No worker can get a stack of half the address space.
+        let unstartable = rayon::ThreadPoolBuilder::new().stack_size(usize::MAX / 2);
+        let e = PairPool::start(3, unstartable).err().expect("an error");
+        assert_eq!(e.threads, 3);
+        assert!(!e.reason.is_empty());
+        assert!(
+            e.to_string()
+                .starts_with("could not start 3 worker threads"),
+            "{e}"
+        );
+        assert!(PairPool::new(1).unwrap().is_none());
+        assert!(PairPool::new(2).unwrap().is_some());
+    }
+
     /// The threaded pass gives the serial pass's forces, torques, histories and deepest
     /// contact to the bit on 2 to 5 threads, on the step after too (histories carried): on a
     /// cluster in grid order and on one shuffled so that most contacts cross ranges.
@@ -381,7 +430,7 @@ mod tests {
             AllPairs.candidates(&p.pos, &p.radius, &mut candidates);
             let inp = input(&p, &physics);
             for threads in 2..=5 {
-                let mut pool = PairPool::new(threads).expect("a pool");
+                let mut pool = PairPool::new(threads).unwrap().expect("a pool");
                 pool.min_candidates = 0;
                 let (mut serial, mut threaded) = (Scratch::new(p.len()), Scratch::new(p.len()));
                 for _ in 0..2 {

@@ -103,7 +103,7 @@ mod tests {
         let mut broken = fast.clone();
         broken.omega[n - 20] = f64::NAN;
         for threads in 2..=5 {
-            let pool = PairPool::new(threads).expect("a pool");
+            let pool = PairPool::new(threads).unwrap().expect("a pool");
             for start in [&p, &fast, &broken] {
                 let (want, want_failure) = serial(start.clone());
                 let mut got = start.clone();
