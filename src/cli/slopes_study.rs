@@ -20,7 +20,7 @@ use dem_pages::page::Provenance;
 use dem_scene::packing::file;
 use dem_scene::packing::PackingState;
 use dem_scene::scene::SlidingSplit;
-use dem_scene::slope::RunSpec;
+use dem_scene::slope::{RunResult, RunSpec};
 use dem_study::packing::study as packing_study;
 use dem_study::slope::{ablation, catalog, ensemble as check, page, study};
 
@@ -254,13 +254,28 @@ fn run_ablations(
     out: &Path,
 ) -> Result<(), CliError> {
     let mine = study::shard(ablation::reruns(specs, names), shard);
-    let clock = Instant::now();
-    let computed = study::execute(&mine, packings, out, &|r| {
-        eprintln!("slopes: ablation {} done ({:.1} s)", r.spec.id, r.wall_s);
+    execute_told(&mine, (packings, out), "--ablation", "ablations", &|r| {
+        format!("ablation {}", r.spec.id)
     })
-    .map_err(|e| CliError::unstable(format!("slopes --ablation: {e}")))?;
+}
+
+/// Runs what is not finished of `mine` into `out`, printing each finished run (`done` names
+/// it) and then `<summary>: N computed, M already finished, in T s`; a failed run is an error
+/// of `flag`.
+fn execute_told(
+    mine: &[RunSpec],
+    (packings, out): (&BTreeMap<String, PackingState>, &Path),
+    flag: &str,
+    summary: &str,
+    done: &(dyn Fn(&RunResult) -> String + Sync),
+) -> Result<(), CliError> {
+    let clock = Instant::now();
+    let computed = study::execute(mine, packings, out, &|r| {
+        eprintln!("slopes: {} done ({:.1} s)", done(r), r.wall_s);
+    })
+    .map_err(|e| CliError::unstable(format!("slopes {flag}: {e}")))?;
     eprintln!(
-        "slopes: ablations: {computed} computed, {} already finished, in {:.1} s",
+        "slopes: {summary}: {computed} computed, {} already finished, in {:.1} s",
         mine.len() - computed,
         clock.elapsed().as_secs_f64()
     );
@@ -283,19 +298,13 @@ fn run_on_specimens(
             .cloned()
             .collect();
         let mine = study::shard(set, shard);
-        let clock = Instant::now();
-        let computed = study::execute(&mine, packings, out, &|r| {
-            eprintln!(
-                "slopes: specimen {seed} {} done ({:.1} s)",
-                r.spec.id, r.wall_s
-            );
-        })
-        .map_err(|e| CliError::unstable(format!("slopes --specimens: {e}")))?;
-        eprintln!(
-            "slopes: specimen set {seed}: {computed} computed, {} already finished, in {:.1} s",
-            mine.len() - computed,
-            clock.elapsed().as_secs_f64()
-        );
+        execute_told(
+            &mine,
+            (packings, out),
+            "--specimens",
+            &format!("specimen set {seed}"),
+            &|r| format!("specimen {seed} {}", r.spec.id),
+        )?;
     }
     Ok(())
 }
@@ -315,22 +324,14 @@ fn run_copies(
         .enumerate()
     {
         let mine = study::shard(copies, shard);
-        let clock = Instant::now();
-        let computed = study::execute(&mine, packings, out, &|r| {
-            eprintln!(
-                "slopes: copy {} {} done ({:.1} s)",
-                k + 1,
-                r.spec.id,
-                r.wall_s
-            );
-        })
-        .map_err(|e| CliError::unstable(format!("slopes --uncertainty: {e}")))?;
-        eprintln!(
-            "slopes: copy {} of every run: {computed} computed, {} already finished, in {:.1} s",
-            k + 1,
-            mine.len() - computed,
-            clock.elapsed().as_secs_f64()
-        );
+        let copy = k + 1;
+        execute_told(
+            &mine,
+            (packings, out),
+            "--uncertainty",
+            &format!("copy {copy} of every run"),
+            &|r| format!("copy {copy} {}", r.spec.id),
+        )?;
     }
     Ok(())
 }

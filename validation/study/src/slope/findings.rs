@@ -668,14 +668,20 @@ mod tests {
         })
     }
 
-    #[test]
-    fn findings_carry_one_realisations_distribution_and_a_verdict() {
-        let table = table(&study(None));
+    /// The H = 3.2 fit's row of `table`, which must give the study's own fit, 0.520.
+    fn own_fit_row(table: &str) -> &str {
         let row = table
             .lines()
             .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))
             .expect("the H = 3.2 fit row");
         assert!(row.contains("0.520 x slope (fit through 0)"), "{row}");
+        row
+    }
+
+    #[test]
+    fn findings_carry_one_realisations_distribution_and_a_verdict() {
+        let table = table(&study(None));
+        let row = own_fit_row(&table);
         assert!(
             row.contains("(6 realisations, 0 of them other specimens)")
                 && row.contains("within 2 sd of one realisation"),
@@ -718,11 +724,7 @@ mod tests {
         }
         assert_eq!(study_runs(&all).len(), own.len());
         let table = table(&all);
-        let row = table
-            .lines()
-            .find(|l| l.contains("H = 3.2 (6, Fig. 5-27)"))
-            .expect("the H = 3.2 fit row");
-        assert!(row.contains("0.520 x slope (fit through 0)"), "{row}");
+        let row = own_fit_row(&table);
         assert!(
             row.contains("(10 realisations, 4 of them other specimens)"),
             "{row}"
