@@ -46,6 +46,7 @@ pub const CHOICES: &str = "\
 - **Which surface particles get springs**: `round(f N_s)` of the run's surface set at t = 0, evenly spread along x (the k-th is number `floor((k + 1/2) N_s / m)` in x order); 25 % deep uses the same particles as 25 % shallow.
 - **Compression**: springs resist tension only (a root is a cable); force `K_r max(L - L_0, 0)` along the line of centres, no torque, rest length the t = 0 distance.
 - **Breaking**: at the first step where either end's half-step speed exceeds 2 cm/s; the spring's stored energy then is the broken-spring loss.
+- **Run length of 5.2.2**: 3 s, 5.2.1's (the drag ramped over 1 s and held to 3 s); 5.2.2 gives none, and the time average grows with it (the `shorter-run` reading).
 - **Drag**: +x (downslope: the heaps are high at the left wall), on the surface set of each step, `H r(i) min(t / 1 s, 1)`.
 - **Identical-particle runs**: all five cases at both drags for both sets (the thesis's Figs. 5-23 to 5-32 need them).
 - **Scheme and step**: the second-order scheme (implicit centred dashpots) at dt = 1e-4 s, see \"Time step\"; the thesis used its explicit scheme at 1e-6 s.
@@ -332,9 +333,10 @@ pub fn page(
          moved by up to {:e} m per coordinate (the settled yardstick for chaotic flows; `dem \
          slopes --uncertainty [SET...]`, resumable, one copy of every run after another). A \
          finding is a statistic over many runs (a fit over packings, a range over patterns, a \
-         count), so it is computed once per *realisation*: the study's own runs, and copy k of \
-         every run it reads. The thesis's number is one realisation of its model, so it is held \
-         against the distribution of one of ours, not against our mean's standard error: the \
+         count), so it is computed once per *realisation*: the study's own runs, copy k of every \
+         run it reads, and every run it reads made on another specimen set (below). The \
+         thesis's number is one realisation of its model, so it is held against the \
+         distribution of one of ours, not against our mean's standard error: the \
          column gives the mean over the realisations ± the sample sd of one, and the distance \
          of the thesis's numbers from that mean in those sd (the largest over its numbers). \
          Verdict: *within 2 sd of one realisation* when that distance is at most 2; *same \
