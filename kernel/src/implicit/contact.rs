@@ -92,3 +92,57 @@ pub(super) fn relative_velocity(
     };
     RelativeVelocity::between(motion(i, ri), j, frame, true)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The weight is the share of the step's impulse window `[t_n - dT/2, t_n + dT/2]` that
+    /// lies after the estimated touch `t_c = t_n - overlap / |dV_n|`, held to [1/2, 3/2].
+    #[test]
+    fn onset_weight_is_the_share_of_the_window_after_the_touch() {
+        let (dt, dv) = (1e-4, -0.02);
+        let share = |overlap: f64| {
+            let t_c = -overlap / -dv;
+            (0.5 * dt - t_c) / dt
+        };
+        for overlap in [0.0, 0.25e-6, 1e-6, 1.9e-6] {
+            let w = onset_weight(overlap, dv, dt);
+            assert!((w - share(overlap)).abs() < 1e-12, "{overlap}: {w}");
+        }
+        // Touching at t_n: half the window; half a step before: all of it.
+        assert_eq!(onset_weight(0.0, dv, dt), 0.5);
+        assert!((onset_weight(0.5 * 0.02 * dt, dv, dt) - 1.0).abs() < 1e-12);
+        // An overlap the linear estimate puts more than a step back is held to 3/2.
+        assert_eq!(onset_weight(1e-3, dv, dt), 1.5);
+        // Opening or at rest, or a zero step: the full step.
+        assert_eq!(onset_weight(1e-6, 0.01, dt), 1.0);
+        assert_eq!(onset_weight(1e-6, 0.0, dt), 1.0);
+        assert_eq!(onset_weight(1e-6, dv, 0.0), 1.0);
+    }
+
+    /// A disk closing on a wall at rest: the relative velocity of the wall with respect to the
+    /// disk is the disk's velocity reversed along the normal; the dashpot weight scales both
+    /// components.
+    #[test]
+    fn a_wall_is_at_rest_and_the_weight_scales_the_relative_velocity() {
+        let q = [[0.0, -0.3, 0.0]];
+        let c = DampedContact {
+            i: 0,
+            j: WALL,
+            n: Vec2::new(0.0, -1.0),
+            t: Vec2::new(1.0, 0.0),
+            overlap: 1e-6,
+            ri: 0.01,
+            rj: 0.0,
+            f_n: 0.0,
+            f_t: 0.0,
+            slot: 0,
+            weight: 0.75,
+            forces: ContactForces::default(),
+        };
+        let dv = c.weighted_relative(&q);
+        assert!((dv.normal - 0.75 * -0.3).abs() < 1e-15, "{dv:?}");
+        assert_eq!(dv.tangential, 0.0);
+    }
+}
