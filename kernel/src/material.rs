@@ -140,3 +140,15 @@ pub struct ContactPhysics {
     /// Whether the total normal force may pull ([`NormalLaw::DashpotPulls`]).
     pub pulls: bool,
 }
+
+impl ContactPhysics {
+    /// The Coulomb capacity of a contact whose total normal force on body i is `normal`
+    /// (negative in compression): `|F_n| tan(phi) + c` in compression; only the cohesion while
+    /// the total pulls ([`NormalLaw::DashpotPulls`]). For every `normal <= 0` the compression
+    /// is `|normal|` to the bit.
+    #[inline(always)]
+    pub(crate) fn coulomb_cap(&self, normal: f64) -> f64 {
+        let compression = if normal < 0.0 { -normal } else { 0.0 };
+        compression * self.tan_phi + self.cohesion
+    }
+}

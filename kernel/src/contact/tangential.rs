@@ -80,10 +80,7 @@ fn coulomb_limit(
     normal: f64,
     split: impl FnOnce(f64, f64) -> (f64, f64),
 ) -> TangentialForce {
-    // Compression gives friction; a pulling total (NormalLaw::DashpotPulls) gives none. For
-    // every normal <= 0 this is |normal|, bit for bit.
-    let compression = if normal < 0.0 { -normal } else { 0.0 };
-    let cap = compression * phys.tan_phi + phys.cohesion;
+    let cap = phys.coulomb_cap(normal);
     let total = f_t + d_t;
     if total.abs() <= cap {
         return TangentialForce {
@@ -148,10 +145,7 @@ mod tests {
     fn dissipative_split_never_gains_energy() {
         let phys = Material::table_4_1().contact_physics();
         let normal: f64 = -0.05;
-        // Compression gives friction; a pulling total (NormalLaw::DashpotPulls) gives none. For
-        // every normal <= 0 this is |normal|, bit for bit.
-        let compression = if normal < 0.0 { -normal } else { 0.0 };
-        let cap = compression * phys.tan_phi + phys.cohesion;
+        let cap = phys.coulomb_cap(normal);
         let values = [-3.0, -1.5, -1.0, -0.5, -0.1, 0.0, 0.1, 0.5, 1.0, 1.5, 3.0].map(|x| x * cap);
         let mut coulomb_gains = 0;
         for &f_t in &values {

@@ -23,10 +23,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use crate::scene::SlidingSplit;
-use dem_kernel::{
-    Coulomb, DissipativeCoulomb, Failure, Ledger, Material, NormalLaw, Setup, Simulation,
-    TangentialLaw,
-};
+use dem_kernel::{Coulomb, DissipativeCoulomb, Failure, Ledger, Setup, Simulation, TangentialLaw};
 
 use super::checkpoint::{Checkpoint, Tally};
 use super::drag::{Drag, RAMP};
@@ -109,19 +106,6 @@ pub fn packing_slope(state: &PackingState) -> f64 {
         .map_or(f64::NAN, |l| l.angle_deg())
 }
 
-/// The material of a run: the packing's, with the dashpot that pulls where the spec's readings
-/// say so.
-fn material(spec: &RunSpec, state: &PackingState) -> Material {
-    Material {
-        normal_law: if spec.readings.dashpot_pulls {
-            NormalLaw::DashpotPulls
-        } else {
-            state.material.normal_law
-        },
-        ..state.material
-    }
-}
-
 /// The initial state of a run: the packing, perturbed if the spec says so.
 fn initial(spec: &RunSpec, packing: &PackingState) -> PackingState {
     let mut s = packing.clone();
@@ -201,7 +185,7 @@ fn build<T: TangentialLaw>(
     let setup = Setup {
         particles,
         walls: state.walls.clone(),
-        material: material(spec, state),
+        material: spec.readings.material(state.material),
         gravity: state.gravity,
         dt: spec.dt,
         options: spec.scheme.options(),

@@ -30,9 +30,7 @@ pub fn scene_text(spec: &RunSpec, packing: &PackingState) -> String {
     let mut state = packing.clone();
     state.dt = spec.dt;
     // The pulling dashpot is the material's law: the scene's [material] says it.
-    if spec.readings.dashpot_pulls {
-        state.material.normal_law = NormalLaw::DashpotPulls;
-    }
+    state.material = spec.readings.material(state.material);
     let mut tail = format!(
         "\n[slope]\nid = \"{}\"\nsurface_rule = \"{}\"\npattern = \"{}\"\nkr_over_kn = {:?}\n\
          breakable = {}\nresists_compression = {}\ndrag_h = {:?}\n",

@@ -6,6 +6,7 @@ use super::pattern::{Pattern, Reach, Spread};
 use super::surface::SurfaceRule;
 use crate::packing::{file, PackingState};
 use crate::scene::{Scheme, SlidingSplit};
+use dem_kernel::{Material, NormalLaw};
 
 /// A perturbed copy of a run: every centre coordinate moved by `amplitude * u`, u uniform in
 /// [-1, 1) from a seeded generator (for the ensemble statistics of the regression tests).
@@ -113,6 +114,19 @@ impl Readings {
     /// Whether these are the study's own readings.
     pub fn is_study(&self) -> bool {
         *self == Readings::default()
+    }
+
+    /// The material of a run on a packing of material `m`: `m`, with the dashpot that pulls
+    /// where these readings say so.
+    pub fn material(&self, m: Material) -> Material {
+        if self.dashpot_pulls {
+            Material {
+                normal_law: NormalLaw::DashpotPulls,
+                ..m
+            }
+        } else {
+            m
+        }
     }
 
     /// The pattern geometry these readings give.

@@ -583,7 +583,8 @@ pub fn section(all: &[RunResult]) -> (String, Vec<Judged>) {
     let mut judged = Vec::new();
     for f in affected(&abs) {
         // The yardstick of the whole page: the distribution of one realisation (the study's
-        // runs and their copies), its mean for the study's reading, its sd for every distance.
+        // runs, their copies and the other specimens), its mean for the study's reading, its sd
+        // for every distance.
         let one = one_realisation(all, &f);
         let sd: Option<Vec<f64>> = one.as_ref().map(|o| o.sd.clone());
         let own = (f.values)(&base);

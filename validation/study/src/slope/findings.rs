@@ -4,12 +4,14 @@
 //! ([`super::study::uncertainty_copies`]), the distribution of one realisation and a verdict.
 //!
 //! A finding is a statistic of a whole set of runs (a fit over packings, a range over patterns,
-//! a count), so its uncertainty is taken over *realisations* of the study: realisation k is
-//! every run replaced by its copy k (the same spec, positions perturbed with seed k), and the
-//! finding is computed on each realisation whose copies of all the runs it reads are present.
+//! a count), so its uncertainty is taken over *realisations* of the study: every run replaced
+//! by its copy k (the same spec, positions perturbed with seed k), or by its run on another
+//! specimen set (other heaps, [`super::study::specimen_runs`]); the finding is computed on each
+//! realisation whose runs it reads are all present.
 //! The thesis's number is one realisation of its model, so it is held against the distribution
-//! of one of ours ([`OneRealisation`]: the study's runs and every complete set of copies, their
-//! mean and sample sd), the same yardstick in every table of the page.
+//! of one of ours ([`OneRealisation`]: the study's runs, every complete set of copies and every
+//! complete other specimen set, their mean and sample sd), the same yardstick in every table
+//! of the page.
 
 use dem_oracles::thesis_quotes as q;
 
@@ -452,41 +454,39 @@ pub(super) fn one_realisation(all: &[RunResult], f: &Finding) -> Option<OneReali
                 .filter(|(_, v)| v.len() == f.thesis.len()),
         )
         .collect();
-    let n = values.len();
-    let sd_of = |keep: &dyn Fn(Option<Origin>) -> bool| -> Vec<(f64, usize)> {
+    // Per number, the mean and sample sd over the realisations `keep` admits, and their count.
+    let stats = |keep: &dyn Fn(Option<Origin>) -> bool| -> (Vec<(f64, f64)>, usize) {
         let kept: Vec<&Vec<f64>> = values
             .iter()
             .filter(|(o, _)| keep(*o))
             .map(|(_, v)| v)
             .collect();
-        (0..f.thesis.len())
-            .map(|i| {
-                let column: Vec<f64> = kept.iter().map(|v| v[i]).collect();
-                (mean_sd(&column).1, column.len())
-            })
-            .collect()
+        let per_number = (0..f.thesis.len())
+            .map(|i| mean_sd(&kept.iter().map(|v| v[i]).collect::<Vec<f64>>()))
+            .collect();
+        (per_number, kept.len())
     };
-    let of_copies = sd_of(&|o| o != Some(Origin::Specimen));
-    let of_specimens = sd_of(&|o| o != Some(Origin::Copy));
-    let specimens = values
-        .iter()
-        .filter(|(o, _)| *o == Some(Origin::Specimen))
-        .count();
-    let specimens_over_copies = of_copies
-        .iter()
-        .zip(&of_specimens)
-        .map(|(&(c, nc), &(s, ns))| (nc >= 3 && ns >= 3 && c > 0.0).then_some(s / c))
-        .collect::<Option<Vec<f64>>>()
+    let (all_of_them, n) = stats(&|_| true);
+    let (of_copies, copies) = stats(&|o| o != Some(Origin::Specimen));
+    let (of_specimens, with_specimens) = stats(&|o| o != Some(Origin::Copy));
+    let specimens_over_copies = (copies >= 3 && with_specimens >= 3)
+        .then(|| {
+            of_copies
+                .iter()
+                .zip(&of_specimens)
+                .map(|(&(_, c), &(_, s))| (c > 0.0).then_some(s / c))
+                .collect::<Option<Vec<f64>>>()
+        })
+        .flatten()
         .map(|ratios| ratios.into_iter().fold(0.0, f64::max));
     (n >= 3).then(|| {
-        let (mean, sd) = (0..f.thesis.len())
-            .map(|i| mean_sd(&values.iter().map(|(_, v)| v[i]).collect::<Vec<f64>>()))
-            .unzip();
+        let (mean, sd) = all_of_them.into_iter().unzip();
         OneRealisation {
             mean,
             sd,
             n,
-            specimens,
+            // The study's own runs count among both groups.
+            specimens: with_specimens - 1,
             specimens_over_copies,
         }
     })
